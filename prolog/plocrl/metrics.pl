@@ -11,11 +11,15 @@
             table_7_2/3,                % +Experiments, -Header, -Rows
             table_7_3/3,                % +Experiments, -Header, -Rows
             table_7_6/3,                % +Methods, -Header, -Rows
+            decision_accuracy/3,        % +Decided, -PerTrial, -Summary
+            decision_class_measures/3,  % +Decided, +Class, -Summary
+            decision_confusion/3,       % +Decided, +Classes, -Matrix
+            decision_tables_of/4,       % +Results, +Classes, +RuleDecided, -Tables
             write_table/4,              % +File, +Format, +Header, +Rows
             format_table/4              % +Stream, +Format, +Header, +Rows
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, type_error/2]).
-:- autoload(library(lists), [member/2, append/3, sum_list/2]).
+:- autoload(library(lists), [member/2, append/3, append/2, nth1/3, sum_list/2]).
 :- autoload(library(apply), [maplist/2, maplist/3, foldl/4, foldl/5, include/3]).
 :- autoload(library(csv), [csv_write_stream/3]).
 :- autoload(library(plocrl/results), [write_file_atomically/2]).
@@ -46,6 +50,23 @@ Definitions (METHOD.md section 5, ours where the report is silent):
   - multi-class accuracy of a trial (7.2): sum of TP over the classes /
     number of positive test examples (sum of TP + FN); over trials weighted
     by that number.
+
+The true multi-class decision (library(plocrl/decision): one class per
+test example) is measured from a list of decided(Trial, TrueClass,
+DecidedClass, NFired) terms, DecidedClass possibly `unknown`, NFired the
+number of classes whose theory fired on the example:
+
+  - its multi-class accuracy of a trial = the examples decided as their
+    true class / the trial's examples; over trials weighted by the
+    trial's examples (as the report's measure, whose positives are the
+    same examples);
+  - per class and trial, the decision seen as a binary one: TP decided
+    C and of C, FP decided C and of another class, FN of C and decided
+    otherwise (another class or `unknown`), TN the rest; precision and
+    recall as above, over trials weighted by the trial's examples (the
+    binary test set size);
+  - the confusion matrix: rows the true classes, columns the classes then
+    `unknown`, counts summed over the trials.
 
 Accuracy, precision and recall are fractions here and percentages in the
 tables. A table is a header (list of atoms) and rows (lists of cells); a
@@ -224,6 +245,160 @@ multiclass_accuracy(Results, PerTrial, pm(Mean, Std)) :-
     findall(T-A, member(T-(A-_), TAW), PerTrial),
     findall(A-W, member(_-(A-W), TAW), AWs),
     weighted_mean_std(AWs, Mean, Std).
+
+                 /*******************************
+                 *     MULTI-CLASS DECISION     *
+                 *******************************/
+
+%!  decision_accuracy(+Decided, -PerTrial, -Summary) is det.
+%
+%   PerTrial is a list Trial-Accuracy (fraction of the trial's examples
+%   decided as their true class), by trial; Summary pm(Mean, Std) over
+%   the trials weighted by their number of examples.
+%   @error domain_error(non_empty_decisions, []) for no decision.
+decision_accuracy(Decided, PerTrial, pm(Mean, Std)) :-
+    decided_trials(Decided, Ts),
+    findall(T-(A-N),
+            ( member(T, Ts),
+              aggregate_all(count, member(decided(T, _, _, _), Decided), N),
+              aggregate_all(count, ( member(decided(T, C, D, _), Decided), D == C ), R),
+              A is R / N ),
+            TAN),
+    findall(T-A, member(T-(A-_), TAN), PerTrial),
+    findall(A-N, member(_-(A-N), TAN), AWs),
+    weighted_mean_std(AWs, Mean, Std).
+
+decided_trials(Decided, Ts) :-
+    must_be(list, Decided),
+    maplist([D]>>( D = decided(_, _, _, _) -> true ; type_error(decided, D) ), Decided),
+    findall(T, member(decided(T, _, _, _), Decided), Ts0),
+    sort(Ts0, Ts),
+    (   Ts == [] -> domain_error(non_empty_decisions, Decided) ; true ).
+
+%!  decision_class_measures(+Decided, +Class, -Summary) is det.
+%
+%   Summary is [precision-pm(Mean, Std), recall-pm(Mean, Std)] of the
+%   decision seen as Class against the rest, over the trials weighted by
+%   their number of examples (fractions).
+decision_class_measures(Decided, Class, [precision-pm(PM, PS), recall-pm(RM, RS)]) :-
+    must_be(atom, Class),
+    decided_trials(Decided, Ts),
+    findall((P-N)-(R-N),
+            ( member(T, Ts),
+              decided_confusion(Decided, T, Class, Conf),
+              Conf = confusion(TP, FP, FN, TN), N is TP + FP + FN + TN,
+              confusion_measures(Conf, measures(_, P, R)) ),
+            PRs),
+    findall(X, member(X-_, PRs), Ps),
+    findall(X, member(_-X, PRs), Rs),
+    weighted_mean_std(Ps, PM, PS),
+    weighted_mean_std(Rs, RM, RS).
+
+decided_confusion(Decided, T, C, confusion(TP, FP, FN, TN)) :-
+    aggregate_all(count, ( member(decided(T, C1, D, _), Decided), C1 == C, D == C ), TP),
+    aggregate_all(count, ( member(decided(T, C1, D, _), Decided), C1 \== C, D == C ), FP),
+    aggregate_all(count, ( member(decided(T, C1, D, _), Decided), C1 == C, D \== C ), FN),
+    aggregate_all(count, ( member(decided(T, C1, D, _), Decided), C1 \== C, D \== C ), TN).
+
+%!  decision_confusion(+Decided, +Classes, -Matrix) is det.
+%
+%   Matrix has one row per true class of Classes, each the counts of the
+%   examples decided as each class of Classes and then as `unknown`,
+%   summed over the trials.
+%   @error domain_error(decided_class(Classes), D) for a decided class
+%   outside Classes and `unknown`.
+decision_confusion(Decided, Classes, Matrix) :-
+    must_be(list, Decided),
+    must_be(list, Classes),
+    append(Classes, [unknown], Cols),
+    forall(member(decided(_, _, D, _), Decided),
+           ( memberchk(D, Cols) -> true ; domain_error(decided_class(Classes), D) )),
+    findall(Row,
+            ( member(True, Classes),
+              findall(N, ( member(Pred, Cols),
+                           aggregate_all(count,
+                                         ( member(decided(_, C, D, _), Decided),
+                                           C == True, D == Pred ), N) ),
+                      Row) ),
+            Matrix).
+
+%!  decision_tables_of(+Results, +Classes, +RuleDecided, -Tables) is det.
+%
+%   The decision's tables beside the report's measure on Results.
+%   RuleDecided is a list Rule-Decided, one per rule for examples no
+%   theory fires on (library(plocrl/decision): nearest, unknown), the
+%   first one the default. Tables is a list Name-table(Header, Rows):
+%
+%     - decision_multiclass: per trial, its examples, the report's
+%       multi-class accuracy and each rule's true multi-class accuracy
+%       (percent), the examples on which several classes fired and those
+%       on which none did;
+%     - decision_summary: the same accuracies as mean ± sd over the
+%       trials;
+%     - decision_classes: per class, each rule's precision and recall
+%       beside the binary ones of the report (Table 7.3), mean ± sd;
+%     - decision_confusion_Rule: the confusion matrix of each rule.
+decision_tables_of(Results, Classes, RuleDecided, Tables) :-
+    must_be(list, RuleDecided),
+    (   RuleDecided = [_-First|_] -> true ; domain_error(non_empty_rules, RuleDecided) ),
+    multiclass_accuracy(Results, ReportPerTrial, ReportPm),
+    findall(R-PT-Pm, ( member(R-D, RuleDecided), decision_accuracy(D, PT, Pm) ), RuleAcc),
+    % per trial
+    findall(Rh, ( member(R-_, RuleDecided),
+                  format(atom(Rh), 'Decision, none fired: ~w (%)', [R]) ), RuleHeads),
+    append([['Trial', 'Test examples', 'Report multi-class accuracy (%)'], RuleHeads,
+            ['Several classes fired', 'No class fired']], MH),
+    findall(Row,
+            ( member(T-RA, ReportPerTrial),
+              aggregate_all(count, member(decided(T, _, _, _), First), N),
+              aggregate_all(count, ( member(decided(T, _, _, NF), First), NF > 1 ), Several),
+              aggregate_all(count, ( member(decided(T, _, _, 0), First) ), None),
+              RA100 is RA * 100,
+              findall(A100, ( member(_-PT-_, RuleAcc),
+                              ( memberchk(T-A, PT) -> A100 is A * 100 ; A100 = '-' ) ),
+                      As),
+              append([[T, N, RA100], As, [Several, None]], Row) ),
+            MRows),
+    % summary
+    percent_pm(ReportPm, RPm),
+    findall([Label, P],
+            ( member(R-_-Pm, RuleAcc), percent_pm(Pm, P),
+              format(atom(Label), 'Decision, none fired: ~w', [R]) ),
+            RuleRows),
+    SRows = [['Report 7.2 (sum of TP / positive test examples)', RPm]|RuleRows],
+    % per class
+    findall(H, ( member(R-_, RuleDecided),
+                 ( format(atom(H), 'Precision, ~w (%)', [R])
+                 ; format(atom(H), 'Recall, ~w (%)', [R]) ) ),
+            CH0),
+    append([['Class'], CH0, ['Binary precision (%)', 'Binary recall (%)']], CH),
+    findall(Row,
+            ( member(C, Classes),
+              findall(Cell, ( member(_-D, RuleDecided),
+                              decision_class_measures(D, C, [precision-P, recall-Rc]),
+                              ( percent_pm(P, Cell) ; percent_pm(Rc, Cell) ) ),
+                      Cells),
+              (   class_summary(Results, C, Sum)
+              ->  memberchk(precision-BP, Sum), memberchk(recall-BR, Sum),
+                  percent_pm(BP, BPc), percent_pm(BR, BRc)
+              ;   BPc = '-', BRc = '-'
+              ),
+              append([[C], Cells, [BPc, BRc]], Row) ),
+            CRows),
+    % confusion matrices
+    append(['True class'|Classes], [unknown], XH),
+    findall(Name-table(XH, XRows),
+            ( member(R-D, RuleDecided),
+              atom_concat(decision_confusion_, R, Name),
+              decision_confusion(D, Classes, M),
+              findall([C|Counts], ( nth1(I, Classes, C), nth1(I, M, Counts) ), XRows) ),
+            Confusions),
+    Tables = [ decision_multiclass-table(MH, MRows),
+               decision_summary-table(['Measure', 'Multi-class accuracy (%)'], SRows),
+               decision_classes-table(CH, CRows)
+             | Confusions ].
+
+percent_pm(pm(M, S), pm(M100, S100)) :- M100 is M * 100, S100 is S * 100.
 
                  /*******************************
                  *            TABLES            *
