@@ -20,6 +20,17 @@ ball trial 1 has clause_stats [clause(10,1,4), clause(5,0,2)]: compressions
 ball accuracy (46 + 25) / 80 = 0.8875, sd sqrt((50 * 0.0325^2 + 30 *
 0.0541667^2) / 80) = 0.0419573. Multi-class accuracy: trial 1 (8 + 3) /
 (10 + 4) = 11/14, trial 2 5/10; weighted by 14 and 10: 16/24.
+
+The multi-class decision (decided/4 terms, decided/1 below), by hand:
+trial 1 (4 examples): ball->ball, ball->cup, cup->cup, cup->unknown: 2/4;
+trial 2 (6): ball->ball twice, cup->ball, cup->cup twice, ball->unknown:
+4/6; weighted by 4 and 6: 0.6, sd sqrt((4 * 0.1^2 + 6 * (1/15)^2) / 10) =
+0.0816497. Confusion (rows ball, cup; columns ball, cup, unknown):
+[[3, 1, 1], [1, 3, 1]]. ball as binary: trial 1 TP 1 FP 0 FN 1 TN 2
+(precision 1, recall 1/2), trial 2 TP 2 FP 1 FN 1 TN 2 (2/3, 2/3):
+precision 0.8 ± 0.1632993, recall 0.6 ± 0.0816497; cup: trial 1 TP 1
+FP 1 FN 1 (1/2, 1/2), trial 2 TP 2 FP 0 FN 1 (1, 2/3): precision 0.8 ±
+0.2449490, recall 0.6 ± 0.0816497.
 */
 
 test_metrics :-
@@ -49,6 +60,11 @@ expected(all,  rules,       1.0,      0.7905694150420949).
 expected(all,  compression, 2.78125,  2.0153221671732786).
 
 near(X, Y) :- abs(X - Y) < 1.0e-9.
+
+decided([ decided(1, ball, ball, 1), decided(1, ball, cup, 2), decided(1, cup, cup, 1),
+          decided(1, cup, unknown, 0),
+          decided(2, ball, ball, 1), decided(2, cup, ball, 2), decided(2, cup, cup, 1),
+          decided(2, cup, cup, 1), decided(2, ball, unknown, 0), decided(2, ball, ball, 3) ]).
 
 :- begin_tests(plocrl_metrics).
 
@@ -162,5 +178,61 @@ test(write_table_file, [setup(tmp_file(tab, F)), cleanup(delete_file(F))]) :-
 
 test(bad_row_length, [error(domain_error(row_of_length(2), [a]))]) :-
     format_table(current_output, markdown, [x, y], [[a]]).
+
+test(decision_accuracy) :-
+    decided(D),
+    decision_accuracy(D, PerTrial, pm(M, S)),
+    PerTrial = [1-A1, 2-A2],
+    assertion(near(A1, 0.5)), assertion(near(A2, 4/6)),
+    assertion(near(M, 0.6)), assertion(near(S, 0.08164965809277258)).
+
+test(decision_confusion) :-
+    decided(D),
+    decision_confusion(D, [ball, cup], M),
+    assertion(M == [[3, 1, 1], [1, 3, 1]]).
+
+test(decision_confusion_foreign_class, [error(domain_error(decided_class([ball]), cup))]) :-
+    decision_confusion([decided(1, ball, cup, 1)], [ball], _).
+
+test(decision_class_measures) :-
+    decided(D),
+    decision_class_measures(D, ball, [precision-pm(BP, BPS), recall-pm(BR, BRS)]),
+    assertion(near(BP, 0.8)), assertion(near(BPS, 0.16329931618554522)),
+    assertion(near(BR, 0.6)), assertion(near(BRS, 0.08164965809277258)),
+    decision_class_measures(D, cup, [precision-pm(CP, CPS), recall-pm(CR, _)]),
+    assertion(near(CP, 0.8)), assertion(near(CPS, 0.2449489742783178)),
+    assertion(near(CR, 0.6)).
+
+test(decision_empty, [error(domain_error(non_empty_decisions, []))]) :-
+    decision_accuracy([], _, _).
+
+% Beside the report's measure of the same trials (11/14 and 5/10); the
+% second rule here is the first with cup->unknown decided as cup.
+test(decision_tables) :-
+    results(Rs), decided(D1),
+    maplist([decided(T, C, P0, N), decided(T, C, P, N)]>>
+                ( P0 == unknown, C == cup -> P = cup ; P = P0 ), D1, D2),
+    decision_tables_of(Rs, [ball, cup], [nearest-D2, unknown-D1], Tables),
+    memberchk(decision_multiclass-table(MH, MRows), Tables),
+    assertion(MH == ['Trial', 'Test examples', 'Report multi-class accuracy (%)',
+                     'Decision, none fired: nearest (%)', 'Decision, none fired: unknown (%)',
+                     'Several classes fired', 'No class fired']),
+    MRows = [[1, 4, R1, N1, U1, 1, 1], [2, 6, R2, N2, U2, 2, 1]],
+    assertion(near(R1, 1100 / 14)), assertion(near(N1, 75.0)), assertion(near(U1, 50.0)),
+    assertion(near(R2, 50.0)), assertion(near(N2, 400 / 6)), assertion(near(U2, 400 / 6)),
+    memberchk(decision_summary-table(_, [[_, pm(RM, _)], [_, pm(NM, _)], [_, pm(UM, _)]]), Tables),
+    assertion(near(RM, 1600 / 24)), assertion(near(NM, 70.0)), assertion(near(UM, 60.0)),
+    memberchk(decision_confusion_unknown-table(XH, XRows), Tables),
+    assertion(XH == ['True class', ball, cup, unknown]),
+    assertion(XRows == [[ball, 3, 1, 1], [cup, 1, 3, 1]]),
+    memberchk(decision_confusion_nearest-table(_, XRows2), Tables),
+    assertion(XRows2 == [[ball, 3, 1, 1], [cup, 1, 4, 0]]),
+    memberchk(decision_classes-table(CH, CRows), Tables),
+    length(CH, 7),
+    memberchk([ball, _, _, pm(P, _), pm(R, _), pm(BinP, _), pm(BinR, _)], CRows),
+    assertion(near(P, 80.0)), assertion(near(R, 60.0)),
+    assertion(near(BinP, 87.5)), assertion(near(BinR, 68.75)),
+    with_output_to(string(Md), format_table(current_output, markdown, XH, XRows)),
+    assertion(sub_string(Md, _, _, _, "| cup | 1 | 3 | 1 |")).
 
 :- end_tests(plocrl_metrics).
