@@ -9,13 +9,15 @@
           ]).
 :- autoload(library(error),
             [must_be/2, domain_error/2, existence_error/2, type_error/2]).
-:- autoload(library(lists), [member/2, append/3, append/2, last/2, max_member/2]).
+:- autoload(library(lists), [member/2, append/3, append/2, last/2]).
 :- autoload(library(apply), [maplist/3, include/3, partition/4, foldl/4]).
 :- autoload(library(option), [option/2, option/3]).
-:- autoload(library(time), [call_with_time_limit/2]).
 :- autoload(library(readutil), [read_term_from_atom/3]).
 :- use_module(library(plocrl), [scene_open/3, scene_id/2, segment/2]).
 :- use_module(library(plocrl/render), [scene_picture/3]).
+:- use_module(library(plocrl/decision),
+              [clause_prefix/6, clause_body_length/2, decision_choose/3,
+               decision_rule/1, decision_default_rule/1]).
 
 /** <module> Classify a depth frame with learned theories, and explain why
 
@@ -26,20 +28,31 @@ feature predicates of library(plocrl), or unary ones `Class(A) :- Body`
 one region set, as automatic labelling makes examples (METHOD.md 5); every
 clause is then tried on it, in theory order.
 
-Deciding the class (ours; the report is silent):
+Deciding the class: the multi-class decision of library(plocrl/decision),
+the same one the experiment's decision tables and report measure, here
+on one frame and the clauses of every theory given (ours; the report is
+silent):
 
   - A clause fires when its body is provable with its head's set bound to
     the frame's region set (each clause's proof is limited to
     time_limit(Seconds), 10 by default; a proof out of time counts as not
     firing).
-  - One firing clause: its class.
-  - Several (of one or more classes): the clause of the highest Laplace
-    precision (P + 1) / (P + N + 2) on its training set, P and N the
-    positive and negative examples it covered there, kept with the clause
-    (below). A clause without that record ranks below every clause with
-    one; ties go to the clause that comes first in the theory. So with no
+  - One or more clauses (of one or more classes) fire: the firing clause
+    of the highest Laplace precision (P + 1) / (P + N + 2) on its
+    training set decides, P and N the positive and negative examples it
+    covered there, kept with the clause (below). A clause without that
+    record ranks below every clause with one; ties go to the clause that
+    comes first in the theory (a trial folder's theories come in the
+    order of the class names, each in its own clause order). So with no
     records at all the first firing clause decides.
-  - None: the class is `unknown`.
+  - None fires, by option none(Rule):
+      - `nearest` (the default, as in the decision tables): the class of
+        the clause whose longest provable prefix of body literals is the
+        largest share of its body (member/2 literals count); ties by
+        Laplace precision, then theory order. The explanation is that
+        clause with the bindings of its longest prefix. When no clause
+        has a single literal that holds, the class is `unknown`.
+      - `unknown`: the class is `unknown`.
 
 Where the coverage record comes from: a comment just before the clause in
 the theory file, either the engine's good-file form `% [P,N,L]` or ALEPH's
@@ -294,85 +307,98 @@ scene_option(O) :-
 %     - Picture: the PNG written, with the bound regions highlighted (all
 %       regions when the clause binds none, or when nothing fired), or
 %       `none` under picture(false).
-%     - Details: [scene(Id), regions(Count), quality(Q), fired(Fired)],
-%       Q cover(P, N, Laplace) or `unknown`, Fired the list of
-%       Index-Class of every clause that fired, in theory order.
+%     - Details: [scene(Id), regions(Count), quality(Q), fired(Fired),
+%       decided_by(How)], Q cover(P, N, Laplace) or `unknown`, Fired the
+%       list of Index-Class of every clause that fired, in theory order,
+%       How `fired`, nearest(Held, Length) (none fired; Held of the
+%       clause's Length body literals hold) or `none` (unknown).
 %
 %   Options: out(Dir) the picture's folder (default `.`), the picture
 %   being Dir/<Id>_classified.png; picture(File) names it; picture(false)
-%   draws none; time_limit(Seconds) per clause proof (default 10).
+%   draws none; time_limit(Seconds) per clause proof (default 10);
+%   none(Rule) when no clause fires, `nearest` (default) or `unknown`.
 
 classify_scene(Scene, Theory, Options, Result) :-
     must_be(list, Options),
     scene_id(Scene, Id),
     scene_regions(Id, Regions),
     length(Regions, Count),
-    classify_regions(Regions, Theory, Options,
-                     decision(Class, Clause, Bindings, Q, FiredList)),
+    classify_regions_(Regions, Theory, Options,
+                      decision(Class, Clause, Bindings, Q, FiredList), How),
     (   Class == unknown
     ->  Highlight = all
     ;   bound_regions(Bindings, Highlight)
     ),
     picture(Id, Highlight, Options, Picture),
     Result = classification(Class, Clause, Bindings, Picture,
-                            [scene(Id), regions(Count), quality(Q), fired(FiredList)]).
+                            [scene(Id), regions(Count), quality(Q), fired(FiredList),
+                             decided_by(How)]).
+
+
 
 %!  classify_regions(+RegionSet, +Theory, +Options, -Decision) is det.
 %
 %   The decision on one region set (any example, not only a whole frame):
 %   Decision is decision(Class, Clause, Bindings, Quality, Fired) with the
 %   arguments of classify_scene/4 (Quality and Fired as in its Details).
-%   Option time_limit(Seconds) as there.
+%   Options time_limit(Seconds) and none(Rule) as there.
 
-classify_regions(Regions, Theory0, Options, decision(Class, Clause, Bindings, Q, FiredList)) :-
+classify_regions(Regions, Theory, Options, Decision) :-
+    classify_regions_(Regions, Theory, Options, Decision, _).
+
+classify_regions_(Regions, Theory0, Options,
+                  decision(Class, Clause, Bindings, Q, FiredList), How) :-
     must_be(list, Regions),
     must_be(list, Options),
     load_theory(Theory0, theory(M, Rules)),
     option(time_limit(Limit), Options, 10),
     must_be(number, Limit),
     (   Limit > 0 -> true ; domain_error(positive_time_limit, Limit) ),
-    findall(F, ( member(Rule, Rules), fires(M, Rule, Regions, Limit, F) ), Fired),
-    decide(Fired, Decision),
-    findall(I-C, member(fired(I, C, _, _, _), Fired), FiredList),
-    (   Decision = fired(_, Class, Clause, Bindings, Cover)
-    ->  quality(Cover, Q)
-    ;   Class = unknown, Clause = none, Bindings = [], Q = unknown
+    decision_default_rule(Default),
+    option(none(Rule), Options, Default),
+    (   decision_rule(Rule) -> true ; domain_error(decision_rule, Rule) ),
+    maplist(candidate(M, Regions, Limit), Rules, Cands, Proofs),
+    findall(I-C, member(cand(C, I, H, H, _), Cands), FiredList),
+    decision_choose(Cands, Rule, Choice),
+    (   Choice = fired(cand(_, I, _, _, _))
+    ->  How = fired
+    ;   Choice = nearest(cand(_, I, H, L, _))
+    ->  How = nearest(H, L)
+    ;   How = none
+    ),
+    (   How == none
+    ->  Class = unknown, Clause = none, Bindings = [], Q = unknown
+    ;   memberchk(rule(I, Class, Clause0, Names0, Cover), Rules),
+        memberchk(I-Proof, Proofs),
+        named_proof(Clause0, Names0, Regions, Proof, Clause, Bindings),
+        quality(Cover, Q)
     ).
 
-% A frame without regions is still classified (as unknown, unless a clause
-% accepts the empty set).
-scene_regions(Id, Regions) :-
-    segment(Id, Regions).
+% One proof per clause: how far its body holds, and a copy of the clause
+% with the bindings of that proof (decision's clause_prefix/6).
+candidate(M, Regions, Limit, rule(I, Class, Clause, _, Cover),
+          cand(Class, I, Held, Len, Cover), I-Proof) :-
+    clause_body_length(Clause, Len),
+    clause_prefix(M, Clause, Regions, Limit, Held, Proof).
 
-fires(M, rule(I, Class, Clause0, Names0, Cover), Regions, Limit,
-      fired(I, Class, Named, Bindings, Cover)) :-
+% The clause with its variables named as in the file, and the bindings
+% its proof made to them (the region set itself and unbound ones left out).
+named_proof(Clause0, Names0, Regions, Proof, Named, Bindings) :-
     copy_term(Clause0-Names0, Clause-Names),
-    Clause = (_ :- Body),
-    clause_class(Clause, Class, Set),
-    Set = Regions,
-    catch(call_with_time_limit(Limit, once(M:Body)), time_limit_exceeded, fail),
-    findall(N=V, ( member(N=V, Names), V \== Regions ), Bindings),
+    Clause = Proof,
+    findall(N=V, ( member(N=V, Names), nonvar(V), V \== Regions ), Bindings),
     copy_term(Clause0-Names0, Named-NamesN),
     maplist([N=V]>>(V = '$VAR'(N)), NamesN),
     term_variables(Named, Left),            % variables the file left unnamed
     maplist(=('$VAR'('_')), Left).
 
-% The best firing clause: highest Laplace precision, clauses without a
-% record last, then theory order.
-decide([], none).
-decide(Fired, Best) :-
-    Fired = [_|_],
-    findall(K-(NegI)-F,
-            ( member(F, Fired), F = fired(I, _, _, _, Cover),
-              rank(Cover, K), NegI is -I ),
-            Keyed),
-    max_member(_-_-Best, Keyed).
-
-rank(cover(P, N), K) :- laplace(P, N, K).
-rank(unknown, -1).
-
 quality(cover(P, N), cover(P, N, L)) :- laplace(P, N, L).
 quality(unknown, unknown).
+
+% A frame without regions is still classified (as unknown, unless a clause
+% accepts the empty set).
+scene_regions(Id, Regions) :-
+    segment(Id, Regions).
 
 bound_regions(Bindings, Highlight) :-
     findall(R, ( member(_=V, Bindings), region_in(V, R) ), Rs0),

@@ -4,6 +4,7 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify)).
 :- use_module(library(plocrl/render), [png_size/3, scene_picture/3]).
+:- use_module(library(plocrl/decision), [experiment_decisions/3]).
 
 /** <module> Tests of library(plocrl/classify) on real uw-objects crops
 
@@ -172,5 +173,41 @@ test(missing_frame, [error(existence_error(file, _))]) :-
 test(bad_time_limit, [error(domain_error(positive_time_limit, 0))]) :-
     theory(T), mug(F),
     classify_file(F, T, [picture(false), time_limit(0)], _).
+
+% No clause fires on coffee_mug_1_1_5: by default the nearest clause
+% decides, clause 3 (3 of its 4 body literals hold: member, the phi bin,
+% member; not the 45 degree angle), its prefix's bindings explaining it;
+% none(unknown) gives unknown.
+test(none_fires_nearest) :-
+    theory(T),
+    classify_file('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png', T,
+                  [picture(false)], classification(Class, Clause, Bs, _, Details)),
+    assertion(Class == coffee_mug),
+    assertion(memberchk(fired([]), Details)),
+    assertion(memberchk(decided_by(nearest(3, 4)), Details)),
+    assertion(memberchk(quality(cover(20, 0, _)), Details)),
+    assertion(Clause = (class(coffee_mug, '$VAR'('A')) :- member('$VAR'('B'), _), _)),
+    memberchk('B'=B, Bs), memberchk('C'=C, Bs),
+    assertion(normal_spherical_phi(B, '180 ± 15')),
+    assertion(\+ angle(B, C, '45 ± 15')),
+    classify_file('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png', T,
+                  [picture(false), none(unknown)], classification(U, none, [], _, DU)),
+    assertion(U == unknown),
+    assertion(memberchk(decided_by(none), DU)).
+
+% With an experiment's trial folder, classify decides every test example
+% as library(plocrl/decision) does, under both rules.
+test(same_as_decision_module) :-
+    Dir = 'tests/prolog/fixtures_report/exp',
+    experiment_decisions(Dir, [], [trial(1, _, Es)]),
+    load_theory('tests/prolog/fixtures_report/exp/trial_1', T),
+    forall(member(example(Set, _, _, decided(DN, _), decided(DU, _)), Es),
+           ( classify_regions(Set, T, [], decision(CN, _, _, _, _)),
+             classify_regions(Set, T, [none(unknown)], decision(CU, _, _, _, _)),
+             assertion(CN-CU == DN-DU) )).
+
+test(bad_none_rule, [error(domain_error(decision_rule, maybe))]) :-
+    theory(T), mug(F),
+    classify_file(F, T, [picture(false), none(maybe)], _).
 
 :- end_tests(plocrl_classify).
