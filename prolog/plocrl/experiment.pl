@@ -2,7 +2,10 @@
           [ experiment_definition/3,    % +File, +Name, -Experiment
             experiment_run/3,           % +Experiment, +RunOptions, -Report
             experiment_prepare/3,       % +Experiment, +RunOptions, -Prepared
+            experiment_dataset/2,       % +ExperimentOptions, -Dataset
+            experiment_out_dir/2,       % +Experiment, -Dir
             experiment_jobs/2,          % +Prepared, -Jobs
+            experiment_prepared/3,      % +Prepared, ?Key, -Value
             run_job/3,                  % +Prepared, +Job, -Result
             experiment_tables/3,        % +Dir, +Results, -Tables
             write_experiment_tables/3,  % +Dir, +Name, +Results
@@ -25,6 +28,7 @@
 :- use_module(library(plocrl/metrics)).
 :- use_module(library(plocrl/results)).
 :- use_module(library(plocrl/progress)).
+:- use_module(library(plocrl/validation)).
 
 /** <module> The experiment runner: dataset + spec + settings -> results and tables
 
@@ -45,6 +49,15 @@ An experiment is `experiment(Name, Options)` (experiments/experiments.pl):
     neg_percent(P) (default 100), shuffle(Bool) (default false).
   - settings(Pairs): engine settings for aleph_induce/2, e.g.
     `[noise=10, nodes=2000]` (the spec's own settings otherwise).
+    settings(validate(Candidates)) or settings(validate(Candidates,
+    Options)): per trial and class, each candidate list of settings is
+    scored by an inner validation on the training split only (leave one
+    training PDIS out, library(plocrl/validation); Options score(M),
+    folds(N)), and the best is learned on the whole training split; the
+    result records settings(Chosen) and validation(Scores).
+  - background(keep|drop) (default keep): drop replaces each scene's
+    regions by library(plocrl/support)'s object_regions/3 (the supporting
+    plane and far background left out) before the examples are made.
   - out(Dir): the results folder (relative: to the checkout).
 
 Run options (not part of what the results mean, so they may change
@@ -124,7 +137,11 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
     get_time(T2),
     results_load(Out, Results),
     Exp = experiment(Name, _),
-    (   Results == [] -> true ; write_experiment_tables(Out, Name, Results) ),
+    (   Results == []
+    ->  true
+    ;   write_experiment_tables(Out, Name, Results),
+        write_decision_tables_if_any(Out, Results)
+    ),
     get_time(T3),
     statistics(process_cputime, C1),
     prep(Prep, timing, PT),
@@ -136,6 +153,20 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
                  process_cpu(Cpu), peak_memory_kb(HWM)], JobTimes, [cache(Cache)]], Timing),
     write_file_atomically_in(Out, 'timing.pl',
                              [S]>>forall(member(X, Timing), format(S, '~q.~n', [X]))).
+
+%   The true multi-class decision's tables (library(plocrl/decision)),
+%   when that library is there.
+%   A failure there is a warning: the runner's own tables are written.
+write_decision_tables_if_any(Out, Results) :-
+    (   absolute_file_name(library(plocrl/decision), F,
+                           [file_type(prolog), access(read), file_errors(fail)]),
+        catch(use_module(F, []), E, ( print_message(warning, E), fail )),
+        module_property(M, file(F)),
+        current_predicate(M:write_decision_tables/2)
+    ->  catch(M:write_decision_tables(Out, Results), E2,
+              print_message(warning, E2))
+    ;   true
+    ).
 
 %   The process's peak resident memory (VmHWM), 0 where /proc is missing.
 peak_memory_kb(KB) :-
@@ -180,8 +211,15 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     option(shuffle(Shuffle), Os, false),
     must_be(boolean, Shuffle),
     option(settings(Settings), Os, []),
-    must_be(list, Settings),
-    Meaning = meaning(Dataset, Spec, Split, NT, Seed, NegP, Shuffle, Settings),
+    check_settings(Settings),
+    option(background(Background), Os, keep),
+    must_be(oneof([keep, drop]), Background),
+    % extras only when not the default, so folders made before them resume
+    (   Background == keep -> Extras = [] ; Extras = [background(Background)] ),
+    (   Extras == []
+    ->  Meaning = meaning(Dataset, Spec, Split, NT, Seed, NegP, Shuffle, Settings)
+    ;   Meaning = meaning(Dataset, Spec, Split, NT, Seed, NegP, Shuffle, Settings, Extras)
+    ),
     check_meaning(Out, Meaning),
     dataset_action(Dataset, Action),
     (   memberchk(Action, [auto, labels]) -> true
@@ -208,7 +246,8 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     get_time(T1),
     findall(segment_scene(Id, C, _), member(scene(Id, _, C, _, _), Scenes), SegGoals),
     concurrent(Threads, SegGoals, []),
-    findall(scene(Id, C, Rs), member(segment_scene(Id, C, scene(Id, C, Rs)), SegGoals), Labelled),
+    findall(scene(Id, C, Rs), member(segment_scene(Id, C, scene(Id, C, Rs)), SegGoals), Segmented),
+    background_regions(Background, Segmented, Threads, Labelled),
     scene_examples(Action, Dataset, Labelled, Examples),
     get_time(T2),
     make_split(Split, Out, Scenes, NT, Seed, Classes, PdisOf, Trials),
@@ -228,8 +267,32 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
 
 prep(prep(P), Key, V) :- get_dict(Key, P, V).
 
+%!  experiment_prepared(+Prepared, ?Key, -Value) is nondet.
+%
+%   What experiment_prepare/3 made: out, spec, classes, examples
+%   (example(SceneId, Class, Regions) terms), pdis_of (SceneId-Pdis, or
+%   the k-fold fold), trials (trial(N, [Class-TestPdis, ...])), seed,
+%   neg_percent, shuffle, settings, timing.
+experiment_prepared(prep(P), Key, V) :- get_dict(Key, P, V).
+
 segment_scene(Id, C, scene(Id, C, Rs)) :-
     segment(Id, Rs).
+
+%   background(drop): each scene's regions without its support and far
+%   background (library(plocrl/support), loaded only when asked for).
+background_regions(keep, Scenes, _, Scenes) :- !.
+background_regions(drop, Scenes, Threads, Kept) :-
+    use_module(library(plocrl/support), [object_regions/3]),
+    findall(object_scene(S, _), member(S, Scenes), Goals),
+    concurrent(Threads, Goals, []),
+    findall(K, member(object_scene(_, K), Goals), Kept).
+
+object_scene(scene(Id, C, Rs), scene(Id, C, Os)) :-
+    plocrl_support:object_regions(Id, Rs, Os).
+
+check_settings(validate(Cs)) :- !, check_candidates(Cs).
+check_settings(validate(Cs, Os)) :- !, check_candidates(Cs), must_be(list, Os).
+check_settings(S) :- must_be(list, S).
 
 %   auto: a frame is one example of its class; labels: one example per
 %   object of a labelled PCD scene (its regions whose majority label is
@@ -239,8 +302,10 @@ scene_examples(auto, _, Labelled, Examples) :-
 scene_examples(labels, dataset(_, DOs), Labelled, Examples) :-
     option(object_label_divisor(D), DOs, 10),
     findall(Es,
-            ( member(scene(Id, C, _), Labelled),
-              region_objects(Id, [divisor(D), class(C)], Pairs),
+            ( member(scene(Id, C, Rs), Labelled),
+              region_objects(Id, [divisor(D), class(C)], Pairs0),
+              % background(drop) may have left regions out of Rs
+              include([R-_]>>memberchk(R, Rs), Pairs0, Pairs),
               object_examples(Id, Pairs, Es) ),
             Ess),
     append(Ess, Examples).
@@ -274,6 +339,15 @@ experiment_dataset(Os, Dataset) :-
     ),
     Dataset = dataset(DN, DOs).
 
+%!  experiment_out_dir(+Experiment, -Dir) is det.
+%
+%   The absolute results folder of Experiment (not created).
+experiment_out_dir(experiment(Name, Os), Out) :-
+    (   option(out(O), Os) -> true ; atom_concat('out/', Name, O) ),
+    (   atom(O), \+ is_absolute_file_name(O) -> resolve_path(project(O), '.', Out)
+    ;   resolve_path(O, '.', Out)
+    ).
+
 replace_option(O, Os0, Os) :-
     functor(O, N, A), functor(T, N, A),
     exclude(=(T), Os0, Os1),
@@ -289,10 +363,7 @@ spec_file(Os, Spec) :-
     (   exists_file(Spec) -> true ; existence_error(spec_file, Spec) ).
 
 out_dir(Os, Name, Out) :-
-    (   option(out(O), Os) -> true ; atom_concat('out/', Name, O) ),
-    (   atom(O), \+ is_absolute_file_name(O) -> resolve_path(project(O), '.', Out)
-    ;   resolve_path(O, '.', Out)
-    ),
+    experiment_out_dir(experiment(Name, Os), Out),
     make_directory_path(Out).
 
 %   The results of a folder mean what Out/experiment.pl says: a resumed run
@@ -479,7 +550,8 @@ run_job(Prep, job(N, Class), Result) :-
     format(atom(FF), '~w/~w.f', [Dir, Class]),
     format(atom(NF), '~w/~w.n', [Dir, Class]),
     get_time(W1),
-    prep(Prep, spec, Spec), prep(Prep, settings, Settings),
+    prep(Prep, spec, Spec), prep(Prep, settings, Settings0),
+    job_settings(Settings0, Prep, trial(N, Choice), Class, Dir, Settings, Validation),
     with_engine(engine_job(Spec, FF, NF, TF, TNF, Settings, Engine, Log)),
     directory_file_path(Dir, 'aleph.log', LogF),
     write_file_atomically(LogF, [S]>>format(S, '~s', [Log])),
@@ -494,8 +566,48 @@ run_job(Prep, job(N, Class), Result) :-
                       compression(Comp), clause_stats(Stats), theory(Theory),
                       train_pos(NTrP), train_neg(NTrN), test_pos(NP), test_neg(NN),
                       learn_time(LT), cpu_time(CT), test_time(TT), write_time(WT)
-                    ]),
+                    | Validation ]),
     result_save(Out, Result).
+
+%   The settings of a job: the experiment's, or those chosen by the inner
+%   validation on the job's training split (settings(validate(...))).
+%   Validation is [] or the properties settings(Chosen),
+%   validation(Scores), validation_time(Wall), validation_cpu(Cpu).
+job_settings(Settings, _, _, _, _, Settings, []) :-
+    is_list(Settings), !.
+job_settings(validate(Cs), Prep, Trial, Class, Dir, S, V) :- !,
+    job_settings(validate(Cs, []), Prep, Trial, Class, Dir, S, V).
+job_settings(validate(Cs, VOs), Prep, Trial, Class, Dir, Best,
+             [settings(Best), validation(Scores), validation_time(VT), validation_cpu(VC)]) :-
+    statistics(cputime, C0), get_time(T0),
+    prep(Prep, examples, Es), prep(Prep, pdis_of, PO), prep(Prep, spec, Spec),
+    prep(Prep, seed, Seed), prep(Prep, neg_percent, NegP), prep(Prep, shuffle, Sh),
+    training_examples(Trial, Es, PO, TrainEs),
+    inner_folds(TrainEs, PO, VOs, InnerPO, InnerTrials),
+    findall(files(FF, NF, TF, TNF),
+            ( member(trial(K, IC), InnerTrials),
+              trial_sets(trial(K, IC), Class, TrainEs, InnerPO,
+                         [neg_percent(NegP), shuffle(Sh), seed(Seed)],
+                         sets(P, Ng, TP, TN)),
+              P \== [], TP \== [],     % a fold must train and test the class
+              format(atom(VD), '~w/validation/fold_~w', [Dir, K]),
+              make_directory_path(VD),
+              write_class_files(VD, Class, P, Ng),
+              format(atom(FF), '~w/~w.f', [VD, Class]),
+              format(atom(NF), '~w/~w.n', [VD, Class]),
+              directory_file_path(VD, 'test.f', TF),
+              directory_file_path(VD, 'test.n', TNF),
+              write_examples(TF, TP),
+              write_examples(TNF, TN) ),
+            Folds),
+    choose_settings(Cs, Folds, validation_eval(Spec), VOs, choice(Best, Scores)),
+    get_time(T1), statistics(cputime, C1),
+    VT is T1 - T0, VC is C1 - C0.
+
+validation_eval(Spec, Settings, files(FF, NF, TF, TNF), confusion(TP, FP, FN, TN)) :-
+    with_engine(engine_job(Spec, FF, NF, TF, TNF, Settings, Engine, _Log)),
+    Engine = engine(_, _, TP, NP, FP, NN, _, _, _),
+    FN is NP - TP, TN is NN - FP.
 
 job_dir(Out, N, Class, Dir) :-
     result_file(Out, N, Class, RF),

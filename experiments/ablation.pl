@@ -1,0 +1,129 @@
+% Issue 7's ablation (`./plocrl ablation [--only uw|osd]`,
+% library(plocrl/ablation)): each lever alone on top of configuration 5,
+% then all together, on uw-objects and on the osd boxes against cylinders,
+% beside the non-relational baseline on the same splits. Every entry is an
+% ordinary experiment, so `./plocrl learn --experiments
+% experiments/ablation.pl --experiment abl_uw_size` runs one alone.
+%
+% Settings fixed in advance, the same for every variant: noise 10 (the
+% report's Figure 7.1 value) and nodes 1000. Nodes 1000 was taken from the
+% previous session's runs (issue 5's closing note: uw_config5 70.8 percent
+% at nodes 1000 against 58.4 and 66.7 percent on two trials at the
+% report's 10000, the theories no better for the longer search, and five
+% to ten times less time). Those figures were test-split figures of
+% earlier runs, so nodes 1000 is a choice made before this ablation, not
+% tuned in it; lever 5 (abl_*_validated) is the variant that chooses per
+% trial and class by validation on the training split only.
+%
+% Validation candidates (lever 5), fixed in advance, the cheap ones only
+% (each costs about one more learning run per job): the fixed setting
+% first (it wins ties), less and more noise, and more noise with a minimum
+% clause precision (minacc) so that the more general clauses stay precise.
+% Noise is a count of negatives: an inner fold trains on about half the
+% examples, so a chosen noise weighs twice as much there as in the final
+% run; minacc is a fraction and does not have that problem.
+%
+% ablation(Group, Title, Variants, Baseline): Variants are
+% Label-ExperimentName in table order; Baseline is baseline(Out,
+% Experiment): the SVM baseline on the dataset and split of Experiment.
+
+ablation(uw, 'uw-objects: 6 classes, every 5th frame, folder-based split, 10 trials',
+         [ 'config5' - abl_uw_base,
+           'config5 + background(drop)' - abl_uw_drop,
+           'config5 + support marks' - abl_uw_support,
+           'config6 (config5 + size)' - abl_uw_size,
+           'config7 (config5 + curved)' - abl_uw_curved,
+           'config5 + validated settings' - abl_uw_validated,
+           'all: config8 + drop + validated' - abl_uw_all
+         ],
+         baseline('out/ablation/uw/baseline', abl_uw_base)).
+
+ablation(osd, 'osd: boxes against cylinders, one example per object, 5-fold over scenes',
+         [ 'config5' - abl_osd_base,
+           'config5 + background(drop)' - abl_osd_drop,
+           'config5 + support marks' - abl_osd_support,
+           'config6 (config5 + size)' - abl_osd_size,
+           'config7 (config5 + curved)' - abl_osd_curved,
+           'config5 + validated settings' - abl_osd_validated,
+           'all: config8 + drop + validated' - abl_osd_all
+         ],
+         baseline('out/ablation/osd/baseline', abl_osd_base)).
+
+% uw-objects, the shape of uw_config5 (experiments/experiments.pl).
+experiment(abl_uw_base,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config5), split(folder), trials(10), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/uw/base') ]).
+experiment(abl_uw_drop,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config5), split(folder), trials(10), seed(1),
+             settings([noise=10, nodes=1000]), background(drop),
+             out('out/ablation/uw/drop') ]).
+experiment(abl_uw_support,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config5_support), split(folder), trials(10), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/uw/support') ]).
+experiment(abl_uw_size,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config6), split(folder), trials(10), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/uw/size') ]).
+experiment(abl_uw_curved,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config7), split(folder), trials(10), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/uw/curved') ]).
+experiment(abl_uw_validated,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config5), split(folder), trials(10), seed(1),
+             settings(validate([ [noise=10, nodes=1000],
+                                 [noise=5, nodes=1000],
+                                 [noise=20, nodes=1000],
+                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             out('out/ablation/uw/validated') ]).
+experiment(abl_uw_all,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config8), split(folder), trials(10), seed(1),
+             settings(validate([ [noise=10, nodes=1000],
+                                 [noise=5, nodes=1000],
+                                 [noise=20, nodes=1000],
+                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             background(drop), out('out/ablation/uw/all') ]).
+
+% osd, the shape of osd_kfold (experiments/experiments.pl). The inner
+% validation deals the four training folds of a trial into two groups.
+experiment(abl_osd_base,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config5), split(kfold(5)), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/osd/base') ]).
+experiment(abl_osd_drop,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config5), split(kfold(5)), seed(1),
+             settings([noise=10, nodes=1000]), background(drop),
+             out('out/ablation/osd/drop') ]).
+experiment(abl_osd_support,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config5_support), split(kfold(5)), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/osd/support') ]).
+experiment(abl_osd_size,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config6), split(kfold(5)), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/osd/size') ]).
+experiment(abl_osd_curved,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config7), split(kfold(5)), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/osd/curved') ]).
+experiment(abl_osd_validated,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config5), split(kfold(5)), seed(1),
+             settings(validate([ [noise=10, nodes=1000],
+                                 [noise=5, nodes=1000],
+                                 [noise=20, nodes=1000],
+                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             out('out/ablation/osd/validated') ]).
+experiment(abl_osd_all,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config8), split(kfold(5)), seed(1),
+             settings(validate([ [noise=10, nodes=1000],
+                                 [noise=5, nodes=1000],
+                                 [noise=20, nodes=1000],
+                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             background(drop), out('out/ablation/osd/all') ]).

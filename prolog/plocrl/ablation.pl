@@ -1,0 +1,290 @@
+:- module(plocrl_ablation,
+          [ ablation_groups/2,          % +File, -Groups
+            ablation_run/2,             % +File, +Options
+            ablation_baseline/4,        % +File, +Baseline, +RunOptions, -Results
+            ablation_rows/3,            % +File, +Group, -Rows
+            ablation_tables/3,          % +Title, +Rows, -Tables
+            write_ablation_tables/3     % +Dir, +Groups, +GroupRows
+          ]).
+:- autoload(library(error), [must_be/2, domain_error/2, existence_error/2]).
+:- autoload(library(lists), [member/2, append/3, append/2, sum_list/2, nth1/3]).
+:- autoload(library(apply), [maplist/3, include/3, exclude/3, foldl/4]).
+:- autoload(library(option), [option/2, option/3]).
+:- autoload(library(aggregate), [aggregate_all/3]).
+:- autoload(library(plocrl/experiment),
+            [ experiment_definition/3, experiment_run/3, experiment_prepare/3,
+              experiment_prepared/3, experiment_dataset/2, experiment_out_dir/2 ]).
+:- autoload(library(plocrl/dataset), [resolve_path/3, dataset_scenes/2, dataset_action/2]).
+:- autoload(library(plocrl/results), [results_load/2, result_save/2, write_file_atomically/2]).
+:- autoload(library(plocrl/metrics),
+            [ multiclass_accuracy/3, class_summary/3, overall_summary/2,
+              write_table/4, format_table/4 ]).
+:- autoload(library(plocrl/baseline), [baseline_run/4]).
+:- autoload(library(plocrl/object_baseline), [object_baseline_run/4]).
+
+/** <module> Issue 7's ablation: every lever alone and all together, in one table
+
+The ablation is a file of experiment definitions (experiments/ablation.pl)
+with, per group (uw, osd), a fact
+
+    ablation(Group, Title, [Label-ExperimentName, ...], baseline(Out, Experiment)).
+
+ablation_run/2 runs every variant that is not complete yet (each an
+ordinary, resumable experiment of library(plocrl/experiment)), the
+non-relational baseline on the dataset, examples and split of Experiment
+(library(plocrl/baseline) for frames, library(plocrl/object_baseline) for
+objects of labelled scenes), then collects the finished results into one
+table per group. A variant whose spec file is not there yet, or that
+needs a library not there yet, is skipped with a note and shows as
+"not run"; a variant that fails is reported and the others go on.
+
+Per variant the table gives the multi-class accuracy of the report (7.2:
+sum of TP over the test positives, each class's theory alone), the true
+multi-class accuracy of one decision per test example where
+library(plocrl/decision) gives it (the baseline's single prediction per
+example is one), per-class precision and recall, the number of rules per
+theory and the learning time (CPU seconds of the engine, the inner
+validation included). Tables: Dir/Group.md and Dir/Group.csv (per class:
+Dir/Group_classes.csv), and Dir/ablation.md with every group, the section
+the experiment report links to.
+*/
+
+%!  ablation_groups(+File, -Groups) is det.
+%
+%   The ablation/4 terms of File (read, not consulted), in file order.
+%   @error existence_error(source_sink, File)
+ablation_groups(File, Groups) :-
+    (   exists_file(File) -> true ; existence_error(source_sink, File) ),
+    read_file_to_terms(File, Terms, []),
+    include([T]>>( T = ablation(G, Ti, Vs, B), atom(G), atomic(Ti), is_list(Vs),
+                   B = baseline(_, _) ), Terms, Groups).
+
+%!  ablation_run(+File, +Options) is det.
+%
+%   Options: only(Groups) (a group name or a list; default all),
+%   tables_only(true) (run nothing, collect what is there), table_dir(D)
+%   (default out/ablation of the checkout), and the run options of
+%   experiment_run/3 (threads(N), quiet(B), verbose(B)).
+ablation_run(File, Options) :-
+    ablation_groups(File, Groups0),
+    (   option(only(Only0), Options)
+    ->  ( is_list(Only0) -> Only = Only0 ; Only = [Only0] ),
+        include([ablation(G, _, _, _)]>>memberchk(G, Only), Groups0, Groups),
+        forall(member(G, Only),
+               ( memberchk(ablation(G, _, _, _), Groups0) -> true
+               ; existence_error(ablation_group, G) ))
+    ;   Groups = Groups0
+    ),
+    include([O]>>( O =.. [K, _], memberchk(K, [threads, quiet, verbose, max_jobs]) ),
+            Options, RunOs),
+    (   option(tables_only(true), Options)
+    ->  true
+    ;   forall(member(A, Groups), run_group(File, A, RunOs))
+    ),
+    findall(G-Rows, ( member(ablation(G, _, _, _), Groups), ablation_rows(File, G, Rows) ), GRs),
+    option(table_dir(TD0), Options, project('out/ablation')),
+    resolve_path(TD0, '.', TD),
+    make_directory_path(TD),
+    write_ablation_tables(TD, Groups, GRs),
+    format("ablation tables: ~w/ablation.md~n", [TD]).
+
+run_group(File, ablation(G, Title, Variants, Baseline), RunOs) :-
+    format("~n=== ablation ~w: ~w ===~n", [G, Title]),
+    forall(member(Label-Name, Variants), run_variant(File, Label, Name, RunOs)),
+    catch(( ablation_baseline(File, Baseline, RunOs, Rs), length(Rs, N),
+            format("baseline: ~w results~n", [N]) ),
+          E, ( print_message(error, E), format("baseline FAILED~n") )).
+
+run_variant(File, Label, Name, RunOs) :-
+    experiment_definition(File, Name, Exp),
+    (   missing_input(Exp, Why)
+    ->  format("~w (~w): not run, ~w~n", [Label, Name, Why])
+    ;   format("~n--- ~w (~w) ---~n", [Label, Name]),
+        catch(( experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, _)),
+                length(Results, NR), length(Done, ND), length(Failed, NF),
+                format("~w: ~w results (~w new, ~w failed) in ~w~n", [Name, NR, ND, NF, Out]) ),
+              E, ( print_message(error, E), format("~w FAILED~n", [Name]) ))
+    ).
+
+%   A variant that needs what is not there yet: its spec file, or the
+%   support library for background(drop).
+missing_input(experiment(_, Os), Why) :-
+    option(spec(S), Os, config5),
+    (   atom(S), \+ sub_atom(S, _, _, _, '/'), \+ file_name_extension(_, b, S)
+    ->  atomic_list_concat(['specs/', S, '.b'], Rel), resolve_path(project(Rel), '.', F)
+    ;   resolve_path(S, '.', F)
+    ),
+    \+ exists_file(F), !,
+    format(atom(Why), 'its spec ~w is not there yet', [F]).
+missing_input(experiment(_, Os), 'library(plocrl/support) is not there yet') :-
+    option(background(drop), Os),
+    \+ exists_source(library(plocrl/support)), !.
+
+%!  ablation_baseline(+File, +Baseline, +RunOptions, -Results) is det.
+%
+%   Baseline is baseline(Out, Experiment). Runs the baseline once on the
+%   scenes, examples and split Experiment's preparation gives (the same
+%   split file), saves each result in Out and a done.pl marker; later
+%   calls load them.
+ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
+    resolve_path(project(Out0), '.', Out),
+    directory_file_path(Out, 'done.pl', Done),
+    (   exists_file(Done)
+    ->  results_load(Out, Results)
+    ;   experiment_definition(File, Name, Exp),
+        Exp = experiment(_, EOs),
+        get_time(T0),
+        experiment_prepare(Exp, [precompute(false)|RunOs], Prep),
+        experiment_prepared(Prep, trials, Trials),
+        experiment_prepared(Prep, pdis_of, PO),
+        experiment_dataset(EOs, Dataset),
+        dataset_action(Dataset, Action),
+        (   Action == auto
+        ->  dataset_scenes(Dataset, Scenes),
+            option(threads(T), RunOs, 2),
+            baseline_run(Scenes, Trials, [pdis_of(PO), threads(T)], Results)
+        ;   experiment_prepared(Prep, examples, Es),
+            object_baseline_run(Es, PO, Trials, Results)
+        ),
+        get_time(T1), Secs is T1 - T0,
+        make_directory_path(Out),
+        forall(member(R, Results), result_save(Out, R)),
+        write_file_atomically(Done, [S]>>format(S, '~q.~n', [baseline(Name, Action, seconds(Secs))]))
+    ).
+
+                 /*******************************
+                 *             ROWS             *
+                 *******************************/
+
+%!  ablation_rows(+File, +Group, -Rows) is det.
+%
+%   One row(Label, Name, Status, Results) per variant of Group, then one
+%   for the baseline (Name `baseline`); Status is done(N) (N results) or
+%   not_run.
+ablation_rows(File, G, Rows) :-
+    ablation_groups(File, Groups),
+    (   memberchk(ablation(G, _, Variants, baseline(BOut, _)), Groups) -> true
+    ;   existence_error(ablation_group, G)
+    ),
+    findall(row(Label, Name, Status, Rs),
+            ( member(Label-Name, Variants),
+              experiment_definition(File, Name, Exp),
+              experiment_out_dir(Exp, Out),
+              results_load(Out, Rs),
+              status(Rs, Status) ),
+            VRows),
+    resolve_path(project(BOut), '.', BDir),
+    results_load(BDir, BRs),
+    status(BRs, BS),
+    append(VRows, [row('non-relational baseline (SVM)', baseline, BS, BRs)], Rows).
+
+status([], not_run) :- !.
+status(Rs, done(N)) :- length(Rs, N).
+
+%!  ablation_tables(+Title, +Rows, -Tables) is det.
+%
+%   Tables is [summary-table(H, Rs), classes-table(H, Rs)] for
+%   write_table/4 and format_table/4.
+ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
+    H1 = ['Variant', 'Results (trial, class)', 'Multi-class accuracy, report 7.2 (%)',
+          'True multi-class accuracy (%)', 'Rules per theory', 'Learning CPU per job (s)',
+          'Learning CPU, all jobs (s)'],
+    maplist(summary_row, Rows, R1),
+    findall(C, ( member(row(_, _, _, Rs), Rows), member(result(_, C, _), Rs) ), Cs0),
+    sort(Cs0, Classes),
+    findall(H, ( member(C, Classes),
+                 ( format(atom(H), '~w precision (%)', [C])
+                 ; format(atom(H), '~w recall (%)', [C]) ) ), CH),
+    H2 = ['Variant'|CH],
+    maplist(class_row(Classes), Rows, R2).
+
+summary_row(row(Label, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-']) :- !.
+summary_row(row(Label, Name, done(N), Rs), [Label, N, MA, TA, Rules, PerJob, Total]) :-
+    multiclass_accuracy(Rs, _, pm(M, S)),
+    MA = pm(M100, S100), M100 is M * 100, S100 is S * 100,
+    true_accuracy(Name, Rs, TA),
+    (   Name == baseline
+    ->  Rules = '-',
+        % the baseline's time is per trial, repeated in each class's result
+        findall(T-L, ( member(result(T, _, Ps), Rs), memberchk(learn_time(L), Ps) ), TL0),
+        sort(TL0, TL),
+        aggregate_all(sum(L), member(_-L, TL), Tot),
+        Total = Tot, PerJob is Tot / N
+    ;   overall_summary(Rs, Sum), memberchk(rules-Rules, Sum),
+        aggregate_all(sum(C), ( member(result(_, _, Ps), Rs), job_cpu(Ps, C) ), Tot),
+        Total = Tot, PerJob is Tot / N
+    ).
+
+job_cpu(Ps, C) :-
+    (   memberchk(cpu_time(C0), Ps) -> true ; C0 = 0 ),
+    (   memberchk(validation_cpu(V), Ps) -> true ; V = 0 ),
+    C is C0 + V.
+
+%   One decision per test example: the baseline's own; for the learner,
+%   library(plocrl/decision)'s when it offers decision_accuracy/2.
+true_accuracy(baseline, Rs, pm(M, S)) :- !,
+    multiclass_accuracy(Rs, _, pm(M0, S0)),
+    M is M0 * 100, S is S0 * 100.
+true_accuracy(_, Rs, TA) :-
+    (   absolute_file_name(library(plocrl/decision), F,
+                           [file_type(prolog), access(read), file_errors(fail)]),
+        catch(use_module(F, []), _, fail),
+        module_property(M, file(F)),
+        current_predicate(M:decision_accuracy/2),
+        catch(M:decision_accuracy(Rs, A), E, ( print_message(warning, E), fail ))
+    ->  percent_cell(A, TA)
+    ;   TA = '-'
+    ).
+
+percent_cell(pm(M, S), pm(M1, S1)) :- !, M1 is M * 100, S1 is S * 100.
+percent_cell(X, Y) :- number(X), !, Y is X * 100.
+percent_cell(X, X).
+
+class_row(Classes, row(Label, _, not_run, _), [Label|Cells]) :- !,
+    findall('-', ( member(_, Classes), member(_, [p, r]) ), Cells).
+class_row(Classes, row(Label, _, done(_), Rs), [Label|Cells]) :-
+    findall(Cell,
+            ( member(C, Classes),
+              (   memberchk(result(_, C, _), Rs)
+              ->  class_summary(Rs, C, Sum),
+                  member(K, [precision, recall]),
+                  memberchk(K-pm(M, S), Sum),
+                  M1 is M * 100, S1 is S * 100, Cell = pm(M1, S1)
+              ;   member(_, [p, r]), Cell = '-'
+              ) ),
+            Cells).
+
+                 /*******************************
+                 *            WRITING           *
+                 *******************************/
+
+%!  write_ablation_tables(+Dir, +Groups, +GroupRows) is det.
+%
+%   Writes Dir/G.md, Dir/G.csv and Dir/G_classes.csv per group G of
+%   GroupRows (a list G-Rows), and Dir/ablation.md with every group.
+write_ablation_tables(Dir, Groups, GRs) :-
+    forall(member(G-Rows, GRs),
+           ( memberchk(ablation(G, Title, _, _), Groups),
+             ablation_tables(Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]),
+             format(atom(MD), '~w/~w.md', [Dir, G]),
+             format(atom(CSV), '~w/~w.csv', [Dir, G]),
+             format(atom(CCSV), '~w/~w_classes.csv', [Dir, G]),
+             write_file_atomically(MD, [S]>>group_markdown(S, Title, H1, R1, H2, R2)),
+             write_table(CSV, csv, H1, R1),
+             write_table(CCSV, csv, H2, R2) )),
+    directory_file_path(Dir, 'ablation.md', All),
+    write_file_atomically(All, [S]>>all_markdown(S, Groups, GRs)).
+
+group_markdown(S, Title, H1, R1, H2, R2) :-
+    format(S, '### ~w~n~n', [Title]),
+    format_table(S, markdown, H1, R1),
+    format(S, '~nPer class, weighted mean and deviation over the trials:~n~n', []),
+    format_table(S, markdown, H2, R2).
+
+all_markdown(S, Groups, GRs) :-
+    format(S, '## Ablation (issue 7)~n~n', []),
+    format(S, 'Each lever alone on top of configuration 5, then all together, beside the non-relational baseline on the same splits (experiments/ablation.pl says what each variant is and how its settings were fixed). Accuracies in percent, mean±sd over the trials weighted by the test positives (multi-class) or test set size (per class); learning time in CPU seconds of the engine, the inner validation included.~n~n', []),
+    forall(( member(G-Rows, GRs), memberchk(ablation(G, Title, _, _), Groups) ),
+           ( ablation_tables(Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]),
+             group_markdown(S, Title, H1, R1, H2, R2),
+             nl(S) )).

@@ -1,0 +1,2 @@
+good(q1).
+good(q2).
