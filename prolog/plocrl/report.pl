@@ -2,6 +2,7 @@
           [ write_report/2,             % +Dir, +Options
             experiment_outcomes/3,      % +Dir, +Options, -Outcomes
             confusion_matrix/3,         % +Outcomes, -Classes, -Matrix
+            confusion_matrix/4,         % +Outcomes, +Rule, -Classes, -Matrix
             bar_chart_svg/4,            % +Groups, +Series, +Options, -Svg
             heatmap_svg/4,              % +RowLabels, +ColLabels, +Matrix, -Svg
             html_escape/2               % +Text, -Escaped
@@ -20,6 +21,9 @@
               [ class_summary/3, multiclass_accuracy/3, table_7_2/3, table_7_3/3,
                 trials_table/3, result_measure/3 ]).
 :- use_module(library(plocrl/classify), [load_theory/2, classify_regions/4, laplace/3]).
+:- use_module(library(plocrl/decision),
+              [ results_decisions/4, decision_tables/3, decision_default_rule/1,
+                decision_rule/1 ]).
 :- use_module(library(plocrl/render), [scene_picture/3]).
 
 /** <module> The HTML report of an experiment folder
@@ -33,11 +37,15 @@ pictures in Dir/report_files/:
   - per-class accuracy, precision and recall as bars (inline SVG, the
     weighted means over trials with their standard deviations as whiskers),
     the report's Tables 7.2 and 7.3, the multi-class accuracy per trial;
-  - the confusion matrix of the multi-class decision (rows: true class,
-    columns: decided class or `unknown`; a heat map, each row shaded by
-    its share), the decision being library(plocrl/classify)'s: every class's
-    theory of the trial tried on a test example, the firing clause of best
-    Laplace precision on its training cover deciding;
+  - the true multi-class decision of library(plocrl/decision) (one class
+    per test example: the firing clause of best Laplace precision on its
+    training cover decides; when none fires, the nearest clause by its
+    longest provable body prefix, or `unknown`): its multi-class accuracy
+    under both rules beside the report's measure, per trial and as mean ±
+    sd, its per-class precision and recall beside the binary ones, and its
+    confusion matrices (rows: true class, columns: decided class or
+    `unknown`; heat maps, each row shaded by its share), the default rule
+    first;
   - the rules of each class, per trial, with each clause's training cover;
   - every false positive and false negative of every (trial, class), each
     with its segmentation picture (regions in the legend's colours; for a
@@ -65,11 +73,13 @@ that proves differently) the page says so beside the table.
 %
 %   Outcomes is outcomes(Results, Trials): Results as results_load/2,
 %   Trials a list of trial(T, Examples, Binary), Examples a list of
-%   example(Set, TrueClass, Fired, Decision) for each distinct test
-%   example of trial T (Fired the classes whose theory covers it,
-%   Decision as classify_regions/4), Binary a list of
+%   example(Set, TrueClass, Fired, ByNearest, ByUnknown) for each
+%   distinct test example of trial T, as library(plocrl/decision)'s
+%   results_decisions/4 gives them (Fired the classes whose theory covers
+%   it, ByRule decided(Class, How) under each rule), Binary a list of
 %   binary(Class, TP, FP, FN, TN, FPs, FNs), FPs and FNs lists of region
-%   sets. Option time_limit(Seconds) per clause proof (default 10).
+%   sets. Options time_limit(Seconds) per clause proof (default 10),
+%   threads(N) as results_decisions/4.
 %
 %   @error existence_error(experiment_folder, Dir) without results.
 
@@ -77,27 +87,12 @@ experiment_outcomes(Dir, Options, outcomes(Results, Trials)) :-
     must_be(atom, Dir),
     results_load(Dir, Results),
     (   Results == [] -> existence_error(experiment_folder, Dir) ; true ),
-    directory_file_path(Dir, 'scenes.pl', Manifest),
-    (   exists_file(Manifest) -> load_scene_manifest(Manifest) ; true ),
-    findall(T, member(result(T, _, _), Results), Ts0),
-    sort(Ts0, Ts),
-    maplist(trial_outcome(Dir, Results, Options), Ts, Trials).
+    include([O]>>( O = time_limit(_) ; O = threads(_) ), Options, DOs),
+    results_decisions(Dir, Results, DOs, Decisions),
+    maplist(trial_outcome(Dir), Decisions, Trials).
 
-trial_outcome(Dir, Results, Options, T, trial(T, Examples, Binary)) :-
-    findall(C-Ps, member(result(T, C, Ps), Results), CPs),
-    pairs_keys_values(CPs, Classes, _),
-    findall(Item, ( member(_-Ps, CPs), theory_items(Ps, Items), member(Item, Items) ), All),
-    load_theory(clauses(All), Theory),
+trial_outcome(Dir, trial(T, Classes, Examples), trial(T, Examples, Binary)) :-
     maplist(test_files(Dir, T), Classes, Tests),
-    findall(Set-C, ( member(test(C, Pos, _), Tests), member(Set, Pos) ), SetClass0),
-    sort(1, @<, SetClass0, SetClass),
-    findall(example(Set, C, Fired, D),
-            ( member(Set-C, SetClass),
-              classify_regions(Set, Theory, Options, D),
-              D = decision(_, _, _, _, FiredList),
-              findall(FC, member(_-FC, FiredList), FCs0),
-              sort(FCs0, Fired) ),
-            Examples),
     maplist(binary_outcome(Examples), Tests, Binary).
 
 theory_items(Ps, Items) :-
@@ -131,19 +126,29 @@ binary_outcome(Examples, test(C, Pos, Neg), binary(C, TP, FP, FN, TN, FPs, FNs))
     length(PosCovered, TP), length(FNs, FN),
     length(FPs, FP), length(NegUncovered, TN).
 
+% A test example of another class missing from the decision's examples
+% (test.n names it, no finished class's test.f does) counts as uncovered.
 partition_sets(Sets, C, Examples, Covered, Uncovered) :-
-    include([S]>>( memberchk(example(S, _, Fired, _), Examples), memberchk(C, Fired) ),
+    include([S]>>( memberchk(example(S, _, Fired, _, _), Examples), memberchk(C, Fired) ),
             Sets, Covered),
-    exclude([S]>>( memberchk(example(S, _, Fired, _), Examples), memberchk(C, Fired) ),
+    exclude([S]>>( memberchk(example(S, _, Fired, _, _), Examples), memberchk(C, Fired) ),
             Sets, Uncovered).
 
 %!  confusion_matrix(+Outcomes, -Classes, -Matrix) is det.
+%!  confusion_matrix(+Outcomes, +Rule, -Classes, -Matrix) is det.
 %
 %   Matrix is a list of rows, one per true class in Classes (the classes of
 %   the results, sorted), each a list of counts per decided class, Classes
-%   then `unknown`, summed over the trials.
+%   then `unknown`, summed over the trials; the decision under Rule
+%   (`nearest` or `unknown`, library(plocrl/decision)), by default its
+%   default rule.
 
-confusion_matrix(outcomes(Results, Trials), Classes, Matrix) :-
+confusion_matrix(Outcomes, Classes, Matrix) :-
+    decision_default_rule(Rule),
+    confusion_matrix(Outcomes, Rule, Classes, Matrix).
+
+confusion_matrix(outcomes(Results, Trials), Rule, Classes, Matrix) :-
+    (   decision_rule(Rule) -> true ; domain_error(decision_rule, Rule) ),
     findall(C, member(result(_, C, _), Results), Cs0),
     sort(Cs0, Classes),
     append(Classes, [unknown], Cols),
@@ -153,10 +158,21 @@ confusion_matrix(outcomes(Results, Trials), Classes, Matrix) :-
                       ( member(Pred, Cols),
                         aggregate_all(count,
                                       ( member(trial(_, Es, _), Trials),
-                                        member(example(_, True, _, decision(Pred, _, _, _, _)), Es) ),
+                                        member(E, Es), E = example(_, True, _, _, _),
+                                        example_decided(E, Rule, Pred) ),
                                       N) ),
                       Row) ),
             Matrix).
+
+example_decided(example(_, _, _, decided(D, _), _), nearest, D).
+example_decided(example(_, _, _, _, decided(D, _)), unknown, D).
+
+% The outcomes as library(plocrl/decision)'s decisions.
+outcome_decisions(Trials, Decisions) :-
+    findall(trial(T, Cs, Es),
+            ( member(trial(T, Es, Bin), Trials),
+              findall(C, member(binary(C, _, _, _, _, _, _), Bin), Cs) ),
+            Decisions).
 
                  /*******************************
                  *             PAGE             *
@@ -215,7 +231,7 @@ error_entries(outcomes(Results, Trials), Pictures, FilesDir, Entries) :-
               (   member(Set, FPs), Kind = fp
               ;   member(Set, FNs), Kind = fn
               ),
-              memberchk(example(Set, True, _, Decision), Es),
+              memberchk(example(Set, True, _, Decision, _), Es),
               error_entry(Kind, Theory, True, Set, Decision, T, C, E) ),
             Entries0),
     (   Pictures == true
@@ -234,12 +250,11 @@ class_theory(Results, T, C, _, Theory) :-
     theory_items(Ps, Items),
     load_theory(clauses(Items), Theory).
 
-error_entry(fp, Theory, True, Set, Decision, T, C,
+error_entry(fp, Theory, True, Set, decided(D, _), T, C,
             error(fp, T, C, True, Set, Why, none, none)) :- !,
-    Decision = decision(D, _, _, _, _),
-    classify_regions(Set, Theory, [], decision(_, Clause, Bindings, Q, _)),
+    classify_regions(Set, Theory, [none(unknown)], decision(_, Clause, Bindings, Q, _)),
     Why = fired(Clause, Bindings, Q, D).
-error_entry(fn, _, True, Set, decision(D, _, _, _, _), T, C,
+error_entry(fn, _, True, Set, decided(D, _), T, C,
             error(fn, T, C, True, Set, decided(D), none, none)).
 
 % Names the pictures of an entry; draw(Id, Highlight, Pic) and
@@ -311,7 +326,7 @@ page(Name, Meaning, Timing, Outcomes, Entries, S) :-
     style(S),
     format(S, '</head><body>~n<h1>Experiment <code>~w</code></h1>~n', [EName]),
     meaning_html(S, Meaning, Timing),
-    summary_html(S, Results),
+    summary_html(S, Results, Outcomes),
     plots_html(S, Results, Classes),
     confusion_html(S, Outcomes),
     tables_html(S, Name, Results, Trials),
@@ -362,13 +377,26 @@ row2(S, K, V) :-
     html_escape(VA, EV),
     format(S, '<tr><th class="l">~w</th><td class="l">~w</td></tr>~n', [K, EV]).
 
-summary_html(S, Results) :-
+summary_html(S, Results, outcomes(_, Trials)) :-
     multiclass_accuracy(Results, PerTrial, pm(M, Sd)),
     length(PerTrial, NT),
     M100 is M * 100, S100 is Sd * 100,
     format(S, '<h2>Multi-class accuracy</h2>~n<p><b>~2f % ± ~2f</b> over ~d trial(s) \c
-(report 7.2: the sum of TP over the classes / the positive test examples).</p>~n',
-           [M100, S100, NT]).
+(report 7.2: the sum of TP over the classes / the positive test examples; an example \c
+covered by several theories counts for its own class and is not penalised for the others).</p>~n',
+           [M100, S100, NT]),
+    outcome_decisions(Trials, Decisions),
+    decision_tables(Results, Decisions, Tables),
+    memberchk(decision_summary-table(_, [_|RuleRows]), Tables),
+    decision_default_rule(Default),
+    format(S, '<p>True multi-class accuracy (one class decided per test example, \c
+<a href="#decision">below</a>): ', []),
+    forall(member([Label, pm(DM, DS)], RuleRows),
+           (   sub_atom(Label, _, _, 0, Default)
+           ->  format(S, '<b>~2f % ± ~2f</b> (~w, the default); ', [DM, DS, Label])
+           ;   format(S, '~2f % ± ~2f (~w); ', [DM, DS, Label])
+           )),
+    format(S, '</p>~n', []).
 
 plots_html(S, Results, Classes) :-
     findall(C-[A, P, R],
@@ -383,21 +411,41 @@ plots_html(S, Results, Classes) :-
     format(S, '<p class="small">Weighted mean over the trials (bars) and standard deviation (whiskers), percent.</p>~n~w~n', [Svg]).
 
 confusion_html(S, Outcomes) :-
-    confusion_matrix(Outcomes, Classes, Matrix),
+    Outcomes = outcomes(Results, Trials),
+    outcome_decisions(Trials, Decisions),
+    decision_tables(Results, Decisions, Tables),
+    format(S, '<h2 id="decision">The multi-class decision</h2>~n', []),
+    format(S, '<p class="small">Each test example gets one class from the trial''s theories \c
+(library(plocrl/decision)): of the clauses that fire on it, the one of best Laplace \c
+precision (P+1)/(P+N+2) on its class''s training set decides (ties: theory order, classes \c
+by name). When none fires, rule <code>nearest</code> (the default) takes the clause whose \c
+longest provable prefix of body literals is the largest share of its body (ties by \c
+Laplace), rule <code>unknown</code> answers <code>unknown</code>. The report''s measure \c
+(7.2) is beside it.</p>~n', []),
+    forall(member(Name-Title, [decision_summary-'Multi-class accuracy over the trials (%)',
+                               decision_multiclass-'Per trial',
+                               decision_classes-'Per class: precision and recall of the decision beside the binary theories\' (Table 7.3)']),
+           ( memberchk(Name-table(H, Rows), Tables),
+             format(S, '<h3>~w</h3>~n', [Title]),
+             html_table(S, H, Rows) )),
+    decision_default_rule(Default),
+    findall(R, ( R = Default ; decision_rule(R), R \== Default ), Rules),
+    forall(member(Rule, Rules), confusion_rule_html(S, Outcomes, Rule, Default)).
+
+confusion_rule_html(S, Outcomes, Rule, Default) :-
+    confusion_matrix(Outcomes, Rule, Classes, Matrix),
     append(Classes, [unknown], Cols),
     heatmap_svg(Classes, Cols, Matrix, Svg),
     findall(N, ( nth1(I, Matrix, Row), nth1(I, Row, N) ), Diag),
     sum_list(Diag, Right),
     foldl([Row, A0, A]>>( sum_list(Row, RS), A is A0 + RS ), Matrix, 0, All),
-    format(S, '<h2>Confusion matrix (multi-class decision)</h2>~n', []),
-    format(S, '<p class="small">Rows: true class; columns: the class decided by the \c
-trial''s theories (the firing clause of best Laplace precision on its training cover; \c
-<code>unknown</code> when none fires); summed over the trials. Shade: the share of the row.</p>~n~w~n', [Svg]),
+    (   Rule == Default -> Note = ' (the default)' ; Note = '' ),
+    format(S, '<h3>Confusion matrix, none fired: <code>~w</code>~w</h3>~n', [Rule, Note]),
+    format(S, '<p class="small">Rows: true class; columns: the class decided; summed over \c
+the trials. Shade: the share of the row.</p>~n~w~n', [Svg]),
     (   All > 0
     ->  Acc is 100 * Right / All,
-        format(S, '<p>This decision is right for ~d of ~d test examples (~2f %). \c
-The multi-class accuracy above is the report''s (7.2), which counts each class''s \c
-theory on its own.</p>~n', [Right, All, Acc])
+        format(S, '<p>Right for ~d of ~d test examples (~2f %).</p>~n', [Right, All, Acc])
     ;   true
     ).
 

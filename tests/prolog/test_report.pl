@@ -40,16 +40,21 @@ test(outcomes_binary) :-
     sets(coffee_mug_1_1_5, 2, M2),
     assertion(memberchk(binary(cereal_box, 1, 0, 1, 2, [], [CB2]), Binary)),
     assertion(memberchk(binary(coffee_mug, 1, 1, 1, 1, [CB], [M2]), Binary)),
-    memberchk(example(CB, cereal_box, Fired, decision(Dec, _, _, cover(30, 2, _), _)), Examples),
+    memberchk(example(CB, cereal_box, Fired, decided(Dec, How), ByUnknown), Examples),
     assertion(Fired == [cereal_box, coffee_mug]),
-    assertion(Dec == cereal_box).
+    assertion(Dec == cereal_box),
+    assertion(How == fired(clause(cereal_box, 1, cover(30, 2)))),
+    assertion(ByUnknown == decided(Dec, How)).
 
 test(confusion) :-
     exp_dir(D),
     experiment_outcomes(D, [], O),
+    % the default rule (nearest): both misses go to coffee_mug (see test_decision.pl)
     confusion_matrix(O, Classes, M),
     assertion(Classes == [cereal_box, coffee_mug]),
-    assertion(M == [[1, 0, 1], [0, 1, 1]]).
+    assertion(M == [[1, 1, 0], [0, 2, 0]]),
+    confusion_matrix(O, unknown, _, MU),
+    assertion(MU == [[1, 0, 1], [0, 1, 1]]).
 
 test(page, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     exp_dir(D),
@@ -58,10 +63,15 @@ test(page, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     read_file_to_string(Page, Html, [encoding(utf8)]),
     assertion(sub_string(Html, 0, _, _, "<!DOCTYPE html>")),
     assertion(sub_string(Html, _, _, _, "</html>")),
-    % two inline SVGs: the bars and the heat map
-    count("<svg ", Html, NSvg), assertion(NSvg =:= 2),
-    % 2 classes x 3 measures bars, 2 x 3 heat map cells, 3 legend boxes
-    count("<rect ", Html, NRect), assertion(NRect =:= 6 + 6 + 3),
+    % three inline SVGs: the bars and the heat maps of the two rules
+    count("<svg ", Html, NSvg), assertion(NSvg =:= 3),
+    % 2 classes x 3 measures bars, 2 x (2 x 3) heat map cells, 3 legend boxes
+    count("<rect ", Html, NRect), assertion(NRect =:= 6 + 12 + 3),
+    % the decision's accuracy under both rules beside the report's measure
+    assertion(sub_string(Html, _, _, _, "<b>75.00 % ± 0.00</b> (Decision, none fired: nearest, the default)")),
+    assertion(sub_string(Html, _, _, _, "50.00 % ± 0.00 (Decision, none fired: unknown)")),
+    assertion(sub_string(Html, _, _, _, "Right for 3 of 4 test examples (75.00 %)")),
+    assertion(sub_string(Html, _, _, _, "Right for 2 of 4 test examples (50.00 %)")),
     assertion(sub_string(Html, _, _, _, "False positives (1)")),
     assertion(sub_string(Html, _, _, _, "False negatives (2)")),
     assertion(sub_string(Html, _, _, _, "their counts equal the saved ones")),
