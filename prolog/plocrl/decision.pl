@@ -84,7 +84,7 @@ example is positive for exactly one class). A trial counts the classes
 that have a result in it.
 */
 
-:- dynamic prefix_cache_/4.            % Key, Set, Held, Length
+:- dynamic prefix_cache_/4.            % ClauseKey, SetKey, Held, Length
 
 %!  decision_rule(?Rule) is nondet.
 %
@@ -284,7 +284,8 @@ trial_decisions(Dir, Results, Limit, Threads, Context, T, trial(T, Classes, Exam
 
 decide_example(M, Clauses, Limit, Context, Set-True,
                example(Set, True, Fired, ByNearest, ByUnknown)) :-
-    maplist(candidate(M, Limit, Context, Set), Clauses, Cands),
+    variant_sha1(Set, SetKey),
+    maplist(candidate(M, Limit, Context, Set-SetKey), Clauses, Cands),
     findall(C, ( member(cand(C, _, H, L, _), Cands), H =:= L ), Fired0),
     sort(Fired0, Fired),
     decision_choose(Cands, nearest, CN),
@@ -304,14 +305,16 @@ choice_decided(none, _, decided(unknown, none)).
 clause_ref(Pos, Clauses, clause(C, I, Q)) :-
     memberchk(tc(C, I, _, Q, Pos), Clauses).
 
-%   One proof per (clause, example, theory, manifest) in this process.
-cached_prefix(M, Clause, Set, Limit, Context, Held, Len) :-
+%   One proof per (clause, example, theory, manifest) in this process;
+%   the example is keyed by its hash (a region set of a full frame is
+%   long, and there is an entry per clause).
+cached_prefix(M, Clause, Set-SetKey, Limit, Context, Held, Len) :-
     variant_sha1(M-Context-Clause, Key),
-    (   prefix_cache_(Key, Set, Held0, Len0)
+    (   prefix_cache_(Key, SetKey, Held0, Len0)
     ->  Held = Held0, Len = Len0
     ;   clause_body_length(Clause, Len),
         clause_prefix(M, Clause, Set, Limit, Held, _),
-        assertz(prefix_cache_(Key, Set, Held, Len))
+        assertz(prefix_cache_(Key, SetKey, Held, Len))
     ).
 
 %   The trial's theories asserted in one module, named after their
@@ -356,7 +359,8 @@ training_cover(M, Limit, Context, Pos, Neg, Clause, cover(P, N)) :-
     aggregate_all(count, ( member(S, Neg), fires_cached(M, Clause, S, Limit, Context) ), N).
 
 fires_cached(M, Clause, S, Limit, Context) :-
-    cached_prefix(M, Clause, S, Limit, Context, H, L),
+    variant_sha1(S, SK),
+    cached_prefix(M, Clause, S-SK, Limit, Context, H, L),
     H =:= L.
 
 %   Set-TrueClass of every test example of the trial, from each class's
