@@ -19,7 +19,7 @@
               [results_load/2, result_file/4, write_file_atomically/2]).
 :- use_module(library(plocrl/metrics),
               [ class_summary/3, multiclass_accuracy/3, table_7_2/3, table_7_3/3,
-                trials_table/3, result_measure/3 ]).
+                trials_table/3, result_measure/3, write_table/4 ]).
 :- use_module(library(plocrl/classify), [load_theory/2, classify_regions/4, laplace/3]).
 :- use_module(library(plocrl/decision),
               [ results_decisions/4, decision_tables/3, decision_default_rule/1,
@@ -180,9 +180,12 @@ outcome_decisions(Trials, Decisions) :-
 
 %!  write_report(+Dir, +Options) is det.
 %
-%   Writes Dir/report.html (or out(File)) atomically and its pictures in
-%   report_files/ beside it. Options: out(File); pictures(false) leaves the
-%   error lists without pictures; time_limit(Seconds) as
+%   Writes Dir/report.html (or out(File)) atomically, its pictures in
+%   report_files/ beside it, and the multi-class decision's tables
+%   (decision_*.md and .csv, library(plocrl/decision)'s
+%   decision_tables/3) beside it too. Options: out(File); pictures(false)
+%   leaves the error lists without pictures; decision_tables(false)
+%   writes no tables; time_limit(Seconds) and threads(N) as
 %   experiment_outcomes/3; outcomes(Outcomes) reuses outcomes already
 %   computed.
 
@@ -205,7 +208,21 @@ write_report(Dir, Options) :-
     read_meaning(Dir, Meaning),
     read_timing(Dir, Timing),
     write_file_atomically(Page,
-                          page(Name, Meaning, Timing, Outcomes, Entries)).
+                          page(Name, Meaning, Timing, Outcomes, Entries)),
+    option(decision_tables(Tables), Options, true),
+    must_be(boolean, Tables),
+    (   Tables == true -> write_outcome_tables(PageDir, Outcomes) ; true ).
+
+% The decision's tables (library(plocrl/decision)) beside the page, as
+% Markdown and CSV, from the decisions the page shows.
+write_outcome_tables(Dir, outcomes(Results, Trials)) :-
+    outcome_decisions(Trials, Decisions),
+    decision_tables(Results, Decisions, Tables),
+    forall(member(N-table(H, Rows), Tables),
+           ( format(atom(MD), '~w/~w.md', [Dir, N]),
+             format(atom(CSV), '~w/~w.csv', [Dir, N]),
+             write_table(MD, markdown, H, Rows),
+             write_table(CSV, csv, H, Rows) )).
 
 read_meaning(Dir, Meaning) :-
     directory_file_path(Dir, 'experiment.pl', F),

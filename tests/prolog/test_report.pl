@@ -95,12 +95,20 @@ test(page, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     forall(member(S, Srcs),
            ( directory_file_path(Out, S, P), assertion(png_size(P, _, _)) )),
     assertion(memberchk("report_files/cereal_box_1_1_105_t1_coffee_mug.png", Srcs)),
-    assertion(memberchk("report_files/cereal_box_1_1_105_colour.png", Srcs)).
+    assertion(memberchk("report_files/cereal_box_1_1_105_colour.png", Srcs)),
+    % the decision's tables beside the page
+    directory_file_path(Out, 'decision_confusion_nearest.md', CN),
+    read_file_to_string(CN, TN, []),
+    assertion(sub_string(TN, _, _, _, "| cereal_box | 1 | 1 | 0 |\n| coffee_mug | 0 | 2 | 0 |")),
+    directory_file_path(Out, 'decision_summary.csv', SC),
+    assertion(exists_file(SC)).
 
 test(page_without_pictures, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     exp_dir(D),
     directory_file_path(Out, 'r.html', Page),
-    write_report(D, [out(Page), pictures(false)]),
+    write_report(D, [out(Page), pictures(false), decision_tables(false)]),
+    directory_file_path(Out, 'decision_summary.md', SM),
+    assertion(\+ exists_file(SM)),
     read_file_to_string(Page, Html, []),
     assertion(\+ sub_string(Html, _, _, _, "<img ")),
     assertion(sub_string(Html, _, _, _, "False negatives (2)")).
