@@ -90,10 +90,11 @@ ablation_run(File, Options) :-
 
 run_group(File, ablation(G, Title, Variants, Baseline), RunOs) :-
     format("~n=== ablation ~w: ~w ===~n", [G, Title]),
-    forall(member(Label-Name, Variants), run_variant(File, Label, Name, RunOs)),
+    % the baseline first: it takes seconds and every row is read beside it
     catch(( ablation_baseline(File, Baseline, RunOs, Rs), length(Rs, N),
             format("baseline: ~w results~n", [N]) ),
-          E, ( print_message(error, E), format("baseline FAILED~n") )).
+          E, ( print_message(error, E), format("baseline FAILED~n") )),
+    forall(member(Label-Name, Variants), run_variant(File, Label, Name, RunOs)).
 
 run_variant(File, Label, Name, RunOs) :-
     experiment_definition(File, Name, Exp),
@@ -158,7 +159,7 @@ ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
 
 %!  ablation_rows(+File, +Group, -Rows) is det.
 %
-%   One row(Label, Name, Status, Results) per variant of Group, then one
+%   One row(Label, Name, Out, Status, Results) per variant of Group, then one
 %   for the baseline (Name `baseline`); Status is done(N) (N results) or
 %   not_run.
 ablation_rows(File, G, Rows) :-
@@ -166,7 +167,7 @@ ablation_rows(File, G, Rows) :-
     (   memberchk(ablation(G, _, Variants, baseline(BOut, _)), Groups) -> true
     ;   existence_error(ablation_group, G)
     ),
-    findall(row(Label, Name, Status, Rs),
+    findall(row(Label, Name, Out, Status, Rs),
             ( member(Label-Name, Variants),
               experiment_definition(File, Name, Exp),
               experiment_out_dir(Exp, Out),
@@ -176,7 +177,7 @@ ablation_rows(File, G, Rows) :-
     resolve_path(project(BOut), '.', BDir),
     results_load(BDir, BRs),
     status(BRs, BS),
-    append(VRows, [row('non-relational baseline (SVM)', baseline, BS, BRs)], Rows).
+    append(VRows, [row('non-relational baseline (SVM)', baseline, BDir, BS, BRs)], Rows).
 
 status([], not_run) :- !.
 status(Rs, done(N)) :- length(Rs, N).
@@ -190,7 +191,7 @@ ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
           'True multi-class accuracy (%)', 'Rules per theory', 'Learning CPU per job (s)',
           'Learning CPU, all jobs (s)'],
     maplist(summary_row, Rows, R1),
-    findall(C, ( member(row(_, _, _, Rs), Rows), member(result(_, C, _), Rs) ), Cs0),
+    findall(C, ( member(row(_, _, _, _, Rs), Rows), member(result(_, C, _), Rs) ), Cs0),
     sort(Cs0, Classes),
     findall(H, ( member(C, Classes),
                  ( format(atom(H), '~w precision (%)', [C])
@@ -198,11 +199,11 @@ ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
     H2 = ['Variant'|CH],
     maplist(class_row(Classes), Rows, R2).
 
-summary_row(row(Label, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-']) :- !.
-summary_row(row(Label, Name, done(N), Rs), [Label, N, MA, TA, Rules, PerJob, Total]) :-
+summary_row(row(Label, _, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-']) :- !.
+summary_row(row(Label, Name, Out, done(N), Rs), [Label, N, MA, TA, Rules, PerJob, Total]) :-
     multiclass_accuracy(Rs, _, pm(M, S)),
     MA = pm(M100, S100), M100 is M * 100, S100 is S * 100,
-    true_accuracy(Name, Rs, TA),
+    true_accuracy(Name, Out, Rs, TA),
     (   Name == baseline
     ->  Rules = '-',
         % the baseline's time is per trial, repeated in each class's result
@@ -220,29 +221,27 @@ job_cpu(Ps, C) :-
     (   memberchk(validation_cpu(V), Ps) -> true ; V = 0 ),
     C is C0 + V.
 
-%   One decision per test example: the baseline's own; for the learner,
-%   library(plocrl/decision)'s when it offers decision_accuracy/2.
-true_accuracy(baseline, Rs, pm(M, S)) :- !,
+%   One decision per test example: the baseline's own single prediction;
+%   for the learner, library(plocrl/decision)'s default rule (best
+%   training Laplace among the firing clauses, else the nearest clause).
+true_accuracy(baseline, _, Rs, pm(M, S)) :- !,
     multiclass_accuracy(Rs, _, pm(M0, S0)),
     M is M0 * 100, S is S0 * 100.
-true_accuracy(_, Rs, TA) :-
-    (   absolute_file_name(library(plocrl/decision), F,
-                           [file_type(prolog), access(read), file_errors(fail)]),
-        catch(use_module(F, []), _, fail),
-        module_property(M, file(F)),
-        current_predicate(M:decision_accuracy/2),
-        catch(M:decision_accuracy(Rs, A), E, ( print_message(warning, E), fail ))
-    ->  percent_cell(A, TA)
+true_accuracy(_, Out, Rs, TA) :-
+    (   exists_source(library(plocrl/decision)),
+        catch(( use_module(library(plocrl/decision), []),
+                plocrl_decision:decision_default_rule(Rule),
+                plocrl_decision:results_decisions(Out, Rs, [threads(2)], Ds),
+                plocrl_decision:decisions_decided(Ds, Rule, Dd),
+                plocrl_metrics:decision_accuracy(Dd, _, pm(M0, S0)) ),
+              E, ( print_message(warning, E), fail ))
+    ->  M is M0 * 100, S is S0 * 100, TA = pm(M, S)
     ;   TA = '-'
     ).
 
-percent_cell(pm(M, S), pm(M1, S1)) :- !, M1 is M * 100, S1 is S * 100.
-percent_cell(X, Y) :- number(X), !, Y is X * 100.
-percent_cell(X, X).
-
-class_row(Classes, row(Label, _, not_run, _), [Label|Cells]) :- !,
+class_row(Classes, row(Label, _, _, not_run, _), [Label|Cells]) :- !,
     findall('-', ( member(_, Classes), member(_, [p, r]) ), Cells).
-class_row(Classes, row(Label, _, done(_), Rs), [Label|Cells]) :-
+class_row(Classes, row(Label, _, _, done(_), Rs), [Label|Cells]) :-
     findall(Cell,
             ( member(C, Classes),
               (   memberchk(result(_, C, _), Rs)

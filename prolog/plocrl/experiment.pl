@@ -251,7 +251,10 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     scene_examples(Action, Dataset, Labelled, Examples),
     get_time(T2),
     make_split(Split, Out, Scenes, NT, Seed, Classes, PdisOf, Trials),
-    (   option(precompute(true), RunOs, true)
+    % a folder with every job done needs no features (a resumed ablation)
+    (   option(precompute(true), RunOs, true),
+        once(( member(trial(TN, _), Trials), member(TC, Classes),
+               \+ result_done(Out, TN, TC) ))
     ->  precompute_features(Spec, Labelled, Threads)
     ;   true
     ),
