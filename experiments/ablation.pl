@@ -15,13 +15,16 @@
 % tuned in it; lever 5 (abl_*_validated) is the variant that chooses per
 % trial and class by validation on the training split only.
 %
-% Validation candidates (lever 5), fixed in advance, the cheap ones only
-% (each costs about one more learning run per job): the fixed setting
-% first (it wins ties), less and more noise, and more noise with a minimum
-% clause precision (minacc) so that the more general clauses stay precise.
-% Noise is a count of negatives: an inner fold trains on about half the
-% examples, so a chosen noise weighs twice as much there as in the final
-% run; minacc is a fraction and does not have that problem.
+% Validation candidates (lever 5), fixed in advance, three only because
+% each costs two more learning runs per job on half the training data
+% (about 0.8 of a run; the machine is shared by eight): the fixed setting
+% first (it wins ties), less noise (more precise clauses), and more noise
+% with a minimum clause precision (minacc 0.7) so that more general
+% clauses must stay precise (the earlier theories' weakness: many
+% low-precision single-region clauses). Noise is a count of negatives: an
+% inner fold trains on about half the examples, so a chosen noise weighs
+% about twice as much there as in the final run; minacc is a fraction and
+% does not have that problem.
 %
 % ablation(Group, Title, Variants, Baseline): Variants are
 % Label-ExperimentName in table order; Baseline is baseline(Out,
@@ -76,7 +79,6 @@ experiment(abl_uw_validated,
              spec(config5), split(folder), trials(10), seed(1),
              settings(validate([ [noise=10, nodes=1000],
                                  [noise=5, nodes=1000],
-                                 [noise=20, nodes=1000],
                                  [noise=20, nodes=1000, minacc=0.7] ])),
              out('out/ablation/uw/validated') ]).
 experiment(abl_uw_all,
@@ -84,7 +86,6 @@ experiment(abl_uw_all,
              spec(config8), split(folder), trials(10), seed(1),
              settings(validate([ [noise=10, nodes=1000],
                                  [noise=5, nodes=1000],
-                                 [noise=20, nodes=1000],
                                  [noise=20, nodes=1000, minacc=0.7] ])),
              background(drop), out('out/ablation/uw/all') ]).
 
@@ -116,7 +117,6 @@ experiment(abl_osd_validated,
              spec(config5), split(kfold(5)), seed(1),
              settings(validate([ [noise=10, nodes=1000],
                                  [noise=5, nodes=1000],
-                                 [noise=20, nodes=1000],
                                  [noise=20, nodes=1000, minacc=0.7] ])),
              out('out/ablation/osd/validated') ]).
 experiment(abl_osd_all,
@@ -124,6 +124,5 @@ experiment(abl_osd_all,
              spec(config8), split(kfold(5)), seed(1),
              settings(validate([ [noise=10, nodes=1000],
                                  [noise=5, nodes=1000],
-                                 [noise=20, nodes=1000],
                                  [noise=20, nodes=1000, minacc=0.7] ])),
              background(drop), out('out/ablation/osd/all') ]).
