@@ -305,11 +305,12 @@ choice_decided(none, _, decided(unknown, none)).
 clause_ref(Pos, Clauses, clause(C, I, Q)) :-
     memberchk(tc(C, I, _, Q, Pos), Clauses).
 
-%   One proof per (clause, example, theory, manifest) in this process;
+%   One proof per (clause, example, theory, manifest, time limit) in this
+%   process;
 %   the example is keyed by its hash (a region set of a full frame is
 %   long, and there is an entry per clause).
 cached_prefix(M, Clause, Set-SetKey, Limit, Context, Held, Len) :-
-    variant_sha1(M-Context-Clause, Key),
+    variant_sha1(M-Context-Limit-Clause, Key),
     (   prefix_cache_(Key, SetKey, Held0, Len0)
     ->  Held = Held0, Len = Len0
     ;   clause_body_length(Clause, Len),
