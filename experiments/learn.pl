@@ -129,9 +129,11 @@ override_one(Opts, Key, Os0, Os) :-
 setting_override(Opts, Key, S0, S) :-
     T =.. [Key, V],
     (   option(T, Opts)
-    ->  exclude([K=_]>>(K == Key), S0, S1), append(S1, [Key=V], S)
+    ->  exclude(setting_named(Key), S0, S1), append(S1, [Key=V], S)
     ;   S = S0
     ).
+
+setting_named(Key, K=_) :- K == Key.
 
 set_opt(O, Os0, Os) :-
     functor(O, N, A), functor(T, N, A),

@@ -11,6 +11,9 @@
 :- autoload(library(apply), [maplist/3, include/3, exclude/3, foldl/4]).
 :- autoload(library(option), [option/2, option/3]).
 :- autoload(library(aggregate), [aggregate_all/3]).
+% loaded before the clauses are compiled, so that lambdas are expanded
+% at compile time and share their free variables with the clause
+:- use_module(library(yall)).
 :- autoload(library(plocrl/experiment),
             [ experiment_definition/3, experiment_run/3, experiment_prepare/3,
               experiment_prepared/3, experiment_dataset/2, experiment_out_dir/2 ]).
@@ -69,7 +72,7 @@ ablation_run(File, Options) :-
     ablation_groups(File, Groups0),
     (   option(only(Only0), Options)
     ->  ( is_list(Only0) -> Only = Only0 ; Only = [Only0] ),
-        include([ablation(G, _, _, _)]>>memberchk(G, Only), Groups0, Groups),
+        include(group_in(Only), Groups0, Groups),
         forall(member(G, Only),
                ( memberchk(ablation(G, _, _, _), Groups0) -> true
                ; existence_error(ablation_group, G) ))
@@ -128,7 +131,7 @@ missing_input(experiment(_, Os), 'library(plocrl/support) is not there yet') :-
 %   split file), saves each result in Out and a done.pl marker; later
 %   calls load them.
 ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
-    resolve_path(project(Out0), '.', Out),
+    project_path(Out0, Out),
     directory_file_path(Out, 'done.pl', Done),
     (   exists_file(Done)
     ->  results_load(Out, Results)
@@ -150,7 +153,7 @@ ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
         get_time(T1), Secs is T1 - T0,
         make_directory_path(Out),
         forall(member(R, Results), result_save(Out, R)),
-        write_file_atomically(Done, [S]>>format(S, '~q.~n', [baseline(Name, Action, seconds(Secs))]))
+        write_file_atomically(Done, write_term_line(baseline(Name, Action, seconds(Secs))))
     ).
 
                  /*******************************
@@ -174,10 +177,14 @@ ablation_rows(File, G, Rows) :-
               results_load(Out, Rs),
               status(Rs, Status) ),
             VRows),
-    resolve_path(project(BOut), '.', BDir),
+    project_path(BOut, BDir),
     results_load(BDir, BRs),
     status(BRs, BS),
     append(VRows, [row('non-relational baseline (SVM)', baseline, BDir, BS, BRs)], Rows).
+
+%   A relative folder is relative to the checkout.
+project_path(P, Abs) :-
+    (   is_absolute_file_name(P) -> Abs = P ; resolve_path(project(P), '.', Abs) ).
 
 status([], not_run) :- !.
 status(Rs, done(N)) :- length(Rs, N).
@@ -268,11 +275,18 @@ write_ablation_tables(Dir, Groups, GRs) :-
              format(atom(MD), '~w/~w.md', [Dir, G]),
              format(atom(CSV), '~w/~w.csv', [Dir, G]),
              format(atom(CCSV), '~w/~w_classes.csv', [Dir, G]),
-             write_file_atomically(MD, [S]>>group_markdown(S, Title, H1, R1, H2, R2)),
+             write_file_atomically(MD, group_markdown_to(Title, H1, R1, H2, R2)),
              write_table(CSV, csv, H1, R1),
              write_table(CCSV, csv, H2, R2) )),
     directory_file_path(Dir, 'ablation.md', All),
-    write_file_atomically(All, [S]>>all_markdown(S, Groups, GRs)).
+    write_file_atomically(All, all_markdown_to(Groups, GRs)).
+
+% Writers and tests as named predicates, not lambdas with outer variables
+% (those are lost when library(yall) is loaded before this file compiles).
+group_in(Only, ablation(G, _, _, _)) :- memberchk(G, Only).
+write_term_line(T, S) :- format(S, '~q.~n', [T]).
+group_markdown_to(Title, H1, R1, H2, R2, S) :- group_markdown(S, Title, H1, R1, H2, R2).
+all_markdown_to(Groups, GRs, S) :- all_markdown(S, Groups, GRs).
 
 group_markdown(S, Title, H1, R1, H2, R2) :-
     format(S, '### ~w~n~n', [Title]),

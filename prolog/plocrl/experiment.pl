@@ -19,6 +19,9 @@
 :- autoload(library(option), [option/2, option/3, merge_options/3, select_option/3]).
 :- autoload(library(pairs), [pairs_keys_values/3, pairs_values/2]).
 :- autoload(library(thread), [concurrent/3]).
+% loaded before the clauses are compiled, so that lambdas are expanded
+% at compile time and share their free variables with the clause
+:- use_module(library(yall)).
 :- use_module(library(plocrl)).
 :- use_module(library(aleph), [read_all/3, aleph_induce/2, test/4]).
 :- use_module(library(plocrl/dataset)).
@@ -152,7 +155,7 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
     append([PT, [prepare(Prepare), jobs(Run), tables(Tables), total(Total),
                  process_cpu(Cpu), peak_memory_kb(HWM)], JobTimes, [cache(Cache)]], Timing),
     write_file_atomically_in(Out, 'timing.pl',
-                             [S]>>forall(member(X, Timing), format(S, '~q.~n', [X]))).
+                             write_terms(Timing)).
 
 %   The true multi-class decision's tables (library(plocrl/decision)),
 %   when that library is there.
@@ -308,7 +311,7 @@ scene_examples(labels, dataset(_, DOs), Labelled, Examples) :-
             ( member(scene(Id, C, Rs), Labelled),
               region_objects(Id, [divisor(D), class(C)], Pairs0),
               % background(drop) may have left regions out of Rs
-              include([R-_]>>memberchk(R, Rs), Pairs0, Pairs),
+              include(pair_region_in(Rs), Pairs0, Pairs),
               object_examples(Id, Pairs, Es) ),
             Ess),
     append(Ess, Examples).
@@ -380,7 +383,7 @@ check_meaning(Out, Meaning) :-
         ;   permission_error(resume, experiment_folder(Out),
                              different_experiment(Terms))
         )
-    ;   write_file_atomically(F, [S]>>format(S, '~q.~n', [Meaning]))
+    ;   write_file_atomically(F, write_terms([Meaning]))
     ).
 
 make_split(folder, Out, Scenes, NT, Seed, Classes, PdisOf, Trials) :- !,
@@ -395,11 +398,26 @@ make_split(kfold(K), Out, Scenes, _, Seed, Classes, PdisOf, Trials) :- !,
     Trials = [trial(_, Choice)|_],
     pairs_keys_values(Choice, Classes, _),
     directory_file_path(Out, 'split.pl', SF),
-    write_file_atomically(SF, [S]>>( format(S, '% k-fold split, k = ~w, seed ~q~n', [K, Seed]),
-                                     forall(member(Id-F, PdisOf),
-                                            format(S, '~q.~n', [fold_of(Id, F)])) )).
+    write_file_atomically(SF, write_kfold_split(K, Seed, PdisOf)).
 make_split(S, _, _, _, _, _, _, _) :-
     domain_error(split, S).
+
+% Writers for write_file_atomically/2: named predicates, not lambdas,
+% because a lambda's outer variables are lost when library(yall) happens
+% to be loaded before this file is compiled (the lambda is then compiled
+% without them: the k-fold split writer looped on an unbound list).
+write_kfold_split(K, Seed, PdisOf, S) :-
+    format(S, '% k-fold split, k = ~w, seed ~q~n', [K, Seed]),
+    forall(member(Id-F, PdisOf), format(S, '~q.~n', [fold_of(Id, F)])).
+
+write_terms(Terms, S) :-
+    forall(member(X, Terms), format(S, '~q.~n', [X])).
+
+write_text(Text, S) :-
+    format(S, '~s', [Text]).
+
+pair_region_in(Rs, R-_) :-
+    memberchk(R, Rs).
 
                  /*******************************
                  *     FEATURE PRECOMPUTATION   *
@@ -557,7 +575,7 @@ run_job(Prep, job(N, Class), Result) :-
     job_settings(Settings0, Prep, trial(N, Choice), Class, Dir, Settings, Validation),
     with_engine(engine_job(Spec, FF, NF, TF, TNF, Settings, Engine, Log)),
     directory_file_path(Dir, 'aleph.log', LogF),
-    write_file_atomically(LogF, [S]>>format(S, '~s', [Log])),
+    write_file_atomically(LogF, write_text(Log)),
     Engine = engine(Theory, Stats, TP, NP, FP, NN, LT, CT, TT),
     FN is NP - TP, TN is NN - FP,
     length(TrP, NTrP), length(TrN, NTrN),

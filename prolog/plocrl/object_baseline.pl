@@ -8,6 +8,9 @@
 :- autoload(library(apply), [maplist/3, maplist/4, foldl/4, include/3]).
 :- autoload(library(pairs), [pairs_keys_values/3]).
 :- autoload(library(aggregate), [aggregate_all/3]).
+% loaded before the clauses are compiled, so that lambdas are expanded
+% at compile time and share their free variables with the clause
+:- use_module(library(yall)).
 :- autoload(library(plocrl), [region_feature/3, set_feature/3]).
 :- autoload(library(plocrl/baseline), [svm_classify/6]).
 :- autoload(library(plocrl/validation), [training_examples/4]).
@@ -62,6 +65,8 @@ rel_bin(PRs, NL, Total, B, F) :-
                   S),
     F is S / max(1, Total).
 
+rank_in(Values, V, K) :- once(nth1(K, Values, V)).
+
 angle_deg([A, B, C], [X, Y, Z], D) :-
     Dot is max(-1.0, min(1.0, A*X + B*Y + C*Z)),
     D is acos(Dot) * 180 / pi.
@@ -95,7 +100,7 @@ trial_results(Trial, Ds, Examples, PdisOf, Classes, Results) :-
     % the SVM's folds must be atomic: the rank of each PDIS or fold term
     maplist([_-F, F]>>true, CF, Fs),
     sort(Fs, FVs),
-    maplist([F, K]>>once(nth1(K, FVs, F)), Fs, Folds),
+    maplist(rank_in(FVs), Fs, Folds),
     findall(d(Id, C, Rs, V), ( member(d(Id, C, Rs, V), Ds), \+ memberchk(example(Id, C, Rs), Train) ), Test),
     maplist([d(_, _, _, V), V]>>true, Test, TestX),
     svm_classify(TrainX, TrainY, Folds, TestX, Predicted, Svm),

@@ -11,6 +11,9 @@
 :- autoload(library(option), [option/3]).
 :- autoload(library(assoc), [list_to_assoc/2, get_assoc/3]).
 :- autoload(library(aggregate), [aggregate_all/3]).
+% loaded before the clauses are compiled, so that lambdas are expanded
+% at compile time and share their free variables with the clause
+:- use_module(library(yall)).
 
 :- meta_predicate choose_settings(+, +, 3, +, -).
 
