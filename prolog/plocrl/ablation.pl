@@ -7,8 +7,9 @@
             write_ablation_tables/3     % +Dir, +Groups, +GroupRows
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2]).
-:- autoload(library(lists), [member/2, append/3, append/2, sum_list/2, nth1/3]).
-:- autoload(library(apply), [maplist/3, include/3, exclude/3, foldl/4]).
+:- autoload(library(lists), [member/2, append/3, append/2, sum_list/2, nth1/3, numlist/3]).
+:- autoload(library(csv), [csv_write_stream/3]).
+:- autoload(library(apply), [maplist/3, include/3, exclude/3, foldl/4, foldl/5]).
 :- autoload(library(option), [option/2, option/3]).
 :- autoload(library(aggregate), [aggregate_all/3]).
 % loaded before the clauses are compiled, so that lambdas are expanded
@@ -276,10 +277,37 @@ write_ablation_tables(Dir, Groups, GRs) :-
              format(atom(CSV), '~w/~w.csv', [Dir, G]),
              format(atom(CCSV), '~w/~w_classes.csv', [Dir, G]),
              write_file_atomically(MD, group_markdown_to(Title, H1, R1, H2, R2)),
-             write_table(CSV, csv, H1, R1),
-             write_table(CCSV, csv, H2, R2) )),
+             write_csv(CSV, H1, R1),
+             write_csv(CCSV, H2, R2) )),
     directory_file_path(Dir, 'ablation.md', All),
     write_file_atomically(All, all_markdown_to(Groups, GRs)).
+
+%   CSV: a column holding a mean±sd anywhere is two columns (mean, sd);
+%   a row without a figure there ('-', not run) gets two empty cells.
+write_csv(File, Header, Rows) :-
+    length(Header, N),
+    numlist(1, N, Is),
+    maplist(pm_column(Rows), Is, Kinds),
+    foldl(csv_head, Header, Kinds, HCells, []),
+    HRow =.. [row|HCells],
+    findall(Row, ( member(R, Rows), foldl(csv_cell, R, Kinds, Cells, []), Row =.. [row|Cells] ),
+            CRows),
+    write_file_atomically(File, write_csv_rows([HRow|CRows])).
+
+pm_column(Rows, I, Kind) :-
+    (   member(R, Rows), nth1(I, R, pm(_, _)) -> Kind = pm ; Kind = plain ).
+
+csv_head(H, pm, [M, SD|T], T) :- !,
+    format(atom(M), '~w mean', [H]), format(atom(SD), '~w sd', [H]).
+csv_head(H, plain, [H|T], T).
+
+csv_cell(pm(M, S), pm, [MR, SR|T], T) :- !, round6(M, MR), round6(S, SR).
+csv_cell(_, pm, ['', ''|T], T) :- !.
+csv_cell(X, plain, [Y|T], T) :- ( float(X) -> round6(X, Y) ; Y = X ).
+
+round6(X, Y) :- Y is round(X * 1.0e6) / 1.0e6.
+
+write_csv_rows(Rows, S) :- csv_write_stream(S, Rows, []).
 
 % Writers and tests as named predicates, not lambdas with outer variables
 % (those are lost when library(yall) is loaded before this file compiles).

@@ -89,7 +89,7 @@ test(table_of_a_tiny_group, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(length(CsvRows, 3)),
     Header =.. [_|HCells],
     % every mean±sd column is two CSV columns
-    assertion(length(HCells, 11)),
+    assertion(length(HCells, 10)),
     % a second run has nothing left to do and writes the same table
     with_output_to(string(Out2),
                    ablation_run(File, [table_dir(D), threads(2), quiet(true), verbose(false)])),
