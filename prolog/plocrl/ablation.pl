@@ -197,8 +197,9 @@ status(Rs, done(N)) :- length(Rs, N).
 ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
     H1 = ['Variant', 'Results (trial, class)', 'Multi-class accuracy, report 7.2 (%)',
           'True multi-class accuracy (%)', 'Rules per theory', 'Learning CPU per job (s)',
-          'Learning CPU, all jobs (s)'],
-    maplist(summary_row, Rows, R1),
+          'Learning CPU, all jobs (s)', 'First variant on the same trials, report 7.2 (%)'],
+    (   Rows = [row(_, _, _, _, FirstRs)|_] -> true ; FirstRs = [] ),
+    maplist(summary_row(FirstRs), Rows, R1),
     findall(C, ( member(row(_, _, _, _, Rs), Rows), member(result(_, C, _), Rs) ), Cs0),
     sort(Cs0, Classes),
     findall(H, ( member(C, Classes),
@@ -207,8 +208,9 @@ ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
     H2 = ['Variant'|CH],
     maplist(class_row(Classes), Rows, R2).
 
-summary_row(row(Label, _, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-']) :- !.
-summary_row(row(Label, Name, Out, done(N), Rs), [Label, N, MA, TA, Rules, PerJob, Total]) :-
+summary_row(_, row(Label, _, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-', '-']) :- !.
+summary_row(FirstRs, row(Label, Name, Out, done(N), Rs), [Label, N, MA, TA, Rules, PerJob, Total, Same]) :-
+    same_trials(FirstRs, Rs, Same),
     multiclass_accuracy(Rs, _, pm(M, S)),
     MA = pm(M100, S100), M100 is M * 100, S100 is S * 100,
     true_accuracy(Name, Out, Rs, TA),
@@ -223,6 +225,18 @@ summary_row(row(Label, Name, Out, done(N), Rs), [Label, N, MA, TA, Rules, PerJob
         aggregate_all(sum(C), ( member(result(_, _, Ps), Rs), job_cpu(Ps, C) ), Tot),
         Total = Tot, PerJob is Tot / N
     ).
+
+%   A variant stopped before its last trial is compared with the first
+%   variant (configuration 5) on the trials it has.
+same_trials(FirstRs, Rs, Same) :-
+    findall(T, member(result(T, _, _), Rs), Ts0), sort(Ts0, Ts),
+    include(result_in_trials(Ts), FirstRs, Sub0),
+    (   Sub0 == [] -> Same = '-'
+    ;   multiclass_accuracy(Sub0, _, pm(M, S)), M1 is M * 100, S1 is S * 100,
+        Same = pm(M1, S1)
+    ).
+
+result_in_trials(Ts, result(T, _, _)) :- memberchk(T, Ts).
 
 job_cpu(Ps, C) :-
     (   memberchk(cpu_time(C0), Ps) -> true ; C0 = 0 ),
