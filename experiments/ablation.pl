@@ -26,6 +26,14 @@
 % about twice as much there as in the final run; minacc is a fraction and
 % does not have that problem.
 %
+% The configuration offered as the product's, declared here before any
+% ablation result was seen (13:10 UTC): the last variant, everything
+% together (config8 = config5 + support marks + size + curved, background
+% dropped, settings validated on the training split). The ablation
+% measures what each lever adds; the test splits are not used to pick
+% among the variants. If the final note recommends another row, it says
+% so and that the choice then looked at test figures.
+%
 % ablation(Group, Title, Variants, Baseline): Variants are
 % Label-ExperimentName in table order; Baseline is baseline(Out,
 % Experiment): the SVM baseline on the dataset and split of Experiment.
