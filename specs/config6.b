@@ -14,10 +14,18 @@
 % nodes 1000, noise 10; not the uw-objects test splits), same build and
 % cache, one run each:
 %   ./plocrl learn --experiment demo --spec SPEC --out DIR --fresh
-% gave multi-class accuracy (sum of TP over the test positives) per trial
-%   bins (this file):             82.61, 74.29, 91.30  (mean 82.7)
-%   lazy lteq/gteq thresholds:    trial 1 59.42 (run still going)
-% so the bins are used. See the figures in the size module's report.
+% gave, per trial, the multi-class accuracy (sum of TP over the test
+% positives), and over the 3 trials the pooled precision TP/(TP+FP), the
+% rules per trial and the process CPU time:
+%   config5 (no size):                71.01, 51.43, 68.12 (mean 63.5); 48.2%; 68 rules; 60 s
+%   bins (this file):                 82.61, 74.29, 91.30 (mean 82.7); 84.3%; 20 rules; 23 s
+%   lazy lteq/gteq (config6_lazy.b):  59.42, 42.86, 71.01 (mean 57.8); 50.6%; 35 rules; 51 s
+% so the bins are used. A lazy threshold is a value of a training positive,
+% the extreme one that excludes the negatives (`rs_size2(A, B), lteq(B,
+% 0.264), gteq(B, 0.209)` for water_bottle), so it hugs the two or three
+% training PDIS of a class and misses test objects a few millimetres
+% outside; a bin has a margin of its own (steps of about 1.5x) and reads as
+% plainly: `class(water_bottle, A) :- rs_size1_bin(A, '32-48cm').`
 :- use_module(library(plocrl)).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(plocrl/size)).
