@@ -1,0 +1,312 @@
+#include "support.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace plocrl {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const Eigen::Vector3d kCameraUp(0, -1, 0);
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / kPi;
+}
+
+Eigen::Vector3d upward(const Point& normal) {
+  Eigen::Vector3d n = normal.cast<double>();
+  if (n.dot(kCameraUp) < 0) n = -n;
+  return n;
+}
+
+// The normal turned toward the camera (n . mass < 0): the side of the
+// surface the camera sees. A support is seen from above, so this normal
+// points up.
+Eigen::Vector3d toward_camera(const Point& normal, const Point& mass) {
+  Eigen::Vector3d n = normal.cast<double>();
+  if (n.dot(mass.cast<double>()) > 0) n = -n;
+  return n;
+}
+
+struct Plane {
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();  // unit, n . kCameraUp >= 0
+  double offset = 0;   // up . p + offset = 0
+  double height(const Point& p) const { return up.dot(p.cast<double>()) + offset; }
+};
+
+// Least-squares plane of a region's points (the smallest principal axis of
+// their covariance), turned to point up; the region's normal when the fit
+// is degenerate.
+Plane fit_plane(const RegionView& r) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < r.count; ++i) mean += r.points[i].cast<double>();
+  mean /= double(r.count);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < r.count; ++i) {
+    const Eigen::Vector3d d = r.points[i].cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Vector3d n = eig.eigenvectors().col(0);
+  if (eig.info() != Eigen::Success || !n.allFinite() || eig.eigenvalues()(1) <= 0) n = r.normal.cast<double>();
+  n.normalize();
+  if (n.dot(kCameraUp) < 0) n = -n;
+  return {n, -n.dot(mean)};
+}
+
+Point region_mass(const RegionView& r) {
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < r.count; ++i) m += r.points[i].cast<double>();
+  return (m / double(std::max<std::size_t>(r.count, 1))).cast<float>();
+}
+
+// Two unit axes spanning the plane.
+void plane_axes(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
+  e1 = Eigen::Vector3d(1, 0, 0) - n.x() * n;  // camera x on the plane: the table's left-right
+  if (e1.norm() < 1e-6) e1 = Eigen::Vector3d(0, 0, 1) - n.z() * n;
+  e1.normalize();
+  e2 = n.cross(e1);
+}
+
+struct Footprint {
+  double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
+  void add(double a, double b) {
+    lo1 = std::min(lo1, a), hi1 = std::max(hi1, a), lo2 = std::min(lo2, b), hi2 = std::max(hi2, b);
+  }
+  void grow(double m) { lo1 -= m, hi1 += m, lo2 -= m, hi2 += m; }
+  bool contains(double a, double b) const { return a >= lo1 && a <= hi1 && b >= lo2 && b <= hi2; }
+};
+
+struct Candidate {
+  Plane plane;
+  std::vector<int> members;
+  std::size_t above = 0, below = 0;
+  std::size_t points = 0;  // of the members
+};
+
+Candidate evaluate_candidate(const std::vector<RegionView>& regions, const std::vector<Point>& masses, int seed,
+                             const SupportParams& p) {
+  Candidate c;
+  c.plane = fit_plane(regions[std::size_t(seed)]);
+  std::vector<char> member(regions.size(), 0);
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    if (regions[j].count == 0) continue;
+    const bool same = int(j) == seed || (angle_deg(upward(regions[j].normal), c.plane.up) <= p.coplanar_angle_deg &&
+                                         std::abs(c.plane.height(masses[j])) <= p.coplanar_distance);
+    if (same) member[j] = 1, c.members.push_back(int(j)), c.points += regions[j].count;
+  }
+  Eigen::Vector3d e1, e2;
+  plane_axes(c.plane.up, e1, e2);
+  Footprint fp;
+  for (int j : c.members)
+    for (std::size_t i = 0; i < regions[std::size_t(j)].count; ++i) {
+      const Eigen::Vector3d q = regions[std::size_t(j)].points[i].cast<double>();
+      fp.add(e1.dot(q), e2.dot(q));
+    }
+  fp.grow(p.footprint_margin);
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    if (member[j]) continue;
+    for (std::size_t i = 0; i < regions[j].count; ++i) {
+      const Point& pt = regions[j].points[i];
+      const Eigen::Vector3d q = pt.cast<double>();
+      if (!fp.contains(e1.dot(q), e2.dot(q))) continue;
+      const double h = c.plane.height(pt);
+      if (h < -p.contact_tolerance && h >= -p.max_object_height) {
+        ++c.below;
+      } else if (h > p.contact_tolerance && h <= p.max_object_height) {
+        ++c.above;
+      }
+    }
+  }
+  return c;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+
+double median_depth(const RegionView& r) {
+  std::vector<double> z(r.count);
+  for (std::size_t i = 0; i < r.count; ++i) z[i] = r.points[i].z();
+  return quantile(std::move(z), 0.5);
+}
+
+// Step 4: background regions among the non-support ones.
+void find_background(const std::vector<RegionView>& regions, const SupportParams& p, SupportScene& out) {
+  // The view's bounding rectangle in image directions, over all points.
+  double u0 = std::numeric_limits<double>::infinity(), u1 = -u0, v0 = u0, v1 = -u0;
+  for (const RegionView& r : regions)
+    for (std::size_t i = 0; i < r.count; ++i) {
+      const Point& q = r.points[i];
+      const double u = q.x() / q.z(), v = q.y() / q.z();
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
+  const double cu0 = u0 + (u1 - u0) / 3, cu1 = u1 - (u1 - u0) / 3, cv0 = v0 + (v1 - v0) / 3, cv1 = v1 - (v1 - v0) / 3;
+  std::size_t best = 0;
+  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    if (out.roles[j] != RegionRole::object) continue;
+    std::size_t central = 0;
+    for (std::size_t i = 0; i < regions[j].count; ++i) {
+      const Point& q = regions[j].points[i];
+      const double u = q.x() / q.z(), v = q.y() / q.z();
+      if (u >= cu0 && u <= cu1 && v >= cv0 && v <= cv1) ++central;
+      zmin = std::min(zmin, double(q.z())), zmax = std::max(zmax, double(q.z()));
+    }
+    if (central > best) best = central, out.core = int(j);
+  }
+  if (out.core < 0) {  // nothing in the middle: the largest region left
+    for (std::size_t j = 0; j < regions.size(); ++j)
+      if (out.roles[j] == RegionRole::object && regions[j].count > 0 &&
+          (out.core < 0 || regions[j].count > regions[std::size_t(out.core)].count))
+        out.core = int(j);
+  }
+  if (out.core < 0) {
+    out.object_near = out.object_far = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  constexpr double bin = 0.01;  // 1 cm: a few Kinect depth steps at 1 m
+  const std::size_t bins = std::size_t((zmax - zmin) / bin) + 1;
+  std::vector<std::size_t> histogram(bins, 0);
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    if (out.roles[j] != RegionRole::object) continue;
+    for (std::size_t i = 0; i < regions[j].count; ++i)
+      ++histogram[std::min(bins - 1, std::size_t((regions[j].points[i].z() - zmin) / bin))];
+  }
+  const std::size_t gap_bins = std::max<std::size_t>(1, std::size_t(std::lround(p.depth_gap / bin)));
+  const double core_z = median_depth(regions[std::size_t(out.core)]);
+  const std::size_t start = std::min(bins - 1, std::size_t((core_z - zmin) / bin));
+  std::size_t hi = start, lo = start;
+  for (std::size_t k = start, empty = 0; k < bins && empty < gap_bins; ++k) {
+    if (histogram[k] > 0) hi = k, empty = 0; else ++empty;
+  }
+  for (std::size_t k = start + 1, empty = 0; k-- > 0 && empty < gap_bins;) {
+    if (histogram[k] > 0) lo = k, empty = 0; else ++empty;
+  }
+  out.object_near = zmin + double(lo) * bin;
+  out.object_far = zmin + double(hi + 1) * bin;
+  const double bu = p.border_band * (u1 - u0), bv = p.border_band * (v1 - v0);
+  const auto at_border = [&](const RegionView& r) {
+    for (std::size_t i = 0; i < r.count; ++i) {
+      const double u = r.points[i].x() / r.points[i].z(), v = r.points[i].y() / r.points[i].z();
+      if (u <= u0 + bu || u >= u1 - bu || v <= v0 + bv || v >= v1 - bv) return true;
+    }
+    return false;
+  };
+  // The object's outline: the image rectangle of the regions within its
+  // depth interval.
+  std::vector<double> depth(regions.size(), std::numeric_limits<double>::quiet_NaN());
+  double ou0 = std::numeric_limits<double>::infinity(), ou1 = -ou0, ov0 = ou0, ov1 = -ou0;
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    if (out.roles[j] != RegionRole::object || regions[j].count == 0) continue;
+    depth[j] = median_depth(regions[j]);
+    if (depth[j] > out.object_far) continue;
+    for (std::size_t i = 0; i < regions[j].count; ++i) {
+      const double u = regions[j].points[i].x() / regions[j].points[i].z(),
+                   v = regions[j].points[i].y() / regions[j].points[i].z();
+      ou0 = std::min(ou0, u), ou1 = std::max(ou1, u), ov0 = std::min(ov0, v), ov1 = std::max(ov1, v);
+    }
+  }
+  const auto inside_outline = [&](const RegionView& r) {
+    for (std::size_t i = 0; i < r.count; ++i) {
+      const double u = r.points[i].x() / r.points[i].z(), v = r.points[i].y() / r.points[i].z();
+      if (u < ou0 || u > ou1 || v < ov0 || v > ov1) return false;
+    }
+    return true;
+  };
+  for (std::size_t j = 0; j < regions.size(); ++j)
+    if (out.roles[j] == RegionRole::object && depth[j] > out.object_far &&
+        (at_border(regions[j]) || !inside_outline(regions[j])))
+      out.roles[j] = RegionRole::background;
+}
+
+}  // namespace
+
+const char* role_name(RegionRole role) {
+  switch (role) {
+    case RegionRole::object: return "object";
+    case RegionRole::support: return "support";
+    case RegionRole::background: return "background";
+  }
+  return "object";
+}
+
+std::size_t SupportScene::count(RegionRole role) const {
+  return std::size_t(std::count(roles.begin(), roles.end(), role));
+}
+
+SupportScene classify_support(const std::vector<RegionView>& regions, const SupportParams& p) {
+  for (const RegionView& r : regions)
+    if (r.count > 0 && r.points == nullptr) throw std::invalid_argument("classify_support: a region without points");
+  if (!(p.max_tilt_deg > 0 && p.max_tilt_deg <= 90) || !(p.coplanar_angle_deg >= 0) || !(p.coplanar_distance >= 0) ||
+      !(p.contact_tolerance >= 0) || !(p.max_object_height > 0) || !(p.footprint_margin >= 0) || !(p.depth_gap > 0) ||
+      !(p.border_band >= 0 && p.border_band <= 0.5))
+    throw std::invalid_argument("classify_support: a threshold out of range");
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  SupportScene out;
+  out.roles.assign(regions.size(), RegionRole::object);
+  out.mass_height.assign(regions.size(), nan);
+  out.base_height.assign(regions.size(), nan);
+  std::vector<Point> masses(regions.size());
+  for (std::size_t j = 0; j < regions.size(); ++j) masses[j] = region_mass(regions[j]);
+
+  // Steps 1-3.
+  std::size_t total = 0;
+  for (const RegionView& r : regions) total += r.count;
+  const std::size_t min_points =
+      std::max(p.min_support_points, std::size_t(std::ceil(p.min_support_fraction * double(total))));
+  Candidate best;
+  bool found = false;
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    if (regions[j].count < min_points) continue;
+    if (angle_deg(toward_camera(regions[j].normal, masses[j]), kCameraUp) > p.max_tilt_deg) continue;
+    Candidate c = evaluate_candidate(regions, masses, int(j), p);
+    if (c.above < p.min_above_points || double(c.above) < p.above_below_ratio * double(c.below)) continue;
+    if (!found || c.points > best.points) {
+      best = std::move(c), found = true;
+      out.support_seed = int(j);
+    }
+  }
+  if (found) {
+    out.has_support = true;
+    out.up = best.plane.up.cast<float>();
+    out.offset = best.plane.offset;
+    for (int j : best.members) out.roles[std::size_t(j)] = RegionRole::support;
+    for (std::size_t j = 0; j < regions.size(); ++j) {
+      if (regions[j].count == 0) continue;
+      out.mass_height[j] = best.plane.height(masses[j]);
+      std::vector<double> h(regions[j].count);
+      for (std::size_t i = 0; i < regions[j].count; ++i) h[i] = best.plane.height(regions[j].points[i]);
+      out.base_height[j] = quantile(std::move(h), 0.02);
+    }
+  }
+  find_background(regions, p, out);
+  return out;
+}
+
+SupportScene classify_support(const OrganizedCloud& cloud, const std::vector<Region>& regions,
+                              const SupportParams& params) {
+  std::vector<std::vector<Point>> points;
+  points.reserve(regions.size());
+  for (const Region& r : regions) {
+    for (int i : r.indices)
+      if (i < 0 || std::size_t(i) >= cloud.points.size())
+        throw std::invalid_argument("classify_support: a region index outside the cloud");
+    points.push_back(region_points(cloud, r));
+  }
+  std::vector<RegionView> views;
+  views.reserve(regions.size());
+  for (std::size_t j = 0; j < regions.size(); ++j) views.push_back({points[j].data(), points[j].size(), regions[j].normal});
+  return classify_support(views, params);
+}
+
+}  // namespace plocrl

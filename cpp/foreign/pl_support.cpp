@@ -1,0 +1,199 @@
+// Support and background predicates of plocrl4pl (issue 7, lever 1): each
+// region's role (object, support, background) and its relation to the
+// support plane, from classify_support (cpp/core/support.hpp), computed on
+// the first query about a scene and kept while the scene stays loaded.
+// The documented predicates are in library(plocrl/support).
+
+#include "errors_pl.hpp"
+#include "scene_cache.hpp"
+#include "terms_pl.hpp"
+
+#include "support.hpp"
+
+#include <SWI-cpp2.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+using namespace plocrl;
+using namespace plocrl::foreign;
+
+namespace {
+
+// The classification of each loaded scene, keyed by the scene's identity
+// (its SceneData's control block), not its id: a scene the cache drops and
+// loads again, or re-registers with other options, is another key, so a
+// stale result is never served. Entries whose scene has gone are pruned
+// as the table grows.
+class SupportTable {
+ public:
+  std::shared_ptr<const SupportScene> get(const std::shared_ptr<SceneData>& scene) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = table_.find(scene);
+      if (it != table_.end()) return it->second;
+    }
+    // Computed outside the lock (a full frame takes some milliseconds); two
+    // threads may both compute a scene, with the same result.
+    auto result = std::make_shared<const SupportScene>(compute(*scene));
+    computed_.fetch_add(1, std::memory_order_relaxed);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (table_.size() >= prune_at_) {
+      for (auto it = table_.begin(); it != table_.end();) it = it->first.expired() ? table_.erase(it) : std::next(it);
+      prune_at_ = std::max<std::size_t>(64, 2 * table_.size());
+    }
+    return table_.emplace(scene, std::move(result)).first->second;
+  }
+  void flush() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    table_.clear();
+    prune_at_ = 64;
+  }
+  long computed() const { return computed_.load(); }
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return table_.size();
+  }
+
+ private:
+  static SupportScene compute(const SceneData& scene) {
+    std::vector<RegionView> views;
+    views.reserve(scene.region_count());
+    for (std::size_t i = 0; i < scene.region_count(); ++i) {
+      const RegionData& r = scene.region_data(i);
+      views.push_back({r.points.data(), r.points.size(), r.normal});
+    }
+    return classify_support(views);
+  }
+
+  std::mutex mutex_;
+  std::map<std::weak_ptr<SceneData>, std::shared_ptr<const SupportScene>, std::owner_less<std::weak_ptr<SceneData>>>
+      table_;
+  std::size_t prune_at_ = 64;
+  std::atomic<long> computed_{0};
+};
+
+SupportTable& support_table() {
+  static SupportTable table;
+  return table;
+}
+
+struct SceneSupport {
+  std::shared_ptr<SceneData> scene;
+  std::shared_ptr<const SupportScene> support;
+};
+
+// The scene of an id and its classification. Each thread remembers the
+// last scene it asked about (weakly, as pl_features.cpp does), so that a
+// proof's run of queries on one example skips both lookups.
+struct LastSupport {
+  std::string id;
+  std::weak_ptr<SceneData> scene;
+  std::shared_ptr<const SupportScene> support;
+};
+thread_local LastSupport last_support;
+
+SceneSupport scene_support(const std::string& id) {
+  if (id == last_support.id)
+    if (std::shared_ptr<SceneData> scene = last_support.scene.lock()) return {scene, last_support.support};
+  std::shared_ptr<SceneData> scene = SceneCache::instance().get(id);
+  std::shared_ptr<const SupportScene> support = support_table().get(scene);
+  last_support = {id, scene, support};
+  return {std::move(scene), std::move(support)};
+}
+
+std::size_t region_index(const std::string& id, const SceneData& scene, const PlTerm& number) {
+  const long n = integer_of(number);
+  if (n < 1 || std::size_t(n) > scene.region_count()) throw UnknownRegion(id, n, scene.region_count());
+  return std::size_t(n - 1);
+}
+
+double angle_to_up_deg(const SupportScene& s, const RegionData& r) {
+  // The region's normal turned toward the camera (the side it shows): 0
+  // for a face looking up like the support, 90 for an upright face, 180
+  // for a face looking down.
+  Point n = r.normal;
+  if (n.dot(r.mass) > 0) n = -n;
+  const double c = std::clamp(double(n.normalized().dot(s.up)), -1.0, 1.0);
+  return std::acos(c) * 180.0 / 3.14159265358979323846;
+}
+
+bool unify_float(const PlTerm& t, double v) { return PL_unify_float(t.C_, v); }
+
+}  // namespace
+
+// support_role_native(+Id, +N, -Role): object, support or background.
+PREDICATE(support_role_native, 3) {
+  return translate_errors([&] {
+    const std::string id = atom_text(PL_A1);
+    const SceneSupport s = scene_support(id);
+    const std::size_t i = region_index(id, *s.scene, PL_A2);
+    return bool(PL_A3.unify_atom(role_name(s.support->roles[i])));
+  });
+}
+
+// support_roles_native(+Id, -Roles): the roles of regions 1..n, in order.
+PREDICATE(support_roles_native, 2) {
+  return translate_errors([&] {
+    const SceneSupport s = scene_support(atom_text(PL_A1));
+    PlTerm_tail list(PL_A2);
+    for (RegionRole role : s.support->roles)
+      if (!list.append(PlTerm_atom(role_name(role)))) return false;
+    return list.close();
+  });
+}
+
+// support_value_native(+Id, +N, +Name, -Value): mass_height, base_height
+// (metres above the support plane) or angle (degrees between the region's
+// visible normal and the support's up); fails for a scene without support.
+PREDICATE(support_value_native, 4) {
+  return translate_errors([&] {
+    const std::string id = atom_text(PL_A1);
+    const SceneSupport s = scene_support(id);
+    const std::size_t i = region_index(id, *s.scene, PL_A2);
+    const std::string name = atom_text(PL_A3);
+    if (name != "mass_height" && name != "base_height" && name != "angle")
+      throw PlDomainError("support_value", PL_A3);
+    if (!s.support->has_support) return false;
+    if (name == "mass_height") return unify_float(PL_A4, s.support->mass_height[i]);
+    if (name == "base_height") return unify_float(PL_A4, s.support->base_height[i]);
+    return unify_float(PL_A4, angle_to_up_deg(*s.support, s.scene->region_data(i)));
+  });
+}
+
+// support_scene_native(+Id, -Info): support_scene(Seed, up(X, Y, Z),
+// Offset, Core, depth(Near, Far)), Seed and Core region numbers (0 =
+// none), Near and Far the object's depth interval in metres (0 when there
+// is none).
+PREDICATE(support_scene_native, 2) {
+  return translate_errors([&] {
+    const SceneSupport s = scene_support(atom_text(PL_A1));
+    const SupportScene& r = *s.support;
+    const auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    PlTerm_var info;
+    PlCheck(info.unify_term(PlCompound(
+        "support_scene",
+        PlTermv(PlTerm_integer(r.support_seed + 1),
+                PlCompound("up", PlTermv(PlTerm_float(r.up.x()), PlTerm_float(r.up.y()), PlTerm_float(r.up.z()))),
+                PlTerm_float(r.offset), PlTerm_integer(r.core + 1),
+                PlCompound("depth", PlTermv(PlTerm_float(finite(r.object_near)), PlTerm_float(finite(r.object_far))))))));
+    return PL_A2.unify_term(info);
+  });
+}
+
+// support_cache_flush_native, support_cache_statistics_native(-Computed, -Held)
+PREDICATE(support_cache_flush_native, 0) {
+  support_table().flush();
+  last_support = LastSupport();
+  return true;
+}
+
+PREDICATE(support_cache_statistics_native, 2) {
+  return PL_A1.unify_integer(support_table().computed()) && PL_A2.unify_integer(long(support_table().size()));
+}
