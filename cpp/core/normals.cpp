@@ -16,40 +16,9 @@ namespace {
 
 constexpr int kMaxRadius = 15;
 
-struct Sum {
-  double x = 0, y = 0, z = 0;
-  int n = 0;
-  void add(const Point& p) {
-    x += p.x();
-    y += p.y();
-    z += p.z();
-    ++n;
-  }
-};
-
 inline bool jump(float za, float zb, double factor) {
   return std::abs(double(za) - double(zb)) > factor * double(std::min(za, zb));
 }
-
-// The normal from the four half-window sums (an empty half is replaced by
-// the centre line), or NaN when both halves of a direction are empty or the
-// tangents are (nearly) parallel. Used on the gated path near depth edges.
-Point normal_from_halves(const Sum& left, const Sum& right, const Sum& up, const Sum& down, const Sum& centre_col,
-                         const Sum& centre_row, const Point& p) {
-  if ((left.n == 0 && right.n == 0) || (up.n == 0 && down.n == 0)) return invalid_point();
-  auto mean = [](const Sum& s) { return Eigen::Vector3d(s.x / s.n, s.y / s.n, s.z / s.n); };
-  const Eigen::Vector3d tu = mean(right.n ? right : centre_col) - mean(left.n ? left : centre_col);
-  const Eigen::Vector3d tv = mean(down.n ? down : centre_row) - mean(up.n ? up : centre_row);
-  Eigen::Vector3d n = tu.cross(tv);
-  const double len = n.norm();
-  // Parallel tangents (a degenerate hole pattern, or a surface seen exactly
-  // edge-on) give no normal.
-  if (!(len > 1e-6 * tu.norm() * tv.norm()) || len == 0) return invalid_point();
-  n /= len;
-  if (n.dot(p.cast<double>()) > 0) n = -n;
-  return n.cast<float>();
-}
-
 void smooth_normals(const OrganizedCloud& cloud, std::vector<Point>& normals, double factor) {
   const int w = cloud.width, h = cloud.height;
   std::vector<Point> out(normals.size(), invalid_point());
@@ -75,174 +44,6 @@ void smooth_normals(const OrganizedCloud& cloud, std::vector<Point>& normals, do
   }
   normals.swap(out);
 }
-
-// The mean of one half window's sums (x, y, z, count) at output column c.
-inline Point half_mean(const std::vector<float> (&side)[4], int c) {
-  const std::size_t i = std::size_t(c);
-  const float inv = 1.0f / side[3][i];
-  return Point(side[0][i] * inv, side[1][i] * inv, side[2][i] * inv);
-}
-
-// Mean of the window column at padded column C (this row's column sums).
-inline bool column_mean(const std::vector<float> (&vert)[5], int C, Point& m) {
-  const float n = vert[3][std::size_t(C)];
-  if (n == 0) return false;
-  m = Point(vert[0][std::size_t(C)], vert[1][std::size_t(C)], vert[2][std::size_t(C)]) / n;
-  return true;
-}
-
-// Mean of the window row at padded row R0, output column c (row sums).
-inline bool row_mean(const std::vector<float> (&horz)[4], int w, int slots, int R0, int c, Point& m) {
-  const std::size_t i = std::size_t(R0 % slots) * std::size_t(w) + std::size_t(c);
-  const float n = horz[3][i];
-  if (n == 0) return false;
-  m = Point(horz[0][i], horz[1][i], horz[2][i]) / n;
-  return true;
-}
-
-// Squared distances of a side's inner line means from the chord joining the
-// centre line and the side's outer line: 0 for a straight side.
-template <class LineMean>
-float bend(const Point& centre, int sign, int R, LineMean line_mean) {
-  Point outer;
-  if (!line_mean(sign * R, outer)) return std::numeric_limits<float>::infinity();
-  const Point dir = (outer - centre).normalized();
-  float sum = 0;
-  for (int k = 1; k < R; ++k) {
-    Point m;
-    if (line_mean(sign * k, m)) sum += (m - centre).cross(dir).squaredNorm();
-  }
-  return sum;
-}
-
-// The tangent along one grid direction: the chord between the two half
-// means, unless the two one-sided chords (centre line to each half mean)
-// disagree by more than 45 degrees and one side is clearly straighter (its
-// inner line means lie kRatio times closer to its chord): then that side's
-// one-sided chord.
-template <class LineMean>
-Point straight_chord(const Point& centre, const Point& before, const Point& after, LineMean line_mean, int R) {
-  const Point a = centre - before, b = after - centre;
-  // The thresholds were measured: see estimate_normals.
-  constexpr float kCosBend = 0.70710678f;  // 45 degrees
-  constexpr float kRatio = 4.0f;
-  const float ab = a.dot(b);
-  if (ab > 0 && ab * ab >= kCosBend * kCosBend * a.squaredNorm() * b.squaredNorm()) return after - before;
-  if (R < 2) return after - before;
-  const float before_bend = bend(centre, -1, R, line_mean), after_bend = bend(centre, +1, R, line_mean);
-  if (before_bend * kRatio < after_bend) return a;
-  if (after_bend * kRatio < before_bend) return b;
-  return after - before;
-}
-
-// Four floats, with GCC's vector extensions (portable: SSE on x86-64,
-// NEON elsewhere, plain code otherwise).
-typedef float Float4 __attribute__((vector_size(16)));
-typedef std::int32_t Int4 __attribute__((vector_size(16)));
-
-inline Float4 load4(const float* p) {
-  Float4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-// out[c] = ((in[0][c] + in[1][c]) + in[2][c]) + ... over `terms` rows,
-// for c in 0..n-1: each output kept in a register over its terms (one
-// store instead of one per term), summed in the same order as term-by-term
-// passes would, so the sums are the same bit for bit.
-// kTerms > 0 fixes the count at compile time (the loop over terms unrolls).
-template <int kTerms>
-inline void sum_rows_n(const float* const* in, int terms, float* __restrict out, int n) {
-  const int t = kTerms > 0 ? kTerms : terms;
-  const float* row[2 * kMaxRadius + 1];
-  for (int k = 0; k < t; ++k) row[k] = in[k];
-  int c = 0;
-  for (; c + 4 <= n; c += 4) {
-    Float4 acc = load4(row[0] + c);
-    for (int k = 1; k < t; ++k) acc += load4(row[k] + c);
-    std::memcpy(out + c, &acc, sizeof acc);
-  }
-  for (; c < n; ++c) {
-    float acc = row[0][c];
-    for (int k = 1; k < t; ++k) acc += row[k][c];
-    out[c] = acc;
-  }
-}
-
-// The default radius 3 sums 7 (window) and 3 (half window) terms.
-inline void sum_rows(const float* const* in, int terms, float* __restrict out, int n) {
-  if (terms == 7)
-    sum_rows_n<7>(in, terms, out, n);
-  else if (terms == 3)
-    sum_rows_n<3>(in, terms, out, n);
-  else
-    sum_rows_n<0>(in, terms, out, n);
-}
-
-// out[c] = sum over k = 0..terms-1 of in[c + k * step], in that order.
-inline void sum_shifted(const float* in, int step, int terms, float* __restrict out, int n) {
-  const float* rows[2 * kMaxRadius + 1];
-  for (int k = 0; k < terms; ++k) rows[k] = in + std::ptrdiff_t(k) * step;
-  sum_rows(rows, terms, out, n);
-}
-
-// The gated sums of the windows of 4 adjacent pixels near a depth edge
-// (lane l: pixel column + l): a neighbour q joins p's window only while
-// |z_q - z_p| <= tol_p * steps(q) (steps from a table), summed per window
-// row into left part, centre column and right part. Each lane does exactly
-// the operations of a one-pixel loop, in the same order, so the sums are
-// the same bit for bit; 4 pixels at once cost about what one did.
-// kR > 0 fixes the radius at compile time (the loops unroll); 0 = radius.
-struct GatedWindow {
-  const float* const* rows[4];  // per channel (x, y, z, valid): padded row r + dr, index dr + R
-  const float* gate_steps;
-  std::size_t column;  // padded column of lane 0's pixel
-  Float4 zp, tol;
-};
-
-struct GatedSums {
-  Float4 sums[3][4];                    // [left, centre, right][x, y, z, n]
-  Float4 sx[2 * kMaxRadius + 1][3], sn[2 * kMaxRadius + 1];  // per window row: all columns
-};
-
-template <int kR>
-inline void gated_window(const GatedWindow& g, int radius, GatedSums& out) {
-  const int R = kR > 0 ? kR : radius;
-  const Int4 abs_mask = {0x7fffffff, 0x7fffffff, 0x7fffffff, 0x7fffffff};
-  const Int4 one_bits = {0x3f800000, 0x3f800000, 0x3f800000, 0x3f800000};  // 1.0f
-  const Float4 zero = {0, 0, 0, 0};
-  Float4 lx = zero, ly = zero, lz = zero, ln = zero, rx = zero, ry = zero, rz = zero, rn = zero, cx = zero, cy = zero,
-         cz = zero, cn = zero;
-  for (int dr = -R; dr <= R; ++dr) {
-    const float* gx = g.rows[0][dr + R] + g.column;
-    const float* gy = g.rows[1][dr + R] + g.column;
-    const float* gz = g.rows[2][dr + R] + g.column;
-    const float* gn = g.rows[3][dr + R] + g.column;
-    const float* tol_row = g.gate_steps + std::size_t(dr + R) * std::size_t(2 * R + 1) + R;  // index dc
-    Float4 px[3][4];  // [left, centre, right][x, y, z, n]
-    for (int side = 0; side < 3; ++side) {
-      const int d0 = side == 0 ? -R : side == 1 ? 0 : 1, d1 = side == 0 ? -1 : side == 1 ? 0 : R;
-      Float4 ax = zero, ay = zero, az = zero, an = zero;
-      for (int dc = d0; dc <= d1; ++dc) {
-        const Float4 z = load4(gz + dc);
-        const Float4 diff = (Float4)((Int4)(z - g.zp) & abs_mask);  // |z_q - z_p|
-        const Float4 pass = (Float4)((diff <= g.tol * tol_row[dc]) & one_bits);  // 1.0f or 0.0f
-        const Float4 q = load4(gn + dc) * pass;
-        ax += q * load4(gx + dc), ay += q * load4(gy + dc), az += q * z, an += q;
-      }
-      px[side][0] = ax, px[side][1] = ay, px[side][2] = az, px[side][3] = an;
-    }
-    lx += px[0][0], ly += px[0][1], lz += px[0][2], ln += px[0][3];
-    cx += px[1][0], cy += px[1][1], cz += px[1][2], cn += px[1][3];
-    rx += px[2][0], ry += px[2][1], rz += px[2][2], rn += px[2][3];
-    for (int k = 0; k < 3; ++k) out.sx[dr + R][k] = px[0][k] + px[1][k] + px[2][k];
-    out.sn[dr + R] = px[0][3] + px[1][3] + px[2][3];
-  }
-  out.sums[0][0] = lx, out.sums[0][1] = ly, out.sums[0][2] = lz, out.sums[0][3] = ln;
-  out.sums[1][0] = cx, out.sums[1][1] = cy, out.sums[1][2] = cz, out.sums[1][3] = cn;
-  out.sums[2][0] = rx, out.sums[2][1] = ry, out.sums[2][2] = rz, out.sums[2][3] = rn;
-}
-
 // Scratch buffers, kept per thread between calls: allocating ~20 MB afresh
 // for every 640x480 frame cost about as much in page faults as the sums.
 struct Workspace {
@@ -250,7 +51,7 @@ struct Workspace {
   std::vector<float> count, jumps, scratch_left, scratch_right, z_here, z_below;
   // Per row, from the vectorised pass: the central normal (unnormalised)
   // and whether the pixel needs the scalar path.
-  std::vector<float> nx, ny, nz;
+  std::vector<float> nx, ny, nz, length;
   std::vector<float> special;  // float, like the rest of the loop, so it vectorises
 };
 
@@ -259,300 +60,73 @@ Workspace& workspace() {
   return ws;
 }
 
+// The kernel, once per instruction set (normals_kernel.hpp): the same
+// operations in the same order, so the same normals bit for bit; AVX2 does
+// the flat row loops 8 floats at a time instead of 4. Only "avx2" is
+// enabled for the second copy, not "fma": a fused multiply-add would round
+// differently.
+namespace baseline {
+constexpr int kLanes = 4;
+#if defined(__SSE2__)
+#define PLOCRL_KERNEL_SQRT __builtin_ia32_sqrtps
+#endif
+#include "normals_kernel.hpp"
+#undef PLOCRL_KERNEL_SQRT
+}  // namespace baseline
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(__AVX2__)
+#define PLOCRL_NORMALS_AVX2 1
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+constexpr int kLanes = 8;
+#define PLOCRL_KERNEL_SQRT __builtin_ia32_sqrtps256
+#include "normals_kernel.hpp"
+#undef PLOCRL_KERNEL_SQRT
+}  // namespace avx2
+#pragma GCC pop_options
+#endif
+
+bool cpu_has_avx2() {
+#ifdef PLOCRL_NORMALS_AVX2
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+
 }  // namespace
 
-std::vector<Point> estimate_normals(const OrganizedCloud& cloud, const NormalOptions& options) {
+namespace detail {
+
+bool normals_avx2_available() { return cpu_has_avx2(); }
+
+std::vector<Point> estimate_normals_with(const OrganizedCloud& cloud, const NormalOptions& options, NormalsKernel kernel) {
   if (options.radius < 1 || options.radius > kMaxRadius)
     throw std::invalid_argument("normal radius must be in 1.." + std::to_string(kMaxRadius));
   if (options.min_valid_neighbours < 2) throw std::invalid_argument("min_valid_neighbours must be >= 2");
   if (!(options.depth_change_factor > 0)) throw std::invalid_argument("depth_change_factor must be > 0");
-  const int w = cloud.width, h = cloud.height, R = options.radius;
+  if (kernel == NormalsKernel::avx2 && !cpu_has_avx2()) throw std::invalid_argument("the AVX2 normals kernel needs an AVX2 CPU");
   const double factor = options.depth_change_factor;
   std::vector<Point> normals(cloud.size(), invalid_point());
-  if (w == 0 || h == 0) return normals;
+  if (cloud.width == 0 || cloud.height == 0) return normals;
   Workspace& ws = workspace();
-
-  // Channels on a grid padded by R on every side (zeros = no point), so the
-  // box sums below need no bounds checks: x, y, z, valid (1/0), and jump (1
-  // where the point has a gated depth jump to its right or lower neighbour).
-  // Only the 2R+1 padded rows of the current window are kept, in a ring
-  // (slot = padded row mod 2R+1), with their row sums over the window's
-  // 2R+1 columns (x, y, z, valid): about 160 KB for 640 columns, so the
-  // window's data stay in the L2 cache instead of streaming 11 MB of full-
-  // frame buffers through memory.
-  const int W = w + 2 * R, H = h + 2 * R, S = 2 * R + 1;
-  enum { X, Y, Z, N, J, kChannels };
-  auto& grid = ws.grid;
-  auto& horz = ws.horz;
-  // Grid rows have 4 more zero cells, read by the 4-pixel gated groups at
-  // the row's end (their lanes past the grid are discarded).
-  const int Wp = W + 4;
-  for (auto& g : grid) g.resize(std::size_t(Wp) * S);
-  for (auto& hz : horz) hz.resize(std::size_t(w) * S);
-  ws.z_here.resize(std::size_t(w) + 1);
-  ws.z_below.resize(std::size_t(w));
-  // Padded row R0 into its slot, then its row sums. Separable sums of at
-  // most 49 floats each: exact enough (the sums stay below a few hundred)
-  // and flat loops the compiler vectorises.
-  auto fill_row = [&](int R0) {
-    const std::size_t slot = std::size_t(R0 % S);
-    float* g[kChannels];
-    for (int ch = 0; ch < kChannels; ++ch) g[ch] = grid[ch].data() + slot * std::size_t(Wp);
-    const int r = R0 - R;
-    if (r < 0 || r >= h) {
-      for (int ch = 0; ch < kChannels; ++ch) std::fill(g[ch], g[ch] + Wp, 0.0f);
-    } else {
-      const Point* row = &cloud.points[std::size_t(r) * w];
-      const Point* below = r + 1 < h ? row + w : nullptr;
-      for (int ch = 0; ch < kChannels; ++ch) {
-        std::fill(g[ch], g[ch] + R, 0.0f);
-        std::fill(g[ch] + R + w, g[ch] + Wp, 0.0f);
-      }
-      // Branch-free flat loops (they vectorise): depths as NaN where there
-      // is no point (jump() is false with a NaN on either side), then the
-      // channels, then the jump flags.
-      const float nan = std::numeric_limits<float>::quiet_NaN();
-      float* __restrict z_here = ws.z_here.data();
-      float* __restrict z_below = ws.z_below.data();
-      for (int c = 0; c < w; ++c) z_here[c] = std::isfinite(row[c].z()) ? row[c].z() : nan;
-      z_here[w] = nan;
-      if (below)
-        for (int c = 0; c < w; ++c) z_below[c] = std::isfinite(below[c].z()) ? below[c].z() : nan;
-      else
-        std::fill(z_below, z_below + w, nan);
-      float* __restrict gx = g[X] + R;
-      float* __restrict gy = g[Y] + R;
-      float* __restrict gz = g[Z] + R;
-      float* __restrict gn = g[N] + R;
-      float* __restrict gj = g[J] + R;
-      for (int c = 0; c < w; ++c) {
-        const bool valid = z_here[c] == z_here[c];  // not NaN: finite
-        gx[c] = valid ? row[c].x() : 0.0f;
-        gy[c] = valid ? row[c].y() : 0.0f;
-        gz[c] = valid ? z_here[c] : 0.0f;
-        gn[c] = valid ? 1.0f : 0.0f;
-      }
-      for (int c = 0; c < w; ++c)
-        gj[c] = (int(jump(z_here[c], z_here[c + 1], factor)) | int(jump(z_here[c], z_below[c], factor))) ? 1.0f : 0.0f;
-    }
-    for (int ch = 0; ch < 4; ++ch) {
-      float* __restrict out = horz[ch].data() + slot * std::size_t(w);
-      const float* __restrict in = g[ch];
-      sum_shifted(in, 1, 2 * R + 1, out, w);
-    }
-  };
-  auto grid_row = [&](int ch, int R0) { return grid[ch].data() + std::size_t(R0 % S) * std::size_t(Wp); };
-  auto horz_row = [&](int ch, int R0) { return horz[ch].data() + std::size_t(R0 % S) * std::size_t(w); };
-  for (int R0 = 0; R0 < 2 * R; ++R0) fill_row(R0);
-  (void)H;
-
-  auto& vert = ws.vert;  // this row's column sums, padded width
-  for (auto& v : vert) v.resize(std::size_t(W));
-  auto& half = ws.half;  // this row's half-window sums: [left, right, up, down][x, y, z, valid]
-  const std::size_t row_size = std::size_t(w);
-  for (auto& side : half)
-    for (auto& ch : side) ch.resize(row_size);
-  for (auto* v : {&ws.count, &ws.jumps, &ws.scratch_left, &ws.scratch_right, &ws.nx, &ws.ny, &ws.nz}) v->resize(row_size);
-  ws.special.resize(row_size);
-  const float min_count = float(options.min_valid_neighbours + 1);  // the window counts p itself
-  // Measured on the synthetic staircase (tests/cpp/test_segment.cpp) with
-  // 0, 0.5 and 1 mm z^2 depth noise: a 10 degree trigger or a ratio of 2
-  // let noise pick the shorter, noisier chord on flat parts and lost up to
-  // 15 % of the far planes; 45 degrees (and ratio 4 in straight_chord) only
-  // fire at creases and raised the far wall from 91 % to 96 % (0.5 mm) and
-  // 62 % to 76 % (1 mm) of its points in one region.
-  const float cos2_bend = 0.5f;  // cos^2(45 degrees)
-  // Grid steps of each window cell from the centre, max(|dc|, |dr|), for
-  // the depth gate of the exact path.
-  std::vector<float> gate_steps(std::size_t(2 * R + 1) * std::size_t(2 * R + 1));
-  for (int dr = -R; dr <= R; ++dr)
-    for (int dc = -R; dc <= R; ++dc)
-      gate_steps[std::size_t(dr + R) * std::size_t(2 * R + 1) + std::size_t(dc + R)] =
-          float(std::max(std::abs(dc), std::abs(dr)));
-
-  const float* window_rows[4][2 * kMaxRadius + 1];
-  GatedSums gated;  // the gated path's rows: padded r + dr, index dr + R
-  for (int r = 0; r < h; ++r) {
-    fill_row(r + 2 * R);  // the window's last padded row; rows r .. r + 2R are now in the ring
-    int gated_group = -1;  // first column of the 4-pixel group in `gated`
-    for (int ch = 0; ch < 4; ++ch)
-      for (int k = 0; k <= 2 * R; ++k) window_rows[ch][k] = grid_row(ch, r + k);
-    for (int ch = 0; ch < kChannels; ++ch) {
-      float* __restrict out = vert[ch].data();
-      const float* rows[2 * kMaxRadius + 1];
-      for (int k = 0; k <= 2 * R; ++k) rows[k] = grid_row(ch, r + k);
-      sum_rows(rows, 2 * R + 1, out, W);
-    }
-    for (int ch = 0; ch < kChannels; ++ch) {
-      const float* __restrict v = vert[ch].data() + R;  // index c = output column c
-      float* __restrict left = ch < 4 ? half[0][ch].data() : ws.scratch_left.data();  // the jump channel only needs the total
-      float* __restrict right = ch < 4 ? half[1][ch].data() : ws.scratch_right.data();
-      sum_shifted(v - 1, -1, R, left, w);
-      sum_shifted(v + 1, +1, R, right, w);
-      if (ch == N)
-        for (int c = 0; c < w; ++c) ws.count[std::size_t(c)] = left[c] + right[c] + v[c];
-      if (ch == J)
-        for (int c = 0; c < w; ++c) ws.jumps[std::size_t(c)] = left[c] + right[c] + v[c];
-    }
-    for (int ch = 0; ch < 4; ++ch) {
-      float* __restrict up = half[2][ch].data();
-      float* __restrict down = half[3][ch].data();
-      const float* above[kMaxRadius];
-      const float* beneath[kMaxRadius];
-      for (int k = 1; k <= R; ++k) {
-        above[k - 1] = horz_row(ch, r + R - k);
-        beneath[k - 1] = horz_row(ch, r + R + k);
-      }
-      sum_rows(above, R, up, w);
-      sum_rows(beneath, R, down, w);
-    }
-    // The common case for the whole row at once, branch-free so that it
-    // vectorises: half and centre-line means, the two chords per direction,
-    // the crease test, and the central normal. Empty halves give inf/NaN
-    // here and are sent to the scalar path below.
-    {
-      const float *lx = half[0][X].data(), *ly = half[0][Y].data(), *lz = half[0][Z].data(), *ln = half[0][N].data();
-      const float *rx = half[1][X].data(), *ry = half[1][Y].data(), *rz = half[1][Z].data(), *rn = half[1][N].data();
-      const float *ux = half[2][X].data(), *uy = half[2][Y].data(), *uz = half[2][Z].data(), *un = half[2][N].data();
-      const float *dx = half[3][X].data(), *dy = half[3][Y].data(), *dz = half[3][Z].data(), *dn = half[3][N].data();
-      const float *cx = vert[X].data() + R, *cy = vert[Y].data() + R, *cz = vert[Z].data() + R, *cn = vert[N].data() + R;
-      const float *hx = horz_row(X, r + R), *hy = horz_row(Y, r + R), *hz = horz_row(Z, r + R), *hn = horz_row(N, r + R);
-      const float* jumps = ws.jumps.data();
-      const float* count = ws.count.data();
-      float *nx = ws.nx.data(), *ny = ws.ny.data(), *nz = ws.nz.data();
-      float* special = ws.special.data();
-      // The row buffers are distinct arrays: tell the compiler so.
-#pragma GCC ivdep
-      for (int c = 0; c < w; ++c) {
-        const float il = 1.0f / ln[c], ir = 1.0f / rn[c], iu = 1.0f / un[c], id = 1.0f / dn[c];
-        const float icc = 1.0f / cn[c], icr = 1.0f / hn[c];
-        // Horizontal: left mean L, centre column C, right mean Rt.
-        const float Lx = lx[c] * il, Ly = ly[c] * il, Lz = lz[c] * il;
-        const float Rx = rx[c] * ir, Ry = ry[c] * ir, Rz = rz[c] * ir;
-        const float Cx = cx[c] * icc, Cy = cy[c] * icc, Cz = cz[c] * icc;
-        const float ax = Cx - Lx, ay = Cy - Ly, az = Cz - Lz, bx = Rx - Cx, by = Ry - Cy, bz = Rz - Cz;
-        const float ab = ax * bx + ay * by + az * bz;
-        // "&", not "&&": no branch, so the loop vectorises.
-        const int straight_u = (ab > 0) & (ab * ab >= cos2_bend * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz));
-        // Vertical: up mean U, centre row M, down mean D.
-        const float Ux = ux[c] * iu, Uy = uy[c] * iu, Uz = uz[c] * iu;
-        const float Dx = dx[c] * id, Dy = dy[c] * id, Dz = dz[c] * id;
-        const float Mx = hx[c] * icr, My = hy[c] * icr, Mz = hz[c] * icr;
-        const float ex = Mx - Ux, ey = My - Uy, ez = Mz - Uz, fx = Dx - Mx, fy = Dy - My, fz = Dz - Mz;
-        const float ef = ex * fx + ey * fy + ez * fz;
-        const int straight_v = (ef > 0) & (ef * ef >= cos2_bend * (ex * ex + ey * ey + ez * ez) * (fx * fx + fy * fy + fz * fz));
-        const float tux = Rx - Lx, tuy = Ry - Ly, tuz = Rz - Lz;
-        const float tvx = Dx - Ux, tvy = Dy - Uy, tvz = Dz - Uz;
-        nx[c] = tuy * tvz - tuz * tvy;
-        ny[c] = tuz * tvx - tux * tvz;
-        nz[c] = tux * tvy - tuy * tvx;
-        // Scalar path: near a depth jump, an empty half, or a crease. (A
-        // NaN from an empty half also fails the tests above, so straight_*
-        // is 0 then.)
-        special[c] = float((1 - (straight_u & straight_v)) | int(jumps[c] != 0.0f) | int(count[c] < min_count));
-      }
-    }
-    for (int c = 0; c < w; ++c) {
-      const std::size_t i = std::size_t(r) * w + c;
-      const Point& p = cloud.points[i];
-      if (!is_valid(p)) continue;
-      if (ws.special[std::size_t(c)] == 0.0f) {
-        Point n(ws.nx[std::size_t(c)], ws.ny[std::size_t(c)], ws.nz[std::size_t(c)]);
-        const float len = n.norm();
-        if (!(len > 1e-12f)) continue;  // parallel tangents: no normal
-        n /= len;
-        normals[i] = n.dot(p) > 0 ? Point(-n) : n;
-        continue;
-      }
-      if (ws.jumps[std::size_t(c)] == 0.0f) {
-        if (ws.count[std::size_t(c)] < min_count) continue;
-        // Near a crease (two planes meeting without a depth jump) one half
-        // window reaches over it and bends the central tangent; there the
-        // one-sided chord of the straighter side is used instead (ours:
-        // keeps normals of a plane's last rows before a crease). At the
-        // grid's border or a hole's, an empty half is replaced by the centre
-        // line, giving a one-sided chord.
-        const float ic = 1.0f / vert[N][std::size_t(c + R)], irow = 1.0f / horz_row(N, r + R)[c];
-        const Point centre_col(vert[X][std::size_t(c + R)] * ic, vert[Y][std::size_t(c + R)] * ic,
-                               vert[Z][std::size_t(c + R)] * ic);
-        const Point centre_row(horz_row(X, r + R)[c] * irow, horz_row(Y, r + R)[c] * irow, horz_row(Z, r + R)[c] * irow);
-        const bool has[4] = {half[0][N][std::size_t(c)] > 0, half[1][N][std::size_t(c)] > 0,
-                             half[2][N][std::size_t(c)] > 0, half[3][N][std::size_t(c)] > 0};
-        if ((!has[0] && !has[1]) || (!has[2] && !has[3])) continue;
-        const Point tu = has[0] && has[1]
-                             ? straight_chord(
-                                   centre_col, half_mean(half[0], c), half_mean(half[1], c),
-                                   [&](int k, Point& m) { return column_mean(vert, c + R + k, m); }, R)
-                             : Point((has[1] ? half_mean(half[1], c) : centre_col) -
-                                     (has[0] ? half_mean(half[0], c) : centre_col));
-        const Point tv = has[2] && has[3]
-                             ? straight_chord(
-                                   centre_row, half_mean(half[2], c), half_mean(half[3], c),
-                                   [&](int k, Point& m) { return row_mean(horz, w, S, r + R + k, c, m); }, R)
-                             : Point((has[3] ? half_mean(half[3], c) : centre_row) -
-                                     (has[2] ? half_mean(half[2], c) : centre_row));
-        Point n = tu.cross(tv);
-        const float len = n.norm();
-        if (!(len > 1e-12f)) continue;  // parallel tangents: no normal
-        n /= len;
-        normals[i] = n.dot(p) > 0 ? Point(-n) : n;
-        continue;
-      }
-      // Exact path near depth edges: gate each neighbour against p, on the
-      // padded grid (no bounds checks; padding and holes have N = 0). Sums
-      // per window row, branch-free, then split into halves.
-      // The 4-pixel group of column c, computed once for its pixels.
-      const int lane = c & 3;
-      if (gated_group != c - lane) {
-        gated_group = c - lane;
-        Float4 zp, tol;
-        for (int l = 0; l < 4; ++l) {
-          const int cl = std::min(gated_group + l, w - 1);  // lanes past the grid: discarded
-          zp[l] = cloud.points[std::size_t(r) * w + std::size_t(cl)].z();
-          tol[l] = float(factor) * zp[l];
-        }
-        const GatedWindow win{{window_rows[0], window_rows[1], window_rows[2], window_rows[3]}, gate_steps.data(),
-                              std::size_t(gated_group + R), zp, tol};
-        if (R == 3)  // the default, with loops the compiler unrolls
-          gated_window<3>(win, 3, gated);
-        else
-          gated_window<0>(win, R, gated);
-      }
-      float sx[2 * kMaxRadius + 1][3], sn[2 * kMaxRadius + 1];  // per row: all columns
-      for (int k = 0; k <= 2 * R; ++k) {
-        for (int j = 0; j < 3; ++j) sx[k][j] = gated.sx[k][j][lane];
-        sn[k] = gated.sn[k][lane];
-      }
-      const float lx = gated.sums[0][0][lane], ly = gated.sums[0][1][lane], lz = gated.sums[0][2][lane],
-                  ln = gated.sums[0][3][lane];
-      const float cx = gated.sums[1][0][lane], cy = gated.sums[1][1][lane], cz = gated.sums[1][2][lane],
-                  cn = gated.sums[1][3][lane];
-      const float rx = gated.sums[2][0][lane], ry = gated.sums[2][1][lane], rz = gated.sums[2][2][lane],
-                  rn = gated.sums[2][3][lane];
-      // The centre point itself passes the gate (steps 0, difference 0).
-      Sum left, right, up, down, centre_col, centre_row;
-      auto set = [](Sum& s, double x, double y, double z, float n) {
-        s.x = x, s.y = y, s.z = z, s.n = int(n + 0.5f);
-      };
-      set(left, lx, ly, lz, ln);
-      set(right, rx, ry, rz, rn);
-      set(centre_col, cx, cy, cz, cn);
-      set(centre_row, sx[R][0], sx[R][1], sx[R][2], sn[R]);
-      double ux = 0, uy = 0, uz = 0, dx = 0, dy = 0, dz = 0;
-      float un = 0, dn = 0;
-      for (int k = 0; k < R; ++k) {
-        ux += sx[k][0], uy += sx[k][1], uz += sx[k][2], un += sn[k];
-        dx += sx[R + 1 + k][0], dy += sx[R + 1 + k][1], dz += sx[R + 1 + k][2], dn += sn[R + 1 + k];
-      }
-      set(up, ux, uy, uz, un);
-      set(down, dx, dy, dz, dn);
-      const int neighbours = left.n + right.n + centre_col.n - 1;
-      if (neighbours < options.min_valid_neighbours) continue;
-      normals[i] = normal_from_halves(left, right, up, down, centre_col, centre_row, p);
-    }
-  }
+  const bool use_avx2 = kernel == NormalsKernel::avx2 || (kernel == NormalsKernel::automatic && cpu_has_avx2());
+#ifdef PLOCRL_NORMALS_AVX2
+  if (use_avx2)
+    avx2::compute(cloud, options, ws, normals);
+  else
+#endif
+    (void)use_avx2, baseline::compute(cloud, options, ws, normals);
   if (options.smoothing) smooth_normals(cloud, normals, factor);
   return normals;
+}
+
+}  // namespace detail
+
+std::vector<Point> estimate_normals(const OrganizedCloud& cloud, const NormalOptions& options) {
+  return detail::estimate_normals_with(cloud, options, detail::NormalsKernel::automatic);
 }
 
 }  // namespace plocrl

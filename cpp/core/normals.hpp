@@ -71,4 +71,13 @@ struct NormalOptions {
 // (about 0.3 MB for 640 columns), kept between calls.
 std::vector<Point> estimate_normals(const OrganizedCloud& cloud, const NormalOptions& options = NormalOptions());
 
+namespace detail {
+// The kernel builds (normals_kernel.hpp): estimate_normals picks AVX2 when
+// the CPU has it; both give the same normals bit for bit (tests compare).
+enum class NormalsKernel { automatic, baseline, avx2 };
+bool normals_avx2_available();
+// Throws std::invalid_argument for avx2 on a CPU without it.
+std::vector<Point> estimate_normals_with(const OrganizedCloud& cloud, const NormalOptions& options, NormalsKernel kernel);
+}  // namespace detail
+
 }  // namespace plocrl

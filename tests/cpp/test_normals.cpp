@@ -1,4 +1,5 @@
 // Normal estimation on synthetic surfaces with known normals.
+#include "frame.hpp"
 #include "normals.hpp"
 #include "synthetic_scenes.hpp"
 
@@ -6,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
 
 using namespace plocrl;
 using plocrl::synthetic::Scene;
@@ -106,4 +110,40 @@ TEST_CASE("Normals/SmoothingKeepsPlanesAndReducesNoise") {
   REQUIRE(n > 200000);
   CHECK(smooth_sum < 0.9 * raw_sum);
   CHECK(smooth_sum / double(n) < 3.0);
+}
+
+TEST_CASE("Normals/KernelBuildsAgreeBitForBit") {
+  // The baseline and AVX2 builds of the kernel must give the same floats:
+  // on a real frame, a real crop and a noisy synthetic scene, for the
+  // default radius (unrolled) and others (generic loops), with smoothing.
+  using detail::NormalsKernel;
+  if (!detail::normals_avx2_available()) {
+    MESSAGE("no AVX2 on this CPU: only the baseline kernel runs");
+    OrganizedCloud cloud(3, 3);
+    CHECK_THROWS_AS(detail::estimate_normals_with(cloud, NormalOptions(), NormalsKernel::avx2), std::invalid_argument);
+    return;
+  }
+  const std::string data = PLOCRL_SHARED_DATA;
+  std::vector<OrganizedCloud> clouds = {
+      load_frame(data + "/uw-scenes/table_1/table_1_60_depth.png"),
+      load_frame(data + "/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_193_depthcrop.png")};
+  Scene scene(camera_by_name("kinect"), 1.2, 40.0);
+  scene.add_horizontal(0.0, -5, 5, 0.0, 10.0);
+  clouds.push_back(scene.render(nullptr, 1.0, true));
+  for (int radius : {3, 1, 2, 5}) {
+    for (bool smoothing : {false, true}) {
+      NormalOptions options;
+      options.radius = radius;
+      options.smoothing = smoothing;
+      for (const OrganizedCloud& cloud : clouds) {
+        const std::vector<Point> a = detail::estimate_normals_with(cloud, options, NormalsKernel::baseline);
+        const std::vector<Point> b = detail::estimate_normals_with(cloud, options, NormalsKernel::avx2);
+        REQUIRE(a.size() == b.size());
+        std::size_t valid = 0;
+        for (const Point& n : a) valid += is_valid(n);
+        CHECK(valid > cloud.size() / 4);  // a real comparison, not of NaNs
+        CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(Point)) == 0);
+      }
+    }
+  }
 }
