@@ -9,6 +9,7 @@
             negative_order/2,       % +Ids, -Ordered
             covers/4,               % +Type, +Ids, +Max, -Cover
             covers/5,               % +Type, +Ids, +Max, +Table, -Cover
+            covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
             prefix_table/2,         % +Clause, -Table
             prove_example/2,        % +Type, +Id
             theory_covers/1,        % +Example
@@ -216,6 +217,52 @@ covers(Type, Ids, Max, Table, cover(Cov, Count, Rest)) :-
         count_hits(Cov, Hits)
     ;   covers_(Ids, Prover, Arr, L, Max1, 0, Cov, Count, Rest)
     ).
+
+%!  covers_split(+Type, +Ids, +K, +Max, +Components, -Cover) is det.
+%
+%   As covers/4 for the candidate whose goals are split into
+%   Components = comps(Comps, New) (aleph_refine:sb_components/5): each
+%   group is proved once, on its own. The first K of Ids (K an integer or
+%   all) are known to be covered by the clause without the new literal,
+%   so only its group New is proved on them. Same covers as covers/4,
+%   within the proof bound.
+covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
+    examples_array(Type, Arr),
+    setting(proof_inferences, L),
+    (   Max == inf -> Max1 = 0x7fffffffffff ; Max1 = Max ),
+    (   K == all -> K1 = 0x7fffffffffff ; K1 = K ),
+    b_getval('$aleph_candidate', cand(H, _)),
+    (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
+    ->  split_(Ids, K1, H, Comps, [New], Arr, L, Max1, 0, Cov, Count, Rest),
+        count_hits(Cov, Hits)
+    ;   split_(Ids, K1, H, Comps, [New], Arr, L, Max1, 0, Cov, Count, Rest)
+    ).
+
+split_([], _, _, _, _, _, _, _, N, [], N, []) :- !.
+split_(Ids, _, _, _, _, _, _, Max, N, [], N, Ids) :-
+    N > Max, !.
+split_([I|Is], K, H, Comps, New, Arr, L, Max, N0, Cov, N, Rest) :-
+    arg(I, Arr, E),
+    (   K > 0 -> Cs = New ; Cs = Comps ),
+    (   \+ \+ proves_comps(L, H, Cs, E)
+    ->  Cov = [I|Cov1], N1 is N0 + 1
+    ;   Cov = Cov1, N1 = N0
+    ),
+    K1 is K - 1,
+    split_(Is, K1, H, Comps, New, Arr, L, Max, N1, Cov1, N, Rest).
+
+proves_comps(inf, H, Cs, E) :- !,
+    H = E,
+    catch(prove_each(Cs), _, fail), !.
+proves_comps(L, H, Cs, E) :-
+    H = E,
+    catch(call_with_inference_limit(prove_each(Cs), L, R), _, fail),
+    R \== inference_limit_exceeded, !.
+
+prove_each([]).
+prove_each([Gs|Cs]) :-
+    prove_goals(Gs), !,
+    prove_each(Cs).
 
 count_hits([], _).
 count_hits([I|Is], Hits) :-

@@ -9,7 +9,8 @@
             search_bottom/3,        % +Bottom, +Module, -SB
             sb_refinements/5,       % +SB, +Lits, +Avail, +CL, -Children
             sb_insert_literal/5,    % +SB, +Lits, +Id, +Avail, -Lits1
-            sb_candidate/5          % +SB, +Lits, +LazyConsts, -Head, -Goals
+            sb_candidate/5,         % +SB, +Lits, +LazyConsts, -Head, -Goals
+            sb_components/5         % +SB, +Lits, +Goals, +NewId, -Components
           ]).
 :- use_module(library(lists), [member/2, append/3, reverse/2]).
 :- use_module(library(ordsets)).
@@ -183,6 +184,83 @@ q_goals([Id|Ids], Goals, Arr, LCs, [G|Gs]) :-
     ;   G = G0
     ),
     q_goals(Ids, Goals, Arr, LCs, Gs).
+
+%!  sb_components(+SB, +Lits, +Goals, +NewId, -Components) is det.
+%
+%   Components = comps(Comps, New): Goals (those of the clause Lits, in
+%   order) split into the groups that share no variable but the head's
+%   (connected by the variables the literals share), each group in clause
+%   order, the groups in the order of their first literal; New is the
+%   group of literal NewId ([] when NewId is none). Once the head is
+%   bound to a ground example, the body succeeds exactly when each group
+%   does on its own, so a proof needs one solution of each group and
+%   never backtracks from one into another (the cross product of the
+%   solutions of independent member/2 literals); and a refinement of a
+%   clause that covers an example covers it exactly when its new
+%   literal's group succeeds there (the other groups are the parent's).
+sb_components(sb(_, HeadMask, Masks, _, _), Lits, Gs, NewId, comps(Comps, New)) :-
+    free_masks(Lits, Masks, HeadMask, FMs),
+    merge_masks(FMs, [], CMs),
+    comp_keys(Lits, FMs, CMs, NewId, Keys, NewKey),
+    group_keys(Keys, Gs, Groups),
+    pairs_keys_values_(Groups, GKs, Comps),
+    (   NewKey == none -> New = []
+    ;   key_group(GKs, Comps, NewKey, New)
+    ).
+
+free_masks([], _, _, []).
+free_masks([L|Ls], Masks, HM, [F|Fs]) :-
+    arg(L, Masks, m(_, _, IO)),
+    F is IO /\ \ HM,
+    free_masks(Ls, Masks, HM, Fs).
+
+%   The variable masks of the groups: each literal's free mask merged with
+%   every group mask it meets.
+merge_masks([], CMs, CMs).
+merge_masks([F|Fs], CMs0, CMs) :-
+    (   F =:= 0
+    ->  CMs1 = CMs0
+    ;   merge_one(CMs0, F, M, Rest),
+        CMs1 = [M|Rest]
+    ),
+    merge_masks(Fs, CMs1, CMs).
+
+merge_one([], M, M, []).
+merge_one([C|Cs], M0, M, Rest) :-
+    (   C /\ M0 =\= 0
+    ->  M1 is C \/ M0, merge_one(Cs, M1, M, Rest)
+    ;   Rest = [C|Rest1], merge_one(Cs, M0, M, Rest1)
+    ).
+
+%   A literal's group key: its group's mask, or l(Id) for a literal with
+%   no variable of its own (a group alone).
+comp_keys([], [], _, _, [], none).
+comp_keys([L|Ls], [F|Fs], CMs, NewId, [K|Ks], NewKey) :-
+    (   F =:= 0
+    ->  K = l(L)
+    ;   member(K, CMs), K /\ F =\= 0
+    ->  true
+    ),
+    (   L == NewId -> NewKey = K ; NewKey = NewKey1 ),
+    comp_keys(Ls, Fs, CMs, NewId, Ks, NewKey1).
+
+group_keys([], [], []).
+group_keys([K|Ks], [G|Gs], [K-[G|Gs1]|Groups]) :-
+    take_key(Ks, Gs, K, Gs1, Ks2, Gs2),
+    group_keys(Ks2, Gs2, Groups).
+
+take_key([], [], _, [], [], []).
+take_key([K|Ks], [G|Gs], Key, In, Ks2, Gs2) :-
+    (   K == Key
+    ->  In = [G|In1], take_key(Ks, Gs, Key, In1, Ks2, Gs2)
+    ;   Ks2 = [K|Ks3], Gs2 = [G|Gs3], take_key(Ks, Gs, Key, In, Ks3, Gs3)
+    ).
+
+pairs_keys_values_([], [], []).
+pairs_keys_values_([K-V|Ps], [K|Ks], [V|Vs]) :- pairs_keys_values_(Ps, Ks, Vs).
+
+key_group([K|Ks], [C|Cs], Key, New) :-
+    (   K == Key -> New = C ; key_group(Ks, Cs, Key, New) ).
 
 %!  available_vars(+Bottom, +Lits, -Avail) is det.
 available_vars(bottom(_, _, HeadIn, _, Arr), Lits, Avail) :-

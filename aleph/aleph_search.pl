@@ -21,9 +21,13 @@ scores against (the positives still uncovered, all negatives, the random
 examples of posonly). Each clause is evaluated once, when generated: first
 the negatives its parent covered, stopping as soon as the noise bound is
 passed, then the positives its parent covered. A node is
-node(Lits, LazyConsts, Avail, Label, Score, PosCover, NegBound); NegBound
+node(Lits, LazyConsts, Avail, Label, Score, PosCover, NegBound, Ver); NegBound
 contains the negatives it covers (and, after an early stop, the untested
-ones), a superset of what any refinement can cover.
+ones), a superset of what any refinement can cover. Ver = ver(NK, PV):
+the first NK of NegBound are proved covered, and PosCover is proved
+(PV true) or only a bound (PV false, its positives were not tested), so
+a refinement proves only its new literal's group of goals there
+(covers_split/6).
 
 Strategies (`search` setting): bf (by clause length, best score first
 within a length), df, heuristic (best first), ibs (iterative beam search,
@@ -51,7 +55,12 @@ search(Bottom, Space0, result(Best, Nodes)) :-
     (   nb_current('$aleph_induce_deadline', ID) -> true ; ID = inf ),
     min_limit(Deadline0, ID, Deadline),
     search_bottom(Bottom, M, SB),
-    (   target(Tg), determination_(Tg, Tg) -> Rec = true ; Rec = false ),
+    (   target(Tg), determination_(Tg, Tg) -> Rec = true
+    ;   setting(prefix_reuse, false), setting(split_proofs, true),
+        ground_examples
+    ->  Rec = split
+    ;   Rec = false
+    ),
     setting(noise, Noise), NMax is floor(Noise),
     setting(clauselength, CL),
     setting(nodes, MaxNodes),
@@ -97,7 +106,7 @@ keep_leaves(Strategy, Keep) :-
     ).
 
 best_result(_, none, none) :- !.
-best_result(ctx(B, _, _, _, _, _, _, _), node(Lits, LC, _, Label, Score, PC, _),
+best_result(ctx(B, _, _, _, _, _, _, _), node(Lits, LC, _, Label, Score, PC, _, _),
             best(C, Label, Score, PCBits)) :-
     node_clause(B, Lits, LC, C),
     list_bits(PC, PCBits).
@@ -139,8 +148,13 @@ ibs(Ctx, Space, W, Prev, Stall0, N0, Best, Nodes) :-
     ;   ibs(Ctx, Space, W1, Better, Stall, N2, Best, Nodes)
     ).
 
+%   Split proofs need the head bound to ground terms by every example.
+ground_examples :-
+    forall(member(T, [pos, neg, rand]),
+           ( examples_array(T, A), ground(A) )).
+
 node_score(none, -inf) :- !.
-node_score(node(_, _, _, _, S, _, _), S).
+node_score(node(_, _, _, _, S, _, _, _), S).
 
 %   Breadth first: Level is explored best first; Next collects the
 %   children; Beam truncates each level (inf for bf).
@@ -191,7 +205,7 @@ push_node(Node, H0-S0, H-S) :-
     add_to_heap(H0, Key, Node, H),
     S is S0 + 1.
 
-node_key(node(Lits, _, _, _, Score, _, _), Seq, k(NS, Len, Seq)) :-
+node_key(node(Lits, _, _, _, Score, _, _, _), Seq, k(NS, Len, Seq)) :-
     NS is -Score, length(Lits, Len).
 
 list_loop([], _, _, _, _) :- !.
@@ -234,7 +248,7 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
 %   The evaluated refinements of Node, when refining can improve on the
 %   best clause so far.
 expand(Node, Ctx, State, Seen, Children) :-
-    Node = node(Lits, LC, Avail, Label, Score, PC, NB),
+    Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
     Ctx = ctx(Bottom, Totals, _, _, _, _, fast(SB, _, _, _, CL, _, _), _),
     (   worth_refining(Label, Score, Totals, State)
     ->  sb_refinements(SB, Lits, Avail, CL, Cands),
@@ -245,7 +259,7 @@ expand(Node, Ctx, State, Seen, Children) :-
                 prefix_table(Parent, Table)
             ;   Table = none
             ),
-            children(Cands, Lits, LC, Avail, PC, NB, Table, Ctx, State, Seen, Children)
+            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Children)
         )
     ;   Children = []
     ).
@@ -263,7 +277,7 @@ worth_refining(Label, Score, Totals, State) :-
     ).
 
 children([], _, _, _, _, _, _, _, _, _, []).
-children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB, Table, Ctx, State, Seen, Children) :-
+children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Children) :-
     Ctx = ctx(Bottom, _, _, M, _, _, fast(SB, _, _, Keep, _, _, _), _),
     msort([Id|Lits], Key),
     (   trie_insert(Seen, Key)
@@ -275,21 +289,21 @@ children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB, Table, Ctx, State, Seen, Ch
                 ;   child_extension(Bottom, Lits, Id, LC1, Vars, Last),
                     Tab = tab(Table, Vars, Last)
                 ),
-                evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, Child0),
+                evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver), Child0),
                 keep_child(Keep, Child0, Ctx, State)
             ->  Children = [Child0|Rest]
             ;   Children = Rest
             ),
-            children(Cands, Lits, LC, Avail, PC, NB, Table, Ctx, State, Seen, Rest)
+            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Rest)
         ;   Children = []
         )
-    ;   children(Cands, Lits, LC, Avail, PC, NB, Table, Ctx, State, Seen, Children)
+    ;   children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Children)
     ).
 
 %   A child refinement cannot expand (too long, or not worth refining now,
 %   hence never: the best score only grows) is dropped when Keep allows.
 keep_child(all, _, _, _) :- !.
-keep_child(expandable, node(Lits, _, _, Label, Score, _, _),
+keep_child(expandable, node(Lits, _, _, Label, Score, _, _, _),
            ctx(_, Totals, _, _, _, _, fast(_, _, _, _, CL, _, _), _), State) :-
     length(Lits, N),
     N + 2 =< CL,
@@ -297,15 +311,15 @@ keep_child(expandable, node(Lits, _, _, Label, Score, _, _),
 
 root_node(Ctx, State, P, N, R, Root) :-
     Ctx = ctx(_, _, _, _, _, _, fast(sb(_, HeadMask, _, _, _), _, _, _, _, _, _), _),
-    evaluate_node(Ctx, State, [], [], HeadMask, P, N, R, none, Root).
+    evaluate_node(Ctx, State, [], [], HeadMask, P, N, R, none, none, Root).
 
-%!  evaluate_node(+Ctx, +State, +Lits, +LC, +Avail, +PosSet, +NegSet, +RandSet, +Tab, -Node) is semidet.
+%!  evaluate_node(+Ctx, +State, +Lits, +LC, +Avail, +PosSet, +NegSet, +RandSet, +Tab, +Parent, -Node) is semidet.
 %
 %   Scores one clause on the examples its parent covered; fails when the
 %   clause is pruned by a prune/1 declaration. The clause itself is built
 %   only when needed (prune/1, tracing, an acceptable clause, recursion):
 %   covers/5 proves its goals list.
-evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Node) :-
+evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node) :-
     Ctx = ctx(Bottom, Totals, Prune, M, _, Exact, fast(SB, Rec, NMax, _, _, _, Trace), _),
     \+ ( Prune == true,
           node_clause(Bottom, Lits, LC, C0),
@@ -315,7 +329,8 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Node) :-
     Eval = eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN),
     (   Rec == true
     ->  node_clause(Bottom, Lits, LC, C1),
-        with_candidate(C1, Eval)
+        with_candidate(C1, Eval),
+        Ver = ver(0, false)
     ;   sb_candidate(SB, Lits, LC, H, Gs),
         arg(8, Ctx, Cache),
         (   trie_lookup(Cache, H-Gs, Entry)
@@ -324,22 +339,47 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Node) :-
             nb_setval('$aleph_cache_hits', Hits),
             cached_cover(Entry, NSet, NMax, Exact, PSet, NC, NN, NRest, PC, PN, RN)
         ;   set_candidate(H, Gs),
-            call(Eval),
+            (   Rec == split
+            ->  (   Parent = par(NewId, ver(NK, PV)) -> true
+                ;   NewId = none, NK = 0, PV = false
+                ),
+                sb_components(SB, Lits, Gs, NewId, Comps),
+                split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet, RSet, NC, NN, NRest, PC, PN, RN)
+            ;   call(Eval)
+            ),
             cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, Entry),
             trie_insert(Cache, H-Gs, Entry)
+        ),
+        (   Rec == split, ( NN =< NMax ; Exact == true )
+        ->  Ver = ver(NN, true)
+        ;   Rec == split
+        ->  Ver = ver(NN, false)
+        ;   Ver = ver(0, false)
         )
     ),
     length(Lits, L0), L is L0 + 1,
     Label = l(PN, NN, L, RN),
     score(Label, Totals, Score),
     append(NC, NRest, NB),
-    Node = node(Lits, LC, Avail, Label, Score, PC, NB),
+    Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
     (   Trace == true
     ->  node_clause(Bottom, Lits, LC, C2),
         report_node(C2, Label)
     ;   true
     ),
     consider_best(Ctx, State, Node).
+
+%   As eval_cover/12 with the clause's goals split into independent
+%   groups; NK and PV say which of the parent's examples are proved
+%   covered by the parent (node/8's Ver).
+split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet, RSet, NC, NN, NRest, PC, PN, RN) :-
+    covers_split(neg, NSet, NK, NMax, Comps, cover(NC, NN, NRest)),
+    (   ( NN =< NMax ; Exact == true )
+    ->  ( PV == true -> K = all ; K = 0 ),
+        covers_split(pos, PSet, K, inf, Comps, cover(PC, PN, _))
+    ;   PC = PSet, length(PSet, PN)
+    ),
+    (   RSet == [] -> RN = 0 ; covers_split(rand, RSet, 0, inf, Comps, cover(_, RN, _)) ).
 
 eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN) :-
     covers(neg, NSet, NMax, Tab, cover(NC, NN, NRest)),
@@ -406,7 +446,7 @@ rand_set(0, R) :- !,
 rand_set(R, R).
 
 consider_best(Ctx, State, Node) :-
-    Node = node(Lits, LC, _, Label, Score, _, _),
+    Node = node(Lits, LC, _, Label, Score, _, _, _),
     (   acceptable(Label, Score),
         Ctx = ctx(Bottom, _, _, _, _, _, _, _),
         node_clause(Bottom, Lits, LC, C),

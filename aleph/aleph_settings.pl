@@ -50,6 +50,7 @@ default_setting(threads, 1).                 % ours: coverage threads
 default_setting(maxbottom, 10000).           % ours: literal bound of a bottom clause
 default_setting(inducetime, inf).            % ours: wall seconds of one induce
 default_setting(prefix_reuse, false).        % ours: memo of prefix solutions (slower on our problems)
+default_setting(split_proofs, true).         % ours: prove independent goal groups apart
 
 known_values(evalfn, [coverage, compression, accuracy, laplace, mestimate,
                       auto_m, wracc, entropy, gini, pbayes, posonly]).
@@ -58,6 +59,7 @@ known_values(caching, [true, false]).
 known_values(record, [true, false]).
 known_values(explore, [true, false]).
 known_values(prefix_reuse, [true, false]).
+known_values(split_proofs, [true, false]).
 
 %!  reset_settings is det.
 %
