@@ -5,6 +5,7 @@
           ]).
 :- use_module(library(lists), [member/2, max_list/2, append/3, reverse/2]).
 :- use_module(library(assoc)).
+:- use_module(library(ordsets), [ord_memberchk/2]).
 :- use_module(library(apply), [maplist/3, maplist/4, exclude/3, foldl/4, foldl/6]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
@@ -47,7 +48,7 @@ saturate(E, Bottom) :-
     setting(i, I),
     setting(maxbottom, MaxB),
     empty_assoc(Seen0),
-    layers(1, I, M, E, N/A, Modes, MaxB, T1, T, Seen0, [], RawRev),
+    layers(1, I, M, E, N/A, Modes, MaxB, T1, T, Seen0, []-0, RawRev-_),
     reverse(RawRev, Raw),
     variabilise(HT, HPlaces, Raw, T, E, Bottom).
 
@@ -72,12 +73,12 @@ add_term(M, V, Type, Layer, T0, T) :-
     ).
 
 layers(L, I, _, _, _, _, _, T, T, _, R, R) :- L > I, !.
-layers(L, I, M, E, Tg, Modes, MaxB, T0, T, Seen0, R0, R) :-
+layers(L, I, M, E, Tg, Modes, MaxB, T0, T, Seen0, R0-N0, R) :-
     assoc_to_list(T0, Terms),
     foldl(mode_layer(L, M, E, Tg, Terms, MaxB), Modes,
-          s(T0, Seen0, R0), s(T1, Seen1, R1)),
+          s(T0, Seen0, R0, N0), s(T1, Seen1, R1, N1)),
     L1 is L + 1,
-    layers(L1, I, M, E, Tg, Modes, MaxB, T1, T, Seen1, R1, R).
+    layers(L1, I, M, E, Tg, Modes, MaxB, T1, T, Seen1, R1-N1, R).
 
 mode_layer(L, M, E, Tg, Terms, MaxB, mode(Recall, Tmpl, NA), S0, S) :-
     mode_instance(Tmpl, _, Places0),
@@ -90,13 +91,22 @@ mode_layer(L, M, E, Tg, Terms, MaxB, mode(Recall, Tmpl, NA), S0, S) :-
 
 %   A commutative predicate is called once per unordered pair of inputs:
 %   the features it stands for (angle/3) may be expensive to compute.
+%   (The combinations are ground: a sorted copy finds a mirror in log time.)
 commutative_combos(NA, Combos0, Combos) :-
     (   commutative_(NA)
-    ->  exclude(mirrored_combo(Combos0), Combos0, Combos)
+    ->  (   ground(Combos0)
+        ->  sort(Combos0, Set),
+            exclude(mirrored_combo(Set), Combos0, Combos)
+        ;   exclude(mirrored_combo_(Combos0), Combos0, Combos)
+        )
     ;   Combos = Combos0
     ).
 
-mirrored_combo(Combos, [X, Y|R]) :-
+mirrored_combo(Set, [X, Y|R]) :-
+    X @> Y,
+    ord_memberchk([Y, X|R], Set).
+
+mirrored_combo_(Combos, [X, Y|R]) :-
     X @> Y,
     memberchk([Y, X|R], Combos).
 
@@ -115,7 +125,7 @@ combo([Ty|Tys], Terms, Prev, [V|Vs], [L|Ls]) :-
     combo(Tys, Terms, Prev, Vs, Ls).
 
 call_mode(_, _, _, _, _, _, _, _, MaxB, _, S, S) :-
-    S = s(_, _, R), length(R, N), N >= MaxB, !.
+    arg(4, S, N), N >= MaxB, !.     % the literals so far, counted as added
 call_mode(M, E, Tg, Tmpl, NA, Recall, Lazy, L, _, InVals, S0, S) :-
     mode_instance(Tmpl, G, Places),
     bind_inputs(Places, InVals),
@@ -142,19 +152,20 @@ exclude_head(Tg, Tg, E, As0, As) :- !,
     exclude(==(E), As0, As).
 exclude_head(_, _, _, As, As).
 
-add_literal(M, Tmpl, Places, G, NA, Lazy, L, Answer, s(T0, Seen0, R0), S) :-
+add_literal(M, Tmpl, Places, G, NA, Lazy, L, Answer, s(T0, Seen0, R0, N0), S) :-
     copy_term(G-Places, Answer-Ps),
     (   literal_values(Ps, Lazy, M, Values),
         \+ get_assoc(Answer, Seen0, _),
         \+ mirrored_seen(NA, Ps, Answer, Seen0)
     ->  foldl(output_term(M, L), Ps, T0, T1),
         put_assoc(Answer, Seen0, true, Seen1),
-        S = s(T1, Seen1, [raw(Tmpl, Values, NA, Lazy)|R0])
+        N1 is N0 + 1,
+        S = s(T1, Seen1, [raw(Tmpl, Values, NA, Lazy)|R0], N1)
     ;   Lazy == false, literal_values(Ps, Lazy, M, _)
     ->  % a duplicate still gives its output terms their types
         foldl(output_term(M, L), Ps, T0, T1),
-        S = s(T1, Seen0, R0)
-    ;   S = s(T0, Seen0, R0)
+        S = s(T1, Seen0, R0, N0)
+    ;   S = s(T0, Seen0, R0, N0)
     ).
 
 literal_values([], _, _, []).
