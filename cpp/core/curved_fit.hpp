@@ -1,0 +1,129 @@
+#pragma once
+// Curved primitives (issue 7, lever 3; the report's own future work): a
+// sphere and a cylinder fitted by least squares to a set of points with
+// normals, and the rule that says whether the set is better described as a
+// plane, a cylinder, a sphere, or none of them.
+//
+// Our own fits (Eigen), not PCL's SACMODEL_SPHERE / SACMODEL_CYLINDER: the
+// point sets given here are one surface already (a segmented region, or the
+// object's points of a crop), so there are few outliers for a consensus step
+// to reject, and a deterministic least-squares fit uses every point, needs
+// no random seed (same answer in every run, as segmentation), and gives the
+// RMS residual the decision rule compares. (Chosen on these grounds, not by
+// an A/B measurement against PCL.)
+//
+// Frame and units: the points' (camera optical frame, metres); angles in
+// degrees.
+
+#include "cloud.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace plocrl {
+
+// Total least-squares plane: through the centroid, normal = the smallest
+// eigenvector of the points' covariance.
+struct PlaneFit {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, sign as the eigen solver gives it
+  double rms = 0;                                     // RMS point-to-plane distance, metres
+};
+
+struct SphereFit {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0;  // metres
+  double rms = 0;     // RMS of |p - centre| - radius, metres
+  // Apex angle of the cap the points cover, seen from the centre: twice the
+  // largest angle between a point's direction from the centre and their mean
+  // direction (180 = a hemisphere).
+  double coverage_deg = 0;
+};
+
+struct CylinderFit {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitY();   // unit; sign: y component <= 0 (up in the camera frame) when not 0
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // on the axis, level with the points' centroid
+  double radius = 0;  // metres
+  double rms = 0;     // RMS of the distance to the axis minus radius, metres
+  // Arc the points cover around the axis: 360 minus the largest angular gap
+  // between them (a cylinder seen from one side covers up to about 180).
+  double coverage_deg = 0;
+  double length = 0;  // extent of the points along the axis, metres
+  // Smallest over middle eigenvalue of the normals' scatter: near 0 when the
+  // normals lie in one plane (a cylinder: all perpendicular to the axis),
+  // near 1 for a sphere's cap, whose normals spread both ways.
+  double normal_flatness = 0;
+};
+
+// Throws std::invalid_argument for fewer than 3 points.
+PlaneFit fit_plane(const std::vector<Point>& points);
+
+// Algebraic fit (|p|^2 = 2 c.p + k, linear least squares on centred points),
+// then Gauss-Newton on the geometric residual |p - c| - r. nullopt when the
+// algebraic system is singular (coplanar or collinear points) or the
+// refinement diverges. Throws std::invalid_argument for fewer than 4 points.
+std::optional<SphereFit> fit_sphere(const std::vector<Point>& points);
+
+// Axis = the smallest eigenvector of the normals' scatter (the normals of a
+// cylinder are perpendicular to its axis); a circle fitted (Kasa, algebraic)
+// to the points projected on the plane perpendicular to it; then
+// Levenberg-Marquardt on all five parameters (axis direction, axis position,
+// radius) with the geometric residual. normals[i] belongs to points[i]; NaN
+// normals are skipped for the axis. nullopt when the fit is degenerate.
+// Throws std::invalid_argument for fewer than 5 points or sizes that differ.
+std::optional<CylinderFit> fit_cylinder(const std::vector<Point>& points, const std::vector<Point>& normals);
+
+enum class SurfaceKind { none, plane, cylinder, sphere };
+const char* surface_kind_name(SurfaceKind kind);
+
+// The decision rule's thresholds (ours, measured on uw-objects crops and
+// ray-cast shapes; see curved_fit.cpp for the figures).
+struct CurvedParams {
+  std::size_t min_points = 40;   // fewer: kind none, no fits
+  // The sensor's axial noise at depth z (Nguyen, Izadi & Lovell 2012, Kinect:
+  // sigma(z) = 1.2 mm + 1.9 mm * (z - 0.4 m)^2), times noise_factor: a fit
+  // whose RMS is under this explains the points down to the noise.
+  double noise_factor = 1.5;
+  // Plane: its RMS is under the noise bound, or not curved_gain times the
+  // best curved fit's.
+  double curved_gain = 1.5;
+  // A curved fit counts only within these radii and coverages.
+  double min_radius = 0.01, max_radius = 0.25;  // metres
+  double min_cylinder_coverage_deg = 60;
+  double min_sphere_coverage_deg = 50;
+  double max_curved_rms_factor = 2.5;  // curved RMS <= this times the noise bound
+  // Cylinder rather than sphere when the normals lie in one plane
+  // (normal_flatness under this) and the cylinder's RMS is not worse.
+  double max_cylinder_flatness = 0.15;
+};
+
+// sigma(z) of CurvedParams, metres.
+double kinect_axial_noise(double z);
+
+struct SurfaceFit {
+  SurfaceKind kind = SurfaceKind::none;
+  PlaneFit plane;
+  std::optional<SphereFit> sphere;
+  std::optional<CylinderFit> cylinder;
+  double noise = 0;  // the noise bound used: noise_factor * sigma(centroid z)
+};
+
+// Fits the plane, sphere and cylinder and applies the rule:
+//   none      fewer than min_points points (no fits);
+//   plane     plane RMS <= noise (the sensor noise bound above);
+//   a curved fit is valid when its radius is in [min_radius, max_radius],
+//             its coverage at least the minimum, its RMS <=
+//             max_curved_rms_factor * noise, and plane RMS >= curved_gain
+//             times its RMS;
+//   cylinder  the valid cylinder when its normals are flat (normal_flatness
+//             <= max_cylinder_flatness) and its RMS <= the valid sphere's;
+//   sphere    otherwise the valid sphere;
+//   plane     no valid curved fit and plane RMS <= max_curved_rms_factor *
+//             noise (a noisy plane);
+//   none      otherwise (curved, or several surfaces, but nothing we name).
+SurfaceFit fit_surface(const std::vector<Point>& points, const std::vector<Point>& normals,
+                       const CurvedParams& params = CurvedParams());
+
+}  // namespace plocrl

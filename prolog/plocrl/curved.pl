@@ -1,0 +1,137 @@
+:- module(plocrl_curved,
+          [ cylinder/1,                 % +Region
+            sphere/1,                   % +Region
+            radius/2,                   % +Region, ?RadiusBin
+            axis_angle/3,               % +Cylinder, +Plane, ?AngleBin
+            rs_has_cylinder/1,          % +RegionSet
+            rs_has_sphere/1,            % +RegionSet
+            curved_kind/2,              % +Region, -Kind
+            curved_value/3,             % +Region, +Name, -Value
+            axis_angle_value/3,         % +Cylinder, +Plane, -Degrees
+            radius_bin/1,               % ?RadiusBin
+            curved_flush/0,
+            curved_statistics/2         % -Computed, -Cached
+          ]).
+:- autoload(library(error), [domain_error/2, must_be/2]).
+:- autoload(library(lists), [member/2]).
+:- use_module(features, [angle_bin/1]).
+:- use_module(native, []).   % loads plocrl4pl, whose curved_*_native/N live in plocrl_native
+
+/** <module> Curved primitives: cylinders and spheres under the planar regions
+
+Issue 7, lever 3 (the report's own future work). The planar segmentation
+cuts a ball, a mug or a bottle into narrow strips, each planar within the
+sensor noise; so the fits are made on the frame's smooth components (points
+joined through grid neighbours whose normals turn by at most 8 degrees a
+step), and a region lies on the component holding most of its points
+(cpp/core/curved_surfaces.hpp). Each component of at least 200 points is
+fitted with a plane, a sphere and a cylinder by least squares and named by
+the rule of cpp/core/curved_fit.hpp.
+
+Computed on the first query about a scene (its file is segmented once more
+with the same options, for the normals and the points no region took) and
+cached per scene with its segmentation; curved_flush/0 drops the cache.
+
+Radius bins (centimetres, fixed): `'1-2 cm'`, `'2-3 cm'`, `'3-4 cm'`,
+`'4-5 cm'`, `'5-7 cm'`, `'7-10 cm'`, `'10-25 cm'`. Angle bins are the
+paper's (`'0 ± 15'` ...).
+
+Errors: as library(plocrl/features): instantiation_error for an unbound
+region, type_error(region, X), existence_error(scene, Id),
+existence_error(region, r(Id, N)); domain_error(radius_bin, B) /
+domain_error(anglebin, B) for a bound last argument that is no bin.
+*/
+
+%!  cylinder(+Region) is semidet.
+%!  sphere(+Region) is semidet.
+%
+%   Region lies on a surface fitted and named a cylinder, resp. a sphere.
+
+cylinder(R) :- plocrl_native:curved_kind_native(R, cylinder).
+sphere(R)   :- plocrl_native:curved_kind_native(R, sphere).
+
+%!  radius(+Region, ?Bin) is semidet.
+%
+%   Bin is the radius bin of the cylinder or sphere Region lies on;
+%   fails for a region on neither.
+
+radius(R, Bin) :-
+    (   plocrl_native:curved_radius_bin_native(R, Bin)
+    ->  true
+    ;   check_bin_(radius_bin, Bin)
+    ).
+
+%!  axis_angle(+Cylinder, +Plane, ?Bin) is semidet.
+%
+%   Bin is the angle bin of the angle (0..90 degrees, an axis has no
+%   sign) between the axis of the cylinder that region Cylinder lies on
+%   and the normal of region Plane, another region of the same scene that
+%   is not on that cylinder. A bottle standing on a table: '0 ± 15' with
+%   the table.
+
+axis_angle(C, P, Bin) :-
+    (   plocrl_native:curved_axis_angle_bin_native(C, P, Bin)
+    ->  true
+    ;   check_bin_(anglebin, Bin)
+    ).
+
+%!  rs_has_cylinder(+RegionSet) is semidet.
+%!  rs_has_sphere(+RegionSet) is semidet.
+%
+%   Some region of RegionSet lies on a cylinder, resp. a sphere (one
+%   literal where `member(A, S), cylinder(A)` takes two).
+
+rs_has_cylinder(S) :- plocrl_native:curved_set_has_native(S, cylinder).
+rs_has_sphere(S)   :- plocrl_native:curved_set_has_native(S, sphere).
+
+%!  curved_kind(+Region, -Kind) is det.
+%
+%   Kind is `cylinder`, `sphere`, `plane` or `none` (no fitted surface,
+%   or one the rule does not name).
+
+curved_kind(R, Kind) :- plocrl_native:curved_kind_native(R, Kind).
+
+%!  curved_value(+Region, +Name, -Value) is semidet.
+%
+%   Raw values of the surface Region lies on: `radius`, `rms` (metres),
+%   `coverage` (degrees), and for a cylinder `length` (metres), `axis_x`,
+%   `axis_y`, `axis_z` (unit axis, camera frame, y <= 0); `plane_rms` of
+%   any fitted surface. Fails when the surface has no such value.
+
+curved_value(R, Name, Value) :-
+    must_be(atom, Name),
+    plocrl_native:curved_value_native(R, Name, Value).
+
+%!  axis_angle_value(+Cylinder, +Plane, -Degrees) is semidet.
+%
+%   The angle of axis_angle/3 in degrees.
+
+axis_angle_value(C, P, Degrees) :- plocrl_native:curved_axis_angle_native(C, P, Degrees).
+
+%!  radius_bin(?Bin) is nondet.
+%
+%   Bin is a radius bin, smallest first.
+
+radius_bin(Bin) :-
+    plocrl_native:curved_radius_bins_native(Bins),
+    member(Bin, Bins).
+
+%!  curved_flush is det.
+%!  curved_statistics(-Computed, -Cached) is det.
+%
+%   Drop every scene's curved summary; Computed scenes were fitted since
+%   the library was loaded, Cached summaries are held now.
+
+curved_flush :- plocrl_native:curved_flush_native.
+curved_statistics(Computed, Cached) :- plocrl_native:curved_statistics_native(Computed, Cached).
+
+check_bin_(_, Bin) :- var(Bin), !, fail.
+check_bin_(radius_bin, Bin) :- !,
+    (   radius_bin(Bin) -> fail ; domain_error(radius_bin, Bin) ).
+check_bin_(anglebin, Bin) :-
+    (   angle_bin(Bin) -> fail ; domain_error(anglebin, Bin) ).
+
+% ?- use_module(library(plocrl)), use_module(library(plocrl/curved)),
+%    scene_register(ball_1_1_15, 'data/uw-objects/ball/ball_1/ball_1_1_15_depthcrop.png',
+%                   [min_region_base(10)]),
+%    forall(between(1, 18, N), (sphere(r(ball_1_1_15, N)) -> write(N), nl ; true)).

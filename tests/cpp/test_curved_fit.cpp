@@ -1,0 +1,314 @@
+// Curved primitives (curved_fit.hpp, curved_surfaces.hpp): exact fits on
+// analytic point sets, ray-cast cylinders and spheres with Kinect-like
+// noise, and the rates on real uw-objects crops.
+
+#include "camera.hpp"
+#include "curved_fit.hpp"
+#include "curved_surfaces.hpp"
+#include "pipeline.hpp"
+#include "segment.hpp"
+
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace plocrl;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// Analytic shapes in the camera frame (x right, y down, z forward).
+struct Shapes {
+  // A solid cylinder: axis through base, direction axis (unit), height along it, closed by a top cap.
+  std::optional<Eigen::Vector3d> cylinder_base, cylinder_axis;
+  double cylinder_radius = 0, cylinder_height = 0;
+  std::optional<Eigen::Vector3d> sphere_centre;
+  double sphere_radius = 0;
+  // A plane patch: point, unit normal, half size (square, around the point).
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> planes;
+  double plane_half = 0.3;
+};
+
+// Nearest positive ray parameter of each shape along d (from the origin).
+double hit(const Shapes& s, const Eigen::Vector3d& d) {
+  double best = std::numeric_limits<double>::infinity();
+  if (s.cylinder_base) {
+    const Eigen::Vector3d a = *s.cylinder_axis, b = *s.cylinder_base;
+    // |(t d - b) x a| = r: quadratic in t on the components perpendicular to a.
+    const Eigen::Vector3d dp = d - d.dot(a) * a, bp = -b + b.dot(a) * a;
+    const double qa = dp.squaredNorm(), qb = 2 * dp.dot(bp), qc = bp.squaredNorm() - s.cylinder_radius * s.cylinder_radius;
+    const double disc = qb * qb - 4 * qa * qc;
+    if (disc >= 0) {
+      // A solid cylinder: the near root is its outside wall, the top cap closes it.
+      const double t = (-qb - std::sqrt(disc)) / (2 * qa);
+      const double along = (t * d - b).dot(a);
+      if (t > 0 && along >= 0 && along <= s.cylinder_height) best = std::min(best, t);
+    }
+    const Eigen::Vector3d top = b + s.cylinder_height * a;
+    const double den = d.dot(a);
+    if (std::abs(den) > 1e-9) {
+      const double t = top.dot(a) / den;
+      const Eigen::Vector3d q = t * d - top;
+      if (t > 0 && q.norm() <= s.cylinder_radius) best = std::min(best, t);
+    }
+  }
+  if (s.sphere_centre) {
+    const Eigen::Vector3d c = *s.sphere_centre;
+    const double qb = -2 * d.dot(c), qc = c.squaredNorm() - s.sphere_radius * s.sphere_radius, qa = d.squaredNorm();
+    const double disc = qb * qb - 4 * qa * qc;
+    if (disc >= 0) {
+      const double t = (-qb - std::sqrt(disc)) / (2 * qa);
+      if (t > 0) best = std::min(best, t);
+    }
+  }
+  for (const auto& [p, n] : s.planes) {
+    const double den = d.dot(n);
+    if (std::abs(den) < 1e-9) continue;
+    const double t = p.dot(n) / den;
+    const Eigen::Vector3d q = t * d - p;
+    if (t > 0 && q.cwiseAbs().maxCoeff() <= s.plane_half) best = std::min(best, t);
+  }
+  return best;
+}
+
+// A 200 x 200 crop of the Kinect frame around its centre, ray-cast, with
+// Gaussian depth noise of Kinect's axial sigma(z) (curved_fit.hpp).
+OrganizedCloud render(const Shapes& s, unsigned seed) {
+  const CameraModel camera = camera_by_name("kinect");
+  const int w = 200, h = 200, col0 = 220, row0 = 140;
+  OrganizedCloud cloud(w, h);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> unit(0, 1);
+  for (int row = 0; row < h; ++row)
+    for (int col = 0; col < w; ++col) {
+      const Eigen::Vector3d d = camera.back_project(col0 + col, row0 + row, 1).cast<double>();
+      const double t = hit(s, d);
+      if (!std::isfinite(t)) continue;
+      const double z = t * d.z();
+      const double noisy = z + kinect_axial_noise(z) * unit(rng);
+      cloud.at(col, row) = (d * (noisy / d.z())).cast<float>();
+    }
+  return cloud;
+}
+
+// World up in the camera frame of a camera pitched down by 30 degrees.
+Eigen::Vector3d up() { return Eigen::Vector3d(0, -std::cos(pi / 6), -std::sin(pi / 6)); }
+
+SegmentParams object_params() {
+  SegmentParams p;
+  p.min_region_size_base = 10;  // report 7.1, household objects
+  p.camera_density = camera_by_name("kinect").density;
+  return p;
+}
+
+struct Scene {
+  Segmentation seg;
+  CurvedScene curved;
+};
+
+Scene fit_scene(OrganizedCloud cloud) {
+  Scene s;
+  const SegmentParams params = object_params();
+  s.seg = segment_cloud(std::move(cloud), NormalOptions(), params);
+  s.curved = curved_scene(s.seg.cloud, s.seg.normals, s.seg.regions, effective_distance_threshold(s.seg.cloud, params));
+  return s;
+}
+
+std::vector<const CurvedSurface*> of_kind(const CurvedScene& c, SurfaceKind kind) {
+  std::vector<const CurvedSurface*> out;
+  for (const CurvedSurface& s : c.surfaces)
+    if (s.fit.kind == kind) out.push_back(&s);
+  return out;
+}
+
+std::size_t regions_of_kind(const Scene& s, SurfaceKind kind) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.seg.regions.size(); ++i)
+    n += s.curved.of_region(i) && s.curved.of_region(i)->fit.kind == kind;
+  return n;
+}
+
+// A bottle-like cylinder standing on a table, seen from 0.9 m.
+Shapes standing_cylinder(double radius) {
+  Shapes s;
+  const Eigen::Vector3d table_point(0, 0.12, 0.95);
+  s.planes.push_back({table_point, up()});
+  s.cylinder_base = table_point;
+  s.cylinder_axis = up();
+  s.cylinder_radius = radius;
+  s.cylinder_height = 0.2;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("CurvedFit/ExactSphereAndCylinder") {
+  // A cap of 120 degrees of a sphere, and a 150 degree arc of a cylinder, no noise.
+  std::vector<Point> sphere_points, cylinder_points, cylinder_normals;
+  const Eigen::Vector3d centre(0.1, -0.05, 1.0);
+  for (double a = 0; a < 2 * pi; a += 0.2)
+    for (double b = 0.05; b < pi / 3; b += 0.05)
+      sphere_points.push_back((centre + 0.07 * Eigen::Vector3d(std::sin(b) * std::cos(a), std::sin(b) * std::sin(a),
+                                                                -std::cos(b)))
+                                  .cast<float>());
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.2, -1, 0.1).normalized();
+  Eigen::Vector3d e1 = axis.cross(Eigen::Vector3d::UnitZ()).normalized(), e2 = axis.cross(e1);
+  for (double a = 0; a <= 150 * pi / 180; a += 0.05)
+    for (double t = -0.1; t <= 0.1; t += 0.01) {
+      const Eigen::Vector3d n = std::cos(a) * e1 + std::sin(a) * e2;
+      cylinder_points.push_back((centre + t * axis + 0.035 * n).cast<float>());
+      cylinder_normals.push_back(n.cast<float>());
+    }
+  const std::optional<SphereFit> sphere = fit_sphere(sphere_points);
+  REQUIRE(sphere);
+  CHECK(sphere->radius == doctest::Approx(0.07).epsilon(1e-6));
+  CHECK((sphere->centre - centre).norm() < 1e-6);
+  CHECK(sphere->rms < 1e-7);
+  CHECK(sphere->coverage_deg == doctest::Approx(2 * 1.0 * 180 / pi).epsilon(0.02));  // widest ring at b = 1.0 rad (the ring of a is not quite symmetric)
+
+  const std::optional<CylinderFit> cylinder = fit_cylinder(cylinder_points, cylinder_normals);
+  REQUIRE(cylinder);
+  CHECK(cylinder->radius == doctest::Approx(0.035).epsilon(1e-5));
+  CHECK(std::abs(cylinder->axis.dot(axis)) == doctest::Approx(1).epsilon(1e-7));
+  CHECK(cylinder->axis.y() <= 0);
+  CHECK(cylinder->coverage_deg == doctest::Approx(150).epsilon(0.02));
+  CHECK(cylinder->length == doctest::Approx(0.2).epsilon(0.02));
+  CHECK(cylinder->normal_flatness < 1e-6);
+
+  const SurfaceFit s = fit_surface(cylinder_points, cylinder_normals);
+  CHECK(s.kind == SurfaceKind::cylinder);
+}
+
+TEST_CASE("CurvedFit/DegenerateInput") {
+  const std::vector<Point> three = {Point(0, 0, 1), Point(1, 0, 1), Point(0, 1, 1)};
+  CHECK_THROWS_AS(fit_sphere(three), std::invalid_argument);
+  CHECK_THROWS_AS(fit_plane({Point(0, 0, 1)}), std::invalid_argument);
+  CHECK_THROWS_AS(fit_cylinder(three, {Point(0, 0, 1)}), std::invalid_argument);
+  // Coplanar points: no sphere (the algebraic system is singular), a plane
+  // with zero RMS, and fit_surface says plane.
+  std::vector<Point> flat, normals;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      flat.push_back(Point(0.01f * i, 0.01f * j, 1.0f));
+      normals.push_back(Point(0, 0, -1));
+    }
+  CHECK_FALSE(fit_sphere(flat).has_value());
+  CHECK(fit_plane(flat).rms < 1e-7);
+  CHECK(fit_surface(flat, normals).kind == SurfaceKind::plane);
+  // Too few points for the rule: none, no fits.
+  const std::vector<Point> few(flat.begin(), flat.begin() + 10), few_normals(normals.begin(), normals.begin() + 10);
+  const SurfaceFit f = fit_surface(few, few_normals);
+  CHECK(f.kind == SurfaceKind::none);
+  CHECK_FALSE(f.sphere.has_value());
+  CHECK_THROWS_AS(smooth_components(OrganizedCloud(2, 2), {}, 1, 8), std::invalid_argument);
+  CHECK_THROWS_AS(smooth_components(OrganizedCloud(1, 1), {Point(0, 0, -1)}, 1, 0), std::invalid_argument);
+}
+
+TEST_CASE("CurvedScene/RenderedCylinderGivesItsRadius") {
+  for (const double radius : {0.03, 0.04, 0.06}) {
+    CAPTURE(radius);
+    const Scene s = fit_scene(render(standing_cylinder(radius), 7));
+    const auto cylinders = of_kind(s.curved, SurfaceKind::cylinder);
+    REQUIRE(cylinders.size() == 1);
+    const CylinderFit& c = *cylinders[0]->fit.cylinder;
+    CHECK(c.radius == doctest::Approx(radius).epsilon(0.05));
+    // The axis is the table's normal within a few degrees.
+    CHECK(std::acos(std::min(1.0, std::abs(c.axis.dot(up())))) * 180 / pi < 5);
+    CHECK(of_kind(s.curved, SurfaceKind::sphere).empty());
+    // The planar strips the segmentation cut the cylinder into lie on it.
+    CHECK(regions_of_kind(s, SurfaceKind::cylinder) >= 2);
+  }
+}
+
+TEST_CASE("CurvedScene/RenderedSphereIsASphere") {
+  for (const double radius : {0.035, 0.06}) {
+    CAPTURE(radius);
+    Shapes shapes;
+    const Eigen::Vector3d table_point(0, 0.12, 0.95);
+    shapes.planes.push_back({table_point, up()});
+    shapes.sphere_centre = table_point + radius * up();
+    shapes.sphere_radius = radius;
+    const Scene s = fit_scene(render(shapes, 11));
+    const auto spheres = of_kind(s.curved, SurfaceKind::sphere);
+    REQUIRE(spheres.size() == 1);
+    CHECK(spheres[0]->fit.sphere->radius == doctest::Approx(radius).epsilon(0.05));
+    CHECK(of_kind(s.curved, SurfaceKind::cylinder).empty());
+    CHECK(regions_of_kind(s, SurfaceKind::sphere) >= 2);
+  }
+}
+
+TEST_CASE("CurvedScene/RenderedPlanesAreNeither") {
+  // A box corner on a table: three planes.
+  Shapes shapes;
+  const Eigen::Vector3d table_point(0, 0.12, 0.95);
+  shapes.planes.push_back({table_point, up()});
+  const Eigen::Vector3d left = Eigen::Vector3d(-1, 0, -1).normalized(), right = Eigen::Vector3d(1, 0, -1).normalized();
+  const Eigen::Vector3d corner(0, 0, 0.85);
+  shapes.planes.push_back({corner + 0.05 * left, left});
+  shapes.planes.push_back({corner + 0.05 * right, right});
+  const Scene s = fit_scene(render(shapes, 13));
+  REQUIRE_FALSE(s.curved.surfaces.empty());
+  CHECK(of_kind(s.curved, SurfaceKind::cylinder).empty());
+  CHECK(of_kind(s.curved, SurfaceKind::sphere).empty());
+  CHECK(of_kind(s.curved, SurfaceKind::plane).size() >= 2);
+}
+
+namespace {
+
+// Share of a class's crops (shared uw-objects data, every step-th frame in
+// name order) with at least one surface of the kind.
+struct Rates {
+  std::size_t frames = 0, cylinder = 0, sphere = 0;
+};
+
+Rates class_rates(const std::string& cls, int step) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(PLOCRL_SHARED_DATA) / "uw-objects" / cls)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 14 && name.compare(name.size() - 14, 14, "_depthcrop.png") == 0) files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  Rates r;
+  for (std::size_t i = 0; i < files.size(); i += std::size_t(step)) {
+    const SegmentParams params = object_params();
+    Segmentation seg = segment_file(files[i], FrameOptions(), NormalOptions(), params);
+    const CurvedScene c = curved_scene(seg.cloud, seg.normals, seg.regions, effective_distance_threshold(seg.cloud, params));
+    ++r.frames;
+    r.cylinder += !of_kind(c, SurfaceKind::cylinder).empty();
+    r.sphere += !of_kind(c, SurfaceKind::sphere).empty();
+  }
+  return r;
+}
+
+double rate(std::size_t n, std::size_t of) { return of ? double(n) / double(of) : 0; }
+
+}  // namespace
+
+TEST_CASE("CurvedScene/RealCrops") {
+  // Every 12th frame: about 30 per class. Measured rates at the defaults
+  // (the same frames): see the CHECKs' comments.
+  const Rates ball = class_rates("ball", 12), bottle = class_rates("water_bottle", 12),
+              mug = class_rates("coffee_mug", 12), box = class_rates("cereal_box", 12);
+  REQUIRE(ball.frames >= 20);
+  REQUIRE(box.frames >= 20);
+  MESSAGE("ball sphere ", rate(ball.sphere, ball.frames), " cylinder ", rate(ball.cylinder, ball.frames));
+  MESSAGE("water_bottle cylinder ", rate(bottle.cylinder, bottle.frames), " sphere ", rate(bottle.sphere, bottle.frames));
+  MESSAGE("coffee_mug cylinder ", rate(mug.cylinder, mug.frames), " sphere ", rate(mug.sphere, mug.frames));
+  MESSAGE("cereal_box cylinder ", rate(box.cylinder, box.frames), " sphere ", rate(box.sphere, box.frames));
+  CHECK(rate(ball.sphere, ball.frames) >= 0.9);
+  CHECK(rate(ball.cylinder, ball.frames) <= 0.1);
+  CHECK(rate(bottle.cylinder, bottle.frames) >= 0.5);
+  CHECK(rate(mug.cylinder, mug.frames) >= 0.7);
+  CHECK(rate(box.cylinder + box.sphere, box.frames) <= 0.15);  // measured 0.10 (3 of 29)
+}
