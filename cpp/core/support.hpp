@@ -71,8 +71,9 @@ const char* role_name(RegionRole role);
 struct SupportParams {
   // Measured: with a 75 degree bound, the tables found in the uw-objects
   // crops (every 5th frame) lie 15-35 degrees from -y, the table_1 desk
-  // 23-40 degrees; the few found at 45-65 degrees were facets of balls
-  // and mugs (looked at). 50 keeps 10 degrees over the largest table tilt.
+  // 18-40 degrees, the OSD tables 34-42; the few found at 45-65 degrees
+  // were facets of balls and mugs (looked at). 50 keeps 8 degrees over
+  // the largest table tilt.
   double max_tilt_deg = 50;
   // The fitted plane's normal may differ from the region's mean normal;
   // so is the region growing's angle threshold (segment.hpp: 20 degrees).

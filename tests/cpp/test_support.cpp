@@ -2,6 +2,7 @@
 // on a floor in front of a wall, ray-cast with its ground truth) and real
 // frames (uw-objects crops with a table in view, table_1's desk).
 #include "pipeline.hpp"
+#include "point_labels.hpp"
 #include "support.hpp"
 #include "synthetic_scenes.hpp"
 
@@ -299,5 +300,37 @@ TEST_CASE("Support/DeskTopSupportsTheObjectsOnTable1") {
       }
     }
     if (!boxes.empty()) CHECK(inside >= 1);
+  }
+}
+
+TEST_CASE("Support/OsdTableIsTheSupport") {
+  // The labelled OSD scenes (labels 1-9: the table, 10 and up: objects):
+  // the support holds the table and little else, and the objects stay
+  // objects. Measured on all 29 scenes: precision 0.999, recall 0.991,
+  // object points kept 0.992; the boxes (learn0) and cylinders (learn33).
+  for (const char* scene : {"learn0", "learn33"}) {
+    CAPTURE(scene);
+    const std::string path = kData + "/osd/learn/" + scene + ".pcd";
+    SegmentParams params;
+    params.min_region_size_base = 20;  // as the osd_kfold experiment
+    const Segmentation seg = segment_file(path, FrameOptions(), NormalOptions(), params);
+    const LabelGrid labels = read_point_labels(path);
+    REQUIRE(labels.labels.size() == seg.cloud.points.size());
+    const SupportScene s = classify_support(seg.cloud, seg.regions);
+    REQUIRE(s.has_support);
+    std::size_t support = 0, support_table = 0, table = 0, object = 0, object_kept = 0;
+    for (std::size_t j = 0; j < seg.regions.size(); ++j)
+      for (int i : seg.regions[j].indices) {
+        const auto l = labels.labels[std::size_t(i)];
+        const bool is_table = l >= 1 && l <= 9, is_object = l >= 10;
+        table += is_table;
+        object += is_object;
+        if (s.roles[j] == RegionRole::support) ++support, support_table += is_table;
+        if (is_object && s.roles[j] == RegionRole::object) ++object_kept;
+      }
+    REQUIRE(support > 0);
+    CHECK(double(support_table) / double(support) > 0.98);
+    CHECK(double(support_table) / double(table) > 0.95);
+    CHECK(double(object_kept) / double(object) > 0.98);
   }
 }
