@@ -1,0 +1,139 @@
+% Tests of library(plocrl/curved) on real uw-objects crops: a ball's
+% regions lie on a sphere, a bottle's on a cylinder standing on the table,
+% a cereal box has neither; bins, raw values, the error contract, the
+% per-scene cache.
+:- use_module(library(plunit)).
+:- use_module(library(plocrl)).
+:- use_module(library(plocrl/curved)).
+:- use_module(plocrl/support).
+
+test_curved :-
+    run_tests([plocrl_curved]).
+
+:- initialization(use_temp_cache(_)).
+
+% A crop under the household-object segmentation (report 7.1).
+crop(Name, Id) :-
+    object_frame(Name, Path),
+    atomic_list_concat(Parts, /, Name),
+    last(Parts, Id),
+    scene_register(Id, Path, [camera(kinect), min_region_base(10)]).
+
+regions(Id, Rs) :-
+    scene_region_count(Id, N),
+    findall(r(Id, I), between(1, N, I), Rs).
+
+kinds(Id, Kinds) :-
+    regions(Id, Rs),
+    findall(K, ( member(R, Rs), curved_kind(R, K) ), Ks),
+    msort(Ks, Kinds).
+
+:- begin_tests(plocrl_curved).
+
+test(ball_is_a_sphere) :-
+    crop('ball/ball_1/ball_1_1_15', Id),
+    regions(Id, Rs),
+    include([R]>>sphere(R), Rs, Spheres),
+    length(Spheres, NS),
+    assertion(NS >= 10),                 % 13 of its 18 regions
+    assertion(\+ ( member(R, Rs), cylinder(R) )),
+    Spheres = [S|_],
+    radius(S, Bin),
+    assertion(Bin == '3-4 cm'),
+    curved_value(S, radius, Radius),
+    assertion(between_(0.03, 0.04, Radius)),
+    curved_value(S, coverage, Coverage),
+    assertion(Coverage > 90),
+    assertion(rs_has_sphere(Rs)),
+    assertion(\+ rs_has_cylinder(Rs)).
+
+test(bottle_is_a_standing_cylinder) :-
+    crop('water_bottle/water_bottle_2/water_bottle_2_1_105', Id),
+    regions(Id, Rs),
+    include([R]>>cylinder(R), Rs, Cylinders),
+    length(Cylinders, NC),
+    assertion(NC >= 8),                  % 12 of its 25 regions
+    Cylinders = [C|_],
+    radius(C, Bin),
+    assertion(Bin == '3-4 cm'),
+    curved_value(C, axis_y, AxisY),
+    assertion(AxisY < -0.5),             % up in the camera frame
+    % The table under it: some region at 0 ± 15 from the axis.
+    assertion(( member(P, Rs), axis_angle(C, P, '0 ± 15') )),
+    % A bound bin checks it.
+    once(( member(P2, Rs), axis_angle(C, P2, A2) )),
+    assertion(axis_angle(C, P2, A2)),
+    axis_angle_value(C, P2, Degrees),
+    assertion(between_(0, 90, Degrees)),
+    % Never with itself, nor with another region of the same cylinder.
+    assertion(\+ axis_angle(C, C, _)),
+    Cylinders = [_, C2|_],
+    assertion(\+ axis_angle(C, C2, _)),
+    assertion(rs_has_cylinder(Rs)).
+
+test(cereal_box_is_neither) :-
+    crop('cereal_box/cereal_box_1/cereal_box_1_1_105', Id),
+    kinds(Id, Kinds),
+    assertion(\+ memberchk(cylinder, Kinds)),
+    assertion(\+ memberchk(sphere, Kinds)),
+    regions(Id, Rs),
+    assertion(\+ rs_has_cylinder(Rs)),
+    assertion(\+ rs_has_sphere(Rs)),
+    Rs = [R|_],
+    assertion(\+ radius(R, _)).
+
+test(radius_bins) :-
+    findall(B, radius_bin(B), Bins),
+    assertion(Bins == ['1-2 cm', '2-3 cm', '3-4 cm', '4-5 cm', '5-7 cm', '7-10 cm', '10-25 cm']).
+
+test(computed_once_per_scene) :-
+    crop('coffee_mug/coffee_mug_1/coffee_mug_1_1_15', Id),
+    curved_statistics(C0, _),
+    regions(Id, Rs),
+    forall(member(R, Rs), ignore(cylinder(R))),
+    forall(member(R, Rs), ignore(radius(R, _))),
+    curved_statistics(C1, _),
+    assertion(C1 =:= C0 + 1),
+    curved_flush,
+    curved_statistics(_, Cached),
+    assertion(Cached =:= 0),
+    plocrl_flush_cache,          % a new segmentation in memory: fitted again
+    forall(member(R, Rs), ignore(cylinder(R))),
+    curved_statistics(C2, _),
+    assertion(C2 =:= C1 + 1).
+
+test(unbound_region, [error(instantiation_error)]) :-
+    cylinder(_).
+
+test(not_a_region, [error(type_error(region, foo))]) :-
+    sphere(foo).
+
+test(no_such_region, [error(existence_error(region, r(ball_1_1_15, 999)))]) :-
+    crop('ball/ball_1/ball_1_1_15', _),
+    cylinder(r(ball_1_1_15, 999)).
+
+test(no_such_scene, [error(existence_error(scene, no_scene_here))]) :-
+    sphere(r(no_scene_here, 1)).
+
+test(bad_radius_bin, [error(domain_error(radius_bin, '3 cm'))]) :-
+    crop('ball/ball_1/ball_1_1_15', Id),
+    regions(Id, Rs),
+    once(( member(S, Rs), sphere(S) )),
+    radius(S, '3 cm').
+
+test(bad_angle_bin, [error(domain_error(anglebin, right))]) :-
+    crop('water_bottle/water_bottle_2/water_bottle_2_1_105', Id),
+    regions(Id, Rs),
+    once(( member(C, Rs), cylinder(C) )),
+    once(( member(P, Rs), \+ cylinder(P) )),
+    axis_angle(C, P, right).
+
+test(unknown_value, [error(domain_error(curved_value, colour))]) :-
+    crop('ball/ball_1/ball_1_1_15', Id),
+    regions(Id, Rs),
+    once(( member(S, Rs), sphere(S) )),
+    curved_value(S, colour, _).
+
+:- end_tests(plocrl_curved).
+
+between_(Lo, Hi, X) :- X >= Lo, X =< Hi.
