@@ -241,8 +241,11 @@ std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<
   // kCandidate while it is among the current region's candidates (cleared
   // when the region ends), so that it enters them at most once.
   constexpr std::uint8_t kVisited = 1, kCandidate = 2;
+  // Padded by a row and a cell on each side (never set), so that the 8
+  // neighbours' states of any point can be read without bounds checks.
   std::vector<std::uint8_t>& state = ws.state;
-  state.assign(n, 0);
+  const std::size_t pad = std::size_t(w) + 1;
+  state.assign(n + 2 * pad, 0);
   // Each point enters the candidates and the members at most once per
   // region, so n slots each suffice: plain arrays with counters, no
   // capacity checks in the inner loop.
@@ -250,7 +253,7 @@ std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<
   ws.members.resize(n);
   int* const candidates = ws.candidates.data();
   int* const members_begin = ws.members.data();
-  std::uint8_t* const st = state.data();
+  std::uint8_t* const st = state.data() + pad;
   const std::uint8_t* const nb = near.data();
 
   for (std::size_t seed = 0; seed < n; ++seed) {
@@ -269,18 +272,21 @@ std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<
       st[q] = kVisited;
       members_begin[size++] = q;
       normal_sum += normals[std::size_t(q)];
-      unsigned m = nb[q];
-      while (m) {  // set bits in ascending order: a fixed neighbour order
-        const int k = __builtin_ctz(m);
-        m &= m - 1;
+      // The near usable neighbours that are neither visited nor already
+      // candidates (state 0), as a mask built branch-free from the 8
+      // states, then pushed in ascending bit order (a fixed neighbour
+      // order): only the new candidates are looped over.
+      const std::uint8_t* s = st + q;
+      unsigned fresh = unsigned(s[offset[0]] == 0) | unsigned(s[offset[1]] == 0) << 1 | unsigned(s[offset[2]] == 0) << 2 |
+                       unsigned(s[-1] == 0) << 3 | unsigned(s[1] == 0) << 4 | unsigned(s[offset[5]] == 0) << 5 |
+                       unsigned(s[offset[6]] == 0) << 6 | unsigned(s[offset[7]] == 0) << 7;
+      fresh &= nb[q];
+      while (fresh) {
+        const int k = __builtin_ctz(fresh);
+        fresh &= fresh - 1;
         const int j = q + offset[k];
-        // Branch-free: the slot is written always and kept only for a
-        // point neither visited nor already a candidate (the branch was
-        // unpredictable and cost more than the store).
-        const std::uint8_t sj = st[j];
-        st[j] = std::uint8_t(sj | kCandidate);
-        candidates[n_candidates] = j;
-        n_candidates += sj == 0;
+        st[j] = kCandidate;
+        candidates[n_candidates++] = j;
       }
     };
     accept(int(seed));
