@@ -7,7 +7,7 @@
             write_ablation_tables/3     % +Dir, +Groups, +GroupRows
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2]).
-:- autoload(library(lists), [member/2, append/3, append/2, sum_list/2, nth1/3, numlist/3]).
+:- autoload(library(lists), [member/2, append/3, append/2, sum_list/2, nth1/3, numlist/3, reverse/2]).
 :- autoload(library(csv), [csv_write_stream/3]).
 :- autoload(library(apply), [maplist/3, include/3, exclude/3, foldl/4, foldl/5]).
 :- autoload(library(option), [option/2, option/3]).
@@ -124,6 +124,62 @@ missing_input(experiment(_, Os), Why) :-
 missing_input(experiment(_, Os), 'library(plocrl/support) is not there yet') :-
     option(background(drop), Os),
     \+ exists_source(library(plocrl/support)), !.
+missing_input(experiment(_, Os), Why) :-
+    spec_path(Os, Spec),
+    spec_libraries(Spec, Libs0),
+    (   option(background(drop), Os) -> Libs = [library(plocrl/support)|Libs0] ; Libs = Libs0 ),
+    member(Lib, Libs),
+    library_missing(Lib, Missing), !,
+    format(atom(Why), '~q is not ready: ~q', [Lib, Missing]).
+
+spec_path(Os, F) :-
+    option(spec(S), Os, config5),
+    (   atom(S), \+ sub_atom(S, _, _, _, '/'), \+ file_name_extension(_, b, S)
+    ->  atomic_list_concat(['specs/', S, '.b'], Rel), resolve_path(project(Rel), '.', F)
+    ;   resolve_path(S, '.', F)
+    ).
+
+%   The plocrl libraries a spec loads (its use_module directives).
+spec_libraries(Spec, Libs) :-
+    (   current_op(_, fy, plocrl_spec_ops:(#)) -> true ; op(500, fy, plocrl_spec_ops:(#)) ),
+    read_file_to_terms(Spec, Terms, [module(plocrl_spec_ops)]),
+    findall(library(plocrl/L),
+            ( member((:- D), Terms),
+              ( D = use_module(library(plocrl/L)) ; D = use_module(library(plocrl/L), _) ) ),
+            Libs).
+
+%   A lever's library calls foreign predicates (Module_native:Name(...));
+%   a variant run with a foreign library built before the lever's C++
+%   landed would learn with those literals silently failing, so it waits.
+%   library_missing(+Lib, -Missing) is true when the library is not there
+%   (Missing = no_file), does not load (load_error(E)) or calls an
+%   undefined foreign predicate (Missing = Module:Name).
+library_missing(Lib, Missing) :-
+    (   absolute_file_name(Lib, F, [file_type(prolog), access(read), file_errors(fail)])
+    ->  (   catch(( use_module(F, []), Loaded = true ), E, Loaded = load_error(E)),
+            Loaded \== true
+        ->  Missing = Loaded
+        ;   read_file_to_string(F, Text, []),
+            findall(M:N, native_call(Text, M, N), Calls0),
+            sort(Calls0, Calls),
+            member(M:N, Calls), \+ current_predicate(M:N/_), !,
+            Missing = M:N
+        )
+    ;   Missing = no_file
+    ).
+
+native_call(Text, M, N) :-
+    sub_string(Text, B, _, A, "_native:"),
+    sub_string(Text, 0, B, _, Before),
+    string_codes(Before, BCs), reverse(BCs, RBCs),
+    take_ident(RBCs, RMCs), RMCs \== [],
+    reverse(RMCs, MCs), atom_codes(M0, MCs), atom_concat(M0, '_native', M),
+    sub_string(Text, _, A, 0, After),
+    string_codes(After, ACs), take_ident(ACs, NCs), NCs \== [],
+    atom_codes(N, NCs).
+
+take_ident([C|Cs], [C|Is]) :- code_type(C, csym), !, take_ident(Cs, Is).
+take_ident(_, []).
 
 %!  ablation_baseline(+File, +Baseline, +RunOptions, -Results) is det.
 %
