@@ -53,12 +53,16 @@ CurvedScene curved_scene(const OrganizedCloud& cloud, const std::vector<Point>& 
     if (members.size() < params.min_component_points) break;
     CurvedSurface s;
     std::vector<Point> points, point_normals;
-    points.reserve(members.size());
-    point_normals.reserve(members.size());
-    for (int i : members) {
-      points.push_back(cloud.points[std::size_t(i)]);
-      point_normals.push_back(normals[std::size_t(i)]);
-      surface_of[std::size_t(i)] = int(out.surfaces.size());
+    const std::size_t cap = std::max<std::size_t>(params.max_fit_points, 1);
+    const std::size_t step = (members.size() + cap - 1) / cap;
+    points.reserve(members.size() / step + 1);
+    point_normals.reserve(members.size() / step + 1);
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const std::size_t i = std::size_t(members[k]);
+      surface_of[i] = int(out.surfaces.size());
+      if (k % step != 0) continue;
+      points.push_back(cloud.points[i]);
+      point_normals.push_back(normals[i]);
     }
     s.fit = fit_surface(points, point_normals, params.fit);
     s.indices = std::move(members);

@@ -36,6 +36,10 @@ namespace plocrl {
 struct CurvedSceneParams {
   double max_step_deg = 8;           // normal turn between grid neighbours in one component
   std::size_t min_component_points = 200;  // smaller components are not fitted
+  // A larger component is fitted on every k-th of its points (k the
+  // smallest step that leaves at most this many), in breadth-first order,
+  // so a full frame's table or wall costs what a crop's object does.
+  std::size_t max_fit_points = 4000;
   CurvedParams fit;
 };
 
