@@ -6,25 +6,37 @@
 //   - ours with the defaults (NormalOptions radius 3; SegmentParams: theta
 //     20 deg, distance threshold delta = 4 s of report 3.2.1,
 //     min_region_size_base 175, the camera's density), then without the
-//     distance threshold, then with other parameters passed (not tuned
-//     code): normals radius 7 with delta = 12 s, and radius 7 without delta;
+//     distance threshold;
+//   - Kinect only: the "kinect_far" preset (cpp/core/segment_presets.hpp:
+//     normals radius 7, delta = 12 s), with and without the distance
+//     threshold, and the neighbouring radius 9 / delta 8 s;
 //   - PCL's IntegralImageNormalEstimation + OrganizedMultiPlaneSegmentation,
 //     with the parameters of bench_segment.cpp (PCL's tutorial values);
 //   - ours with the defaults on the same views without depth noise and
 //     quantization (dropouts, shadows, range limits and SR3000 mixed pixels
 //     kept), to separate what the geometry costs from what the noise costs.
-// The truth planes scored are those larger than the minimum region size
-// with mean depth <= 3 m ("large"); each is counted once as correctly
-// detected, over-segmented, under-segmented or missed; noise counts the
-// machine regions in no correct, over- or under-segmentation.
+//
+// Ground truth scored (Hoover's regions are connected patches of the
+// image): the labels of the pixels with a reading within 3 m (the range of
+// the target; pixels beyond have no truth, so a region reaching past 3 m
+// is judged by its part within), split into 8-connected pieces
+// (connected_truth); a piece larger than the minimum region size is a
+// "large" truth plane. Each is counted once as correctly detected, over-
+// segmented, under-segmented or missed; noise counts the machine regions
+// in no correct, over- or under-segmentation. The "whole %" column scores
+// as this bench did before (a surface's readings at any depth as one
+// region, scored when larger than the minimum size with mean depth <= 3 m):
+// a plane cut in two by the object standing on it, or a tread seen edge-on
+// that grazing dropouts leave as specks, could never be correct there.
 // Target (issue 6): >= 90 percent of the large truth planes correctly
 // detected on Kinect frames.
 //
 // Self-check before any figure: the truth scored against itself is all
 // correct detections, and every method finds regions. First, the Kinect
-// model's noise texture against a real Kinect plane (the desk of
-// uw-scenes/table_1 frame 60, found by our segmentation): one-pixel level
-// spikes and the spread of normals on the same pixels, real and simulated.
+// model against real Kinect planes: the one-pixel level spikes and the
+// spread of normals on the desk of uw-scenes/table_1 frame 60, then the
+// spread about the plane of every large plane of table_1 frames 10, 60 and
+// 100 (0.8-1.4 m), real and simulated on the same pixels.
 //
 // Usage: bench_segquality [FRAMES_PER_CLASS [SEED]]   (default 5 and 1;
 // `./plocrl bench segquality`)
@@ -33,6 +45,7 @@
 #include "normals.hpp"
 #include "pipeline.hpp"
 #include "segment.hpp"
+#include "segment_presets.hpp"
 #include "segquality.hpp"
 #include "simulate.hpp"
 
@@ -198,12 +211,95 @@ void check_noise_texture() {
   }
 }
 
+// Spread of real planes against the model: every plane of over 15000
+// points in table_1 frames 10, 60 and 100 (found with normals radius 7 and
+// no distance threshold, so planes come whole), its pixels whose 9x9
+// neighbourhood is all plane; on the same pixels of the same plane
+// simulated: the RMS distance to the plane (fitted to the real points),
+// the high-frequency spread (RMS of the second difference of the depth
+// along rows, / sqrt 6: sigma for white noise, 0 for any plane), and the
+// share of row neighbours at different depth levels.
+struct Spread {
+  double rms_mm = 0, high_frequency_mm = 0, level_changes = 0;
+};
+Spread spread(const OrganizedCloud& cloud, const cv::Mat& depth, const std::vector<int>& mask, const Eigen::Vector3d& n,
+              double offset) {
+  double sum = 0, sum_hf = 0;
+  std::size_t count = 0, count_hf = 0, pairs = 0, changes = 0;
+  for (int i : mask) {
+    const Point& p = cloud.points[std::size_t(i)];
+    if (!is_valid(p)) continue;
+    const double d = n.dot(p.cast<double>()) - offset;
+    sum += d * d, ++count;
+    const int r = i / cloud.width, c = i % cloud.width;
+    const int a = depth.at<std::uint16_t>(r, c - 1), b = depth.at<std::uint16_t>(r, c), e = depth.at<std::uint16_t>(r, c + 1);
+    if (a && b && e) sum_hf += double(a - 2 * b + e) * double(a - 2 * b + e), ++count_hf;
+    if (a && b) ++pairs, changes += a != b;
+  }
+  if (!count || !count_hf || !pairs) return {};
+  return {1000 * std::sqrt(sum / double(count)), std::sqrt(sum_hf / double(count_hf) / 6), double(changes) / double(pairs)};
+}
+
+void check_plane_spread() {
+  const CameraModel kinect = camera_by_name("kinect");
+  const KinectNoiseModel model;
+  std::printf("  Kinect planes of table_1, real against simulated on the same pixels (mm; levels: share of row\n"
+              "  neighbours at another depth level):\n");
+  std::printf("    %5s %7s %6s %5s | %6s %6s %6s | %6s %6s %6s | %9s %7s\n", "frame", "pixels", "z m", "inc", "rms", "hf",
+              "levels", "rms", "hf", "levels", "model sd", "step");
+  for (const int frame : {10, 60, 100}) {
+    const std::string path = std::string(PLOCRL_SHARED_DATA) + "/uw-scenes/table_1/table_1_" + std::to_string(frame) + "_depth.png";
+    NormalOptions normals;
+    normals.radius = 7;
+    SegmentParams params;
+    params.use_distance_threshold = false;
+    const Segmentation seg = segment_file(path, FrameOptions(), normals, params);
+    const cv::Mat depth = read_depth_image(path);
+    for (const Region& region : seg.regions) {
+      if (region.size() < 15000) continue;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int i : region.indices) mean += seg.cloud.points[std::size_t(i)].cast<double>();
+      mean /= double(region.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (int i : region.indices) {
+        const Eigen::Vector3d d = seg.cloud.points[std::size_t(i)].cast<double>() - mean;
+        cov += d * d.transpose();
+      }
+      Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+      if (n.dot(mean) > 0) n = -n;
+      std::vector<char> in(seg.cloud.size(), 0);
+      for (int i : region.indices) in[std::size_t(i)] = 1;
+      std::vector<int> mask;
+      for (int i : region.indices) {
+        const int r = i / 640, c = i % 640;
+        bool inside = r >= 4 && r < 476 && c >= 4 && c < 636;
+        for (int dr = -4; dr <= 4 && inside; ++dr)
+          for (int dc = -4; dc <= 4 && inside; ++dc) inside = in[std::size_t((r + dr) * 640 + c + dc)];
+        if (inside) mask.push_back(i);
+      }
+      if (mask.size() < 5000) continue;
+      const Spread real = spread(seg.cloud, depth, mask, n, n.dot(mean));
+      const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+      SceneModel plane;
+      plane.polygons.push_back(make_polygon({mean - 20 * u - 20 * v, mean + 20 * u - 20 * v, mean + 20 * u + 20 * v, mean - 20 * u + 20 * v}, 1, 1, "plane"));
+      const SensorFrame f = apply_kinect_noise(raycast(plane, kinect), model, std::uint32_t(frame));
+      const Spread sim = spread(depth_to_cloud(f.depth_mm, kinect, nullptr, "simulated plane"), f.depth_mm, mask, n, n.dot(mean));
+      const double incidence = std::acos(std::abs(n.dot(mean.normalized()))) * 180 / 3.14159265358979;
+      std::printf("    %5d %7zu %6.2f %4.0f° | %6.2f %6.2f %6.2f | %6.2f %6.2f %6.2f | %9.2f %7.2f\n", frame, mask.size(), mean.z(),
+                  incidence, real.rms_mm, real.high_frequency_mm, real.level_changes, sim.rms_mm, sim.high_frequency_mm,
+                  sim.level_changes, 1000 * kinect_expected_error_sd(model, mean.z(), incidence),
+                  1000 * kinect_depth_step(model, mean.z()));
+    }
+  }
+  std::printf("    (columns: real | simulated | the model's expected sd of a reading and its quantization step)\n");
+}
+
 struct Method {
   std::string name;
   int normals_radius = 3;
   bool distance_threshold = true;
   double distance_factor = 4;
-  bool pcl = false, ideal = false;
+  bool pcl = false, ideal = false, kinect_only = false;
 };
 
 [[noreturn]] void invalid(const std::string& why) {
@@ -211,33 +307,69 @@ struct Method {
   std::exit(1);
 }
 
+// The truth scored (see the top of the file): labels of readings within
+// max_depth_m, in connected pieces; sizes, surface normals and mean depth per piece.
+struct ScoredTruth {
+  ConnectedTruth pieces;
+  std::set<int> large;
+  std::map<int, Eigen::Vector3d> normals;
+  std::map<int, double> mean_depth;
+};
+ScoredTruth scored_truth(const SimulatedFrame& f, double min_size, double max_depth_m) {
+  std::vector<int> labels = reading_labels(f.sensor);
+  const int width = f.sensor.depth_mm.cols;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (f.sensor.depth_mm.at<std::uint16_t>(int(i) / width, int(i) % width) > max_depth_m * 1000) labels[i] = 0;
+  ScoredTruth t;
+  t.pieces = connected_truth(labels, width, f.sensor.depth_mm.rows);
+  std::map<int, Eigen::Vector3d> by_surface;
+  for (const SurfaceTruth& s : f.surfaces) by_surface[s.label()] = s.normal;
+  std::vector<double> depth_sum(t.pieces.surface.size(), 0.0);
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (t.pieces.labels[i]) depth_sum[std::size_t(t.pieces.labels[i])] += f.sensor.depth_mm.at<std::uint16_t>(int(i) / width, int(i) % width) * 0.001;
+  for (std::size_t k = 1; k < t.pieces.surface.size(); ++k) {
+    t.normals[int(k)] = by_surface.at(t.pieces.surface[k]);
+    t.mean_depth[int(k)] = depth_sum[k] / double(t.pieces.sizes[k]);
+    if (double(t.pieces.sizes[k]) > min_size) t.large.insert(int(k));
+  }
+  return t;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const int per_class = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   const std::uint32_t seed = argc > 2 ? std::uint32_t(std::strtoul(argv[2], nullptr, 10)) : 1;
+  constexpr double max_depth_m = 3.0;
   std::printf("bench_segquality: Hoover et al. 1996 measures, T = 0.8; %d frames per class per camera, seed %u\n",
               per_class, seed);
-  std::printf("  simulated scenes: %s, objects 1-3 m away; truth planes scored: > min region size, mean depth <= 3 m\n",
-              "stairs pitch_ramp roll_ramp box wall floor");
+  std::printf("  simulated scenes: %s, objects 1-3 m away; truth planes scored: connected pieces of a surface's\n"
+              "  readings within %.0f m, larger than the min region size (\"whole %%\": whole surfaces, mean depth <= 3 m)\n",
+              "stairs pitch_ramp roll_ramp box wall floor", max_depth_m);
+  const SegmentationSettings far = segmentation_preset("kinect_far", camera_by_name("kinect"));
+  char far_name[80], far_no_delta[80];
+  std::snprintf(far_name, sizeof far_name, "kinect_far: radius %d, delta %.0f s", far.normals.radius, far.params.distance_factor);
+  std::snprintf(far_no_delta, sizeof far_no_delta, "kinect_far radius %d, no distance thr.", far.normals.radius);
   const std::vector<Method> methods = {
-      {"ours: defaults (radius 3, delta 4 s)", 3, true, 4, false, false},
-      {"ours: no distance threshold", 3, false, 4, false, false},
-      {"ours: radius 7, delta 12 s", 7, true, 12, false, false},
-      {"ours: radius 7, no distance threshold", 7, false, 4, false, false},
-      {"PCL IINE + OMPS", 3, true, 4, true, false},
-      {"ours: defaults, no noise/quantization", 3, true, 4, false, true}};
-  double kinect_rate = 0, best_rate = 0;
+      {"ours: defaults (radius 3, delta 4 s)", 3, true, 4, false, false, false},
+      {"ours: no distance threshold", 3, false, 4, false, false, false},
+      {far_name, far.normals.radius, true, far.params.distance_factor, false, false, true},
+      {far_no_delta, far.normals.radius, false, 4, false, false, true},
+      {"ours: radius 9, delta 8 s", 9, true, 8, false, false, true},
+      {"PCL IINE + OMPS", 3, true, 4, true, false, false},
+      {"ours: defaults, no noise/quantization", 3, true, 4, false, true, false}};
+  double kinect_rate = 0, far_rate = 0, best_rate = 0;
   std::string best_name;
   try {
     check_noise_texture();
+    check_plane_spread();
     for (const std::string camera_name : {"kinect", "sr3000"}) {
       const CameraModel camera = camera_by_name(camera_name);
       SegmentParams base;
       base.camera_density = camera.density;
       const double min_size = base.min_region_size();
-      std::vector<Tally> tally(methods.size());
-      std::map<std::string, Tally> by_class;
+      std::vector<Tally> tally(methods.size()), whole(methods.size());
+      std::vector<std::map<std::string, Tally>> by_class(methods.size());
       std::vector<std::vector<Tally>> by_depth(methods.size(), std::vector<Tally>(4));
       std::size_t truth_planes = 0;
       double sim_ms = 0;
@@ -255,15 +387,17 @@ int main(int argc, char** argv) {
             if (!ideal) sim_ms += ms_since(t0);
             const std::string id = cls + "_" + std::to_string(k) + "_1_1";
             const OrganizedCloud cloud = depth_to_cloud(f.sensor.depth_mm, camera, nullptr, id);
-            const std::vector<int> truth = reading_labels(f.sensor);
-            std::map<int, Eigen::Vector3d> truth_normals;
-            std::set<int> large;
+            const ScoredTruth truth = scored_truth(f, min_size, max_depth_m);
+            // As scored before: whole surfaces at any depth.
+            const std::vector<int> whole_truth = reading_labels(f.sensor);
+            std::map<int, Eigen::Vector3d> whole_normals;
+            std::set<int> whole_large;
             for (const SurfaceTruth& s : f.surfaces) {
-              truth_normals[s.label()] = s.normal;
-              if (double(s.pixels) > min_size && s.mean_depth <= 3.0) large.insert(s.label());
+              whole_normals[s.label()] = s.normal;
+              if (double(s.pixels) > min_size && s.mean_depth <= max_depth_m) whole_large.insert(s.label());
             }
             // Self-check: the truth against itself, and the cloud against the image.
-            const HooverResult self = hoover_compare(truth, truth);
+            const HooverResult self = hoover_compare(truth.pieces.labels, truth.pieces.labels);
             if (self.correct.size() != self.truth_sizes.size() || !self.missed.empty()) invalid(id + ": truth vs truth");
             for (std::size_t i = 0; i < cloud.size(); ++i)
               if (cloud.valid(i) != (f.sensor.depth_mm.at<std::uint16_t>(int(i) / cloud.width, int(i) % cloud.width) > 0))
@@ -273,7 +407,7 @@ int main(int argc, char** argv) {
             std::map<int, double> normals_ms;
             for (std::size_t m = 0; m < methods.size(); ++m) {
               const Method& method = methods[m];
-              if (method.ideal != ideal) continue;
+              if (method.ideal != ideal || (method.kinect_only && camera_name != "kinect")) continue;
               std::map<int, Eigen::Vector3d> machine_normals;
               std::vector<int> machine;
               t0 = Clock::now();
@@ -295,45 +429,52 @@ int main(int argc, char** argv) {
                 machine = region_label_image(regions, cloud.size());
               }
               const double elapsed = ms_since(t0) + (method.pcl ? 0.0 : normals_ms[method.normals_radius]);
-              const HooverResult h = hoover_compare(truth, machine);
-              tally[m].add(h, large, truth_normals, machine_normals, elapsed);
-              if (m == 0) by_class[cls].add(h, large, truth_normals, machine_normals, elapsed);
-              // By the truth plane's mean depth, 0.5 m bins from 1 m.
+              const HooverResult h = hoover_compare(truth.pieces.labels, machine);
+              tally[m].add(h, truth.large, truth.normals, machine_normals, elapsed);
+              by_class[m][cls].add(h, truth.large, truth.normals, machine_normals, elapsed);
+              whole[m].add(hoover_compare(whole_truth, machine), whole_large, whole_normals, machine_normals, elapsed);
+              // By the truth piece's mean depth, 0.5 m bins from 1 m.
               for (int bin = 0; bin < 4; ++bin) {
                 std::set<int> in_bin;
-                for (const SurfaceTruth& s : f.surfaces)
-                  if (large.count(s.label()) && s.mean_depth > 1 + 0.5 * bin - (bin == 0 ? 1 : 0) && s.mean_depth <= 1.5 + 0.5 * bin)
-                    in_bin.insert(s.label());
-                by_depth[m][std::size_t(bin)].add(h, in_bin, truth_normals, machine_normals, elapsed);
+                for (int piece : truth.large) {
+                  const double z = truth.mean_depth.at(piece);
+                  if (z > 1 + 0.5 * bin - (bin == 0 ? 1 : 0) && z <= 1.5 + 0.5 * bin) in_bin.insert(piece);
+                }
+                by_depth[m][std::size_t(bin)].add(h, in_bin, truth.normals, machine_normals, elapsed);
               }
             }
           }
-      for (const Tally& t : tally)
-        if (t.machine == 0) invalid(camera_name + ": a method found no region");
+      for (std::size_t m = 0; m < methods.size(); ++m)
+        if (tally[m].frames && tally[m].machine == 0) invalid(camera_name + ": a method found no region");
 
-      std::printf("\n%s (%dx%d, min region size %.0f px): %zu frames, %zu truth planes seen, %zu scored; simulation %.0f ms/frame\n",
+      std::printf("\n%s (%dx%d, min region size %.0f px): %zu frames, %zu truth pieces seen, %zu scored; simulation %.0f ms/frame\n",
                   camera_name.c_str(), camera.width, camera.height, min_size, tally[0].frames, truth_planes,
                   tally[0].large, sim_ms / double(tally[0].frames));
-      std::printf("  %-40s %7s %6s %5s %5s %6s %5s %9s %8s\n", "method", "correct", "%", "over", "under", "missed",
-                  "noise", "angle err", "ms/frame");
+      std::printf("  %-40s %7s %6s %5s %5s %6s %5s %9s %8s %7s\n", "method", "correct", "%", "over", "under", "missed",
+                  "noise", "angle err", "ms/frame", "whole %");
       for (std::size_t m = 0; m < methods.size(); ++m) {
         const Tally& t = tally[m];
-        std::printf("  %-40s %7zu %6.1f %5zu %5zu %6zu %5zu %8.2f° %8.1f\n", methods[m].name.c_str(), t.correct, t.rate(),
+        if (!t.frames) continue;
+        std::printf("  %-40s %7zu %6.1f %5zu %5zu %6zu %5zu %8.2f° %8.1f %7.1f\n", methods[m].name.c_str(), t.correct, t.rate(),
                     t.over, t.under, t.missed, t.noise, t.angle_n ? t.angle_sum / double(t.angle_n) : 0.0,
-                    t.ms / double(t.frames));
+                    t.ms / double(t.frames), whole[m].rate());
         if (camera_name == "kinect" && !methods[m].ideal && t.rate() > best_rate) best_rate = t.rate(), best_name = methods[m].name;
       }
-      std::printf("  correct / scored by the plane's mean depth:   <= 1.5 m  1.5-2 m  2-2.5 m  2.5-3 m\n");
+      std::printf("  correct / scored by the piece's mean depth:   <= 1.5 m  1.5-2 m  2-2.5 m  2.5-3 m\n");
       for (std::size_t m = 0; m < methods.size(); ++m) {
+        if (!tally[m].frames) continue;
         std::printf("  %-40s", methods[m].name.c_str());
         for (const Tally& t : by_depth[m]) std::printf("  %3zu/%-3zu", t.correct, t.large);
         std::printf("\n");
       }
-      std::printf("  per class, ours with the defaults (correct / scored):");
-      for (const std::string& cls : scene_classes())
-        std::printf(" %s %zu/%zu", cls.c_str(), by_class[cls].correct, by_class[cls].large);
-      std::printf("\n");
-      if (camera_name == "kinect") kinect_rate = tally[0].rate();
+      for (std::size_t m : {std::size_t(0), std::size_t(2)}) {
+        if (!tally[m].frames) continue;
+        std::printf("  per class, %s (correct / scored):", methods[m].name.c_str());
+        for (const std::string& cls : scene_classes())
+          std::printf(" %s %zu/%zu", cls.c_str(), by_class[m][cls].correct, by_class[m][cls].large);
+        std::printf("\n");
+      }
+      if (camera_name == "kinect") kinect_rate = tally[0].rate(), far_rate = tally[2].rate();
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_segquality: %s\n", e.what());
@@ -345,7 +486,8 @@ int main(int argc, char** argv) {
   const KinectNoiseModel km;
   std::printf("\nKinect depth step z^2 q / (f b) exceeds delta = 4 s (s = z / f on a frontal plane) beyond z = 4 b / q = %.2f m\n",
               4 * km.baseline_m / km.disparity_step_px);
-  std::printf("target (>= 90%% of large truth planes correctly detected, Kinect, <= 3 m): defaults %.1f%%, best %s %.1f%% — %s\n",
-              kinect_rate, best_name.c_str(), best_rate, best_rate >= 90.0 ? "met" : "NOT met");
+  std::printf("target (>= 90%% of large truth planes correctly detected, Kinect, <= 3 m): defaults %.1f%%, kinect_far %.1f%%, "
+              "best %s %.1f%% — %s\n",
+              kinect_rate, far_rate, best_name.c_str(), best_rate, best_rate >= 90.0 ? "met" : "NOT met");
   return 0;
 }

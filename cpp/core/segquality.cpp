@@ -95,6 +95,39 @@ DetectionRate detection_rate(const HooverResult& result, double min_size) {
   return d;
 }
 
+ConnectedTruth connected_truth(const std::vector<int>& truth, int width, int height) {
+  if (width < 0 || height < 0 || truth.size() != std::size_t(width) * std::size_t(height))
+    throw std::invalid_argument("connected_truth: the label grid is not width x height");
+  ConnectedTruth out;
+  out.labels.assign(truth.size(), 0);
+  out.surface.push_back(0);
+  out.sizes.push_back(0);
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < truth.size(); ++seed) {
+    if (truth[seed] == 0 || out.labels[seed] != 0) continue;
+    const int k = int(out.surface.size());
+    std::size_t size = 0;
+    out.labels[seed] = k;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      ++size;
+      const int r = int(i / std::size_t(width)), c = int(i % std::size_t(width));
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || cc < 0 || rr >= height || cc >= width) continue;
+          const std::size_t j = std::size_t(rr) * std::size_t(width) + std::size_t(cc);
+          if (out.labels[j] == 0 && truth[j] == truth[seed]) out.labels[j] = k, stack.push_back(j);
+        }
+    }
+    out.surface.push_back(truth[seed]);
+    out.sizes.push_back(size);
+  }
+  return out;
+}
+
 std::vector<int> region_label_image(const std::vector<Region>& regions, std::size_t size) {
   std::vector<int> out(size, 0);
   for (std::size_t k = 0; k < regions.size(); ++k)

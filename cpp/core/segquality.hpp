@@ -63,6 +63,25 @@ struct DetectionRate {
 };
 DetectionRate detection_rate(const HooverResult& result, double min_size);
 
+// Hoover et al.'s ground-truth regions are connected patches of the image
+// (section 2: regions hand-labelled in the range image). A plane's readings
+// can come in pieces: a floor cut in two by the object on it, a tread seen
+// edge-on that grazing dropouts leave as speckle of a few pixels each. No
+// region growing joins pieces that do not touch, so scoring a surface as
+// one truth region counts such a plane as over-segmented or missed whatever
+// the segmentation does. connected_truth splits every label of `truth`
+// (width x height, row-major, 0 = no ground truth) into its 8-connected
+// components (8: the grid neighbours region growing uses, segment.hpp),
+// numbered from 1 in scan order; surface[k] is the original label of
+// component k (surface[0] = 0) and sizes[k] its pixel count.
+// Throws std::invalid_argument when truth.size() != width * height.
+struct ConnectedTruth {
+  std::vector<int> labels;
+  std::vector<int> surface;
+  std::vector<std::size_t> sizes;
+};
+ConnectedTruth connected_truth(const std::vector<int>& truth, int width, int height);
+
 // A machine label grid of `size` pixels: the points of regions[N - 1] get
 // N, all others 0. Throws std::invalid_argument for an index outside the grid.
 std::vector<int> region_label_image(const std::vector<Region>& regions, std::size_t size);

@@ -518,3 +518,31 @@ TEST_CASE("SegQuality/PerfectSegmentationOfASimulatedFrameScoresAllCorrect") {
   for (const SurfaceTruth& s : f.surfaces) normals[s.label()] = s.normal;
   CHECK(mean_angle_error_deg(r, normals, normals) == doctest::Approx(0.0).epsilon(1e-9));
 }
+
+TEST_CASE("SegQuality/TruthRegionsAreConnectedPieces") {
+  // 5 x 4 grid: label 7 in two pieces split by a column of label 2; a
+  // diagonal touch joins (8-connectivity); 0 stays without truth.
+  //   7 7 2 7 7
+  //   7 7 2 0 7
+  //   0 0 2 0 0
+  //   0 9 0 0 0   (9 touches 2 only diagonally: its own region)
+  const std::vector<int> truth{7, 7, 2, 7, 7, 7, 7, 2, 0, 7, 0, 0, 2, 0, 0, 0, 9, 0, 0, 0};
+  const ConnectedTruth c = connected_truth(truth, 5, 4);
+  CHECK(c.surface == std::vector<int>{0, 7, 2, 7, 9});
+  CHECK(c.sizes == std::vector<std::size_t>{0, 4, 3, 3, 1});
+  CHECK(c.labels == std::vector<int>{1, 1, 2, 3, 3, 1, 1, 2, 0, 3, 0, 0, 2, 0, 0, 0, 4, 0, 0, 0});
+  // Diagonal neighbours of one label join.
+  const ConnectedTruth d = connected_truth({5, 0, 0, 5}, 2, 2);
+  CHECK(d.surface == std::vector<int>{0, 5});
+  CHECK(d.sizes == std::vector<std::size_t>{0, 2});
+  CHECK_THROWS_AS(connected_truth(truth, 4, 4), std::invalid_argument);
+  // A simulated floor cut by a box: every piece is one truth region, the
+  // pieces of a surface together hold exactly its readings.
+  const SimulatedFrame f = simulate_frame("box", camera_by_name("sr3000"), 3, 1, 1);
+  const std::vector<int> labels = reading_labels(f.sensor);
+  const ConnectedTruth t = connected_truth(labels, f.sensor.labels.cols, f.sensor.labels.rows);
+  std::map<int, std::size_t> by_surface;
+  for (std::size_t k = 1; k < t.surface.size(); ++k) by_surface[t.surface[k]] += t.sizes[k];
+  for (const SurfaceTruth& s : f.surfaces)
+    if (s.pixels) CHECK(by_surface[s.label()] == std::size_t(std::count(labels.begin(), labels.end(), int(s.label()))));
+}
