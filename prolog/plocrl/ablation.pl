@@ -162,11 +162,17 @@ library_missing(Lib, Missing) :-
         ;   read_file_to_string(F, Text, []),
             findall(M:N, native_call(Text, M, N), Calls0),
             sort(Calls0, Calls),
-            member(M:N, Calls), \+ current_predicate(M:N/_), !,
+            member(M:N, Calls), \+ foreign_defined(M, N), !,
             Missing = M:N
         )
     ;   Missing = no_file
     ).
+
+%   Foreign predicates may be registered in `system` (visible from M):
+%   any arity will do.
+foreign_defined(M, N) :-
+    between(0, 10, A), functor(H, N, A),
+    predicate_property(M:H, defined), !.
 
 native_call(Text, M, N) :-
     sub_string(Text, B, _, A, "_native:"),
