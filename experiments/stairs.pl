@@ -1,0 +1,84 @@
+% The stairs experiments of the report (section 6 and 7.3) on simulated
+% rescue-domain frames (issue 6): stairs against pitch and roll ramps,
+% boxes, walls and floors. Dataset and experiment terms for
+% `./plocrl learn --experiments experiments/stairs.pl --experiment NAME`
+% (read by library(plocrl/experiment), not consulted).
+%
+% The data is made by the simulator, never committed. To reproduce:
+%
+%   ./plocrl simulate --class all --count 24 --frames-per-instance 8 \
+%       --seed 1 --camera sr3000 --out /work/scratch-sim2/data
+%   for e in stairs_section6 stairs_angle stairs_recursive; do
+%     nice -n 5 ./plocrl learn --experiments experiments/stairs.pl \
+%         --experiment $e --threads 2
+%   done
+%
+% (another folder: pass --out to simulate and replace root/1 below, or give
+% the dataset term inline). 6 classes x 3 instance sets (PDIS) x 8 views:
+% 144 frames of the SR3000 (176x144, the report's rescue robot camera),
+% objects 1-3 m away. SR3000 rather than Kinect frames: the default
+% segmentation, the only one a scene option can ask for today, finds 67
+% percent of the simulated SR3000 planes but 25 percent of the Kinect
+% ones at 1-3 m (bench_segquality; the Kinect needs the kinect_far
+% preset of cpp/core/segment_presets.hpp, which scene options cannot
+% name yet). Measured on the shared 2-core machine (nice 5): segmentation
+% 3 s, each experiment 12-60 s of process CPU.
+
+% The simulated frames in the real data's layout: root/<class>/<class>_<k>/
+% <class>_<k>_1_<frame>_depth.png, full camera frames (no crop, no
+% companions: the _labels.png ground truth is not a mask). Automatic
+% labelling: all regions of a frame form one example of its class, the
+% floor's included (as a robot sees it; the report labelled its stairs
+% region sets by hand). min_region_base 175: the report's planar value.
+dataset(sim_rescue,
+        [ root('/work/scratch-sim2/data'),
+          classes(all),
+          pattern('*_depth.png'),
+          file_step(1),
+          camera(sr3000),
+          scene_options([min_region_base(175)]),
+          action(auto)
+        ]).
+
+% Report section 6: the stairs specification (every feature of Figure
+% 6.1, class(Class, RegionSet) examples). The folder-based split, 3 trials
+% (each tests one of the 3 PDIS of every class), noise 10 as in 7.1,
+% nodes 2000 (the report's 10000 cut to fit a few minutes on 2 cores).
+experiment(stairs_section6,
+           [ dataset(sim_rescue),
+             datasets(project('experiments/stairs.pl')),
+             spec(stairs),
+             split(folder),
+             trials(3),
+             seed(1),
+             settings([noise=10, nodes=2000]),
+             out('out/stairs_section6')
+           ]).
+
+% Report Figure 7.3: the same examples and only angle/3, member/2 and
+% n_of_parts/2 (specs/stairs_angle.b).
+experiment(stairs_angle,
+           [ dataset(sim_rescue),
+             datasets(project('experiments/stairs.pl')),
+             spec(project('specs/stairs_angle.b')),
+             split(folder),
+             trials(3),
+             seed(1),
+             settings([noise=10, nodes=2000]),
+             out('out/stairs_angle')
+           ]).
+
+% Report section 7.3: the recursive description. The report's modes and
+% determinations (specs/stairs_recursive.b) in the class(Class, Set) form
+% the runner writes (specs/stairs_recursive_class.b: the recursive
+% literal is class(stairs, Tail)).
+experiment(stairs_recursive,
+           [ dataset(sim_rescue),
+             datasets(project('experiments/stairs.pl')),
+             spec(project('specs/stairs_recursive_class.b')),
+             split(folder),
+             trials(3),
+             seed(1),
+             settings([noise=10, nodes=2000]),
+             out('out/stairs_recursive')
+           ]).
