@@ -134,4 +134,8 @@ check_bin_(anglebin, Bin) :-
 % ?- use_module(library(plocrl)), use_module(library(plocrl/curved)),
 %    scene_register(ball_1_1_15, 'data/uw-objects/ball/ball_1/ball_1_1_15_depthcrop.png',
 %                   [min_region_base(10)]),
-%    forall(between(1, 18, N), (sphere(r(ball_1_1_15, N)) -> write(N), nl ; true)).
+%    findall(N, (between(1, 18, N), sphere(r(ball_1_1_15, N))), Ns),
+%    radius(r(ball_1_1_15, 1), Bin), curved_value(r(ball_1_1_15, 1), radius, R).
+%@ Ns = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13],
+%@ Bin = '3-4 cm',
+%@ R = 0.033975702339918284.
