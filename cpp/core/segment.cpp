@@ -5,6 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(__AVX2__)
+#define PLOCRL_SEGMENT_AVX2 1
+#endif
+// Inlined into each instruction set's build of the passes below.
+#define PLOCRL_INLINE inline __attribute__((always_inline))
+
 namespace plocrl {
 
 namespace {
@@ -65,14 +71,14 @@ Workspace& workspace() {
 // vectorise; the spacing pass and the mask pass get the same values.
 class ForwardDistances {
  public:
-  ForwardDistances(const OrganizedCloud& cloud, Workspace& ws) : cloud_(cloud), ws_(ws), w_(cloud.width) {
+  PLOCRL_INLINE ForwardDistances(const OrganizedCloud& cloud, Workspace& ws) : cloud_(cloud), ws_(ws), w_(cloud.width) {
     for (auto& row : ws_.xyz)
       for (auto& v : row) v.resize(std::size_t(w_) + 2);
     for (auto& d : ws_.d2) d.resize(std::size_t(w_) + 1);
     if (cloud.height > 0) split(0, 0);
   }
   // Computes row r's distances (rows in increasing order, from 0).
-  void row(int r) {
+  PLOCRL_INLINE void row(int r) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const int cur = r & 1, below = cur ^ 1;
     const bool has_below = r + 1 < cloud_.height;
@@ -106,7 +112,7 @@ class ForwardDistances {
 
  private:
   // Row r into buffer b, with a NaN column on each side (off the grid).
-  void split(int r, int b) {
+  PLOCRL_INLINE void split(int r, int b) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float* P = cloud_.points.data()->data() + 3 * std::size_t(r) * std::size_t(w_);
     float* x = ws_.xyz[b][0].data();
@@ -127,7 +133,7 @@ class ForwardDistances {
 // s of 3.2.1 in one pass over the grid, with two rows of "smallest squared
 // distance so far": the pairs of row r with its forward neighbours finish
 // row r's minimum, whose square roots are then summed in grid order.
-double mean_spacing(const OrganizedCloud& cloud, Workspace& ws) {
+PLOCRL_INLINE double mean_spacing_impl(const OrganizedCloud& cloud, Workspace& ws) {
   const int w = cloud.width, h = cloud.height;
   const float inf = std::numeric_limits<float>::infinity();
   std::vector<float> cur_v(std::size_t(w) + 2, inf), next_v(std::size_t(w) + 2, inf);
@@ -158,12 +164,101 @@ double mean_spacing(const OrganizedCloud& cloud, Workspace& ws) {
   return count ? sum / double(count) : 0.0;
 }
 
+// The near-neighbour masks (bit k: neighbour k is usable and within delta)
+// from the usable flags. Each unordered neighbour pair once, through the
+// four forward neighbours (right, down-left, down, down-right), setting the
+// bit of both ends. NaN distances (an invalid end, off the grid) fail
+// "d < delta2".
+PLOCRL_INLINE void near_masks_impl(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws,
+                                   float delta2) {
+  const int w = cloud.width, h = cloud.height;
+  // Usable: a valid point with a normal.
+  std::uint8_t* __restrict usable = ws.usable.data();
+  const Point* __restrict points = cloud.points.data();
+  const Point* __restrict normal = normals.data();
+  for (std::size_t i = 0, n = cloud.size(); i < n; ++i) usable[i] = is_valid(points[i]) & is_valid(normal[i]);
+  ForwardDistances distances(cloud, ws);
+  std::uint8_t* nb = ws.near.data();
+  for (int r = 0; r < h; ++r) {
+    distances.row(r);
+    const std::size_t row = std::size_t(r) * std::size_t(w);
+    for (int k = 0; k < 4; ++k) {
+      const int dc = kForwardDc[k], dr = kForwardDr[k];
+      if (r + dr >= h) continue;
+      const int c0 = dc < 0 ? 1 : 0, c1 = dc > 0 ? w - 1 : w;
+      const std::size_t off = std::size_t(std::ptrdiff_t(dr) * w + dc);
+      const unsigned bit = unsigned(kForwardBit[k]), back = unsigned(kOpposite[kForwardBit[k]]);
+      const float* __restrict d = distances.d2(k);
+      const std::uint8_t* __restrict u = ws.usable.data() + row;
+      std::uint8_t* __restrict here = nb + row;
+      for (int c = c0; c < c1; ++c) {
+        const unsigned pair = unsigned(d[c] < delta2) & u[c] & u[std::size_t(c) + off];
+        here[c] = std::uint8_t(here[c] | (pair << bit));
+      }
+      // The far ends, in a second loop (a different row for dr = 1).
+      std::uint8_t* __restrict there = nb + row + off;
+      for (int c = c0; c < c1; ++c) {
+        const unsigned pair = unsigned(d[c] < delta2) & u[c] & u[std::size_t(c) + off];
+        there[c] = std::uint8_t(there[c] | (pair << back));
+      }
+    }
+  }
+}
+
+// The two passes over the cloud, built for the baseline and for AVX2 (the
+// same code inlined into each; only "avx2", not "fma", so the same
+// roundings), picked at run time: the flat row loops run 8 floats wide.
+double mean_spacing_baseline(const OrganizedCloud& cloud, Workspace& ws) { return mean_spacing_impl(cloud, ws); }
+void near_masks_baseline(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws, float delta2) {
+  near_masks_impl(cloud, normals, ws, delta2);
+}
+#ifdef PLOCRL_SEGMENT_AVX2
+__attribute__((target("avx2"))) double mean_spacing_avx2(const OrganizedCloud& cloud, Workspace& ws) {
+  return mean_spacing_impl(cloud, ws);
+}
+__attribute__((target("avx2"))) void near_masks_avx2(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                                     Workspace& ws, float delta2) {
+  near_masks_impl(cloud, normals, ws, delta2);
+}
+#endif
+
+bool cpu_has_avx2() {
+#ifdef PLOCRL_SEGMENT_AVX2
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+
+bool use_avx2(detail::SegmentKernel kernel) {
+  if (kernel == detail::SegmentKernel::avx2 && !cpu_has_avx2())
+    throw std::invalid_argument("the AVX2 segmentation passes need an AVX2 CPU");
+  return kernel == detail::SegmentKernel::avx2 || (kernel == detail::SegmentKernel::automatic && cpu_has_avx2());
+}
+
+double mean_spacing(const OrganizedCloud& cloud, Workspace& ws, bool avx2) {
+#ifdef PLOCRL_SEGMENT_AVX2
+  if (avx2) return mean_spacing_avx2(cloud, ws);
+#endif
+  (void)avx2;
+  return mean_spacing_baseline(cloud, ws);
+}
+
+void near_masks(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws, float delta2, bool avx2) {
+#ifdef PLOCRL_SEGMENT_AVX2
+  if (avx2) return near_masks_avx2(cloud, normals, ws, delta2);
+#endif
+  (void)avx2;
+  near_masks_baseline(cloud, normals, ws, delta2);
+}
+
 }  // namespace
 
 double mean_neighbour_spacing(const OrganizedCloud& cloud) {
   if (cloud.points.size() != std::size_t(cloud.width) * std::size_t(cloud.height))
     throw std::invalid_argument("mean_neighbour_spacing: cloud size is not width x height");
-  return mean_spacing(cloud, workspace());
+  return mean_spacing(cloud, workspace(), use_avx2(detail::SegmentKernel::automatic));
 }
 
 double effective_distance_threshold(const OrganizedCloud& cloud, const SegmentParams& params) {
@@ -174,11 +269,21 @@ double effective_distance_threshold(const OrganizedCloud& cloud, const SegmentPa
 
 std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                  const SegmentParams& params) {
+  return detail::grow_regions_with(cloud, normals, params, detail::SegmentKernel::automatic);
+}
+
+namespace detail {
+
+bool segment_avx2_available() { return cpu_has_avx2(); }
+
+std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                      const SegmentParams& params, SegmentKernel kernel) {
   check_params(params);
+  const bool avx2 = use_avx2(kernel);
   if (normals.size() != cloud.size()) throw std::invalid_argument("grow_regions: one normal per grid point is required");
   if (cloud.points.size() != std::size_t(cloud.width) * std::size_t(cloud.height))
     throw std::invalid_argument("grow_regions: cloud size is not width x height");
-  const int w = cloud.width, h = cloud.height;
+  const int w = cloud.width;
   const std::size_t n = cloud.size();
   std::vector<Region> regions;
   if (n == 0) return regions;
@@ -188,45 +293,13 @@ std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<
   Workspace& ws = workspace();
   std::vector<std::uint8_t>& usable = ws.usable;
   usable.resize(n);
-  for (std::size_t i = 0; i < n; ++i) usable[i] = is_valid(cloud.points[i]) && is_valid(normals[i]);
   double delta = std::numeric_limits<double>::infinity();
   if (params.use_distance_threshold)
-    delta = params.distance_threshold > 0 ? params.distance_threshold : params.distance_factor * mean_spacing(cloud, ws);
+    delta = params.distance_threshold > 0 ? params.distance_threshold : params.distance_factor * mean_spacing(cloud, ws, avx2);
   const float delta2 = std::isinf(delta) ? std::numeric_limits<float>::infinity() : float(delta * delta);
   std::vector<std::uint8_t>& near = ws.near;
   near.assign(n, 0);
-  {
-    // Each unordered neighbour pair once, through the four forward
-    // neighbours (right, down-left, down, down-right), setting the bit of
-    // both ends. NaN distances (an invalid end, off the grid) fail
-    // "d < delta2".
-    ForwardDistances distances(cloud, ws);
-    std::uint8_t* nb = near.data();
-    for (int r = 0; r < h; ++r) {
-      distances.row(r);
-      const std::size_t row = std::size_t(r) * std::size_t(w);
-      for (int k = 0; k < 4; ++k) {
-        const int dc = kForwardDc[k], dr = kForwardDr[k];
-        if (r + dr >= h) continue;
-        const int c0 = dc < 0 ? 1 : 0, c1 = dc > 0 ? w - 1 : w;
-        const std::size_t off = std::size_t(std::ptrdiff_t(dr) * w + dc);
-        const unsigned bit = unsigned(kForwardBit[k]), back = unsigned(kOpposite[kForwardBit[k]]);
-        const float* __restrict d = distances.d2(k);
-        const std::uint8_t* __restrict u = usable.data() + row;
-        std::uint8_t* __restrict here = nb + row;
-        for (int c = c0; c < c1; ++c) {
-          const unsigned pair = unsigned(d[c] < delta2) & u[c] & u[std::size_t(c) + off];
-          here[c] = std::uint8_t(here[c] | (pair << bit));
-        }
-        // The far ends, in a second loop (a different row for dr = 1).
-        std::uint8_t* __restrict there = nb + row + off;
-        for (int c = c0; c < c1; ++c) {
-          const unsigned pair = unsigned(d[c] < delta2) & u[c] & u[std::size_t(c) + off];
-          there[c] = std::uint8_t(there[c] | (pair << back));
-        }
-      }
-    }
-  }
+  near_masks(cloud, normals, ws, delta2, avx2);
   int offset[8];
   for (int k = 0; k < 8; ++k) offset[k] = kDr[k] * w + kDc[k];
 
@@ -322,5 +395,7 @@ std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<
   }
   return regions;
 }
+
+}  // namespace detail
 
 }  // namespace plocrl

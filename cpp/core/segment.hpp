@@ -84,4 +84,15 @@ double effective_distance_threshold(const OrganizedCloud& cloud, const SegmentPa
 std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                  const SegmentParams& params = SegmentParams());
 
+namespace detail {
+// The builds of the two passes over the cloud (spacing, neighbour masks):
+// grow_regions picks AVX2 when the CPU has it; both give the same regions
+// bit for bit (tests compare).
+enum class SegmentKernel { automatic, baseline, avx2 };
+bool segment_avx2_available();
+// Throws std::invalid_argument for avx2 on a CPU without it.
+std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                      const SegmentParams& params, SegmentKernel kernel);
+}  // namespace detail
+
 }  // namespace plocrl

@@ -1,6 +1,7 @@
 // Region growing (report 3.2, Algorithm 1) on synthetic scenes with known
 // planes, and its parameters.
 #include "depth_io.hpp"
+#include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"
 #include "segment.hpp"
@@ -10,8 +11,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
+#include <string>
+#include <vector>
 
 using namespace plocrl;
 using plocrl::synthetic::Scene;
@@ -264,4 +268,40 @@ TEST_CASE("Segment/Sr3000FrameThroughTheFilePipeline") {
   REQUIRE(seg.regions.size() == 2);
   CHECK(std::min(angle_deg(seg.regions[0].normal.cast<double>(), up), angle_deg(seg.regions[1].normal.cast<double>(), up)) < 2.0);
   CHECK(std::min(angle_deg(seg.regions[0].normal.cast<double>(), back), angle_deg(seg.regions[1].normal.cast<double>(), back)) < 2.0);
+}
+
+TEST_CASE("Segment/PassBuildsAgreeBitForBit") {
+  // The baseline and AVX2 builds of the spacing and neighbour-mask passes
+  // must give the same regions (indices in order, normals, masses), with
+  // delta computed, given, and off.
+  using detail::SegmentKernel;
+  if (!detail::segment_avx2_available()) {
+    MESSAGE("no AVX2 on this CPU: only the baseline passes run");
+    OrganizedCloud cloud(3, 3);
+    CHECK_THROWS_AS(detail::grow_regions_with(cloud, std::vector<Point>(9, invalid_point()), SegmentParams(),
+                                              SegmentKernel::avx2),
+                    std::invalid_argument);
+    return;
+  }
+  const std::string data = PLOCRL_SHARED_DATA;
+  for (const std::string& file : {data + "/uw-scenes/table_1/table_1_60_depth.png",
+                                  data + "/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_193_depthcrop.png"}) {
+    const OrganizedCloud cloud = load_frame(file);
+    const std::vector<Point> normals = estimate_normals(cloud);
+    SegmentParams computed, given, off;
+    computed.min_region_size_base = given.min_region_size_base = off.min_region_size_base = 10;
+    given.distance_threshold = 0.004;
+    off.use_distance_threshold = false;
+    for (const SegmentParams& params : {computed, given, off}) {
+      const std::vector<Region> a = detail::grow_regions_with(cloud, normals, params, SegmentKernel::baseline);
+      const std::vector<Region> b = detail::grow_regions_with(cloud, normals, params, SegmentKernel::avx2);
+      REQUIRE(a.size() == b.size());
+      CHECK(a.size() >= 3);
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        CHECK(a[k].indices == b[k].indices);
+        CHECK(std::memcmp(a[k].normal.data(), b[k].normal.data(), sizeof(Point)) == 0);
+        CHECK(std::memcmp(a[k].mass.data(), b[k].mass.data(), sizeof(Point)) == 0);
+      }
+    }
+  }
 }
