@@ -86,7 +86,6 @@ struct Candidate {
   Plane plane;
   std::vector<int> members;
   std::size_t above = 0, below = 0;
-  std::size_t points = 0;  // of the members
 };
 
 Candidate evaluate_candidate(const std::vector<RegionView>& regions, const std::vector<Point>& masses, int seed,
@@ -98,7 +97,7 @@ Candidate evaluate_candidate(const std::vector<RegionView>& regions, const std::
     if (regions[j].count == 0) continue;
     const bool same = int(j) == seed || (angle_deg(upward(regions[j].normal), c.plane.up) <= p.coplanar_angle_deg &&
                                          std::abs(c.plane.height(masses[j])) <= p.coplanar_distance);
-    if (same) member[j] = 1, c.members.push_back(int(j)), c.points += regions[j].count;
+    if (same) member[j] = 1, c.members.push_back(int(j));
   }
   Eigen::Vector3d e1, e2;
   plane_axes(c.plane.up, e1, e2);
@@ -264,17 +263,24 @@ SupportScene classify_support(const std::vector<RegionView>& regions, const Supp
   for (const RegionView& r : regions) total += r.count;
   const std::size_t min_points =
       std::max(p.min_support_points, std::size_t(std::ceil(p.min_support_fraction * double(total))));
+  // Candidates largest first (ties by number): the first that lies under
+  // the other regions is the support, its plane fitted to the largest
+  // region, the best measured.
+  std::vector<std::size_t> order;
+  for (std::size_t j = 0; j < regions.size(); ++j)
+    if (regions[j].count >= min_points &&
+        angle_deg(toward_camera(regions[j].normal, masses[j]), kCameraUp) <= p.max_tilt_deg)
+      order.push_back(j);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return regions[a].count > regions[b].count; });
   Candidate best;
   bool found = false;
-  for (std::size_t j = 0; j < regions.size(); ++j) {
-    if (regions[j].count < min_points) continue;
-    if (angle_deg(toward_camera(regions[j].normal, masses[j]), kCameraUp) > p.max_tilt_deg) continue;
+  for (std::size_t j : order) {
     Candidate c = evaluate_candidate(regions, masses, int(j), p);
     if (c.above < p.min_above_points || double(c.above) < p.above_below_ratio * double(c.below)) continue;
-    if (!found || c.points > best.points) {
-      best = std::move(c), found = true;
-      out.support_seed = int(j);
-    }
+    best = std::move(c), found = true;
+    out.support_seed = int(j);
+    break;
   }
   if (found) {
     out.has_support = true;

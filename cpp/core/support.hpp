@@ -29,8 +29,8 @@
 //     min_above_points and at least above_below_ratio times those below.
 //     A box's top or a ball's cap fails here: the rest of its object is
 //     under it.
-//  3. The support is the largest candidate left (the most points over
-//     its coplanar regions); its coplanar regions are support too.
+//  3. The support is the largest candidate (most points) that lies under
+//     the other regions; its coplanar regions are support too.
 //  4. Background: of the regions left, the object's core is the one with
 //     the most points in the middle third of the scene's view (the
 //     bounding rectangle of all points' image directions x/z, y/z: a
@@ -70,10 +70,13 @@ const char* role_name(RegionRole role);
 // Thresholds; each default's reason is given beside it.
 struct SupportParams {
   // Measured: with a 75 degree bound, the tables found in the uw-objects
-  // crops (every 5th frame) lie 15-35 degrees from -y, the table_1 desk
-  // 18-40 degrees, the OSD tables 34-42; the few found at 45-65 degrees
-  // were facets of balls and mugs (looked at). 50 keeps 8 degrees over
-  // the largest table tilt.
+  // crops (every 5th frame) lie 15-35 degrees from -y, the OSD tables
+  // 34-42, the table_1 desk 15-49 over its 125 frames (51 in frame 84,
+  // which this bound misses). Under 60, small blobs under six ball crops
+  // at 46-54 degrees come in (looked at: the ball's stand, not the table,
+  // which lies at 20-30 degrees in the same videos); the mug facets at
+  // 62-65 come in under 75. 50 is the trade: every crop table and every
+  // table_1 desk but one.
   double max_tilt_deg = 50;
   // The fitted plane's normal may differ from the region's mean normal;
   // so is the region growing's angle threshold (segment.hpp: 20 degrees).
@@ -93,13 +96,18 @@ struct SupportParams {
   // hides the table under itself and often behind); 10 cm lets an
   // object of the datasets' size (5-30 cm) stand on the visible part.
   double footprint_margin = 0.10;
-  // The smallest support: a strip of table along a crop's bottom edge has
-  // some 100 points at 1 m; 50 leaves out the specks of a noisy region.
-  std::size_t min_support_points = 50;
-  // ... and at least this share of the scene's points: a table seen in a
-  // crop holds 5-15 % of it (measured on cereal_box and water_bottle
-  // crops); 3 % leaves out a small tilted facet of the object itself.
-  double min_support_fraction = 0.03;
+  // The smallest support: one region's worth of points (min_region_size
+  // for the crops is 10 * 10/3.5 = 28) ...
+  std::size_t min_support_points = 30;
+  // ... and at least this share of the scene's points. The smallest table
+  // patches seen below an object in a crop hold 30-60 of 2000-4000 points
+  // (water_bottle_3_1_39, spray_1_2_15, looked at); 1.5 % finds them while
+  // a facet of a curved object, which fails step 2 anyway, rarely reaches
+  // it. Measured on every 5th uw-objects crop: with 3 % instead, the
+  // table was found in 89 % of the water_bottle crops (now 100 %) and 79 %
+  // of the cereal_box ones (now 88 %); 14 of the 24 supports this adds
+  // were looked at: tables, and on two ball crops the ball's stand.
+  double min_support_fraction = 0.015;
   // Points above a candidate needed to call it a support: one small
   // region's worth (min_region_size for the crops is 10 * 10/3.5 = 28).
   std::size_t min_above_points = 30;
