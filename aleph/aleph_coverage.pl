@@ -10,6 +10,8 @@
             covers/4,               % +Type, +Ids, +Max, -Cover
             covers/5,               % +Type, +Ids, +Max, +Table, -Cover
             covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
+            limit_hits/1,           % -N
+            with_comp_cache/1,      % :Goal
             prefix_table/2,         % +Clause, -Table
             prove_example/2,        % +Type, +Id
             theory_covers/1,        % +Example
@@ -40,7 +42,7 @@ negatives) and returns the untested examples with the covered ones, so a
 refinement, whose cover is a subset, tests only those.
 */
 
-:- meta_predicate with_candidate(+, 0), bounded_once(0), with_hypothesis(+, 0),
+:- meta_predicate with_candidate(+, 0), bounded_once(0), with_hypothesis(+, 0), with_comp_cache(0),
                   theory_only(0).
 :- thread_local current_hypothesis/3, proving_theory_only/0.   % per learning thread
 
@@ -222,47 +224,166 @@ covers(Type, Ids, Max, Table, cover(Cov, Count, Rest)) :-
 %
 %   As covers/4 for the candidate whose goals are split into
 %   Components = comps(Comps, New) (aleph_refine:sb_components/5): each
-%   group is proved once, on its own. The first K of Ids (K an integer or
-%   all) are known to be covered by the clause without the new literal,
-%   so only its group New is proved on them. Same covers as covers/4,
-%   within the proof bound.
+%   group is proved on its own, once, within the proof bound. The first K
+%   of Ids (K an integer or all) are known to be covered by the clause
+%   without the new literal, so only its group New is proved on them.
+%
+%   A group's result on an example does not depend on the clause around
+%   it, so it is kept, by the group up to renaming, in the component
+%   cache (comp_cache/1): a group met again, in another clause of this
+%   search or of a later search of the same induce, is not proved again
+%   on an example it was proved on. A proof that finished within the
+%   bound has the result the whole body's proof would have had; the two
+%   can differ only where the whole body's proof ran out of inferences
+%   (limit_hits/1 counts those of the groups).
 covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     examples_array(Type, Arr),
     setting(proof_inferences, L),
     (   Max == inf -> Max1 = 0x7fffffffffff ; Max1 = Max ),
     (   K == all -> K1 = 0x7fffffffffff ; K1 = K ),
     b_getval('$aleph_candidate', cand(H, _)),
+    comp_cache(Cache),
+    type_slot(Type, Slot),
+    comp_records(Comps, H, Cache, Slot, Recs),
+    new_record(Recs, New, NewRecs),
     (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
-    ->  split_(Ids, K1, H, Comps, [New], Arr, L, Max1, 0, Cov, Count, Rest),
+    ->  split_(Ids, K1, H, Recs, NewRecs, Arr, L, Max1, 0, Cov, Count, Rest),
         count_hits(Cov, Hits)
-    ;   split_(Ids, K1, H, Comps, [New], Arr, L, Max1, 0, Cov, Count, Rest)
-    ).
+    ;   split_(Ids, K1, H, Recs, NewRecs, Arr, L, Max1, 0, Cov, Count, Rest)
+    ),
+    store_records(Recs, Cache, Slot).
 
 split_([], _, _, _, _, _, _, _, N, [], N, []) :- !.
 split_(Ids, _, _, _, _, _, _, Max, N, [], N, Ids) :-
     N > Max, !.
-split_([I|Is], K, H, Comps, New, Arr, L, Max, N0, Cov, N, Rest) :-
-    arg(I, Arr, E),
-    (   K > 0 -> Cs = New ; Cs = Comps ),
-    (   \+ \+ proves_comps(L, H, Cs, E)
+split_([I|Is], K, H, Recs, New, Arr, L, Max, N0, Cov, N, Rest) :-
+    (   K > 0 -> Rs = New ; Rs = Recs ),
+    (   recs_prove(Rs, I, Arr, L, H)
     ->  Cov = [I|Cov1], N1 is N0 + 1
     ;   Cov = Cov1, N1 = N0
     ),
     K1 is K - 1,
-    split_(Is, K1, H, Comps, New, Arr, L, Max, N1, Cov1, N, Rest).
+    split_(Is, K1, H, Recs, New, Arr, L, Max, N1, Cov1, N, Rest).
 
-proves_comps(inf, H, Cs, E) :- !,
-    H = E,
-    catch(prove_each(Cs), _, fail), !.
-proves_comps(L, H, Cs, E) :-
-    H = E,
-    catch(call_with_inference_limit(prove_each(Cs), L, R), _, fail),
-    R \== inference_limit_exceeded, !.
+%   Each group proves example I: known from its record, else proved and
+%   recorded. A group is proved by a clause compiled for it (on its first
+%   proof, erased after covers_split/6), not by calling its goals in turn.
+recs_prove([], _, _, _, _).
+recs_prove([rec(Gs, _, B)|Rs], I, Arr, L, H) :-
+    Bit is 1 << I,
+    arg(1, B, T),
+    (   T /\ Bit =\= 0
+    ->  true
+    ;   arg(2, B, F),
+        F /\ Bit =:= 0,
+        arg(I, Arr, E),
+        group_goal(B, H, Gs, G),
+        (   proves_group(L, G, E)
+        ->  T1 is T \/ Bit, nb_setarg(1, B, T1), nb_setarg(3, B, changed)
+        ;   F1 is F \/ Bit, nb_setarg(2, B, F1), nb_setarg(3, B, changed),
+            fail
+        )
+    ),
+    recs_prove(Rs, I, Arr, L, H).
 
-prove_each([]).
-prove_each([Gs|Cs]) :-
-    prove_goals(Gs), !,
-    prove_each(Cs).
+%   '$aleph_group'(Id, Example) :- Goals, in the problem module (each
+%   thread has its own; a temporary module cannot be referenced by a
+%   clause reference, so the clause is retracted by its Id).
+group_goal(B, H, Gs, G) :-
+    arg(4, B, G0),
+    (   G0 == none
+    ->  aleph_state:problem_module(M),
+        flag(aleph_group_id, Id, Id + 1),
+        list_conj_(M, Gs, Body),
+        assertz(M:('$aleph_group'(Id, H) :- Body)),
+        G = g(M, Id),
+        nb_setarg(4, B, G),
+        nb_setarg(5, B, G)
+    ;   G = G0
+    ).
+
+%   The body in M: M's own goals unqualified (a clause may not name a
+%   temporary module).
+list_conj_(M, [], true).
+list_conj_(M, [G], U) :- !, unqualify(M, G, U).
+list_conj_(M, [G|Gs], (U, B)) :- unqualify(M, G, U), list_conj_(M, Gs, B).
+
+unqualify(M, Q, G) :-
+    (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ).
+
+proves_group(inf, g(M, Id), E) :- !,
+    catch(M:'$aleph_group'(Id, E), _, fail), !.
+proves_group(L, g(M, Id), E) :-
+    catch(call_with_inference_limit(M:'$aleph_group'(Id, E), L, R), _, fail),
+    (   R == inference_limit_exceeded
+    ->  flag(aleph_limit_hits, C, C + 1), fail
+    ;   !
+    ).
+
+%!  limit_hits(-N) is det.
+%
+%   Group proofs (covers_split/6) stopped by the proof bound so far, in
+%   this process.
+limit_hits(N) :- flag(aleph_limit_hits, N, N).
+
+%!  comp_cache(-Trie) is det.
+%
+%   The component cache of the current induce (a fresh one outside it).
+comp_cache(T) :-
+    (   nb_current('$aleph_comp_cache', T0), T0 \== none
+    ->  T = T0
+    ;   trie_new(T)         % outside a search: kept for this call only
+    ).
+
+%!  with_comp_cache(:Goal) is semidet.
+%
+%   Goal with a component cache: the current one (of this induce), or a
+%   fresh one for Goal alone. The examples must not change while it is
+%   kept.
+with_comp_cache(G) :-
+    (   nb_current('$aleph_comp_cache', T0), T0 \== none
+    ->  once(G)
+    ;   trie_new(T),
+        setup_call_cleanup(nb_setval('$aleph_comp_cache', T),
+                           once(G),
+                           ( nb_setval('$aleph_comp_cache', none), trie_destroy(T) ))
+    ).
+
+type_slot(pos, 1).
+type_slot(neg, 3).
+type_slot(rand, 5).
+
+%   rec(Goals, Key, b(TrueBits, FalseBits, Changed)) per group: the
+%   examples of the type it is known to prove and not to prove.
+comp_records([], _, _, _, []).
+comp_records([Gs|Cs], H, Cache, Slot, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) :-
+    Key = H-Gs,
+    (   trie_lookup(Cache, Key, V)
+    ->  arg(Slot, V, T), S1 is Slot + 1, arg(S1, V, F)
+    ;   T = 0, F = 0
+    ),
+    comp_records(Cs, H, Cache, Slot, Rs).
+
+new_record(Recs, New, [R]) :-
+    member(R, Recs), R = rec(Gs, _, _), Gs == New, !.
+new_record(_, _, []).
+
+store_records([], _, _).
+store_records([rec(_, Key, b(T, F, C, _, Ref))|Rs], Cache, Slot) :-
+    (   Ref = g(M, Id) -> retractall(M:'$aleph_group'(Id, _)) ; true ),
+    (   C == changed
+    ->  (   trie_lookup(Cache, Key, V0) -> true ; V0 = v(0, 0, 0, 0, 0, 0) ),
+        V0 =.. [v|As0],
+        S1 is Slot + 1,
+        set_nth(Slot, As0, T, As1), set_nth(S1, As1, F, As),
+        V =.. [v|As],
+        trie_update(Cache, Key, V)
+    ;   true
+    ),
+    store_records(Rs, Cache, Slot).
+
+set_nth(1, [_|Xs], Y, [Y|Xs]) :- !.
+set_nth(N, [X|Xs], Y, [X|Ys]) :- N1 is N - 1, set_nth(N1, Xs, Y, Ys).
 
 count_hits([], _).
 count_hits([I|Is], Hits) :-
@@ -340,7 +461,10 @@ proves_(inf, H, Gs, E) :- !,
 proves_(L, H, Gs, E) :-
     H = E,
     catch(call_with_inference_limit(prove_goals(Gs), L, R), _, fail),
-    R \== inference_limit_exceeded, !.
+    (   R == inference_limit_exceeded
+    ->  flag(aleph_limit_hits, C, C + 1), fail
+    ;   !
+    ).
 
 %!  prefix_table(+Clause, -Table) is det.
 %

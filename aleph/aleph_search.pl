@@ -38,7 +38,10 @@ the number of clauses evaluated: result(Best, Nodes).
 */
 
 %!  search(+Bottom, +Space, -Result) is det.
-search(Bottom, Space0, result(Best, Nodes)) :-
+search(Bottom, Space, Result) :-
+    with_comp_cache(search_(Bottom, Space, Result)).
+
+search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(search, Strategy),
     problem_module(M),
     (   current_predicate(M:prune/1) -> Prune = true ; Prune = false ),
