@@ -89,29 +89,78 @@ struct SceneSupport {
   std::shared_ptr<const SupportScene> support;
 };
 
-// The scene of an id and its classification. Each thread remembers the
-// last scene it asked about (weakly, as pl_features.cpp does), so that a
-// proof's run of queries on one example skips both lookups.
+std::string atom_string(atom_t a) {
+  std::size_t len = 0;
+  char* s = nullptr;
+  PlCheck(PL_atom_mbchars(a, &len, &s, REP_UTF8 | CVT_EXCEPTION));
+  return std::string(s, len);
+}
+
+// The scene of an id atom and its classification. Each thread remembers
+// the last scene it asked about, weakly (as pl_features.cpp does): a scene
+// the cache drops expires here too, and the next query asks the cache
+// again. A proof's run of queries on one example skips both lookups. The
+// atom is registered while remembered, so that its handle cannot be
+// reused for another id.
 struct LastSupport {
-  std::string id;
+  atom_t id = 0;
   std::weak_ptr<SceneData> scene;
   std::shared_ptr<const SupportScene> support;
 };
 thread_local LastSupport last_support;
 
-SceneSupport scene_support(const std::string& id) {
+SceneSupport scene_support(atom_t id) {
   if (id == last_support.id)
     if (std::shared_ptr<SceneData> scene = last_support.scene.lock()) return {scene, last_support.support};
-  std::shared_ptr<SceneData> scene = SceneCache::instance().get(id);
+  std::shared_ptr<SceneData> scene = SceneCache::instance().get(atom_string(id));
   std::shared_ptr<const SupportScene> support = support_table().get(scene);
-  last_support = {id, scene, support};
+  if (id != last_support.id) {
+    PL_register_atom(id);
+    if (last_support.id) PL_unregister_atom(last_support.id);
+    last_support.id = id;
+  }
+  last_support.scene = scene;
+  last_support.support = support;
   return {std::move(scene), std::move(support)};
 }
 
-std::size_t region_index(const std::string& id, const SceneData& scene, const PlTerm& number) {
-  const long n = integer_of(number);
-  if (n < 1 || std::size_t(n) > scene.region_count()) throw UnknownRegion(id, n, scene.region_count());
+SceneSupport scene_support(const PlTerm& id) {
+  atom_t a;
+  if (!PL_get_atom(id.C_, &a) || !PL_is_atom(id.C_)) throw PlTypeError("atom", id);
+  return scene_support(a);
+}
+
+[[noreturn]] void instantiation_error() {
+  throw PlException(PlCompound("error", PlTermv(PlTerm_atom("instantiation_error"), PlTerm_var())));
+}
+
+// A region term r(Id, N) taken apart, with region_ref/3's errors:
+// instantiation_error for an unbound region or part, type_error(region, R)
+// for another shape.
+void region_parts(term_t region, atom_t& id, long& n) {
+  static const functor_t region_functor = PL_new_functor(PL_new_atom("r"), 2);
+  if (PL_is_variable(region)) instantiation_error();
+  if (!PL_is_functor(region, region_functor)) throw PlTypeError("region", PlTerm_term_t(region));
+  const term_t args = PL_new_term_refs(2);
+  _PL_get_arg(1, region, args);
+  _PL_get_arg(2, region, args + 1);
+  if (PL_is_variable(args) || PL_is_variable(args + 1)) instantiation_error();
+  if (!PL_is_atom(args) || !PL_is_integer(args + 1) || !PL_get_atom(args, &id))
+    throw PlTypeError("region", PlTerm_term_t(region));
+  PlCheck(PL_get_long_ex(args + 1, &n));  // an integer past a long: representation_error
+}
+
+std::size_t region_index(atom_t id, const SceneData& scene, long n) {
+  if (n < 1 || std::size_t(n) > scene.region_count()) throw UnknownRegion(atom_string(id), n, scene.region_count());
   return std::size_t(n - 1);
+}
+
+// The role atoms, made once (PL_new_atom keeps a reference).
+atom_t role_atom(RegionRole role) {
+  static const atom_t atoms[3] = {PL_new_atom(role_name(RegionRole::object)),
+                                  PL_new_atom(role_name(RegionRole::support)),
+                                  PL_new_atom(role_name(RegionRole::background))};
+  return atoms[int(role)];
 }
 
 double angle_to_up_deg(const SupportScene& s, const RegionData& r) {
@@ -128,42 +177,50 @@ bool unify_float(const PlTerm& t, double v) { return PL_unify_float(t.C_, v); }
 
 }  // namespace
 
-// support_role_native(+Id, +N, -Role): object, support or background.
-PREDICATE(support_role_native, 3) {
+// support_role_native(+Region, ?Role): object, support or background;
+// errors as region_ref/3 and the feature predicates.
+PREDICATE(support_role_native, 2) {
   return translate_errors([&] {
-    const std::string id = atom_text(PL_A1);
+    atom_t id;
+    long n;
+    region_parts(PL_A1.C_, id, n);
     const SceneSupport s = scene_support(id);
-    const std::size_t i = region_index(id, *s.scene, PL_A2);
-    return bool(PL_A3.unify_atom(role_name(s.support->roles[i])));
+    return bool(PL_unify_atom(PL_A2.C_, role_atom(s.support->roles[region_index(id, *s.scene, n)])));
   });
 }
 
 // support_roles_native(+Id, -Roles): the roles of regions 1..n, in order.
 PREDICATE(support_roles_native, 2) {
   return translate_errors([&] {
-    const SceneSupport s = scene_support(atom_text(PL_A1));
+    const SceneSupport s = scene_support(PL_A1);
     PlTerm_tail list(PL_A2);
-    for (RegionRole role : s.support->roles)
-      if (!list.append(PlTerm_atom(role_name(role)))) return false;
+    for (RegionRole role : s.support->roles) {
+      PlTerm_var e;
+      PlCheck(PL_put_atom(e.C_, role_atom(role)));
+      if (!list.append(e)) return false;
+    }
     return list.close();
   });
 }
 
-// support_value_native(+Id, +N, +Name, -Value): mass_height, base_height
+// support_value_native(+Region, +Name, -Value): mass_height, base_height
 // (metres above the support plane) or angle (degrees between the region's
 // visible normal and the support's up); fails for a scene without support.
-PREDICATE(support_value_native, 4) {
+PREDICATE(support_value_native, 3) {
   return translate_errors([&] {
-    const std::string id = atom_text(PL_A1);
+    static const atom_t mass_height = PL_new_atom("mass_height"), base_height = PL_new_atom("base_height"),
+                        angle = PL_new_atom("angle");
+    atom_t id, name;
+    long n;
+    region_parts(PL_A1.C_, id, n);
+    if (!PL_get_atom(PL_A2.C_, &name)) throw PlTypeError("atom", PL_A2);
+    if (name != mass_height && name != base_height && name != angle) throw PlDomainError("support_value", PL_A2);
     const SceneSupport s = scene_support(id);
-    const std::size_t i = region_index(id, *s.scene, PL_A2);
-    const std::string name = atom_text(PL_A3);
-    if (name != "mass_height" && name != "base_height" && name != "angle")
-      throw PlDomainError("support_value", PL_A3);
+    const std::size_t i = region_index(id, *s.scene, n);
     if (!s.support->has_support) return false;
-    if (name == "mass_height") return unify_float(PL_A4, s.support->mass_height[i]);
-    if (name == "base_height") return unify_float(PL_A4, s.support->base_height[i]);
-    return unify_float(PL_A4, angle_to_up_deg(*s.support, s.scene->region_data(i)));
+    if (name == mass_height) return unify_float(PL_A3, s.support->mass_height[i]);
+    if (name == base_height) return unify_float(PL_A3, s.support->base_height[i]);
+    return unify_float(PL_A3, angle_to_up_deg(*s.support, s.scene->region_data(i)));
   });
 }
 
@@ -173,7 +230,7 @@ PREDICATE(support_value_native, 4) {
 // is none).
 PREDICATE(support_scene_native, 2) {
   return translate_errors([&] {
-    const SceneSupport s = scene_support(atom_text(PL_A1));
+    const SceneSupport s = scene_support(PL_A1);
     const SupportScene& r = *s.support;
     const auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };
     PlTerm_var info;
@@ -190,7 +247,8 @@ PREDICATE(support_scene_native, 2) {
 // support_cache_flush_native, support_cache_statistics_native(-Computed, -Held)
 PREDICATE(support_cache_flush_native, 0) {
   support_table().flush();
-  last_support = LastSupport();
+  last_support.scene.reset();  // the id stays registered until replaced
+  last_support.support.reset();
   return true;
 }
 

@@ -59,18 +59,19 @@ existence_error(region, r(Id, N)), and the file errors of loading.
 %   Role is `object`, `support` or `background`.
 
 region_role(R, Role) :-
-    region_ref(R, Id, N),
-    plocrl_native:support_role_native(Id, N, Role).
+    plocrl_native:support_role_native(R, Role0),
+    Role = Role0.
 
 %!  support(+Region) is semidet.
 %!  background(+Region) is semidet.
 %!  object_region(+Region) is semidet.
 %
 %   True if Region's role is `support`, `background`, resp. `object`.
+%   One foreign call each (the learner asks them on every example).
 
-support(R) :- region_role(R, support).
-background(R) :- region_role(R, background).
-object_region(R) :- region_role(R, object).
+support(R) :- plocrl_native:support_role_native(R, support).
+background(R) :- plocrl_native:support_role_native(R, background).
+object_region(R) :- plocrl_native:support_role_native(R, object).
 
 %!  object_regions(+SceneId, +Regions, -ObjectRegions) is det.
 %
@@ -114,7 +115,7 @@ region_of_scene(Id, R) :-
 has_role(Roles, Role, r(Id, N)) :-
     (   nth1(N, Roles, Role0)
     ->  Role0 == Role
-    ;   plocrl_native:support_role_native(Id, N, _)   % raises existence_error
+    ;   plocrl_native:support_role_native(r(Id, N), _)   % raises existence_error
     ).
 
 		 /*******************************
@@ -127,8 +128,7 @@ has_role(Roles, Role, r(Id, N)) :-
 %   (positive on the object's side). Fails if the scene has no support.
 
 support_height(R, H) :-
-    region_ref(R, Id, N),
-    plocrl_native:support_value_native(Id, N, mass_height, H).
+    plocrl_native:support_value_native(R, mass_height, H).
 
 %!  on_support(+Region) is semidet.
 %
@@ -138,9 +138,8 @@ support_height(R, H) :-
 %   cpp/core/support.hpp). Fails if the scene has no support.
 
 on_support(R) :-
-    region_ref(R, Id, N),
-    plocrl_native:support_role_native(Id, N, object),
-    plocrl_native:support_value_native(Id, N, base_height, H),
+    plocrl_native:support_role_native(R, object),
+    plocrl_native:support_value_native(R, base_height, H),
     abs(H) =< 0.02.
 
 %!  height_above_support(+Region, ?Bin) is semidet.
@@ -217,8 +216,7 @@ angle_to_support(R, Bin) :-
     ->  true
     ;   domain_error(anglebin, Bin)
     ),
-    region_ref(R, Id, N),
-    plocrl_native:support_value_native(Id, N, angle, A),
+    plocrl_native:support_value_native(R, angle, A),
     angle_bin_of(A, Bin0),
     Bin = Bin0.
 
