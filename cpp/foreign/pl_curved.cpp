@@ -5,9 +5,10 @@
 //
 // Cache: SceneData keeps a region's points but not the frame's normals or
 // the points no region took, which the smooth components need
-// (curved_surfaces.hpp). So the first curved query on a scene segments its
-// file once more with the same options (deterministic: the same regions)
-// and keeps only the fits and the region assignment here, per scene id,
+// (curved_surfaces.hpp). So the first curved query on a scene loads its
+// file once more and estimates its normals with the same options, finds
+// each region's points in the grid, and keeps only the fits and the region
+// assignment here, per scene id,
 // tied to the SceneData it was made for: a flush, eviction or
 // re-registration makes a new SceneData and the next query recomputes.
 
@@ -15,7 +16,9 @@
 // OpenCV's and Eigen's templates would meet otherwise.
 #include "binning.hpp"
 #include "curved_surfaces.hpp"
-#include "pipeline.hpp"
+#include "frame.hpp"
+#include "normals.hpp"
+#include "segment.hpp"
 
 #include "errors_pl.hpp"
 #include "scene_cache.hpp"
@@ -25,6 +28,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -60,23 +65,58 @@ std::string atom_string(atom_t a) {
   return std::string(s, len);
 }
 
+// A point's exact coordinates as a key: the cached regions' points are the
+// loaded frame's floats, bit for bit (disk_cache.cpp stores them as float).
+struct PointKey {
+  std::uint32_t x, y, z;
+  bool operator==(const PointKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct PointKeyHash {
+  std::size_t operator()(const PointKey& k) const {
+    return std::size_t(k.x) * 0x9E3779B97F4A7C15ull ^ std::size_t(k.y) * 0xC2B2AE3D27D4EB4Full ^ std::size_t(k.z);
+  }
+};
+PointKey key_of(const Point& p) {
+  PointKey k;
+  std::memcpy(&k.x, &p.x(), 4);
+  std::memcpy(&k.y, &p.y(), 4);
+  std::memcpy(&k.z, &p.z(), 4);
+  return k;
+}
+
+// The frame is loaded again and its normals estimated with the scene's
+// options; each cached region is found in the grid by its points'
+// coordinates, so the assignment never depends on segmenting again the
+// same way (a disk cache made by another build, another segmentation).
 std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneData& data) {
   const SceneSpec spec = SceneCache::instance().spec(id);
   const CoreOptions options = core_options(spec.options);
-  Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
-  if (seg.regions.size() != data.region_count())
-    throw std::runtime_error("scene '" + id + "': segmenting again gave " + std::to_string(seg.regions.size()) +
-                             " regions, the cache holds " + std::to_string(data.region_count()));
+  const OrganizedCloud cloud = load_frame(spec.file, options.frame);
+  const std::vector<Point> normals = estimate_normals(cloud, options.normals);
+  std::unordered_map<PointKey, int, PointKeyHash> grid_index;
+  grid_index.reserve(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.valid(i)) grid_index.emplace(key_of(cloud.points[i]), int(i));
+  std::vector<Region> regions(data.region_count());
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const RegionData& d = data.region_data(r);
+    regions[r].normal = d.normal;
+    regions[r].mass = d.mass;
+    for (const Point& p : d.points) {
+      const auto it = grid_index.find(key_of(p));
+      if (it != grid_index.end()) regions[r].indices.push_back(it->second);
+    }
+  }
   SegmentParams params = options.params;
   params.camera_density = options.frame.camera.density;
   params.xstep = options.frame.xstep;
   params.ystep = options.frame.ystep;
-  const double delta = effective_distance_threshold(seg.cloud, params);
-  CurvedScene scene = curved_scene(seg.cloud, seg.normals, seg.regions, delta);
+  const double delta = effective_distance_threshold(cloud, params);
+  CurvedScene scene = curved_scene(cloud, normals, regions, delta);
   auto out = std::make_shared<CurvedSummary>();
   for (CurvedSurface& s : scene.surfaces) out->fits.push_back(std::move(s.fit));
   out->region_surface = std::move(scene.region_surface);
-  for (const Region& r : seg.regions) out->region_normals.push_back(r.normal);
+  for (const Region& r : regions) out->region_normals.push_back(r.normal);
   ++scenes_computed;
   return out;
 }
