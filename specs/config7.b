@@ -9,6 +9,15 @@
 %   axis_angle(C, P, Bin)        cylinder axis against region P's normal,
 %                                the paper's angle bins
 %   rs_has_cylinder(S), rs_has_sphere(S)   some region of S does
+% Measured on the demo experiment (embedded data in data/, 3 trials of the
+% folder split, nodes 1000, noise 10; not the uw-objects test splits), same
+% build and cache, one run each:
+%   ./plocrl learn --experiment demo --spec SPEC --out DIR --fresh
+%   config5: multi-class accuracy per trial 71.01, 51.43, 68.12 (mean 63.5),
+%            binary accuracy 82.5, 11.3 rules per theory
+%   config7: 65.22, 52.86, 86.96 (mean 68.3), binary 84.7, 8.1 rules;
+%            ball recall 47 -> 66, water_bottle 41 -> 53, trash_box 58 -> 62,
+%            e.g. class(ball, A) :- member(B, A), sphere(B), radius(B, '3-4 cm').
 % Everything else is configuration 5 (specs/config5.b): examples
 % class(Class, RegionSet), one binary theory per class; the noise setting
 % is the experiment's.
