@@ -21,8 +21,26 @@
 % percent of the simulated SR3000 planes but 25 percent of the Kinect
 % ones at 1-3 m (bench_segquality; the Kinect needs the kinect_far
 % preset of cpp/core/segment_presets.hpp, which scene options cannot
-% name yet). Measured on the shared 2-core machine (nice 5): segmentation
-% 3 s, each experiment 12-60 s of process CPU.
+% name yet). Measured on the shared 2-core machine (nice 5, disk cache
+% warm after the first run): 144 frames segmented in 1-3 s; process CPU
+% 12.3 s (section 6), 1.6 s (angle only), 5.5 s (recursive).
+%
+% Results (seed 1, 3 trials, stairs against the other five classes; test
+% sets of 8 stairs and 40 other views per trial):
+%   stairs_section6   accuracy 97.92 %, precision 88.89, recall 100;
+%     trials 1, 2: class(stairs, A) :- member(B, A),
+%         distributed_along(B, axis_X), member(C, A), dr_xy(B, C, north).
+%     (trial 3: the same with dr_xz(B, C, east), and n_of_parts(A, 8))
+%   stairs_angle      accuracy 97.22 %, precision 85.93, recall 100;
+%     every trial: the report's Figure 7.3 Rule 1, three mutually
+%     parallel planes: class(stairs, A) :- member(B, A), member(C, A),
+%         angle(B, C, '0 ± 15'), member(D, A), angle(B, D, '0 ± 15'),
+%         angle(C, D, '0 ± 15').
+%   stairs_recursive  accuracy 87.50 %, precision 68.66, recall 66.67;
+%     class(stairs, A) :- A = [B|C], member(D, C), angle(B, D, '90 ± 15'),
+%         member(E, C), angle(D, E, '0 ± 15').
+%     and in trial 1 the recursive clause (training cover 16 of 16, 0
+%     negatives): class(stairs, A) :- A = [_|B], B = [_|C], class(stairs, C).
 
 % The simulated frames in the real data's layout: root/<class>/<class>_<k>/
 % <class>_<k>_1_<frame>_depth.png, full camera frames (no crop, no
