@@ -304,7 +304,7 @@ group_goal(B, H, Gs, G) :-
 
 %   The body in M: M's own goals unqualified (a clause may not name a
 %   temporary module).
-list_conj_(M, [], true).
+list_conj_(_, [], true).
 list_conj_(M, [G], U) :- !, unqualify(M, G, U).
 list_conj_(M, [G|Gs], (U, B)) :- unqualify(M, G, U), list_conj_(M, Gs, B).
 
