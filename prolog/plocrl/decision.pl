@@ -124,7 +124,10 @@ clause_body_length(Clause, Length) :-
 %   number of leading body literals of the longest prefix that was proved
 %   (the body's length when the clause fires); Bindings is a copy of
 %   Clause's head and body (`Head-Body`) with the bindings of that
-%   prefix's first proof: of the whole proof when it fires.
+%   prefix's first proof: of the whole proof when it fires. Held is -1
+%   when the head does not match Set: a ground fact of a theory (an
+%   uncovered positive the engine added) about another example neither
+%   fires nor is near.
 %
 %   @error domain_error(theory_clause, Clause) for a head that is not a
 %   class's.
@@ -132,7 +135,13 @@ clause_prefix(M, Clause0, Set, Limit, Held, Bindings) :-
     copy_term(Clause0, Clause),
     clause_parts(Clause, _, Set0, Body),
     body_literals(Body, Ls),
-    Set0 = Set,
+    (   Set0 = Set
+    ->  clause_prefix_(Clause0, Clause, Ls, M, Limit, Held, Bindings)
+    ;   Held = -1,                          % a fact of another example
+        copy_term(Clause0, Bindings)
+    ).
+
+clause_prefix_(Clause0, Clause, Ls, M, Limit, Held, Bindings) :-
     State = best(-1, none),
     (   catch(call_with_time_limit(Limit, prefix_proof(Ls, M, 0, State, Clause)),
               time_limit_exceeded, fail)

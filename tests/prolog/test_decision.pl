@@ -217,6 +217,19 @@ test(choose_nothing_near) :-
     decision_choose([], nearest, C2),
     assertion(C2 == none).
 
+% A theory may hold ground facts (uncovered positives the engine added):
+% such a fact fires on its own example only, and is not near any other.
+test(ground_fact_clause) :-
+    Fact = (class(ball, [r(s1, 1), r(s1, 2)]) :- true),
+    clause_prefix(user, Fact, [r(s1, 1), r(s1, 2)], 10, Own, _),
+    assertion(Own == 0),
+    clause_prefix(user, Fact, [r(s2, 1)], 10, Other, _),
+    assertion(Other == -1),
+    decision_choose([cand(ball, 1, Other, 0, cover(1, 0))], nearest, C),
+    assertion(C == none),
+    decision_choose([cand(ball, 1, Own, 0, cover(1, 0))], nearest, C2),
+    assertion(C2 = fired(cand(ball, 1, _, _, _))).
+
 test(bad_rule, [error(domain_error(decision_rule, maybe))]) :-
     decision_choose([], maybe, _).
 
