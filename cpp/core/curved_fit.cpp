@@ -304,6 +304,34 @@ SurfaceFit fit_surface(const std::vector<Point>& points, const std::vector<Point
   out.noise = params.noise_factor * kinect_axial_noise(out.plane.centroid.z());
   out.sphere = fit_sphere(points);
   out.cylinder = fit_cylinder(points, normals);
+  // Trimmed refits (ours): a component often holds its curved face and a
+  // rim of what it touches (the table around a bottle's foot, reached
+  // through normals smoothed across the contact); refit on the points
+  // within the noise bound of the last fit while they are at least half.
+  const double trim = params.trim_factor * params.noise_factor * kinect_axial_noise(out.plane.centroid.z());
+  for (int round = 0; round < params.trim_rounds && out.cylinder; ++round) {
+    std::vector<Point> p2, n2;
+    const Eigen::Vector3d a = out.cylinder->axis, c = out.cylinder->point;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double r = (points[i].cast<double>() - c).cross(a).norm() - out.cylinder->radius;
+      if (std::abs(r) <= trim) p2.push_back(points[i]), n2.push_back(normals[i]);
+    }
+    if (p2.size() < points.size() / 2 || p2.size() < 5) break;
+    std::optional<CylinderFit> refit = fit_cylinder(p2, n2);
+    if (!refit) break;
+    out.cylinder = refit;
+    out.cylinder_inliers = double(p2.size()) / double(points.size());
+  }
+  for (int round = 0; round < params.trim_rounds && out.sphere; ++round) {
+    std::vector<Point> p2;
+    for (const Point& p : points)
+      if (std::abs((p.cast<double>() - out.sphere->centre).norm() - out.sphere->radius) <= trim) p2.push_back(p);
+    if (p2.size() < points.size() / 2 || p2.size() < 4) break;
+    std::optional<SphereFit> refit = fit_sphere(p2);
+    if (!refit) break;
+    out.sphere = refit;
+    out.sphere_inliers = double(p2.size()) / double(points.size());
+  }
   if (out.plane.rms <= out.noise) {
     out.kind = SurfaceKind::plane;
     return out;

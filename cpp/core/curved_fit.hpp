@@ -97,6 +97,17 @@ struct CurvedParams {
   // Cylinder rather than sphere when the normals lie in one plane
   // (normal_flatness under this) and the cylinder's RMS is not worse.
   double max_cylinder_flatness = 0.15;
+  // Trimmed refits: up to trim_rounds, on the points within trim_factor
+  // times the noise bound of the last fit (when they are at least half).
+  // Measured (ours): a cylinder ray-cast standing on a table (radii 3, 4,
+  // 6 cm, seeds 1-5) leaks into the table through normals smoothed across
+  // the contact in 5 of 15 frames, and the fit on the whole component is
+  // 16-87 % off the radius; after 3 rounds 1 of 15 is (16 %), after 6 none
+  // (all within 0.3 %). On the embedded crops: mug cylinders 0.86 -> 0.89
+  // of frames, water_bottle 0.66 -> 0.69 (spheres 0.34 -> 0.41), ball and
+  // cereal_box unchanged.
+  int trim_rounds = 6;
+  double trim_factor = 1.5;
 };
 
 // sigma(z) of CurvedParams, metres.
@@ -108,6 +119,8 @@ struct SurfaceFit {
   std::optional<SphereFit> sphere;
   std::optional<CylinderFit> cylinder;
   double noise = 0;  // the noise bound used: noise_factor * sigma(centroid z)
+  // Share of the points the last trimmed refit used (1: no refit).
+  double cylinder_inliers = 1, sphere_inliers = 1;
 };
 
 // Fits the plane, sphere and cylinder and applies the rule:
@@ -117,6 +130,8 @@ struct SurfaceFit {
 //             its coverage at least the minimum, its RMS <=
 //             max_curved_rms_factor * noise, and plane RMS >= curved_gain
 //             times its RMS;
+//   (the sphere and cylinder are first refitted on their inliers, see
+//   trim_rounds; the rule reads the last refit)
 //   cylinder  the valid cylinder when its normals are flat (normal_flatness
 //             <= max_cylinder_flatness) and its RMS <= the valid sphere's;
 //   sphere    otherwise the valid sphere;

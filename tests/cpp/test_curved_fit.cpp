@@ -215,9 +215,13 @@ TEST_CASE("CurvedFit/DegenerateInput") {
 }
 
 TEST_CASE("CurvedScene/RenderedCylinderGivesItsRadius") {
-  for (const double radius : {0.03, 0.04, 0.06}) {
+  // Five noise seeds each: the whole component leaks into the table in a
+  // third of them (see CurvedParams::trim_rounds).
+  for (const double radius : {0.03, 0.04, 0.06})
+    for (unsigned seed = 1; seed <= 5; ++seed) {
     CAPTURE(radius);
-    const Scene s = fit_scene(render(standing_cylinder(radius), 7));
+    CAPTURE(seed);
+    const Scene s = fit_scene(render(standing_cylinder(radius), seed));
     const auto cylinders = of_kind(s.curved, SurfaceKind::cylinder);
     REQUIRE(cylinders.size() == 1);
     const CylinderFit& c = *cylinders[0]->fit.cylinder;
