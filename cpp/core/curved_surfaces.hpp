@@ -14,14 +14,21 @@
 // part at the edge, and an object parts from its support at the contact
 // (normals jump). Each region is then assigned to the component holding most
 // of its points. Share of frames with at least one component named
-// (embedded uw-objects, 29-36 frames per class, min 200 points per component):
+// (embedded uw-objects, 29-36 frames per class, min 200 points per
+// component; the 5 and 8 rows before the trimmed refits of CurvedParams,
+// the last row with them):
 //
 //   max_step_deg    class:   ball  cereal_box coffee_mug spray trash_box water_bottle
 //   5   cylinder             0.08  0.03       0.75       0.28  0.63      0.55
 //       sphere               0.89  0.00       0.06       0.31  0.20      0.07
 //   8   cylinder             0.00  0.03       0.86       0.00  0.54      0.66
 //       sphere               1.00  0.00       0.14       0.03  0.23      0.34
+//   8, trimmed refits
+//       cylinder             0.00  0.03       0.89       0.03  0.71      0.69
+//       sphere               1.00  0.00       0.14       0.08  0.26      0.41
 //
+// Spray cans are missed: at 8 degrees a can's component takes in its cap
+// or the table and fits nothing (plane RMS 5-8 mm, cylinder RMS 3-4 mm).
 // 8 is our default: balls are spheres in every frame, mugs and bottles
 // cylinders in most, cereal boxes neither in 35 of 36.
 

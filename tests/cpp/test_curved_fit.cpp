@@ -300,8 +300,10 @@ double rate(std::size_t n, std::size_t of) { return of ? double(n) / double(of) 
 }  // namespace
 
 TEST_CASE("CurvedScene/RealCrops") {
-  // Every 12th frame: about 30 per class. Measured rates at the defaults
-  // (the same frames): see the CHECKs' comments.
+  // Every 12th frame of the shared data: 23-30 per class. Measured at the
+  // defaults: ball sphere 1.00 (cylinder 0.03), water_bottle cylinder 0.65
+  // (sphere 0.48), coffee_mug cylinder 0.93 (sphere 0.10), cereal_box
+  // cylinder 0.03, sphere 0.
   const Rates ball = class_rates("ball", 12), bottle = class_rates("water_bottle", 12),
               mug = class_rates("coffee_mug", 12), box = class_rates("cereal_box", 12);
   REQUIRE(ball.frames >= 20);
@@ -314,5 +316,5 @@ TEST_CASE("CurvedScene/RealCrops") {
   CHECK(rate(ball.cylinder, ball.frames) <= 0.1);
   CHECK(rate(bottle.cylinder, bottle.frames) >= 0.5);
   CHECK(rate(mug.cylinder, mug.frames) >= 0.7);
-  CHECK(rate(box.cylinder + box.sphere, box.frames) <= 0.15);  // measured 0.10 (3 of 29)
+  CHECK(rate(box.cylinder + box.sphere, box.frames) <= 0.1);
 }
