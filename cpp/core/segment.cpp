@@ -30,6 +30,18 @@ constexpr int kOpposite[8] = {7, 6, 5, 4, 3, 2, 1, 0};
 // Bit of the forward neighbours in the 8-neighbour order.
 constexpr int kForwardBit[4] = {4, 5, 6, 7};
 
+// The mask (bit k: neighbour k, in the kDc/kDr order) of the 8 neighbours
+// of the point whose state is *s that have a nonzero state (visited or a
+// candidate), for a grid of width w. Byte loads: 4-byte loads over bytes
+// just stored one by one stall on store forwarding (measured: the growing
+// loop about 10 % slower in CPU time with three word loads, fewer
+// instructions notwithstanding).
+inline unsigned busy_neighbours(const std::uint8_t* s, int w) {
+  const std::ptrdiff_t W = w;
+  return unsigned(s[-W - 1] != 0) | unsigned(s[-W] != 0) << 1 | unsigned(s[-W + 1] != 0) << 2 | unsigned(s[-1] != 0) << 3 |
+         unsigned(s[1] != 0) << 4 | unsigned(s[W - 1] != 0) << 5 | unsigned(s[W] != 0) << 6 | unsigned(s[W + 1] != 0) << 7;
+}
+
 void check_params(const SegmentParams& p) {
   if (p.min_neighbour_num < 0 || p.min_neighbour_num > 8) throw std::invalid_argument("min_neighbour_num must be in 0..8");
   if (p.base_update_step < 1) throw std::invalid_argument("base_update_step must be > 0");
@@ -349,11 +361,7 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
       // candidates (state 0), as a mask built branch-free from the 8
       // states, then pushed in ascending bit order (a fixed neighbour
       // order): only the new candidates are looped over.
-      const std::uint8_t* s = st + q;
-      unsigned fresh = unsigned(s[offset[0]] == 0) | unsigned(s[offset[1]] == 0) << 1 | unsigned(s[offset[2]] == 0) << 2 |
-                       unsigned(s[-1] == 0) << 3 | unsigned(s[1] == 0) << 4 | unsigned(s[offset[5]] == 0) << 5 |
-                       unsigned(s[offset[6]] == 0) << 6 | unsigned(s[offset[7]] == 0) << 7;
-      fresh &= nb[q];
+      unsigned fresh = nb[q] & ~busy_neighbours(st + q, w);
       while (fresh) {
         const int k = __builtin_ctz(fresh);
         fresh &= fresh - 1;
