@@ -9,8 +9,15 @@
 // object's points of a crop), so there are few outliers for a consensus step
 // to reject, and a deterministic least-squares fit uses every point, needs
 // no random seed (same answer in every run, as segmentation), and gives the
-// RMS residual the decision rule compares. (Chosen on these grounds, not by
-// an A/B measurement against PCL.)
+// RMS residual the decision rule compares. Measured (ours, same run, CPU
+// time, Release): on the 15 ray-cast standing cylinders of
+// test_curved_fit.cpp (radii 3, 4, 6 cm, seeds 1-5, whole components of
+// 4-8 k points) fit_surface (plane, sphere and cylinder, trimmed refits)
+// is 0.0-0.4 % off the radius in 23-53 ms; PCL's SACSegmentationFromNormals
+// with SACMODEL_CYLINDER (RANSAC, 1000 iterations, 3 mm threshold, normal
+// weight 0.1, radius limits 1-25 cm, optimised coefficients) is 0.3-3.2 %
+// off in 159-268 ms for the cylinder alone
+// (/work/scratch-curved/probe/probe3t.cpp, not in the tree).
 //
 // Frame and units: the points' (camera optical frame, metres); angles in
 // degrees.
