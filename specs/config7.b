@@ -15,8 +15,9 @@
 %   ./plocrl learn --experiment demo --spec SPEC --out DIR --fresh
 %   config5: multi-class accuracy per trial 71.01, 51.43, 68.12 (mean 63.5),
 %            binary accuracy 82.5, 11.3 rules per theory
-%   config7: 65.22, 52.86, 86.96 (mean 68.3), binary 84.7, 8.1 rules;
-%            ball recall 47 -> 66, water_bottle 41 -> 53, trash_box 58 -> 62,
+%   config7: 72.46, 64.29, 81.16 (mean 72.6), binary 85.1, 8.0 rules;
+%            recall ball 47 -> 89, water_bottle 41 -> 60, trash_box 58 -> 60,
+%            coffee_mug 92 -> 89, spray 47 -> 44, cereal_box 92 = 92;
 %            e.g. class(ball, A) :- member(B, A), sphere(B), radius(B, '3-4 cm').
 % Everything else is configuration 5 (specs/config5.b): examples
 % class(Class, RegionSet), one binary theory per class; the noise setting
