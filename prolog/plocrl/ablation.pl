@@ -17,7 +17,8 @@
 :- use_module(library(yall)).
 :- autoload(library(plocrl/experiment),
             [ experiment_definition/3, experiment_run/3, experiment_prepare/3,
-              experiment_prepared/3, experiment_dataset/2, experiment_out_dir/2 ]).
+              experiment_prepared/3, experiment_dataset/2, experiment_out_dir/2,
+              spec_libraries/2, import_spec_libraries/1 ]).
 :- autoload(library(plocrl/dataset), [resolve_path/3, dataset_scenes/2, dataset_action/2]).
 :- autoload(library(plocrl/results), [results_load/2, result_save/2, write_file_atomically/2]).
 :- autoload(library(plocrl/metrics),
@@ -139,15 +140,6 @@ spec_path(Os, F) :-
     ;   resolve_path(S, '.', F)
     ).
 
-%   The plocrl libraries a spec loads (its use_module directives).
-spec_libraries(Spec, Libs) :-
-    (   current_op(_, fy, plocrl_spec_ops:(#)) -> true ; op(500, fy, plocrl_spec_ops:(#)) ),
-    read_file_to_terms(Spec, Terms, [module(plocrl_spec_ops)]),
-    findall(library(plocrl/L),
-            ( member((:- D), Terms),
-              ( D = use_module(library(plocrl/L)) ; D = use_module(library(plocrl/L), _) ) ),
-            Libs).
-
 %   A lever's library calls foreign predicates (Module_native:Name(...));
 %   a variant run with a foreign library built before the lever's C++
 %   landed would learn with those literals silently failing, so it waits.
@@ -227,23 +219,37 @@ ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
 %
 %   One row(Label, Name, Out, Status, Results) per variant of Group, then one
 %   for the baseline (Name `baseline`); Status is done(N) (N results) or
-%   not_run.
+%   not_run. Only complete trials (a result for every class) are kept.
 ablation_rows(File, G, Rows) :-
     ablation_groups(File, Groups),
     (   memberchk(ablation(G, _, Variants, baseline(BOut, _)), Groups) -> true
     ;   existence_error(ablation_group, G)
     ),
-    findall(row(Label, Name, Out, Status, Rs),
+    findall(Label-Name-Out-Rs,
             ( member(Label-Name, Variants),
               experiment_definition(File, Name, Exp),
               experiment_out_dir(Exp, Out),
-              results_load(Out, Rs),
+              results_load(Out, Rs) ),
+            Loaded),
+    project_path(BOut, BDir),
+    results_load(BDir, BRs0),
+    % a trial counts when every class of the group has its result there
+    % (a run stopped mid-trial would weigh the classes done so far)
+    findall(C, ( member(_-_-_-Rs, [x-x-x-BRs0|Loaded]), member(result(_, C, _), Rs) ), Cs0),
+    sort(Cs0, Classes), length(Classes, NC),
+    findall(row(Label, Name, Out, Status, Rs),
+            ( member(Label-Name-Out-Rs0, Loaded),
+              complete_trials(Rs0, NC, Rs),
               status(Rs, Status) ),
             VRows),
-    project_path(BOut, BDir),
-    results_load(BDir, BRs),
+    complete_trials(BRs0, NC, BRs),
     status(BRs, BS),
     append(VRows, [row('non-relational baseline (SVM)', baseline, BDir, BS, BRs)], Rows).
+
+complete_trials(Rs, NC, Complete) :-
+    findall(T, member(result(T, _, _), Rs), Ts0), sort(Ts0, Ts),
+    findall(T, ( member(T, Ts), aggregate_all(count, member(result(T, _, _), Rs), NC) ), Full),
+    include(result_in_trials(Full), Rs, Complete).
 
 %   A relative folder is relative to the checkout.
 project_path(P, Abs) :-
@@ -257,7 +263,7 @@ status(Rs, done(N)) :- length(Rs, N).
 %   Tables is [summary-table(H, Rs), classes-table(H, Rs)] for
 %   write_table/4 and format_table/4.
 ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
-    H1 = ['Variant', 'Results (trial, class)', 'Multi-class accuracy, report 7.2 (%)',
+    H1 = ['Variant', 'Complete trials', 'Multi-class accuracy, report 7.2 (%)',
           'True multi-class accuracy (%)', 'Rules per theory', 'Learning CPU per job (s)',
           'Learning CPU, all jobs (s)', 'First variant on the same trials, report 7.2 (%)'],
     (   Rows = [row(_, _, _, _, FirstRs)|_] -> true ; FirstRs = [] ),
@@ -271,8 +277,9 @@ ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
     maplist(class_row(Classes), Rows, R2).
 
 summary_row(_, row(Label, _, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-', '-']) :- !.
-summary_row(FirstRs, row(Label, Name, Out, done(N), Rs), [Label, N, MA, TA, Rules, PerJob, Total, Same]) :-
+summary_row(FirstRs, row(Label, Name, Out, done(N), Rs), [Label, NT, MA, TA, Rules, PerJob, Total, Same]) :-
     same_trials(FirstRs, Rs, Same),
+    findall(T, member(result(T, _, _), Rs), Ts0), sort(Ts0, Ts), length(Ts, NT),
     multiclass_accuracy(Rs, _, pm(M, S)),
     MA = pm(M100, S100), M100 is M * 100, S100 is S * 100,
     true_accuracy(Name, Out, Rs, TA),
@@ -312,6 +319,13 @@ true_accuracy(baseline, _, Rs, pm(M, S)) :- !,
     multiclass_accuracy(Rs, _, pm(M0, S0)),
     M is M0 * 100, S is S0 * 100.
 true_accuracy(_, Out, Rs, TA) :-
+    % the theory's lever literals must prove where the decision proves them
+    directory_file_path(Out, 'experiment.pl', MF),
+    (   catch(read_file_to_terms(MF, [Meaning], []), _, fail),
+        arg(2, Meaning, Spec), exists_file(Spec)
+    ->  import_spec_libraries(Spec)
+    ;   true
+    ),
     (   exists_source(library(plocrl/decision)),
         catch(( use_module(library(plocrl/decision), []),
                 plocrl_decision:decision_default_rule(Rule),

@@ -10,7 +10,9 @@
             experiment_tables/3,        % +Dir, +Results, -Tables
             write_experiment_tables/3,  % +Dir, +Name, +Results
             print_experiment/3,         % +Stream, +Name, +Results
-            engine_thread_safe/0
+            engine_thread_safe/0,
+            spec_libraries/2,           % +SpecFile, -Libraries
+            import_spec_libraries/1     % +SpecFile
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2,
                              type_error/2, permission_error/3]).
@@ -143,6 +145,8 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
     (   Results == []
     ->  true
     ;   write_experiment_tables(Out, Name, Results),
+        prep(Prep, spec, SpecFile),
+        import_spec_libraries(SpecFile),
         write_decision_tables_if_any(Out, Results)
     ),
     get_time(T3),
@@ -429,6 +433,32 @@ precompute_features(Spec, Labelled, Threads) :-
     spec_body_predicates(Spec, Preds),
     findall(scene_features(Preds, Rs), member(scene(_, _, Rs), Labelled), Goals),
     concurrent(Threads, Goals, []).
+
+%!  spec_libraries(+SpecFile, -Libraries) is det.
+%
+%   The library(plocrl/...) terms the spec's use_module directives load
+%   (a lever's predicates: support, size, curved).
+spec_libraries(Spec, Libs) :-
+    spec_terms(Spec, Terms),
+    findall(library(plocrl/L),
+            ( member((:- D), Terms),
+              ( D = use_module(library(plocrl/L)) ; D = use_module(library(plocrl/L), _) ) ),
+            Libs).
+
+%!  import_spec_libraries(+SpecFile) is det.
+%
+%   Loads the spec's plocrl libraries into `user`, so that a theory's
+%   literals (rs_size1_bin/2, support/1, ...) prove in any module that
+%   inherits from user, such as library(plocrl/decision)'s proof modules.
+import_spec_libraries(Spec) :-
+    spec_libraries(Spec, Libs),
+    forall(member(L, Libs), user:use_module(L)).
+
+spec_terms(Spec, Terms) :-
+    (   current_op(_, fy, plocrl_spec_ops:(#)) -> true
+    ;   op(500, fy, plocrl_spec_ops:(#))
+    ),
+    read_file_to_terms(Spec, Terms, [module(plocrl_spec_ops)]).
 
 % The spec is read with ALEPH's `#` operator (local to a scratch module).
 spec_body_predicates(Spec, Preds) :-

@@ -62,7 +62,7 @@ test(table_of_a_tiny_group, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     ablation_tables('tiny group', Rows, [summary-table(H1, [R1, R2, R3]), classes-table(H2, [C1|_])]),
     length(H1, 8),
     multiclass_accuracy(TRs, _, pm(M, _)),
-    R1 = ['config5', 4, pm(M1, _), _, pm(Rules, _), PerJob, Total, pm(Same, _)],
+    R1 = ['config5', 2, pm(M1, _), _, pm(Rules, _), PerJob, Total, pm(Same, _)],
     assertion(abs(Same - M1) < 1e-9),
     assertion(abs(M1 - M * 100) < 1e-9),
     assertion(Rules >= 0),
@@ -71,7 +71,7 @@ test(table_of_a_tiny_group, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(R2 = ['missing spec', 'not run'|_]),
     % the baseline's report measure is its true multi-class accuracy
     multiclass_accuracy(BRs, _, pm(BM, _)),
-    R3 = [_, 4, pm(B1, _), pm(B2, _), '-'|_],
+    R3 = [_, 2, pm(B1, _), pm(B2, _), '-'|_],
     assertion(abs(B1 - BM * 100) < 1e-9),
     assertion(abs(B2 - B1) < 1e-9),
     assertion(H2 == ['Variant', 'ball precision (%)', 'ball recall (%)',
@@ -83,7 +83,7 @@ test(table_of_a_tiny_group, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     % files
     directory_file_path(D, 'ablation.md', AllMd),
     read_file_to_string(AllMd, Text, []),
-    assertion(sub_string(Text, _, _, _, "| config5 | 4 |")),
+    assertion(sub_string(Text, _, _, _, "| config5 | 2 |")),
     assertion(sub_string(Text, _, _, _, "| missing spec | not run |")),
     directory_file_path(D, 'tiny.csv', Csv),
     csv_read_file(Csv, [Header|CsvRows], []),
