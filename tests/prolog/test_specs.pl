@@ -132,9 +132,38 @@ test(recursive_stairs) :-
     assertion(Dets == [stairs/1, (=)/2, member/2, angle/3]),
     assertion(memberchk(commutative(angle/3), Ds)).
 
+% Issue 7's configurations extend configuration 5: each keeps every mode,
+% determination and setting of config5.b and adds its own predicates, each
+% with a mode and a determination, loaded from the library that defines
+% them.
+extension(config5_support, [plocrl/support]).
+extension(config6, [plocrl/size]).
+extension(config6_lazy, [plocrl/size]).
+extension(config7, [plocrl/curved]).
+extension(config8, [plocrl/support, plocrl/size, plocrl/curved]).
+
+test(extensions_keep_config5, [forall(extension(Name, Libs))]) :-
+    spec_terms('config5.b', T5), directives(T5, D5),
+    file_name_extension(Name, b, File),
+    spec_terms(File, Ts), directives(Ts, Ds),
+    forall(( member(D, D5), D \= use_module(_) ), assertion(memberchk(D, Ds))),
+    findall(P/A, ( member(modeb(_, T), Ds), functor(T, P, A) ), Modes0),
+    sort(Modes0, Modes),
+    findall(P/A, member(determination(class/2, P/A), Ds), Dets0),
+    sort(Dets0, Dets),
+    assertion(Modes == Dets),
+    findall(P/A, ( member(modeb(_, T), D5), functor(T, P, A) ), M50),
+    sort(M50, M5),
+    ord_subtract(Modes, M5, Added),
+    assertion(Added \== []),
+    forall(member(L, Libs), assertion(memberchk(use_module(library(L)), Ds))).
+
 test(engine_reads_specs, [ condition(engine_available),
                            forall(member(Spec, ['config1.b', 'config2.b', 'config3.b',
-                                                'config4.b', 'config5.b', 'stairs.b'])),
+                                                'config4.b', 'config5.b', 'stairs.b',
+                                                'config5_support.b', 'config6.b',
+                                                'config6_lazy.b', 'config7.b',
+                                                'config8.b', 'stairs_angle.b'])),
                            setup(tiny_examples(D, F, N)),
                            cleanup(delete_directory_and_contents(D)) ]) :-
     spec_file(Spec, B),
