@@ -57,17 +57,34 @@ inline bool row_mean(const std::vector<float> (&horz)[4], int w, int slots, int 
   return true;
 }
 
+// Eigen's cross(), squaredNorm(), dot() and normalized() on 3-vectors of
+// floats, written out with the same operations in the same order (a sum of
+// three is x + (y + z)), so that they inline into this build of the kernel
+// (Eigen's copies were out-of-line calls: about 16 % of the time).
+inline float sum3(float a, float b, float c) { return a + (b + c); }
+inline float dot3(const Point& a, const Point& b) { return sum3(a[0] * b[0], a[1] * b[1], a[2] * b[2]); }
+inline float squared_norm3(const Point& a) { return dot3(a, a); }
+inline Point cross3(const Point& a, const Point& b) {
+  return Point(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+}
+inline Point normalized3(const Point& a) {
+  const float z = squared_norm3(a);
+  if (!(z > 0)) return a;
+  const float s = std::sqrt(z);
+  return Point(a[0] / s, a[1] / s, a[2] / s);
+}
+
 // Squared distances of a side's inner line means from the chord joining the
 // centre line and the side's outer line: 0 for a straight side.
 template <class LineMean>
 float bend(const Point& centre, int sign, int R, LineMean line_mean) {
   Point outer;
   if (!line_mean(sign * R, outer)) return std::numeric_limits<float>::infinity();
-  const Point dir = (outer - centre).normalized();
+  const Point dir = normalized3(outer - centre);
   float sum = 0;
   for (int k = 1; k < R; ++k) {
     Point m;
-    if (line_mean(sign * k, m)) sum += (m - centre).cross(dir).squaredNorm();
+    if (line_mean(sign * k, m)) sum += squared_norm3(cross3(m - centre, dir));
   }
   return sum;
 }
@@ -83,8 +100,8 @@ Point straight_chord(const Point& centre, const Point& before, const Point& afte
   // The thresholds were measured: see estimate_normals.
   constexpr float kCosBend = 0.70710678f;  // 45 degrees
   constexpr float kRatio = 4.0f;
-  const float ab = a.dot(b);
-  if (ab > 0 && ab * ab >= kCosBend * kCosBend * a.squaredNorm() * b.squaredNorm()) return after - before;
+  const float ab = dot3(a, b);
+  if (ab > 0 && ab * ab >= kCosBend * kCosBend * squared_norm3(a) * squared_norm3(b)) return after - before;
   if (R < 2) return after - before;
   const float before_bend = bend(centre, -1, R, line_mean), after_bend = bend(centre, +1, R, line_mean);
   if (before_bend * kRatio < after_bend) return a;
@@ -476,11 +493,11 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
                                    [&](int k, Point& m) { return row_mean(horz, w, S, r + R + k, c, m); }, R)
                              : Point((has[3] ? half_mean(half[3], c) : centre_row) -
                                      (has[2] ? half_mean(half[2], c) : centre_row));
-        Point n = tu.cross(tv);
-        const float len = n.norm();
+        const Point t = cross3(tu, tv);
+        const float len = std::sqrt(squared_norm3(t));
         if (!(len > 1e-12f)) continue;  // parallel tangents: no normal
-        n /= len;
-        normals[i] = n.dot(p) > 0 ? Point(-n) : n;
+        const Point n(t[0] / len, t[1] / len, t[2] / len);
+        normals[i] = dot3(n, p) > 0 ? Point(-n) : n;
         continue;
       }
       // Exact path near depth edges: gate each neighbour against p, on the
