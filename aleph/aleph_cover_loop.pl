@@ -17,6 +17,7 @@
 :- use_module(aleph_search).
 :- use_module(aleph_coverage).
 :- use_module(aleph_output).
+:- use_module(aleph_group_cache, [with_group_cache/2]).
 
 /** <module> The cover loop: induce/0 and induce_max/0
 
@@ -59,16 +60,12 @@ run_induce_(Kind, Theory) :-
     (   IT == inf -> Deadline = inf ; Deadline is W0 + IT ),
     setting(caching, Caching),
     (   Caching == true -> trie_new(Cache) ; Cache = none ),
-    trie_new(Comps),            % group results, valid while the examples are
     setup_call_cleanup(
         ( nb_setval('$aleph_induce_deadline', Deadline),
-          nb_setval('$aleph_cover_cache', Cache),
-          nb_setval('$aleph_comp_cache', Comps) ),
-        induce_recorded(Kind, T0),
+          nb_setval('$aleph_cover_cache', Cache) ),
+        with_group_cache(shared, induce_recorded(Kind, T0)),
         ( nb_setval('$aleph_induce_deadline', inf),
-          nb_setval('$aleph_cover_cache', none),
-          nb_setval('$aleph_comp_cache', none),
-          trie_destroy(Comps) )),
+          nb_setval('$aleph_cover_cache', none) )),
     theory_list(Theory).
 
 induce_recorded(Kind, T0) :-

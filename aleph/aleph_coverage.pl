@@ -27,6 +27,7 @@
 :- use_module(library(lists), [append/3]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
+:- use_module(aleph_group_cache).
 
 /** <module> Coverage: which examples a clause proves
 
@@ -229,10 +230,10 @@ covers(Type, Ids, Max, Table, cover(Cov, Count, Rest)) :-
 %   without the new literal, so only its group New is proved on them.
 %
 %   A group's result on an example does not depend on the clause around
-%   it, so it is kept, by the group up to renaming, in the component
-%   cache (comp_cache/1): a group met again, in another clause of this
-%   search or of a later search of the same induce, is not proved again
-%   on an example it was proved on. A proof that finished within the
+%   it, so it is kept, by the group up to renaming, in the group cache
+%   (aleph_group_cache): a group met again, in another clause, search,
+%   induce or problem of the same background, is not proved again on an
+%   example it was proved on. A proof that finished within the
 %   bound has the result the whole body's proof would have had; the two
 %   can differ only where the whole body's proof ran out of inferences
 %   (limit_hits/1 counts those of the groups).
@@ -242,35 +243,42 @@ covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     (   Max == inf -> Max1 = 0x7fffffffffff ; Max1 = Max ),
     (   K == all -> K1 = 0x7fffffffffff ; K1 = K ),
     b_getval('$aleph_candidate', cand(H, _)),
-    comp_cache(Cache),
-    type_slot(Type, Slot),
-    comp_records(Comps, H, Cache, Slot, Recs),
+    problem_module(M),
+    (   group_cache(XC) -> true ; throw(error(existence_error(group_cache, active), _)) ),
+    example_xids(XC, Type, XIds),
+    comp_records(Comps, M, H, XC, Recs),
     new_record(Recs, New, NewRecs),
+    Ex = ex(Arr, XIds),
     (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
-    ->  split_(Ids, K1, H, Recs, NewRecs, Arr, L, Max1, 0, Cov, Count, Rest),
+    ->  split_(Ids, K1, H, Recs, NewRecs, Ex, L, Max1, 0, Cov, Count, Rest),
         count_hits(Cov, Hits)
-    ;   split_(Ids, K1, H, Recs, NewRecs, Arr, L, Max1, 0, Cov, Count, Rest)
+    ;   split_(Ids, K1, H, Recs, NewRecs, Ex, L, Max1, 0, Cov, Count, Rest)
     ),
-    store_records(Recs, Cache, Slot).
+    store_records(Recs, XC).
 
 split_([], _, _, _, _, _, _, _, N, [], N, []) :- !.
 split_(Ids, _, _, _, _, _, _, Max, N, [], N, Ids) :-
     N > Max, !.
-split_([I|Is], K, H, Recs, New, Arr, L, Max, N0, Cov, N, Rest) :-
+split_([I|Is], K, H, Recs, New, Ex, L, Max, N0, Cov, N, Rest) :-
     (   K > 0 -> Rs = New ; Rs = Recs ),
-    (   recs_prove(Rs, I, Arr, L, H)
+    Ex = ex(Arr, _),
+    arg(I, Arr, E),
+    (   \+ H \= E,            % the head's constants match (the groups see
+        recs_prove(Rs, I, Ex, L, H) % only its variable places)
     ->  Cov = [I|Cov1], N1 is N0 + 1
     ;   Cov = Cov1, N1 = N0
     ),
     K1 is K - 1,
-    split_(Is, K1, H, Recs, New, Arr, L, Max, N1, Cov1, N, Rest).
+    split_(Is, K1, H, Recs, New, Ex, L, Max, N1, Cov1, N, Rest).
 
-%   Each group proves example I: known from its record, else proved and
-%   recorded. A group is proved by a clause compiled for it (on its first
-%   proof, erased after covers_split/6), not by calling its goals in turn.
+%   Each group proves example I: known from its record (bits by the
+%   example's id in the group cache), else proved and recorded. A group
+%   is proved by a clause compiled for it (on its first proof, retracted
+%   after covers_split/6), not by calling its goals in turn.
 recs_prove([], _, _, _, _).
-recs_prove([rec(Gs, _, B)|Rs], I, Arr, L, H) :-
-    Bit is 1 << I,
+recs_prove([rec(Gs, _, B)|Rs], I, ex(Arr, XIds), L, H) :-
+    arg(I, XIds, XI),
+    Bit is 1 << XI,
     arg(1, B, T),
     (   T /\ Bit =\= 0
     ->  true
@@ -284,7 +292,7 @@ recs_prove([rec(Gs, _, B)|Rs], I, Arr, L, H) :-
             fail
         )
     ),
-    recs_prove(Rs, I, Arr, L, H).
+    recs_prove(Rs, I, ex(Arr, XIds), L, H).
 
 %   '$aleph_group'(Id, Example) :- Goals, in the problem module (each
 %   thread has its own; a temporary module cannot be referenced by a
@@ -326,64 +334,29 @@ proves_group(L, g(M, Id), E) :-
 %   this process.
 limit_hits(N) :- flag(aleph_limit_hits, N, N).
 
-%!  comp_cache(-Trie) is det.
-%
-%   The component cache of the current induce (a fresh one outside it).
-comp_cache(T) :-
-    (   nb_current('$aleph_comp_cache', T0), T0 \== none
-    ->  T = T0
-    ;   trie_new(T)         % outside a search: kept for this call only
-    ).
-
 %!  with_comp_cache(:Goal) is semidet.
 %
-%   Goal with a component cache: the current one (of this induce), or a
-%   fresh one for Goal alone. The examples must not change while it is
-%   kept.
+%   Goal (a search) with a group cache: the induce's, or a fresh one.
 with_comp_cache(G) :-
-    (   nb_current('$aleph_comp_cache', T0), T0 \== none
-    ->  once(G)
-    ;   trie_new(T),
-        setup_call_cleanup(nb_setval('$aleph_comp_cache', T),
-                           once(G),
-                           ( nb_setval('$aleph_comp_cache', none), trie_destroy(T) ))
-    ).
+    with_group_cache(fresh, G).
 
-type_slot(pos, 1).
-type_slot(neg, 3).
-type_slot(rand, 5).
-
-%   rec(Goals, Key, b(TrueBits, FalseBits, Changed)) per group: the
-%   examples of the type it is known to prove and not to prove.
+%   rec(Goals, Key, b(TrueBits, FalseBits, Changed, Compiled, Compiled))
+%   per group: the examples (by id) it is known to prove and not to prove.
 comp_records([], _, _, _, []).
-comp_records([Gs|Cs], H, Cache, Slot, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) :-
-    Key = H-Gs,
-    (   trie_lookup(Cache, Key, V)
-    ->  arg(Slot, V, T), S1 is Slot + 1, arg(S1, V, F)
-    ;   T = 0, F = 0
-    ),
-    comp_records(Cs, H, Cache, Slot, Rs).
+comp_records([Gs|Cs], M, H, XC, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) :-
+    group_key(M, H, Gs, Key),
+    group_bits(XC, Key, T, F),
+    comp_records(Cs, M, H, XC, Rs).
 
 new_record(Recs, New, [R]) :-
     member(R, Recs), R = rec(Gs, _, _), Gs == New, !.
 new_record(_, _, []).
 
-store_records([], _, _).
-store_records([rec(_, Key, b(T, F, C, _, Ref))|Rs], Cache, Slot) :-
+store_records([], _).
+store_records([rec(_, Key, b(T, F, C, _, Ref))|Rs], XC) :-
     (   Ref = g(M, Id) -> retractall(M:'$aleph_group'(Id, _)) ; true ),
-    (   C == changed
-    ->  (   trie_lookup(Cache, Key, V0) -> true ; V0 = v(0, 0, 0, 0, 0, 0) ),
-        V0 =.. [v|As0],
-        S1 is Slot + 1,
-        set_nth(Slot, As0, T, As1), set_nth(S1, As1, F, As),
-        V =.. [v|As],
-        trie_update(Cache, Key, V)
-    ;   true
-    ),
-    store_records(Rs, Cache, Slot).
-
-set_nth(1, [_|Xs], Y, [Y|Xs]) :- !.
-set_nth(N, [X|Xs], Y, [X|Ys]) :- N1 is N - 1, set_nth(N1, Xs, Y, Ys).
+    (   C == changed -> group_store(XC, Key, T, F) ; true ),
+    store_records(Rs, XC).
 
 count_hits([], _).
 count_hits([I|Is], Hits) :-

@@ -8,6 +8,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
+:- use_module(aleph_group_cache, [note_background/1]).
 :- use_module(aleph_coverage, [install_problem/1]).
 
 /** <module> Reading a problem
@@ -48,6 +49,7 @@ read_all(BFile, FFile, NFile) :-
     new_problem(M),
     aleph_operators(M),
     load_background(B, M),
+    note_background(B),
     read_examples(F, Pos),
     forall(member(E, Pos), add_example(pos, E)),
     (   exists_file(NFile)

@@ -1,0 +1,181 @@
+:- module(aleph_group_cache,
+          [ note_background/1,      % +BFile
+            with_group_cache/2,     % +Kind, :Goal
+            group_cache/1,          % -XC
+            group_key/4,            % +Module, +Head, +Goals, -Key
+            example_xids/3,         % +XC, +Type, -XIds
+            group_bits/4,           % +XC, +Key, -True, -False
+            group_store/4           % +XC, +Key, +True, +False
+          ]).
+:- use_module(library(lists), [member/2]).
+:- use_module(aleph_settings).
+:- use_module(aleph_state).
+:- use_module(aleph_modes, [mode_instance/3]).
+
+/** <module> The group cache: what each goal group proves, across problems
+
+covers_split/6 proves a clause as independent groups of goals; a group's
+result on an example depends only on the group, the background and the
+example's terms at the head's variable places (class(#c, +S): on S), not
+on the clause around it, the class or the other examples. So the results
+are kept per thread, by the group up to renaming (its goals with the
+problem module left out, and the head's variable terms) and by the
+example's head terms (mapped to an integer id, a bit of the result
+bitsets), across the searches of an induce and across the problems read
+after it from the same background file: the jobs of a learning run (one
+class against the others, trial after trial) meet the same region sets
+and many of the same groups again.
+
+The cache is dropped when the background file (path, modification time
+or size) or the proof_inferences setting differs from the one it was
+made for, and when it holds more than 300000 groups. A problem not read
+from a file (no note_background/1) gets a fresh cache per induce.
+Clauses added to a problem module by hand after read_all are not seen by
+the cache's key: read the problem again.
+*/
+
+:- meta_predicate with_group_cache(+, 0).
+
+max_groups(300000).
+
+%!  note_background(+BFile) is det.
+%
+%   Records which background file the problem just read comes from.
+note_background(B) :-
+    (   catch(( time_file(B, T), size_file(B, S) ), _, fail)
+    ->  nb_setval('$aleph_background', bg(B, T, S))
+    ;   nb_setval('$aleph_background', none)
+    ).
+
+%!  with_group_cache(+Kind, :Goal) is semidet.
+%
+%   Goal with a group cache: Kind `shared` (an induce: the thread's
+%   cache, when the problem came from a file) or `fresh` (a search alone:
+%   a fresh cache, unless one is active already).
+with_group_cache(Kind, G) :-
+    (   nb_current('$aleph_group_cache', Name), Name \== none
+    ->  once(G)
+    ;   Kind == shared, current_tag(Tag), Tag \== none
+    ->  shared_cache(Tag),
+        nb_getval('$aleph_xcache', XC),
+        nb_setarg(6, XC, xa(none, none, none)),   % example ids of this problem
+        setup_call_cleanup(nb_setval('$aleph_group_cache', '$aleph_xcache'),
+                           once(G),
+                           nb_setval('$aleph_group_cache', none))
+    ;   new_xc(none, XC),
+        setup_call_cleanup(( nb_setval('$aleph_xcache_tmp', XC),
+                             nb_setval('$aleph_group_cache', '$aleph_xcache_tmp') ),
+                           once(G),
+                           ( nb_getval('$aleph_xcache_tmp', XC1),
+                             destroy_xc(XC1),
+                             nb_setval('$aleph_xcache_tmp', none),
+                             nb_setval('$aleph_group_cache', none) ))
+    ).
+
+current_tag(Tag) :-
+    (   nb_current('$aleph_background', BG), BG \== none
+    ->  setting(proof_inferences, L),
+        Tag = tag(BG, L)
+    ;   Tag = none
+    ).
+
+%   xc(Tag, Groups, Ids, NextId, Count, XIds): Groups maps a group key to
+%   v(True, False) bitsets over example ids, Ids an example's head terms
+%   to its id; XIds the ids of the current problem's examples by type.
+new_xc(Tag, xc(Tag, G, I, 0, 0, xa(none, none, none))) :-
+    trie_new(G), trie_new(I).
+
+destroy_xc(xc(_, G, I, _, _, _)) :-
+    trie_destroy(G), trie_destroy(I).
+
+shared_cache(Tag) :-
+    (   nb_current('$aleph_xcache', XC0), XC0 = xc(Tag0, _, _, _, Count, _)
+    ->  (   Tag0 == Tag, max_groups(Max), Count =< Max
+        ->  true
+        ;   destroy_xc(XC0),
+            new_xc(Tag, XC), nb_setval('$aleph_xcache', XC)
+        )
+    ;   new_xc(Tag, XC), nb_setval('$aleph_xcache', XC)
+    ).
+
+%!  group_cache(-XC) is semidet.
+%
+%   The active cache (fails when there is none).
+group_cache(XC) :-
+    nb_current('$aleph_group_cache', Name), Name \== none,
+    nb_getval(Name, XC).
+
+%!  group_key(+Module, +Head, +Goals, -Key) is det.
+%
+%   The key of a group: the head's terms at its variable places and the
+%   goals, Module's own goals unqualified (the problem module changes
+%   from one problem to the next).
+group_key(M, H, Gs, HTs-UGs) :-
+    head_terms(H, HTs),
+    unqualify_all(Gs, M, UGs).
+
+unqualify_all([], _, []).
+unqualify_all([Q|Qs], M, [G|Gs]) :-
+    (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ),
+    unqualify_all(Qs, M, Gs).
+
+%   The terms at the head mode's + and - places (the whole term when
+%   there is no head mode).
+head_terms(E, Ts) :-
+    (   target(N/A), mode_decl(head, _, HT, N/A),
+        mode_instance(HT, G, Places),
+        G = E
+    ->  findall(V, ( member(place(V, R, _), Places), R \== const ), Ts0),
+        Ts = Ts0
+    ;   Ts = E
+    ).
+
+%!  example_xids(+XC, +Type, -XIds) is det.
+%
+%   The ids of the examples of Type (a term x(Id1, ..., IdN) by example
+%   number), made on first use for this problem.
+example_xids(XC, Type, XIds) :-
+    type_arg(Type, K),
+    arg(6, XC, XA),
+    arg(K, XA, X0),
+    (   X0 \== none
+    ->  XIds = X0
+    ;   examples_array(Type, Arr),
+        Arr =.. [_|Es],
+        ids_of(Es, XC, Ids),
+        XIds =.. [x|Ids],
+        nb_setarg(K, XA, XIds),
+        arg(K, XA, XIds1),      % the stored copy, read without copying
+        XIds = XIds1
+    ).
+
+type_arg(pos, 1).
+type_arg(neg, 2).
+type_arg(rand, 3).
+
+ids_of([], _, []).
+ids_of([E|Es], XC, [Id|Ids]) :-
+    head_terms(E, Ts),
+    arg(3, XC, IT),
+    (   trie_lookup(IT, Ts, Id0)
+    ->  Id = Id0
+    ;   arg(4, XC, Id),
+        trie_insert(IT, Ts, Id),
+        Next is Id + 1,
+        nb_setarg(4, XC, Next)
+    ),
+    ids_of(Es, XC, Ids).
+
+%!  group_bits(+XC, +Key, -True, -False) is det.
+group_bits(XC, Key, T, F) :-
+    arg(2, XC, GT),
+    (   trie_lookup(GT, Key, v(T0, F0)) -> T = T0, F = F0 ; T = 0, F = 0 ).
+
+%!  group_store(+XC, +Key, +True, +False) is det.
+group_store(XC, Key, T, F) :-
+    arg(2, XC, GT),
+    (   trie_lookup(GT, Key, _)
+    ->  trie_update(GT, Key, v(T, F))
+    ;   trie_insert(GT, Key, v(T, F)),
+        arg(5, XC, C0), C is C0 + 1, nb_setarg(5, XC, C)
+    ).
