@@ -1,4 +1,4 @@
-/*  ./plocrl bench pipeline [--embedded] [--trials N] [--nodes N] [--noise N]
+/*  ./plocrl bench pipeline [--embedded | --full] [--trials N] [--nodes N] [--noise N]
                             [--threads N] [--report-jobs K] [--out DIR]
 
     The same experiment (folder-based split, configuration 5) two ways,
@@ -25,8 +25,10 @@
     Default: the full uw-objects data (../shared/data/uw-objects, every
     5th frame, 6 classes, 10 trials); --embedded: data/uw-objects (208
     frames) with 3 trials. Engine settings default to the demo's (noise
-    10, nodes 1000) so that both ways finish; the tables of the lazy run
-    are in OUT/lazy_cold. Writes OUT/bench_pipeline.md.
+    10, nodes 1000) so that both ways finish; --full takes the report's
+    (noise 10, nodes 10000: issue 5's experiment, uw_config5; best with
+    --report-jobs, as a report-way job takes minutes). The tables of the
+    lazy run are in OUT/lazy_cold. Writes OUT/bench_pipeline.md.
 */
 :- initialization(main, main).
 :- use_module(library(process), [process_create/3, process_wait/2]).
@@ -44,6 +46,7 @@
 :- use_module(library(plocrl/metrics), [format_table/4, multiclass_accuracy/3]).
 
 opt_type(embedded, embedded, boolean).
+opt_type(full, full, boolean).
 opt_type(trials, trials, integer).
 opt_type(nodes, nodes, integer).
 opt_type(noise, noise, number).
@@ -54,8 +57,9 @@ opt_type(spec, spec, atom).
 opt_type(child_timeout, child_timeout, integer).
 
 opt_help(embedded, "the embedded data (data/uw-objects, 208 frames), 3 trials: quick").
+opt_help(full, "the report's settings (nodes 10000, noise 10) on the full data: issue 5's experiment").
 opt_help(trials, "trials of the folder-based split (default 10, embedded 3)").
-opt_help(nodes, "engine nodes (default 1000)").
+opt_help(nodes, "engine nodes (default 1000, --full 10000)").
 opt_help(noise, "engine noise (default 10)").
 opt_help(threads, "threads of the lazy way, parallel children of the report's way (default: cores)").
 opt_help(report_jobs, "run only the first K jobs the report's way and extrapolate").
@@ -74,7 +78,8 @@ bench(Opts) :-
     ;   DS = uw_objects, DefTrials = 10, DefOut = 'out/bench_pipeline'
     ),
     option(trials(NT), Opts, DefTrials),
-    option(nodes(Nodes), Opts, 1000),
+    (   option(full(true), Opts) -> DefNodes = 10000 ; DefNodes = 1000 ),
+    option(nodes(Nodes), Opts, DefNodes),
     option(noise(Noise), Opts, 10),
     option(spec(Spec), Opts, config5),
     current_prolog_flag(cpu_count, Cores),
