@@ -147,3 +147,154 @@ TEST_CASE("Normals/KernelBuildsAgreeBitForBit") {
     }
   }
 }
+
+namespace {
+
+// A plain implementation of the method in normals.hpp, straight from its
+// description: per point, loops over its window in double precision, no
+// box sums, no ring, no vectors. The fast kernel must agree with it.
+struct PlainSums {
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  int n = 0;
+  void add(const Point& p) { s += p.cast<double>(), ++n; }
+  Eigen::Vector3d mean() const { return s / n; }
+};
+
+bool plain_jump(float a, float b, double factor) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return false;
+  return std::abs(double(a) - double(b)) > factor * double(std::min(a, b));
+}
+
+// Line means of the window through p: column c + k (vertical = false) or
+// row r + k; false when the line has no valid point.
+bool plain_line_mean(const OrganizedCloud& cloud, int c, int r, int R, bool vertical, int k, Eigen::Vector3d& m) {
+  PlainSums s;
+  for (int t = -R; t <= R; ++t) {
+    const int cc = vertical ? c + t : c + k, rr = vertical ? r + k : r + t;
+    if (cc < 0 || rr < 0 || cc >= cloud.width || rr >= cloud.height) continue;
+    const Point& q = cloud.points[std::size_t(cloud.index(cc, rr))];
+    if (is_valid(q)) s.add(q);
+  }
+  if (s.n == 0) return false;
+  m = s.mean();
+  return true;
+}
+
+// The tangent of one direction with the crease rule (45 degrees, ratio 4).
+Eigen::Vector3d plain_chord(const OrganizedCloud& cloud, int c, int r, int R, bool vertical, const Eigen::Vector3d& centre,
+                            const Eigen::Vector3d& before, const Eigen::Vector3d& after) {
+  const Eigen::Vector3d a = centre - before, b = after - centre;
+  const double ab = a.dot(b);
+  if ((ab > 0 && ab * ab >= 0.5 * a.squaredNorm() * b.squaredNorm()) || R < 2) return after - before;
+  auto bend = [&](int sign) {
+    Eigen::Vector3d outer;
+    if (!plain_line_mean(cloud, c, r, R, vertical, sign * R, outer)) return std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d dir = (outer - centre).normalized();
+    double sum = 0;
+    for (int k = 1; k < R; ++k) {
+      Eigen::Vector3d m;
+      if (plain_line_mean(cloud, c, r, R, vertical, sign * k, m)) sum += (m - centre).cross(dir).squaredNorm();
+    }
+    return sum;
+  };
+  const double before_bend = bend(-1), after_bend = bend(+1);
+  if (before_bend * 4 < after_bend) return a;
+  if (after_bend * 4 < before_bend) return b;
+  return after - before;
+}
+
+std::vector<Point> plain_normals(const OrganizedCloud& cloud, const NormalOptions& o) {
+  const int w = cloud.width, h = cloud.height, R = o.radius;
+  const double f = o.depth_change_factor;
+  std::vector<Point> out(cloud.size(), invalid_point());
+  auto at = [&](int c, int r) {
+    return (c < 0 || r < 0 || c >= w || r >= h) ? invalid_point() : cloud.points[std::size_t(cloud.index(c, r))];
+  };
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      const Point p = at(c, r);
+      if (!is_valid(p)) continue;
+      // A depth jump between any point of the window and its right or lower neighbour?
+      bool jumps = false;
+      for (int dr = -R; dr <= R && !jumps; ++dr)
+        for (int dc = -R; dc <= R && !jumps; ++dc) {
+          const Point q = at(c + dc, r + dr);
+          jumps = plain_jump(q.z(), at(c + dc + 1, r + dr).z(), f) || plain_jump(q.z(), at(c + dc, r + dr + 1).z(), f);
+        }
+      // Half windows (left, right, up, down) and centre lines, gated near jumps.
+      PlainSums left, right, up, down, col, row;
+      for (int dr = -R; dr <= R; ++dr)
+        for (int dc = -R; dc <= R; ++dc) {
+          const Point q = at(c + dc, r + dr);
+          if (!is_valid(q)) continue;
+          if (jumps && !(std::abs(double(q.z()) - double(p.z())) <= f * double(p.z()) * std::max(std::abs(dc), std::abs(dr))))
+            continue;
+          (dc < 0 ? left : dc > 0 ? right : col).add(q);
+          (dr < 0 ? up : dr > 0 ? down : row).add(q);
+        }
+      if (left.n + right.n + col.n - 1 < o.min_valid_neighbours) continue;
+      const bool has_l = left.n > 0, has_r = right.n > 0, has_u = up.n > 0, has_d = down.n > 0;
+      if ((!has_l && !has_r) || (!has_u && !has_d)) continue;
+      const Eigen::Vector3d C = col.mean(), M = row.mean();
+      Eigen::Vector3d tu, tv;
+      if (!jumps && has_l && has_r)
+        tu = plain_chord(cloud, c, r, R, false, C, left.mean(), right.mean());
+      else
+        tu = (has_r ? right.mean() : C) - (has_l ? left.mean() : C);
+      if (!jumps && has_u && has_d)
+        tv = plain_chord(cloud, c, r, R, true, M, up.mean(), down.mean());
+      else
+        tv = (has_d ? down.mean() : M) - (has_u ? up.mean() : M);
+      Eigen::Vector3d n = tu.cross(tv);
+      if (!(n.norm() > 1e-6 * tu.norm() * tv.norm()) || n.norm() == 0) continue;
+      n.normalize();
+      if (n.dot(p.cast<double>()) > 0) n = -n;
+      out[std::size_t(cloud.index(c, r))] = n.cast<float>();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Normals/FastKernelMatchesPlainImplementation") {
+  // The box-sum kernel against plain per-point loops in double: the same
+  // points get a normal, and the normals agree to rounding. Threshold tests
+  // (crease, gate, chord choice) may flip on a few points where a value
+  // sits on the threshold within float rounding.
+  const std::string data = PLOCRL_SHARED_DATA;
+  Scene scene(camera_by_name("kinect"), 1.2, 40.0);
+  scene.add_horizontal(0.0, -5, 5, 0.0, 10.0);
+  struct Case {
+    OrganizedCloud cloud;
+    int radius;
+  };
+  std::vector<Case> cases;
+  cases.push_back({load_frame(data + "/uw-scenes/table_1/table_1_60_depth.png"), 3});
+  cases.push_back({load_frame(data + "/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_193_depthcrop.png"), 3});
+  cases.push_back({load_frame(data + "/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_193_depthcrop.png"), 2});
+  cases.push_back({scene.render(nullptr, 1.0, true), 3});
+  for (const Case& k : cases) {
+    NormalOptions options;
+    options.radius = k.radius;
+    const std::vector<Point> fast = estimate_normals(k.cloud, options), plain = plain_normals(k.cloud, options);
+    std::size_t both = 0, only_one = 0, close = 0;
+    std::vector<double> errors;
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      const bool a = is_valid(fast[i]), b = is_valid(plain[i]);
+      if (a != b) ++only_one;
+      if (!a || !b) continue;
+      ++both;
+      const double e = angle_deg(fast[i].cast<double>(), plain[i].cast<double>());
+      errors.push_back(e);
+      close += e < 0.05;
+    }
+    INFO("cloud " << k.cloud.width << "x" << k.cloud.height << ", radius " << k.radius << ": " << both << " in both, "
+                  << only_one << " in one only, " << close << " within 0.05 deg");
+    REQUIRE(both > k.cloud.size() / 4);
+    CHECK(double(only_one) < 1e-3 * double(both));
+    CHECK(double(close) > 0.998 * double(both));
+    std::sort(errors.begin(), errors.end());
+    CHECK(errors[errors.size() / 2] < 0.005);
+  }
+}
