@@ -15,6 +15,7 @@
 #include "render.hpp"
 #include "scene_id.hpp"
 #include "segfile.hpp"
+#include "segment_presets.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -35,13 +36,19 @@ struct Arguments {
   SegmentParams params;
   std::string out_dir = ".";
   bool write_pcd = false;
+  // A named parameter set (segment_presets.hpp) is applied once the camera
+  // is known; explicit --normal-radius / --distance-factor win over it.
+  std::string preset = "default";
+  int normal_radius = 0;         // 0 = the preset's
+  double distance_factor = 0;    // 0 = the preset's
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
   std::cerr << "plocrl segment: " << message << "\n"
             << "usage: plocrl segment FILE... [--camera kinect|sr3000|xtion] [--angle DEG]\n"
                "         [--no-distance-threshold] [--min-region-base N] [--step N]\n"
-               "         [--max-range METRES] [--smooth] [--loc FILE] [--mask FILE] [--pcd] [--out DIR]\n";
+               "         [--max-range METRES] [--smooth] [--loc FILE] [--mask FILE] [--pcd] [--out DIR]\n"
+               "         [--preset default|kinect_far] [--normal-radius N] [--distance-factor F]\n";
   std::exit(2);
 }
 
@@ -86,6 +93,15 @@ Arguments parse_arguments(int argc, char** argv) {
       args.frame.loc_path = value();
     } else if (arg == "--mask") {
       args.frame.mask_path = value();
+    } else if (arg == "--preset") {
+      args.preset = value();
+    } else if (arg == "--normal-radius") {
+      const double r = parse_number(arg, value());
+      if (r < 1 || r > 15 || r != int(r)) usage_error("--normal-radius must be an integer in 1..15");
+      args.normal_radius = int(r);
+    } else if (arg == "--distance-factor") {
+      args.distance_factor = parse_number(arg, value());
+      if (!(args.distance_factor > 0)) usage_error("--distance-factor must be positive");
     } else if (arg == "--pcd") {
       args.write_pcd = true;
     } else if (arg == "--out") {
@@ -99,6 +115,15 @@ Arguments parse_arguments(int argc, char** argv) {
     }
   }
   if (args.files.empty()) usage_error("no input file");
+  try {
+    const SegmentationSettings preset = segmentation_preset(args.preset, args.frame.camera);
+    args.normals.radius = preset.normals.radius;
+    args.params.distance_factor = preset.params.distance_factor;
+  } catch (const std::invalid_argument& e) {
+    usage_error(e.what());
+  }
+  if (args.normal_radius) args.normals.radius = args.normal_radius;
+  if (args.distance_factor > 0) args.params.distance_factor = args.distance_factor;
   if (args.files.size() > 1 && (!args.frame.loc_path.empty() || !args.frame.mask_path.empty()))
     usage_error("--loc and --mask apply to a single file");
   return args;

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -119,6 +120,45 @@ TEST_CASE("SegmentTool/PcdRegionsOnRequest") {
   REQUIRE(seg.regions.size() >= 2);
   for (std::size_t i = 1; i <= seg.regions.size(); ++i)
     CHECK(fs::exists(out.path / ("table_1_60_region_" + std::to_string(i) + ".pcd")));
+}
+
+namespace {
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+// --preset kinect_far is its two parameters (segment_presets.hpp), and they
+// change the regions of a real desk frame.
+TEST_CASE("SegmentTool/PresetIsItsParameters") {
+  const std::string frame = quote(kData + "/uw-scenes/table_1/table_1_60_depth.png");
+  TempDir by_name, by_values, plain;
+  REQUIRE(run_tool(frame + " --preset kinect_far --out " + quote(by_name.path.string())).status == 0);
+  REQUIRE(run_tool(frame + " --normal-radius 7 --distance-factor 12 --out " + quote(by_values.path.string())).status == 0);
+  REQUIRE(run_tool(frame + " --out " + quote(plain.path.string())).status == 0);
+  const std::string a = read_text(by_name.path / "table_1_60.seg");
+  const std::string b = read_text(by_values.path / "table_1_60.seg");
+  const std::string c = read_text(plain.path / "table_1_60.seg");
+  REQUIRE_FALSE(a.empty());
+  CHECK(a == b);
+  CHECK(a != c);
+  const auto far = plocrl::read_segmentation_file((by_name.path / "table_1_60.seg").string());
+  const auto def = plocrl::read_segmentation_file((plain.path / "table_1_60.seg").string());
+  CHECK(far.regions.size() != def.regions.size());
+}
+
+TEST_CASE("SegmentTool/PresetUsageErrors") {
+  const std::string crop = quote(kCrop + "_depthcrop.png");
+  const RunResult unknown = run_tool(crop + " --preset nearby");
+  CHECK(unknown.status == 2);
+  CHECK(unknown.output.find("unknown segmentation preset 'nearby'") != std::string::npos);
+  const RunResult sr = run_tool(crop + " --camera sr3000 --preset kinect_far");
+  CHECK(sr.status == 2);
+  CHECK(sr.output.find("kinect or xtion") != std::string::npos);
+  CHECK(run_tool(crop + " --normal-radius 0").status == 2);
+  CHECK(run_tool(crop + " --normal-radius 2.5").status == 2);
+  CHECK(run_tool(crop + " --distance-factor -1").status == 2);
 }
 
 TEST_CASE("SegmentTool/MissingFile") {
