@@ -32,9 +32,14 @@
 //
 // Cost: only the window's 2R+1 padded rows (channels and row sums) are
 // kept, in a ring of about 160 KB for 640 columns, so the sums run in the
-// L2 cache; the cloud is read once and the normals written once.
-// table_1_60 (640x480): about 140 M instructions (callgrind), 12-18 ms CPU
-// on the shared 2-core VM.
+// L2 cache; the cloud is read once and the normals written once. The
+// kernel (normals_kernel.hpp) is compiled twice, for the baseline (SSE2)
+// and for AVX2 (8-float row loops; "avx2" only, not "fma", so every
+// operation rounds as in the baseline), and picked at run time: the same
+// normals bit for bit. table_1_60 (640x480), callgrind instructions per
+// frame: 140 M before the two builds; now 123 M baseline, 81 M AVX2. CPU
+// (AVX2, shared 2-core VM under load, alternating A/B pairs of 41 runs):
+// 13.6-18.0 -> 9.2-10.2 ms.
 //
 // Measured defaults (tests/cpp/test_segment.cpp staircase at 0.5 mm z^2
 // noise, and table_1 frames 10, 30, 60, 90, 120 with SegmentParams()):

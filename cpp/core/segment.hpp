@@ -30,8 +30,16 @@
 // the current region), so the growing loop's scattered reads stay in the
 // L2 cache; s and the mask come from two row-by-row passes over the cloud
 // (distances recomputed, not stored); no allocation per point; scratch
-// buffers are kept per thread between calls. table_1_60 (640x480): about
-// 105 M instructions (callgrind), 10-15 ms CPU on the shared 2-core VM.
+// buffers are kept per thread between calls. An accepted point's new
+// candidates come from one branch-free mask of its 8 neighbours' states
+// (byte loads: word loads stalled on store forwarding). The two passes
+// (spacing, masks) are compiled for the baseline and for AVX2 ("avx2"
+// only, not "fma": the same roundings), picked at run time: the same
+// regions bit for bit. table_1_60 (640x480), callgrind instructions per
+// frame: 105 M before; now 98 M baseline, 65 M AVX2. CPU (shared 2-core
+// VM under load, alternating A/B pairs of 41 runs): 11.3-15.0 -> 10.6-11.3
+// ms; the rest is the growing loop itself (about 8 ms), a serial chain of
+// dependent loads and tests that fewer instructions did not shorten.
 
 #include "cloud.hpp"
 #include "region.hpp"
