@@ -122,6 +122,7 @@ inline Float4 load4(const float* p) {
 
 // kLanes floats (4, or 8 in the AVX2 build): the width of the flat row loops.
 typedef float FloatV __attribute__((vector_size(4 * kLanes)));
+typedef std::int32_t IntV __attribute__((vector_size(4 * kLanes)));
 
 inline FloatV loadv(const float* p) {
   FloatV v;
@@ -182,32 +183,32 @@ inline void sum_shifted(const float* in, int step, int terms, float* __restrict 
   sum_rows(rows, terms, out, n);
 }
 
-// The gated sums of the windows of 4 adjacent pixels near a depth edge
+// The gated sums of the windows of kLanes (4 or 8) adjacent pixels near a depth edge
 // (lane l: pixel column + l): a neighbour q joins p's window only while
 // |z_q - z_p| <= tol_p * steps(q) (steps from a table), summed per window
 // row into left part, centre column and right part. Each lane does exactly
 // the operations of a one-pixel loop, in the same order, so the sums are
-// the same bit for bit; 4 pixels at once cost about what one did.
+// the same bit for bit; kLanes pixels at once cost about what one did.
 // kR > 0 fixes the radius at compile time (the loops unroll); 0 = radius.
 struct GatedWindow {
   const float* const* rows[4];  // per channel (x, y, z, valid): padded row r + dr, index dr + R
   const float* gate_steps;
   std::size_t column;  // padded column of lane 0's pixel
-  Float4 zp, tol;
+  FloatV zp, tol;
 };
 
 struct GatedSums {
-  Float4 sums[3][4];                    // [left, centre, right][x, y, z, n]
-  Float4 sx[2 * kMaxRadius + 1][3], sn[2 * kMaxRadius + 1];  // per window row: all columns
+  FloatV sums[3][4];                    // [left, centre, right][x, y, z, n]
+  FloatV sx[2 * kMaxRadius + 1][3], sn[2 * kMaxRadius + 1];  // per window row: all columns
 };
 
 template <int kR>
 inline void gated_window(const GatedWindow& g, int radius, GatedSums& out) {
   const int R = kR > 0 ? kR : radius;
-  const Int4 abs_mask = {0x7fffffff, 0x7fffffff, 0x7fffffff, 0x7fffffff};
-  const Int4 one_bits = {0x3f800000, 0x3f800000, 0x3f800000, 0x3f800000};  // 1.0f
-  const Float4 zero = {0, 0, 0, 0};
-  Float4 lx = zero, ly = zero, lz = zero, ln = zero, rx = zero, ry = zero, rz = zero, rn = zero, cx = zero, cy = zero,
+  const IntV abs_mask = IntV{} + 0x7fffffff;
+  const IntV one_bits = IntV{} + 0x3f800000;  // 1.0f
+  const FloatV zero = FloatV{};
+  FloatV lx = zero, ly = zero, lz = zero, ln = zero, rx = zero, ry = zero, rz = zero, rn = zero, cx = zero, cy = zero,
          cz = zero, cn = zero;
   for (int dr = -R; dr <= R; ++dr) {
     const float* gx = g.rows[0][dr + R] + g.column;
@@ -215,16 +216,16 @@ inline void gated_window(const GatedWindow& g, int radius, GatedSums& out) {
     const float* gz = g.rows[2][dr + R] + g.column;
     const float* gn = g.rows[3][dr + R] + g.column;
     const float* tol_row = g.gate_steps + std::size_t(dr + R) * std::size_t(2 * R + 1) + R;  // index dc
-    Float4 px[3][4];  // [left, centre, right][x, y, z, n]
+    FloatV px[3][4];  // [left, centre, right][x, y, z, n]
     for (int side = 0; side < 3; ++side) {
       const int d0 = side == 0 ? -R : side == 1 ? 0 : 1, d1 = side == 0 ? -1 : side == 1 ? 0 : R;
-      Float4 ax = zero, ay = zero, az = zero, an = zero;
+      FloatV ax = zero, ay = zero, az = zero, an = zero;
       for (int dc = d0; dc <= d1; ++dc) {
-        const Float4 z = load4(gz + dc);
-        const Float4 diff = (Float4)((Int4)(z - g.zp) & abs_mask);  // |z_q - z_p|
-        const Float4 pass = (Float4)((diff <= g.tol * tol_row[dc]) & one_bits);  // 1.0f or 0.0f
-        const Float4 q = load4(gn + dc) * pass;
-        ax += q * load4(gx + dc), ay += q * load4(gy + dc), az += q * z, an += q;
+        const FloatV z = loadv(gz + dc);
+        const FloatV diff = (FloatV)((IntV)(z - g.zp) & abs_mask);  // |z_q - z_p|
+        const FloatV pass = (FloatV)((diff <= g.tol * tol_row[dc]) & one_bits);  // 1.0f or 0.0f
+        const FloatV q = loadv(gn + dc) * pass;
+        ax += q * loadv(gx + dc), ay += q * loadv(gy + dc), az += q * z, an += q;
       }
       px[side][0] = ax, px[side][1] = ay, px[side][2] = az, px[side][3] = an;
     }
@@ -256,9 +257,9 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
   enum { X, Y, Z, N, J, kChannels };
   auto& grid = ws.grid;
   auto& horz = ws.horz;
-  // Grid rows have 4 more zero cells, read by the 4-pixel gated groups at
+  // Grid rows have kLanes more zero cells, read by the kLanes-pixel gated groups at
   // the row's end (their lanes past the grid are discarded).
-  const int Wp = W + 4;
+  const int Wp = W + kLanes;
   for (auto& g : grid) g.resize(std::size_t(Wp) * S);
   for (auto& hz : horz) hz.resize(std::size_t(w) * S);
   ws.z_here.resize(std::size_t(w) + 1);
@@ -346,7 +347,7 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
   GatedSums gated;  // the gated path's rows: padded r + dr, index dr + R
   for (int r = 0; r < h; ++r) {
     fill_row(r + 2 * R);  // the window's last padded row; rows r .. r + 2R are now in the ring
-    int gated_group = -1;  // first column of the 4-pixel group in `gated`
+    int gated_group = -1;  // first column of the kLanes-pixel group in `gated`
     for (int ch = 0; ch < 4; ++ch)
       for (int k = 0; k <= 2 * R; ++k) window_rows[ch][k] = grid_row(ch, r + k);
     for (int ch = 0; ch < kChannels; ++ch) {
@@ -503,12 +504,12 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
       // Exact path near depth edges: gate each neighbour against p, on the
       // padded grid (no bounds checks; padding and holes have N = 0). Sums
       // per window row, branch-free, then split into halves.
-      // The 4-pixel group of column c, computed once for its pixels.
-      const int lane = c & 3;
+      // The kLanes-pixel group of column c, computed once for its pixels.
+      const int lane = c & (kLanes - 1);
       if (gated_group != c - lane) {
         gated_group = c - lane;
-        Float4 zp, tol;
-        for (int l = 0; l < 4; ++l) {
+        FloatV zp, tol;
+        for (int l = 0; l < kLanes; ++l) {
           const int cl = std::min(gated_group + l, w - 1);  // lanes past the grid: discarded
           zp[l] = cloud.points[std::size_t(r) * w + std::size_t(cl)].z();
           tol[l] = float(factor) * zp[l];
