@@ -21,18 +21,19 @@
 // (3.7-3.8 vs PCL 4.4-4.9 ms; its growing, 1.9 ms, is slower than PCL's 1.4).
 // Then (issue #2's 10 ms target; same normals and regions bit for bit on
 // all 125 table_1 frames and 2051 crops): AVX2 builds of the normals
-// kernel and of growing's two passes, picked at run time; Eigen's 3-vector
-// calls written out in the crease path; new candidates from one neighbour
-// mask. Callgrind per frame: normals 140 M -> 81 M (123 M on a CPU without
-// AVX2), growing 105 M -> 65 M (98 M). Two alternating A/B runs of 21 of
-// this bench under load 17 (old build, then new): normals 13.3-13.9 ->
-// 11.5-11.6 ms CPU, growing 11.0-11.1 -> 10.7-13.2 (noise: alternating
-// 41-run pairs of a bare driver give 11.3-15.0 -> 10.6-11.3, normals
-// 13.6-18.0 -> 9.2-10.2), normals + planes 24.3-25.0 -> 22.2-24.8 ms
-// against PCL's 42.3-45.9, ratio 0.57-0.58 -> 0.52-0.54. The 10 ms target
-// is missed: the growing loop alone takes about 8 ms, a serial chain of
-// dependent loads and tests; the rest needs rounding changes (sliding box
-// sums) that this bit-for-bit round did not make.
+// kernel (8-lane box sums and gated windows) and of growing's two passes,
+// picked at run time; Eigen's 3-vector calls written out in the crease
+// path; new candidates from one neighbour mask. Callgrind per frame:
+// normals 140 M -> 74 M (123 M on a CPU without AVX2), growing 105 M -> 65
+// M (98 M). Two alternating A/B runs of 21 of this bench under load 14-17
+// (old build, then new): normals 13.6-14.2 -> 8.7-9.7 ms CPU, growing
+// 11.3-11.7 -> 10.7-12.6, normals + planes 25.3-25.5 -> 19.4-22.3 ms
+// against PCL's 42.0-47.3, ratio 0.57-0.60 -> 0.46-0.47 (alternating
+// 41-run pairs of a bare driver: normals 13.5 -> 8.7-9.0, growing
+// 10.8-11.0 -> 10.1-10.6). The 10 ms target is missed: the growing loop
+// alone takes about 8 ms, a serial chain of dependent loads and tests
+// that fewer instructions did not shorten; the rest needs rounding
+// changes (sliding box sums) that this bit-for-bit round did not make.
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"

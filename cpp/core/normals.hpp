@@ -27,8 +27,9 @@
 // degrees for the Kinect, from the image plane passes; a step between
 // objects does not). Windows without such a jump between neighbours take the
 // fast path; the others (about 9 % of a table_1 frame) are summed point by
-// point with the gate, 4 adjacent pixels at a time (one vector lane each,
-// every lane the one-pixel loop's operations in their order).
+// point with the gate, 4 (8 with AVX2) adjacent pixels at a time (one
+// vector lane each, every lane the one-pixel loop's operations in their
+// order).
 //
 // Cost: only the window's 2R+1 padded rows (channels and row sums) are
 // kept, in a ring of about 160 KB for 640 columns, so the sums run in the
@@ -37,9 +38,9 @@
 // and for AVX2 (8-float row loops; "avx2" only, not "fma", so every
 // operation rounds as in the baseline), and picked at run time: the same
 // normals bit for bit. table_1_60 (640x480), callgrind instructions per
-// frame: 140 M before the two builds; now 123 M baseline, 81 M AVX2. CPU
+// frame: 140 M before the two builds; now 123 M baseline, 74 M AVX2. CPU
 // (AVX2, shared 2-core VM under load, alternating A/B pairs of 41 runs):
-// 13.6-18.0 -> 9.2-10.2 ms.
+// 13.5 -> 8.7-9.0 ms.
 //
 // Measured defaults (tests/cpp/test_segment.cpp staircase at 0.5 mm z^2
 // noise, and table_1 frames 10, 30, 60, 90, 120 with SegmentParams()):
