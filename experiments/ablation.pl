@@ -45,7 +45,8 @@ ablation(uw, 'uw-objects: 6 classes, every 5th frame, folder-based split, 10 tri
            'config6 (config5 + size)' - abl_uw_size,
            'config7 (config5 + curved)' - abl_uw_curved,
            'config5 + validated settings' - abl_uw_validated,
-           'all: config8 + drop + validated' - abl_uw_all
+           'all: config8 + drop + validated' - abl_uw_all,
+           'config6 + validated settings' - abl_uw_size_validated
          ],
          baseline('out/ablation/uw/baseline', abl_uw_base)).
 
@@ -56,7 +57,8 @@ ablation(osd, 'osd: boxes against cylinders, one example per object, 5-fold over
            'config6 (config5 + size)' - abl_osd_size,
            'config7 (config5 + curved)' - abl_osd_curved,
            'config5 + validated settings' - abl_osd_validated,
-           'all: config8 + drop + validated' - abl_osd_all
+           'all: config8 + drop + validated' - abl_osd_all,
+           'config6 + validated settings' - abl_osd_size_validated
          ],
          baseline('out/ablation/osd/baseline', abl_osd_base)).
 
@@ -96,6 +98,26 @@ experiment(abl_uw_all,
                                  [noise=5, nodes=1000],
                                  [noise=20, nodes=1000, minacc=0.7] ])),
              background(drop), out('out/ablation/uw/all') ]).
+
+% Added at 14:00 UTC, after the first full table showed the declared
+% configuration (all) below config6 alone: config6 with validated
+% settings, so that configurations can be compared by their inner
+% validation score on the training splits (the table's last column)
+% rather than by the test figures.
+experiment(abl_uw_size_validated,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config6), split(folder), trials(10), seed(1),
+             settings(validate([ [noise=10, nodes=1000],
+                                 [noise=5, nodes=1000],
+                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             out('out/ablation/uw/size_validated') ]).
+experiment(abl_osd_size_validated,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config6), split(kfold(5)), seed(1),
+             settings(validate([ [noise=10, nodes=1000],
+                                 [noise=5, nodes=1000],
+                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             out('out/ablation/osd/size_validated') ]).
 
 % osd, the shape of osd_kfold (experiments/experiments.pl). The inner
 % validation deals the four training folds of a trial into two groups.
