@@ -265,7 +265,8 @@ status(Rs, done(N)) :- length(Rs, N).
 ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
     H1 = ['Variant', 'Complete trials', 'Multi-class accuracy, report 7.2 (%)',
           'True multi-class accuracy (%)', 'Rules per theory', 'Learning CPU per job (s)',
-          'Learning CPU, all jobs (s)', 'First variant on the same trials, report 7.2 (%)'],
+          'Learning CPU, all jobs (s)', 'First variant on the same trials, report 7.2 (%)',
+          'Inner validation score, training splits only (%)'],
     (   Rows = [row(_, _, _, _, FirstRs)|_] -> true ; FirstRs = [] ),
     maplist(summary_row(FirstRs), Rows, R1),
     findall(C, ( member(row(_, _, _, _, Rs), Rows), member(result(_, C, _), Rs) ), Cs0),
@@ -276,9 +277,10 @@ ablation_tables(_Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]) :-
     H2 = ['Variant'|CH],
     maplist(class_row(Classes), Rows, R2).
 
-summary_row(_, row(Label, _, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-', '-']) :- !.
-summary_row(FirstRs, row(Label, Name, Out, done(N), Rs), [Label, NT, MA, TA, Rules, PerJob, Total, Same]) :-
+summary_row(_, row(Label, _, _, not_run, _), [Label, 'not run', '-', '-', '-', '-', '-', '-', '-']) :- !.
+summary_row(FirstRs, row(Label, Name, Out, done(N), Rs), [Label, NT, MA, TA, Rules, PerJob, Total, Same, Val]) :-
     same_trials(FirstRs, Rs, Same),
+    validation_cell(Rs, Val),
     findall(T, member(result(T, _, _), Rs), Ts0), sort(Ts0, Ts), length(Ts, NT),
     multiclass_accuracy(Rs, _, pm(M, S)),
     MA = pm(M100, S100), M100 is M * 100, S100 is S * 100,
@@ -306,6 +308,20 @@ same_trials(FirstRs, Rs, Same) :-
     ).
 
 result_in_trials(Ts, result(T, _, _)) :- memberchk(T, Ts).
+
+%   The mean over the jobs of the chosen candidate's inner validation
+%   score (balanced accuracy on held-out training PDIS): a figure of the
+%   training splits only, by which configurations can be compared.
+validation_cell(Rs, Cell) :-
+    findall(S, ( member(result(_, _, Ps), Rs),
+                 memberchk(settings(C), Ps), memberchk(validation(Vs), Ps),
+                 memberchk(C-score(S, _), Vs) ),
+            Ss),
+    (   Ss == [] -> Cell = '-'
+    ;   length(Ss, N), sum_list(Ss, Sum), M is Sum / N,
+        findall(D, ( member(X, Ss), D is (X - M) ** 2 ), Ds), sum_list(Ds, SD),
+        Sd is sqrt(SD / N), M1 is M * 100, Sd1 is Sd * 100, Cell = pm(M1, Sd1)
+    ).
 
 job_cpu(Ps, C) :-
     (   memberchk(cpu_time(C0), Ps) -> true ; C0 = 0 ),

@@ -60,9 +60,9 @@ test(table_of_a_tiny_group, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(TOut == TOut0),
     % the summary row's figures are the metrics' on the saved results
     ablation_tables('tiny group', Rows, [summary-table(H1, [R1, R2, R3]), classes-table(H2, [C1|_])]),
-    length(H1, 8),
+    length(H1, 9),
     multiclass_accuracy(TRs, _, pm(M, _)),
-    R1 = ['config5', 2, pm(M1, _), _, pm(Rules, _), PerJob, Total, pm(Same, _)],
+    R1 = ['config5', 2, pm(M1, _), _, pm(Rules, _), PerJob, Total, pm(Same, _), '-'],
     assertion(abs(Same - M1) < 1e-9),
     assertion(abs(M1 - M * 100) < 1e-9),
     assertion(Rules >= 0),
@@ -90,7 +90,7 @@ test(table_of_a_tiny_group, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(length(CsvRows, 3)),
     Header =.. [_|HCells],
     % every mean±sd column is two CSV columns
-    assertion(length(HCells, 12)),
+    assertion(length(HCells, 13)),   % no validation figures here: one column
     % a second run has nothing left to do and writes the same table
     with_output_to(string(Out2),
                    ablation_run(File, [table_dir(D), threads(2), quiet(true), verbose(false)])),
