@@ -46,6 +46,9 @@ pictures in Dir/report_files/:
     confusion matrices (rows: true class, columns: decided class or
     `unknown`; heat maps, each row shaded by its share), the default rule
     first;
+  - for a variant of an ablation (folder AblDir/Group/Variant, as
+    `./plocrl ablation` lays them out), the group's table AblDir/Group.md:
+    every lever alone and together beside the baseline;
   - the rules of each class, per trial, with each clause's training cover;
   - every false positive and false negative of every (trial, class), each
     with its segmentation picture (regions in the legend's colours; for a
@@ -207,8 +210,9 @@ write_report(Dir, Options) :-
     file_base_name(Dir, Name),
     read_meaning(Dir, Meaning),
     read_timing(Dir, Timing),
+    ablation_table_file(Dir, Ablation),
     write_file_atomically(Page,
-                          page(Name, Meaning, Timing, Outcomes, Entries)),
+                          page(Name, Meaning, Timing, Outcomes, Entries, Ablation)),
     option(decision_tables(Tables), Options, true),
     must_be(boolean, Tables),
     (   Tables == true -> write_outcome_tables(PageDir, Outcomes) ; true ).
@@ -333,7 +337,7 @@ colour_file(File, Src) :-
                  *             HTML             *
                  *******************************/
 
-page(Name, Meaning, Timing, Outcomes, Entries, S) :-
+page(Name, Meaning, Timing, Outcomes, Entries, Ablation, S) :-
     Outcomes = outcomes(Results, Trials),
     findall(C, member(result(_, C, _), Results), Cs0),
     sort(Cs0, Classes),
@@ -347,6 +351,7 @@ page(Name, Meaning, Timing, Outcomes, Entries, S) :-
     plots_html(S, Results, Classes),
     confusion_html(S, Outcomes),
     tables_html(S, Name, Results, Trials),
+    ablation_html(S, Ablation),
     rules_html(S, Results, Classes),
     errors_html(S, Entries),
     format(S, '<footer>Written by <code>./plocrl report</code> (library(plocrl/report)).</footer>~n', []),
@@ -481,6 +486,64 @@ tables_html(S, Name, Results, Trials) :-
     format(S, '<h2>Every trial and class</h2>~n', []),
     html_table(S, HT, RT),
     check_counts(S, Results, Trials).
+
+%   An ablation variant's folder is AblDir/Group/Variant and `./plocrl
+%   ablation` writes the group's table to AblDir/Group.md
+%   (library(plocrl/ablation)): the page shows that table, so a variant
+%   is seen beside the others and the baseline. `none` elsewhere.
+ablation_table_file(Dir, Ablation) :-
+    file_directory_name(Dir, GroupDir),
+    file_base_name(GroupDir, Group),
+    file_directory_name(GroupDir, AblDir),
+    file_base_name(AblDir, ablation),
+    file_name_extension(Group, md, Base),
+    directory_file_path(AblDir, Base, File),
+    exists_file(File), !,
+    Ablation = file(File).
+ablation_table_file(_, none).
+
+ablation_html(_, none).
+ablation_html(S, file(File)) :-
+    read_file_to_string(File, Text, []),
+    split_string(Text, "\n", "\r", Lines),
+    format(S, '<h2 id="ablation">Ablation (issue 7)</h2>~n', []),
+    html_escape(File, EFile),
+    format(S, '<p class="small">This experiment is one variant of the ablation; the group\'s table, \c
+from <code>~w</code> (<code>./plocrl ablation</code>):</p>~n', [EFile]),
+    markdown_blocks(Lines, S).
+
+%   The few Markdown forms the ablation tables use: ### headings, pipe
+%   tables (the |---| line dropped), paragraphs.
+markdown_blocks([], _).
+markdown_blocks([L|Ls], S) :-
+    (   L == ""
+    ->  Rest = Ls
+    ;   string_concat("### ", H, L)
+    ->  html_escape(H, EH), format(S, '<h3>~w</h3>~n', [EH]), Rest = Ls
+    ;   string_concat("## ", _, L)
+    ->  Rest = Ls                           % the file's title: the page has its own
+    ;   string_concat("|", _, L)
+    ->  table_lines([L|Ls], TLs, Rest),
+        markdown_table(TLs, S)
+    ;   html_escape(L, EL), format(S, '<p>~w</p>~n', [EL]), Rest = Ls
+    ),
+    markdown_blocks(Rest, S).
+
+table_lines([L|Ls], [L|Ts], Rest) :-
+    string_concat("|", _, L), !,
+    table_lines(Ls, Ts, Rest).
+table_lines(Ls, [], Ls).
+
+markdown_table([H|Rows0], S) :-
+    exclude([R]>>sub_string(R, _, _, _, "| ---"), Rows0, Rows),
+    row_cells(H, HCs),
+    maplist(row_cells, Rows, RCs),
+    html_table(S, HCs, RCs).
+
+row_cells(Line, Cells) :-
+    split_string(Line, "|", " ", Parts0),
+    append([_|Parts], [_], Parts0),         % the empty ends of | a | b |
+    maplist([P, A]>>atom_string(A, P), Parts, Cells).
 
 % The counts found again against the saved ones.
 check_counts(S, Results, Trials) :-

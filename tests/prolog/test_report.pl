@@ -2,6 +2,8 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(readutil), [read_file_to_string/3]).
+:- use_module(library(filesex), [copy_directory/2, make_directory_path/1,
+                                 directory_file_path/3, delete_directory_and_contents/1]).
 :- use_module(library(plocrl/report)).
 :- use_module(library(plocrl/render), [png_size/3]).
 
@@ -27,6 +29,18 @@ sets(Id, N, Set) :- findall(r(Id, I), between(1, N, I), Set).
 
 count(Sub, Text, N) :-
     aggregate_all(count, sub_string(Text, _, _, _, Sub), N).
+
+%   The copy's manifest with the scenes' files made absolute (they are
+%   relative to the fixture folder).
+absolute_scene_paths(From, To) :-
+    directory_file_path(From, 'scenes.pl', M0),
+    read_file_to_terms(M0, Terms, []),
+    directory_file_path(To, 'scenes.pl', M),
+    setup_call_cleanup(open(M, write, S),
+                       forall(member(scene(Id, F, Os), Terms),
+                              ( absolute_file_name(F, A, [relative_to(From)]),
+                                portray_clause(S, scene(Id, A, Os)) )),
+                       close(S)).
 
 :- begin_tests(plocrl_report).
 
@@ -102,6 +116,33 @@ test(page, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     assertion(sub_string(TN, _, _, _, "| cereal_box | 1 | 1 | 0 |\n| coffee_mug | 0 | 2 | 0 |")),
     directory_file_path(Out, 'decision_summary.csv', SC),
     assertion(exists_file(SC)).
+
+% An ablation variant (folder AblDir/Group/Variant) shows its group's
+% table, AblDir/Group.md; a page of another folder has no such section.
+test(ablation_table, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
+    exp_dir(D),
+    directory_file_path(Out, 'ablation/g/v', V),
+    make_directory_path(V),
+    copy_directory(D, V),
+    absolute_scene_paths(D, V),
+    directory_file_path(Out, 'ablation/g.md', MD),
+    setup_call_cleanup(open(MD, write, S),
+                       format(S, "### g: a group~n~n| Variant | Acc (%) |~n| --- | --- |~n\c
+| config5 | 70.80±4.19 |~n| config6 | 86.28±6.11 |~n~nA note.~n", []),
+                       close(S)),
+    directory_file_path(Out, 'v.html', Page),
+    write_report(V, [out(Page), pictures(false), decision_tables(false)]),
+    read_file_to_string(Page, Html, [encoding(utf8)]),
+    assertion(sub_string(Html, _, _, _, "<h2 id=\"ablation\">")),
+    assertion(sub_string(Html, _, _, _, "<h3>g: a group</h3>")),
+    assertion(sub_string(Html, _, _, _, "<tr><th>Variant</th><th>Acc (%)</th></tr>")),
+    assertion(sub_string(Html, _, _, _, "<td class=\"l\">config6</td><td class=\"l\">86.28±6.11</td>")),
+    assertion(\+ sub_string(Html, _, _, _, "---")),
+    assertion(sub_string(Html, _, _, _, "<p>A note.</p>")),
+    directory_file_path(Out, 'plain.html', Plain),
+    write_report(D, [out(Plain), pictures(false), decision_tables(false)]),
+    read_file_to_string(Plain, PH, [encoding(utf8)]),
+    assertion(\+ sub_string(PH, _, _, _, "id=\"ablation\"")).
 
 test(page_without_pictures, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     exp_dir(D),
