@@ -175,12 +175,15 @@ bench(Opts) :-
     ;   format("jobs where the two ways differ: ~q~n", [Disagree])
     ),
     directory_file_path(Out, 'bench_pipeline.md', MD),
-    write_file_atomically(MD, [S]>>( format(S, "bench pipeline: ~w, ~w trials, ~w, noise ~w, nodes ~w, ~w threads~n~n",
-                                            [DS, NT, Spec, Noise, Nodes, Threads]),
-                                     format_table(S, markdown, Header, Rows),
-                                     format(S, "~nratio report / lazy cold: ~2f, report / lazy warm: ~2f~n",
-                                            [Ratio, RatioWarm]) )),
+    write_file_atomically(MD, write_md(f(DS, NT, Spec, Noise, Nodes, Threads),
+                                       Header, Rows, Ratio, RatioWarm)),
     format("written: ~w~n", [MD]).
+
+write_md(f(DS, NT, Spec, Noise, Nodes, Threads), Header, Rows, Ratio, RatioWarm, S) :-
+    format(S, "bench pipeline: ~w, ~w trials, ~w, noise ~w, nodes ~w, ~w threads~n~n",
+           [DS, NT, Spec, Noise, Nodes, Threads]),
+    format_table(S, markdown, Header, Rows),
+    format(S, "~nratio report / lazy cold: ~2f, report / lazy warm: ~2f~n", [Ratio, RatioWarm]).
 
 assertion_ok([]) :- !.
 assertion_ok(F) :- throw(error(domain_error(no_failed_jobs, F), _)).
@@ -218,8 +221,12 @@ report_spec(SpecFile, FeaturesB, TrainB) :-
     split_string(Text, "\n", "", Lines),
     exclude([L]>>sub_string(L, _, _, _, "library(plocrl)"), Lines, Kept),
     atomic_list_concat(Kept, '\n', Body),
-    write_file_atomically(TrainB,
-                          [S]>>format(S, "~w~n:- consult(~q).~n", [Body, FeaturesB])).
+    % A closure, not a lambda: the lambda compiled at load time did not
+    % share Body and FeaturesB and wrote fresh variables.
+    write_file_atomically(TrainB, write_train_b(Body, FeaturesB)).
+
+write_train_b(Body, FeaturesB, S) :-
+    format(S, "~w~n:- consult(~q).~n", [Body, FeaturesB]).
 
 swipl_exe(Exe) :-
     absolute_file_name(path(swipl), Exe, [access(execute)]).
