@@ -21,6 +21,7 @@
 #include "segment.hpp"
 
 #include "errors_pl.hpp"
+#include "region_term.hpp"
 #include "scene_cache.hpp"
 #include "terms_pl.hpp"
 
@@ -57,13 +58,6 @@ struct Entry {
 std::mutex cache_mutex;
 std::unordered_map<std::string, Entry> cache;
 std::atomic<long> scenes_computed{0};
-
-std::string atom_string(atom_t a) {
-  std::size_t len = 0;
-  char* s = nullptr;
-  PlCheck(PL_atom_mbchars(a, &len, &s, REP_UTF8 | CVT_EXCEPTION));
-  return std::string(s, len);
-}
 
 // A point's exact coordinates as a key: the cached regions' points are the
 // loaded frame's floats, bit for bit (disk_cache.cpp stores them as float).
@@ -151,25 +145,6 @@ std::shared_ptr<const CurvedSummary> summary_of(atom_t id_atom) {
   return summary;
 }
 
-[[noreturn]] void instantiation_error() {
-  throw PlException(PlCompound("error", PlTermv(PlTerm_atom("instantiation_error"), PlTerm_var())));
-}
-
-// r(Id, N) taken apart: instantiation_error when unbound, type_error(region, R)
-// for another shape.
-void region_parts(const PlTerm& region, atom_t& id, long& n) {
-  static const functor_t region_functor = PL_new_functor(PL_new_atom("r"), 2);
-  if (PL_is_variable(region.C_)) instantiation_error();
-  if (!PL_is_functor(region.C_, region_functor)) throw PlTypeError("region", region);
-  PlTerm_var a, b;
-  PlCheck(PL_get_arg(1, region.C_, a.C_));
-  PlCheck(PL_get_arg(2, region.C_, b.C_));
-  if (PL_is_variable(a.C_) || PL_is_variable(b.C_)) instantiation_error();
-  if (!PL_is_atom(a.C_) || !PL_is_integer(b.C_)) throw PlTypeError("region", region);
-  PlCheck(PL_get_atom(a.C_, &id));
-  PlCheck(PL_get_long_ex(b.C_, &n));
-}
-
 struct RegionQuery {
   std::shared_ptr<const CurvedSummary> summary;
   std::size_t index;
@@ -183,7 +158,7 @@ struct RegionQuery {
 RegionQuery region_query(const PlTerm& region) {
   atom_t id;
   long n;
-  region_parts(region, id, n);
+  region_parts(region.C_, id, n);
   RegionQuery q{summary_of(id), 0, id};
   if (n < 1 || std::size_t(n) > q.summary->region_surface.size())
     throw UnknownRegion(atom_string(id), n, q.summary->region_surface.size());

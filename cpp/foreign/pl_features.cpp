@@ -4,6 +4,7 @@
 // library(plocrl/features), which checks the argument types first.
 
 #include "errors_pl.hpp"
+#include "region_term.hpp"
 #include "scene_cache.hpp"
 #include "terms_pl.hpp"
 
@@ -133,17 +134,6 @@ bool unify_region_value(const PlTerm& t, const RegionFeatures& f, RegionFeature 
     case F::normal_z: return PL_unify_float(t.C_, f.normal.z());
   }
   return false;
-}
-
-[[noreturn]] void instantiation_error() {
-  throw PlException(PlCompound("error", PlTermv(PlTerm_atom("instantiation_error"), PlTerm_var())));
-}
-
-std::string atom_string(atom_t a) {
-  std::size_t len = 0;
-  char* s = nullptr;
-  PlCheck(PL_atom_mbchars(a, &len, &s, REP_UTF8 | CVT_EXCEPTION));
-  return std::string(s, len);
 }
 
 // The loaded scene of an id atom. Each thread remembers the last scene it
@@ -289,34 +279,6 @@ bool check_bin(const BinAtoms::Type& type, term_t bin) {
 // (one integer compare; the type check only on a mismatch).
 bool answer_bin(const BinAtoms::Type& type, term_t bin, BinCode code) {
   return PL_unify_atom(bin, bin_atom(code)) || check_bin(type, bin);
-}
-
-// A region term's scene atom and number, as region_ref/3 checks it:
-// instantiation_error for an unbound region or part, type_error(region, R)
-// for another shape (the error checks run only when the shape is wrong).
-void region_parts(term_t region, atom_t& id, long& n) {
-  static const functor_t region_functor = PL_new_functor(PL_new_atom("r"), 2);
-  if (PL_is_functor(region, region_functor)) {
-    const term_t args = PL_new_term_refs(2);
-    _PL_get_arg(1, region, args);
-    _PL_get_arg(2, region, args + 1);
-    // PL_get_long() also takes a float with an integer value: not a region.
-    if (PL_is_atom(args) && PL_is_integer(args + 1) && PL_get_atom(args, &id) && PL_get_long(args + 1, &n)) return;
-    if (PL_is_variable(args) || PL_is_variable(args + 1)) instantiation_error();
-    if (PL_is_atom(args) && PL_is_integer(args + 1)) {
-      PlCheck(PL_get_long_ex(args + 1, &n));  // an integer past a long: representation_error
-      PlCheck(PL_get_atom(args, &id));
-      return;
-    }
-    throw PlTypeError("region", PlTerm_term_t(region));
-  }
-  if (PL_is_variable(region)) instantiation_error();
-  throw PlTypeError("region", PlTerm_term_t(region));
-}
-
-std::size_t region_index(atom_t id, const SceneData& scene, long n) {
-  if (n < 1 || std::size_t(n) > scene.region_count()) throw UnknownRegion(atom_string(id), n, scene.region_count());
-  return std::size_t(n - 1);
 }
 
 // A binned single-region feature and its bin type.

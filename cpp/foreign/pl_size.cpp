@@ -12,6 +12,7 @@
 #define PROLOG_MODULE "plocrl_size_native"
 
 #include "errors_pl.hpp"
+#include "region_term.hpp"
 #include "scene_cache.hpp"
 
 #include "size_features.hpp"
@@ -63,13 +64,6 @@ std::shared_ptr<SceneSizes> sizes_of_scene(const std::shared_ptr<SceneData>& sce
     for (auto i = registry.begin(); i != registry.end();) i = i->second->owner.expired() ? registry.erase(i) : ++i;
   }
   return sizes;
-}
-
-std::string atom_string(atom_t a) {
-  std::size_t len = 0;
-  char* s = nullptr;
-  PlCheck(PL_atom_mbchars(a, &len, &s, REP_UTF8 | CVT_EXCEPTION));
-  return std::string(s, len);
 }
 
 // A proof asks about one example's scene many times in a row: each thread
@@ -128,31 +122,6 @@ SetSize set_size_of(const SceneRef& s, const std::vector<std::size_t>& indices) 
   std::lock_guard<std::mutex> lock(s.sizes->set_mutex);
   if (s.sizes->sets.emplace(indices, out).second) ++sets_computed;
   return out;
-}
-
-[[noreturn]] void instantiation_error() {
-  throw PlException(PlCompound("error", PlTermv(PlTerm_atom("instantiation_error"), PlTerm_var())));
-}
-
-// A region term r(Id, N): instantiation_error for an unbound region or
-// part, type_error(region, R) for another shape.
-void region_parts(term_t region, atom_t& id, long& n) {
-  static const functor_t region_functor = PL_new_functor(PL_new_atom("r"), 2);
-  if (PL_is_variable(region)) instantiation_error();
-  if (!PL_is_functor(region, region_functor)) throw PlTypeError("region", PlTerm_term_t(region));
-  const term_t args = PL_new_term_refs(2);
-  _PL_get_arg(1, region, args);
-  _PL_get_arg(2, region, args + 1);
-  if (PL_is_variable(args) || PL_is_variable(args + 1)) instantiation_error();
-  // PL_get_long() also takes a float with an integer value: not a region.
-  if (!PL_is_atom(args) || !PL_is_integer(args + 1)) throw PlTypeError("region", PlTerm_term_t(region));
-  PlCheck(PL_get_atom(args, &id));
-  PlCheck(PL_get_long_ex(args + 1, &n));
-}
-
-std::size_t region_index(atom_t id, const SceneData& scene, long n) {
-  if (n < 1 || std::size_t(n) > scene.region_count()) throw UnknownRegion(atom_string(id), n, scene.region_count());
-  return std::size_t(n - 1);
 }
 
 // A region set: its scene and 0-based indices. False for a list that mixes

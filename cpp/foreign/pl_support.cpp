@@ -5,6 +5,7 @@
 // The documented predicates are in library(plocrl/support).
 
 #include "errors_pl.hpp"
+#include "region_term.hpp"
 #include "scene_cache.hpp"
 #include "terms_pl.hpp"
 
@@ -89,13 +90,6 @@ struct SceneSupport {
   std::shared_ptr<const SupportScene> support;
 };
 
-std::string atom_string(atom_t a) {
-  std::size_t len = 0;
-  char* s = nullptr;
-  PlCheck(PL_atom_mbchars(a, &len, &s, REP_UTF8 | CVT_EXCEPTION));
-  return std::string(s, len);
-}
-
 // The scene of an id atom and its classification. Each thread remembers
 // the last scene it asked about, weakly (as pl_features.cpp does): a scene
 // the cache drops expires here too, and the next query asks the cache
@@ -128,31 +122,6 @@ SceneSupport scene_support(const PlTerm& id) {
   atom_t a;
   if (!PL_get_atom(id.C_, &a) || !PL_is_atom(id.C_)) throw PlTypeError("atom", id);
   return scene_support(a);
-}
-
-[[noreturn]] void instantiation_error() {
-  throw PlException(PlCompound("error", PlTermv(PlTerm_atom("instantiation_error"), PlTerm_var())));
-}
-
-// A region term r(Id, N) taken apart, with region_ref/3's errors:
-// instantiation_error for an unbound region or part, type_error(region, R)
-// for another shape.
-void region_parts(term_t region, atom_t& id, long& n) {
-  static const functor_t region_functor = PL_new_functor(PL_new_atom("r"), 2);
-  if (PL_is_variable(region)) instantiation_error();
-  if (!PL_is_functor(region, region_functor)) throw PlTypeError("region", PlTerm_term_t(region));
-  const term_t args = PL_new_term_refs(2);
-  _PL_get_arg(1, region, args);
-  _PL_get_arg(2, region, args + 1);
-  if (PL_is_variable(args) || PL_is_variable(args + 1)) instantiation_error();
-  if (!PL_is_atom(args) || !PL_is_integer(args + 1) || !PL_get_atom(args, &id))
-    throw PlTypeError("region", PlTerm_term_t(region));
-  PlCheck(PL_get_long_ex(args + 1, &n));  // an integer past a long: representation_error
-}
-
-std::size_t region_index(atom_t id, const SceneData& scene, long n) {
-  if (n < 1 || std::size_t(n) > scene.region_count()) throw UnknownRegion(atom_string(id), n, scene.region_count());
-  return std::size_t(n - 1);
 }
 
 // The role atoms, made once (PL_new_atom keeps a reference).
