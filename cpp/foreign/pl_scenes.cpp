@@ -24,9 +24,10 @@ bool is_default(const PlTerm& t) {
 }
 
 // scene_params(Camera, XStep, YStep, Loc, Mask, MaxRange, Angle,
-//              DistanceThreshold, MinRegionBase, Smoothing), `default` = unset.
+//              DistanceThreshold, MinRegionBase, Smoothing, Preset,
+//              NormalRadius, DistanceFactor), `default` = unset.
 SceneOptions options_of(const PlTerm& params) {
-  if (!PL_is_functor(params.C_, PL_new_functor(PL_new_atom("scene_params"), 10)))
+  if (!PL_is_functor(params.C_, PL_new_functor(PL_new_atom("scene_params"), 13)))
     throw PlTypeError("scene_params", params);
   SceneOptions o;
   auto arg = [&](int i) { return params[size_t(i)]; };
@@ -60,11 +61,14 @@ SceneOptions options_of(const PlTerm& params) {
   boolean(8, o.distance_threshold);
   number(9, o.min_region_base);
   boolean(10, o.smoothing);
+  text(11, o.preset);
+  integer(12, o.normal_radius);
+  number(13, o.distance_factor);
   return o;
 }
 
 PlTerm params_of(const SceneOptions& o) {
-  PlTermv args(10);
+  PlTermv args(13);
   auto put_default = [&](int i) { PlCheck(args[size_t(i)].unify_atom("default")); };
   auto text = [&](int i, const std::optional<std::string>& v) {
     if (v) PlCheck(unify_atom(args[size_t(i)], *v)); else put_default(i);
@@ -88,6 +92,9 @@ PlTerm params_of(const SceneOptions& o) {
   boolean(7, o.distance_threshold);
   number(8, o.min_region_base);
   boolean(9, o.smoothing);
+  text(10, o.preset);
+  integer(11, o.normal_radius);
+  number(12, o.distance_factor);
   return PlCompound("scene_params", args);
 }
 

@@ -1,6 +1,7 @@
 #include "scene_spec.hpp"
 
 #include "camera.hpp"
+#include "segment_presets.hpp"
 
 #include <iomanip>
 #include <sstream>
@@ -10,7 +11,8 @@ namespace plocrl::foreign {
 bool SceneOptions::operator==(const SceneOptions& o) const {
   return camera == o.camera && xstep == o.xstep && ystep == o.ystep && loc == o.loc && mask == o.mask &&
          max_range == o.max_range && angle == o.angle && distance_threshold == o.distance_threshold &&
-         min_region_base == o.min_region_base && smoothing == o.smoothing;
+         min_region_base == o.min_region_base && smoothing == o.smoothing && preset == o.preset &&
+         normal_radius == o.normal_radius && distance_factor == o.distance_factor;
 }
 
 CoreOptions core_options(const SceneOptions& o) {
@@ -25,6 +27,14 @@ CoreOptions core_options(const SceneOptions& o) {
   if (o.distance_threshold) c.params.use_distance_threshold = *o.distance_threshold;
   if (o.min_region_base) c.params.min_region_size_base = *o.min_region_base;
   if (o.smoothing) c.normals.smoothing = *o.smoothing;
+  // As the segment tool: the preset needs the camera, explicit values win.
+  if (o.preset) {
+    const SegmentationSettings preset = segmentation_preset(*o.preset, c.frame.camera);
+    c.normals.radius = preset.normals.radius;
+    c.params.distance_factor = preset.params.distance_factor;
+  }
+  if (o.normal_radius) c.normals.radius = *o.normal_radius;
+  if (o.distance_factor) c.params.distance_factor = *o.distance_factor;
   // segment_file takes these from the frame options; set them here too so
   // that the key text shows what is used.
   c.params.camera_density = c.frame.camera.density;

@@ -22,6 +22,11 @@ struct SceneOptions {
   std::optional<bool> distance_threshold;
   std::optional<double> min_region_base;
   std::optional<bool> smoothing;
+  // A named parameter set (segment_presets.hpp), applied once the camera is
+  // known; normal_radius / distance_factor, when set, win over it.
+  std::optional<std::string> preset;  // "default", "kinect_far"
+  std::optional<int> normal_radius;
+  std::optional<double> distance_factor;
 
   bool operator==(const SceneOptions& o) const;
   bool operator!=(const SceneOptions& o) const { return !(*this == o); }
@@ -36,7 +41,7 @@ struct SceneSpec {
 };
 
 // The core's option structs for a scene (throws std::invalid_argument for an
-// unknown camera).
+// unknown camera, an unknown preset or a preset the camera does not take).
 struct CoreOptions {
   FrameOptions frame;
   NormalOptions normals;

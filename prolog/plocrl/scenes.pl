@@ -51,6 +51,15 @@ otherwise):
   - distance_threshold(+Bool): use the neighbour distance threshold
   - min_region_base(+N): the minimum region size base (METHOD.md 2)
   - smoothing(+Bool): smooth normals before growing
+  - preset(+Name): a named segmentation parameter set, `default` or
+    `kinect_far` (Kinect / Xtion frames with planes out to 3 m: normal
+    radius 7, distance factor 12; cpp/core/segment_presets.hpp), applied
+    once the camera is known; `kinect_far` with camera(sr3000) is a
+    domain error
+  - normal_radius(+N): the normal window half-size, an integer 1..15
+    (default 3); wins over the preset's
+  - distance_factor(+F): the neighbour distance threshold is F times the
+    mean point spacing, F > 0 (default 4); wins over the preset's
   - id(+Atom): the scene id, instead of the one derived from the file
   - colour(+File): accepted and ignored (the colour companion, for
     pictures)
@@ -70,6 +79,8 @@ otherwise):
 %   @error domain_error(scene_file, File) if File cannot be read as a
 %   frame; the context carries the core's reason.
 %   @error domain_error(scene_option, Option) for an unknown option.
+%   @error domain_error(segmentation_preset, Name) for an unknown preset,
+%   or for `kinect_far` with a camera other than kinect or xtion.
 %
 %   ==
 %   ?- scene_open('../shared/data/uw-scenes/table_1/table_1_60_depth.png',
@@ -116,6 +127,7 @@ scene_register(Id, File, Options) :-
 
 scene_register_(Id, Path, Options) :-
     options_params(Options, Params),
+    check_preset_camera_(Params),
     scene_register_native(Id, Path, Params).
 
 %!  scene_unregister(+Id) is det.
@@ -278,11 +290,13 @@ region_ref(Region, Id, N) :-
 % The native layer takes the options as one term with a fixed argument per
 % parameter; `default` leaves the core's default.
 %   scene_params(Camera, XStep, YStep, Loc, Mask, MaxRange, Angle,
-%                DistanceThreshold, MinRegionBase, Smoothing)
+%                DistanceThreshold, MinRegionBase, Smoothing, Preset,
+%                NormalRadius, DistanceFactor)
 
 options_params(Options, Params) :-
     Params0 = scene_params(default, default, default, default, default,
-                           default, default, default, default, default),
+                           default, default, default, default, default,
+                           default, default, default),
     foldl(option_param_, Options, Params0, Params).
 
 option_param_(Option, P0, P) :-
@@ -340,12 +354,39 @@ option_arg_(min_region_base(N), [9], V) :-
     (   N >= 0 -> V is float(N) ; domain_error(min_region_base, N) ).
 option_arg_(smoothing(B), [10], B) :-
     must_be(boolean, B).
+option_arg_(preset(Name), [11], Name) :-
+    must_be(atom, Name),
+    (   memberchk(Name, [default, kinect_far])
+    ->  true
+    ;   domain_error(segmentation_preset, Name)
+    ).
+option_arg_(normal_radius(N), [12], N) :-
+    must_be(integer, N),
+    (   between(1, 15, N) -> true ; domain_error(normal_radius, N) ).
+option_arg_(distance_factor(F), [13], V) :-
+    must_be(number, F),
+    (   F > 0 -> V is float(F) ; domain_error(distance_factor, F) ).
+
+% kinect_far is measured on Kinect noise only (segment_presets.hpp); the
+% camera may come after the preset in the list, hence checked on the whole.
+check_preset_camera_(Params) :-
+    arg(1, Params, Camera0),
+    arg(11, Params, Preset),
+    (   Camera0 == default -> Camera = kinect ; Camera = Camera0 ),
+    (   Preset == kinect_far,
+        \+ memberchk(Camera, [kinect, xtion])
+    ->  format(string(Msg), "preset kinect_far is for kinect or xtion frames, not ~w",
+               [Camera]),
+        throw(error(domain_error(segmentation_preset, kinect_far), context(_, Msg)))
+    ;   true
+    ).
 
 % The options that are not the default, back from a params term.
 params_options(Params, Options) :-
     Params =.. [_|Args],
     Names = [camera, xstep, ystep, loc, mask, max_range, angle,
-             distance_threshold, min_region_base, smoothing],
+             distance_threshold, min_region_base, smoothing, preset,
+             normal_radius, distance_factor],
     foldl(param_option_, Names, Args, Options, []).
 
 param_option_(Name, Value, Os0, Os) :-

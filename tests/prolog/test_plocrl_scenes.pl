@@ -167,6 +167,61 @@ test(object_crop_with_loc) :-
     all_answers(Rs, Answers),
     assertion(Answers \== []).
 
+% The segment tool on table_1_60 (camera kinect): 34 regions with the
+% defaults, 44 with --preset kinect_far.
+test(preset_kinect_far_is_radius_7_factor_12) :-
+    table_frame(60, F),
+    scene_register(t60_default, F, [camera(kinect)]),
+    scene_register(t60_far, F, [camera(kinect), preset(kinect_far)]),
+    scene_register(t60_r7f12, F, [camera(kinect), normal_radius(7), distance_factor(12)]),
+    scene_register(t60_preset_default, F, [preset(default)]),
+    scene_region_count(t60_default, D),
+    scene_region_count(t60_far, P),
+    scene_region_count(t60_r7f12, E),
+    scene_region_count(t60_preset_default, PD),
+    assertion(D == 34),
+    assertion(P == 44),
+    assertion(E == P),
+    assertion(PD == D),
+    region_points_(t60_far, PP),
+    region_points_(t60_r7f12, EP),
+    assertion(PP == EP).
+
+% Explicit values win over the preset's, in either order of the list.
+test(explicit_values_win_over_the_preset) :-
+    table_frame(60, F),
+    scene_register(t60_far_r3f4, F, [preset(kinect_far), normal_radius(3), distance_factor(4)]),
+    scene_register(t60_r3f4_far, F, [normal_radius(3), distance_factor(4), preset(kinect_far)]),
+    scene_region_count(t60_far_r3f4, C1),
+    scene_region_count(t60_r3f4_far, C2),
+    assertion(C1 == 34),
+    assertion(C2 == 34).
+
+test(preset_options_listed) :-
+    table_frame(60, F),
+    scene_register(t60_listed, F, [distance_factor(12), preset(kinect_far), normal_radius(7)]),
+    scene_registered(t60_listed, _, Options),
+    assertion(Options == [preset(kinect_far), normal_radius(7), distance_factor(12.0)]).
+
+% One id, one registry: the preset and the default segmentation each come
+% back right, from memory and from the disk cache (different keys).
+test(preset_and_default_do_not_share_a_cache_entry) :-
+    table_frame(60, F),
+    scene_register(t60_swap, F, []),
+    scene_region_count(t60_swap, D1),
+    scene_register(t60_swap, F, [preset(kinect_far)]),
+    scene_region_count(t60_swap, P1),
+    assertion(D1-P1 == 34-44),
+    plocrl_flush_cache,
+    plocrl_cache_statistic(disk_hits, H0),
+    scene_register(t60_swap, F, []),
+    scene_region_count(t60_swap, D2),
+    scene_register(t60_swap, F, [preset(kinect_far)]),
+    scene_region_count(t60_swap, P2),
+    plocrl_cache_statistic(disk_hits, H1),
+    assertion(D2-P2 == 34-44),
+    assertion(H1 =:= H0 + 2).
+
 :- end_tests(plocrl_scenes).
 
 :- begin_tests(plocrl_scene_errors, [setup(fresh)]).
@@ -219,6 +274,48 @@ test(bad_step, [error(type_error(positive_integer, 0))]) :-
 test(bad_angle, [error(domain_error(angle_threshold, 200))]) :-
     table_frame(60, F),
     scene_open(F, _, [angle(200)]).
+
+% The error names the preset and the camera, and nothing is left registered.
+test(preset_for_the_wrong_camera) :-
+    table_frame(60, F),
+    catch(scene_register(t60_far_sr, F, [preset(kinect_far), camera(sr3000)]), E, true),
+    assertion(subsumes_term(error(domain_error(segmentation_preset, kinect_far), context(_, _)), E)),
+    E = error(_, context(_, Message)),
+    assertion(sub_string(Message, _, _, _, "sr3000")),
+    assertion(\+ scene_registered(t60_far_sr, _, _)).
+
+test(preset_for_the_wrong_camera_open,
+     [error(domain_error(segmentation_preset, kinect_far))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [camera(sr3000), preset(kinect_far), id(t60_far_sr2)]).
+
+test(unknown_preset, [error(domain_error(segmentation_preset, kinect_near))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [preset(kinect_near)]).
+
+test(preset_not_an_atom, [error(type_error(atom, "kinect_far"))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [preset("kinect_far")]).
+
+test(normal_radius_out_of_range, [error(domain_error(normal_radius, 16))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [normal_radius(16)]).
+
+test(normal_radius_zero, [error(domain_error(normal_radius, 0))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [normal_radius(0)]).
+
+test(normal_radius_not_an_integer, [error(type_error(integer, 7.0))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [normal_radius(7.0)]).
+
+test(distance_factor_not_positive, [error(domain_error(distance_factor, 0))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [distance_factor(0)]).
+
+test(distance_factor_not_a_number, [error(type_error(number, twelve))]) :-
+    table_frame(60, F),
+    scene_open(F, _, [distance_factor(twelve)]).
 
 test(unbound_file, [error(instantiation_error)]) :-
     scene_open(_, _, []).
