@@ -293,7 +293,8 @@ scene_option(O) :-
     compound(O),
     compound_name_arity(O, Name, 1),
     memberchk(Name, [camera, step, xstep, ystep, loc, mask, max_range, angle,
-                     distance_threshold, min_region_base, smoothing, id, colour]).
+                     distance_threshold, min_region_base, smoothing, preset,
+                     normal_radius, distance_factor, id, colour]).
 
 %!  classify_scene(+Scene, +Theory, +Options, -Result) is det.
 %

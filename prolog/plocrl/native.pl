@@ -48,8 +48,9 @@ Scene handles are blobs of type `plocrl_scene`, printed as
 %!  scene_ids_native(-Ids) is det.
 %
 %   The registry. Params is `scene_params(Camera, XStep, YStep, Loc, Mask,
-%   MaxRange, Angle, DistanceThreshold, MinRegionBase, Smoothing)`, each
-%   argument `default` or a value checked by library(plocrl/scenes).
+%   MaxRange, Angle, DistanceThreshold, MinRegionBase, Smoothing, Preset,
+%   NormalRadius, DistanceFactor)`, each argument `default` or a value
+%   checked by library(plocrl/scenes).
 %
 %   @error existence_error(scene, Id) for an unregistered Id.
 
