@@ -54,6 +54,9 @@ void check_params(const SegmentParams& p) {
   if (!(p.min_region_size_base >= 0)) throw std::invalid_argument("min_region_size_base must be >= 0");
   if (!(p.camera_density > 0)) throw std::invalid_argument("camera_density must be > 0");
   if (p.xstep < 1 || p.ystep < 1) throw std::invalid_argument("xstep and ystep must be >= 1");
+  if (p.fill_passes < 0) throw std::invalid_argument("fill_passes must be >= 0 (0 = off)");
+  if (!(p.fill_distance >= 0) || !(p.fill_distance_z2 >= 0))
+    throw std::invalid_argument("fill_distance and fill_distance_z2 must be >= 0");
 }
 
 }  // namespace
@@ -265,6 +268,55 @@ void near_masks(const OrganizedCloud& cloud, const std::vector<Point>& normals, 
   near_masks_baseline(cloud, normals, ws, delta2);
 }
 
+// SegmentParams::fill_passes (segment.hpp): rounds of giving unassigned
+// valid points to the adjacent kept region whose plane is nearest.
+void back_fill(const OrganizedCloud& cloud, const SegmentParams& params, float delta2, std::vector<Region>& regions) {
+  const int w = cloud.width, h = cloud.height;
+  const std::size_t n = cloud.size();
+  std::vector<int> label(n, -1);
+  for (std::size_t r = 0; r < regions.size(); ++r)
+    for (int i : regions[r].indices) label[std::size_t(i)] = int(r);
+  std::vector<Eigen::Vector3d> normal(regions.size()), mass(regions.size());
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    normal[r] = regions[r].normal.cast<double>();
+    mass[r] = regions[r].mass.cast<double>();
+  }
+  std::vector<std::pair<int, int>> filled;  // (point, region) of this round
+  for (int pass = 0; pass < params.fill_passes; ++pass) {
+    filled.clear();
+    for (int row = 0; row < h; ++row)
+      for (int col = 0; col < w; ++col) {
+        const std::size_t i = std::size_t(row) * std::size_t(w) + std::size_t(col);
+        if (label[i] >= 0 || !cloud.valid(i)) continue;
+        const Point& p = cloud.points[i];
+        const double tol = params.fill_distance + params.fill_distance_z2 * double(p.z()) * double(p.z());
+        int best = -1;
+        double best_d = tol;
+        for (int k = 0; k < 8; ++k) {
+          const int rr = row + kDr[k], cc = col + kDc[k];
+          if (rr < 0 || rr >= h || cc < 0 || cc >= w) continue;
+          const std::size_t j = std::size_t(rr) * std::size_t(w) + std::size_t(cc);
+          const int r = label[j];
+          if (r < 0 || r == best) continue;
+          if (!((cloud.points[j] - p).squaredNorm() < delta2)) continue;
+          const double d = std::abs(normal[std::size_t(r)].dot(p.cast<double>() - mass[std::size_t(r)]));
+          if (d <= best_d && (best < 0 || d < best_d || r < best)) best = r, best_d = d;
+        }
+        if (best >= 0) filled.emplace_back(int(i), best);
+      }
+    if (filled.empty()) break;
+    for (const auto& f : filled) {
+      label[std::size_t(f.first)] = f.second;
+      regions[std::size_t(f.second)].indices.push_back(f.first);
+    }
+  }
+  for (Region& region : regions) {
+    Eigen::Vector3d psum = Eigen::Vector3d::Zero();
+    for (int i : region.indices) psum += cloud.points[std::size_t(i)].cast<double>();
+    region.mass = (psum / double(region.indices.size())).cast<float>();
+  }
+}
+
 }  // namespace
 
 double mean_neighbour_spacing(const OrganizedCloud& cloud) {
@@ -401,6 +453,7 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
       regions.push_back(std::move(region));
     }
   }
+  if (params.fill_passes > 0) back_fill(cloud, params, float(delta2), regions);
   return regions;
 }
 

@@ -70,6 +70,23 @@ struct SegmentParams {
   double min_region_size_base = 175;   // 3.2.2: 175 planar scenes, 10 household objects (7.1)
   double camera_density = 10;          // 3.2.2: 3.5 SR3000, 10 Kinect / Xtion
   int xstep = 1, ystep = 1;            // the frame's sub-sampling
+  // Back-fill (ours, off by default; not in the report): after Algorithm 1,
+  // fill_passes rounds give each valid point in no kept region to the kept
+  // region next to it (8-grid, within delta in 3-D) whose plane (its mean
+  // normal through its mass) is nearest, when that distance is at most
+  // fill_distance + fill_distance_z2 * z^2 (the Kinect's noise and 1/8 px
+  // disparity steps both grow as z^2). Why: a normal window of radius r
+  // blurs the normals of the r pixels next to a crease, so narrow faces
+  // (stair risers at 3 m) lose too large a share of their pixels; their
+  // points still lie on the plane. Each round sees the labels of the round
+  // before (deterministic, independent of scan direction); filled points
+  // are appended to their region's indices in grid order, round by round,
+  // and the region's mass becomes the mean of all its points; its normal
+  // stays the grown members' (the filled points' normals are the blurred
+  // ones). 0 = off: Algorithm 1's regions unchanged.
+  int fill_passes = 0;
+  double fill_distance = 0.005;    // metres
+  double fill_distance_z2 = 0.0025; // metres per m^2 of depth (kinect_far's)
 
   // 3.2.2: min_region_size_base * (camera_density / 3.5) / (xstep * ystep).
   // A region is kept when its size is strictly greater (Algorithm 1, line 30).

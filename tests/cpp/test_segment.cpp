@@ -305,3 +305,91 @@ TEST_CASE("Segment/PassBuildsAgreeBitForBit") {
     }
   }
 }
+
+namespace {
+// A frontal plane z = z0 (x right, y down), 1 mm grid spacing, 60 x 40, its
+// normals all (0, 0, -1) except columns [30, 30 + band) whose normals are
+// tilted 45 degrees (what a normal window blurs next to a crease): Algorithm
+// 1 leaves the band out, the points of the band lie offset_m in front of the
+// plane.
+struct BlurredBand {
+  OrganizedCloud cloud{60, 40};
+  std::vector<Point> normals;
+  BlurredBand(float z0, int band, float offset_m) {
+    normals.assign(cloud.size(), Point(0, 0, -1));
+    for (int r = 0; r < cloud.height; ++r)
+      for (int c = 0; c < cloud.width; ++c) {
+        const bool in_band = c >= 30 && c < 30 + band;
+        cloud.at(c, r) = Point(0.001f * c, 0.001f * r, z0 - (in_band ? offset_m : 0.0f));
+        // Tilted left and right in alternate rows, 90 degrees apart: the
+        // band's rows never grow into a region of their own.
+        if (in_band) normals[std::size_t(cloud.index(c, r))] = Point(r % 2 ? -0.7071068f : 0.7071068f, 0, -0.7071068f);
+      }
+  }
+};
+SegmentParams fill_params(int passes) {
+  SegmentParams p;
+  p.min_region_size_base = 50;
+  p.camera_density = 3.5;  // min region size 50 points
+  p.use_distance_threshold = false;
+  p.fill_passes = passes;
+  p.fill_distance = 0.005;
+  p.fill_distance_z2 = 0.005;  // 1 cm at z = 1 m
+  return p;
+}
+}  // namespace
+
+TEST_CASE("Segment/BackFillGivesBlurredPointsOnThePlaneBack") {
+  // Band of 4 columns between a 30-column and a 26-column piece of the same
+  // plane, exactly on it: without fill two regions of 1200 and 1040 points.
+  BlurredBand scene(1.0f, 4, 0.0f);
+  const std::vector<Region> plain = grow_regions(scene.cloud, scene.normals, fill_params(0));
+  REQUIRE(plain.size() == 2);
+  CHECK(plain[0].indices.size() == 1200);
+  CHECK(plain[1].indices.size() == 1040);
+  // Two rounds: columns 30, 33 in the first (31 and 32 are not yet next to
+  // a region), 31, 32 in the second; the band's 160 points all given back.
+  const std::vector<Region> one = grow_regions(scene.cloud, scene.normals, fill_params(1));
+  REQUIRE(one.size() == 2);
+  CHECK(one[0].indices.size() == 1240);
+  CHECK(one[1].indices.size() == 1080);
+  const std::vector<Region> filled = grow_regions(scene.cloud, scene.normals, fill_params(8));
+  REQUIRE(filled.size() == 2);
+  CHECK(filled[0].indices.size() + filled[1].indices.size() == 2400);
+  // The grown members come first, unchanged; the normal is theirs.
+  CHECK(std::equal(plain[0].indices.begin(), plain[0].indices.end(), filled[0].indices.begin()));
+  CHECK(filled[0].normal.isApprox(plain[0].normal));
+  // The mass is the mean of all the region's points.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i : filled[0].indices) sum += scene.cloud.points[std::size_t(i)].cast<double>();
+  CHECK((sum / double(filled[0].indices.size())).cast<float>().isApprox(filled[0].mass, 1e-6f));
+}
+
+TEST_CASE("Segment/BackFillToleranceGrowsWithDepthSquared") {
+  // The band 2 cm in front of the plane: beyond the tolerance 5 mm + 5 mm
+  // z^2 at z = 1 m (1 cm), within it at z = 2 m (2.5 cm).
+  const BlurredBand near(1.0f, 4, 0.02f), far(2.0f, 4, 0.02f);
+  const std::vector<Region> n = grow_regions(near.cloud, near.normals, fill_params(8));
+  REQUIRE(n.size() == 2);
+  CHECK(n[0].indices.size() + n[1].indices.size() == 2240);
+  const std::vector<Region> f = grow_regions(far.cloud, far.normals, fill_params(8));
+  REQUIRE(f.size() == 2);
+  CHECK(f[0].indices.size() + f[1].indices.size() == 2400);
+  // The distance threshold still bounds the fill: delta 1 cm keeps the
+  // 2 cm step out at any depth.
+  SegmentParams p = fill_params(8);
+  p.use_distance_threshold = true;
+  p.distance_threshold = 0.01;
+  const std::vector<Region> cut = grow_regions(far.cloud, far.normals, p);
+  REQUIRE(cut.size() == 2);
+  CHECK(cut[0].indices.size() + cut[1].indices.size() == 2240);
+}
+
+TEST_CASE("Segment/BackFillBadParametersThrow") {
+  const BlurredBand scene(1.0f, 4, 0.0f);
+  SegmentParams p = fill_params(-1);
+  CHECK_THROWS_AS(grow_regions(scene.cloud, scene.normals, p), std::invalid_argument);
+  p = fill_params(1);
+  p.fill_distance_z2 = -1;
+  CHECK_THROWS_AS(grow_regions(scene.cloud, scene.normals, p), std::invalid_argument);
+}
