@@ -8,8 +8,9 @@
 //     min_region_size_base 175, the camera's density), then without the
 //     distance threshold;
 //   - Kinect only: the "kinect_far" preset (cpp/core/segment_presets.hpp:
-//     normals radius 7, delta = 12 s), with and without the distance
-//     threshold, and the neighbouring radius 9 / delta 8 s;
+//     normals radius 7, delta = 12 s, back-fill of 8 rounds), without the
+//     distance threshold and the fill, the neighbouring radius 9 / delta
+//     8 s, without the fill, and with 4 rounds or another tolerance;
 //   - PCL's IntegralImageNormalEstimation + OrganizedMultiPlaneSegmentation,
 //     with the parameters of bench_segment.cpp (PCL's tutorial values);
 //   - ours with the defaults on the same views without depth noise and
@@ -300,6 +301,8 @@ struct Method {
   bool distance_threshold = true;
   double distance_factor = 4;
   bool pcl = false, ideal = false, kinect_only = false;
+  int fill_passes = 0;  // SegmentParams::fill_passes and its tolerance
+  double fill_distance = 0.005, fill_distance_z2 = 0.005;
 };
 
 [[noreturn]] void invalid(const std::string& why) {
@@ -348,14 +351,20 @@ int main(int argc, char** argv) {
               "stairs pitch_ramp roll_ramp box wall floor", max_depth_m);
   const SegmentationSettings far = segmentation_preset("kinect_far", camera_by_name("kinect"));
   char far_name[80], far_no_delta[80];
-  std::snprintf(far_name, sizeof far_name, "kinect_far: radius %d, delta %.0f s", far.normals.radius, far.params.distance_factor);
-  std::snprintf(far_no_delta, sizeof far_no_delta, "kinect_far radius %d, no distance thr.", far.normals.radius);
+  std::snprintf(far_name, sizeof far_name, "kinect_far: r %d, delta %.0f s, fill %d", far.normals.radius,
+                far.params.distance_factor, far.params.fill_passes);
+  std::snprintf(far_no_delta, sizeof far_no_delta, "kinect_far, no distance thr., no fill");
+  const double fd = far.params.fill_distance, fz = far.params.fill_distance_z2;
   const std::vector<Method> methods = {
       {"ours: defaults (radius 3, delta 4 s)", 3, true, 4, false, false, false},
       {"ours: no distance threshold", 3, false, 4, false, false, false},
-      {far_name, far.normals.radius, true, far.params.distance_factor, false, false, true},
+      {far_name, far.normals.radius, true, far.params.distance_factor, false, false, true, far.params.fill_passes, fd, fz},
       {far_no_delta, far.normals.radius, false, 4, false, false, true},
       {"ours: radius 9, delta 8 s", 9, true, 8, false, false, true},
+      {"kinect_far without fill (radius 7, 12 s)", far.normals.radius, true, far.params.distance_factor, false, false, true},
+      {"kinect_far, fill 4 rounds", far.normals.radius, true, far.params.distance_factor, false, false, true, 4, fd, fz},
+      {"kinect_far, fill tolerance 5 mm + 5 mm z^2", far.normals.radius, true, far.params.distance_factor, false, false, true,
+       far.params.fill_passes, 0.005, 0.005},
       {"PCL IINE + OMPS", 3, true, 4, true, false, false},
       {"ours: defaults, no noise/quantization", 3, true, 4, false, true, false}};
   double kinect_rate = 0, far_rate = 0, best_rate = 0;
@@ -424,6 +433,9 @@ int main(int argc, char** argv) {
                 SegmentParams p = base;
                 p.use_distance_threshold = method.distance_threshold;
                 p.distance_factor = method.distance_factor;
+                p.fill_passes = method.fill_passes;
+                p.fill_distance = method.fill_distance;
+                p.fill_distance_z2 = method.fill_distance_z2;
                 const std::vector<Region> regions = grow_regions(cloud, normals_by_radius[no.radius], p);
                 for (std::size_t r = 0; r < regions.size(); ++r) machine_normals[int(r) + 1] = regions[r].normal.cast<double>();
                 machine = region_label_image(regions, cloud.size());

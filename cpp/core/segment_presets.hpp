@@ -7,7 +7,9 @@
 // density. Measured on real Kinect frames within 1.5 m (the table_1 desk
 // and the uw-objects crops, normals.hpp and segment.hpp).
 //
-// "kinect_far": Kinect / Xtion frames with planes out to 3 m. Two things
+// "kinect_far": Kinect / Xtion frames with planes out to 3 m: normals
+// radius 7, delta = 12 s, and the back-fill of SegmentParams (8 rounds,
+// 5 mm + 2.5 mm z^2). Two things
 // of the sensor break planes there with the defaults (bench_segquality,
 // simulated frames whose noise matches real table_1 planes to within
 // about 20 percent in spread, see sensor_noise.hpp):
@@ -33,13 +35,25 @@
 //   radius 7, delta 8 / 12 / 16 s             88.5 / 86.2, 88.5 / 85.1, 87.5 / 86.2 %
 //   radius 7, no distance threshold           80.2 / 82.8 %
 //   radius 9, delta 8 / 12 s                  89.6 / 83.9, 89.6 / 82.8 %
+//   radius 7, delta 12 s, back-fill (SegmentParams::fill_passes) of
+//     8 rounds, tolerance 5 mm + 5 / 2.5 / 1.5 mm z^2   93.8 / 92.0 % (all three)
+//     4 rounds, 5 mm + 2.5 mm z^2                       93.8 / 92.0 %
 // Radius 7 and 12 s: the middle of the plateau of both seeds. Theta 15
 // or 12 degrees (with angle_mf 1) did no better: the normals at 3 m still
-// spread that far. What is left is mostly the method's: ramps shallower
-// than about 15 degrees (theta * angle_mf) merge with the floor, and
-// narrow risers (12-22 cm, 30-40 px at 3 m) lose the r pixels next to each
-// crease. On SR3000 frames (no quantization steps, 176x144) the defaults
-// are better (66.7 %, radius 7 and 12 s 56.2 %), hence Kinect only.
+// spread that far. Without back-fill, narrow risers (12-22 cm, 30-40 px at
+// 3 m) lose the r pixels next to each crease, whose normals the window
+// blurs, and fall below Hoover's T = 0.8; their points still lie on the
+// riser's plane, and back-fill gives them back (seed 1: missed 8 -> 3,
+// noise 27 -> 22). The fill's figures do not move over the tolerances
+// measured; 8 rounds (radius + 1) cover the whole blurred band, and
+// 2.5 mm z^2 + 5 mm (2.75 cm at 3 m) is about one disparity step (2.6
+// cm) there. What is left is mostly the method's: ramps shallower than
+// about 15 degrees (theta * angle_mf) merge with the floor. On SR3000
+// frames (no quantization steps, 176x144) the defaults are better
+// (66.7 %, radius 7 and 12 s 56.2 %), hence Kinect only.
+// The preset is applied field by field where it is used (cpp/tools/
+// segment_main.cpp, cpp/foreign/scene_spec.cpp): the fill fields reach
+// those only when they copy them too.
 // Throws std::invalid_argument for an unknown name, or "kinect_far" for a
 // camera that is not a Kinect or an Xtion.
 
@@ -59,6 +73,9 @@ struct SegmentationSettings {
 
 constexpr int kinect_far_radius = 7;
 constexpr double kinect_far_distance_factor = 12;
+constexpr int kinect_far_fill_passes = 8;              // radius + 1
+constexpr double kinect_far_fill_distance = 0.005;     // metres
+constexpr double kinect_far_fill_distance_z2 = 0.0025; // metres per m^2
 
 SegmentationSettings segmentation_preset(const std::string& name, const CameraModel& camera);
 const std::vector<std::string>& segmentation_preset_names();

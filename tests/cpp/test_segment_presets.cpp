@@ -46,6 +46,10 @@ TEST_CASE("SegmentPresets/DefaultIsTheDefaultSegmentation") {
   CHECK(far.params.use_distance_threshold);
   CHECK(far.params.angle_threshold_deg == 20);
   CHECK(far.params.camera_density == doctest::Approx(10));
+  CHECK(far.params.fill_passes == 8);
+  CHECK(far.params.fill_distance == doctest::Approx(0.005));
+  CHECK(far.params.fill_distance_z2 == doctest::Approx(0.0025));
+  CHECK(d.params.fill_passes == 0);  // the default segmentation has no back-fill
   CHECK(segmentation_preset_names() == std::vector<std::string>{"default", "kinect_far"});
   CHECK_THROWS_AS(segmentation_preset("kinect_far", camera_by_name("sr3000")), std::invalid_argument);
   CHECK_THROWS_AS(segmentation_preset("fast", camera_by_name("kinect")), std::invalid_argument);
