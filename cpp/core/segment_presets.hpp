@@ -38,6 +38,8 @@
 //   radius 7, delta 12 s, back-fill (SegmentParams::fill_passes) of
 //     8 rounds, tolerance 5 mm + 5 / 2.5 / 1.5 mm z^2   93.8 / 92.0 % (all three)
 //     4 rounds, 5 mm + 2.5 mm z^2                       93.8 / 92.0 %
+//   held out, seed 3 (measured after the choice): the preset 93.4 %,
+//     without the fill 85.7 %, 4 rounds 92.3 %
 // Radius 7 and 12 s: the middle of the plateau of both seeds. Theta 15
 // or 12 degrees (with angle_mf 1) did no better: the normals at 3 m still
 // spread that far. Without back-fill, narrow risers (12-22 cm, 30-40 px at
