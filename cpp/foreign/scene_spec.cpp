@@ -32,6 +32,9 @@ CoreOptions core_options(const SceneOptions& o) {
     const SegmentationSettings preset = segmentation_preset(*o.preset, c.frame.camera);
     c.normals.radius = preset.normals.radius;
     c.params.distance_factor = preset.params.distance_factor;
+    c.params.fill_passes = preset.params.fill_passes;
+    c.params.fill_distance = preset.params.fill_distance;
+    c.params.fill_distance_z2 = preset.params.fill_distance_z2;
   }
   if (o.normal_radius) c.normals.radius = *o.normal_radius;
   if (o.distance_factor) c.params.distance_factor = *o.distance_factor;
@@ -59,6 +62,8 @@ std::string parameter_text(const CoreOptions& c) {
       << p.angle_threshold_deg << ' ' << p.angle_mf << ' ' << p.use_distance_threshold << ' ' << p.distance_factor
       << ' ' << p.distance_threshold << ' ' << p.min_region_size_base << ' ' << p.camera_density << ' ' << p.xstep
       << ',' << p.ystep << '\n';
+  if (p.fill_passes > 0)  // only a preset turns the back-fill on; default keys stay as they were
+    out << "fill " << p.fill_passes << ' ' << p.fill_distance << ' ' << p.fill_distance_z2 << '\n';
   return out.str();
 }
 

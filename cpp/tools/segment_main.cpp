@@ -36,8 +36,9 @@ struct Arguments {
   SegmentParams params;
   std::string out_dir = ".";
   bool write_pcd = false;
-  // A named parameter set (segment_presets.hpp) is applied once the camera
-  // is known; explicit --normal-radius / --distance-factor win over it.
+  // A named parameter set (segment_presets.hpp: normal radius, distance
+  // factor, back-fill) is applied once the camera is known; explicit
+  // --normal-radius / --distance-factor win over it.
   std::string preset = "default";
   int normal_radius = 0;         // 0 = the preset's
   double distance_factor = 0;    // 0 = the preset's
@@ -119,6 +120,9 @@ Arguments parse_arguments(int argc, char** argv) {
     const SegmentationSettings preset = segmentation_preset(args.preset, args.frame.camera);
     args.normals.radius = preset.normals.radius;
     args.params.distance_factor = preset.params.distance_factor;
+    args.params.fill_passes = preset.params.fill_passes;
+    args.params.fill_distance = preset.params.fill_distance;
+    args.params.fill_distance_z2 = preset.params.fill_distance_z2;
   } catch (const std::invalid_argument& e) {
     usage_error(e.what());
   }

@@ -129,8 +129,10 @@ std::string read_text(const fs::path& path) {
 }
 }  // namespace
 
-// --preset kinect_far is its two parameters (segment_presets.hpp), and they
-// change the regions of a real desk frame.
+// --preset kinect_far is normal radius 7, distance factor 12 and the
+// back-fill (segment_presets.hpp): the same regions as the two parameters
+// alone, with points given back, and other regions than the defaults on a
+// real desk frame.
 TEST_CASE("SegmentTool/PresetIsItsParameters") {
   const std::string frame = quote(kData + "/uw-scenes/table_1/table_1_60_depth.png");
   TempDir by_name, by_values, plain;
@@ -141,10 +143,12 @@ TEST_CASE("SegmentTool/PresetIsItsParameters") {
   const std::string b = read_text(by_values.path / "table_1_60.seg");
   const std::string c = read_text(plain.path / "table_1_60.seg");
   REQUIRE_FALSE(a.empty());
-  CHECK(a == b);
+  CHECK(a != b);
   CHECK(a != c);
   const auto far = plocrl::read_segmentation_file((by_name.path / "table_1_60.seg").string());
+  const auto r7f12 = plocrl::read_segmentation_file((by_values.path / "table_1_60.seg").string());
   const auto def = plocrl::read_segmentation_file((plain.path / "table_1_60.seg").string());
+  CHECK(far.regions.size() == r7f12.regions.size());
   CHECK(far.regions.size() != def.regions.size());
 }
 

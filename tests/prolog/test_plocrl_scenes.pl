@@ -183,9 +183,14 @@ test(preset_kinect_far_is_radius_7_factor_12) :-
     assertion(P == 44),
     assertion(E == P),
     assertion(PD == D),
+    % the preset also back-fills (segment_presets.hpp): the same regions,
+    % each holding at least its grown points, more in all
+    findall(N, ( segment(t60_far, Rs), member(R, Rs), region_feature(R, point_count, N) ), PN),
+    findall(N, ( segment(t60_r7f12, Rs), member(R, Rs), region_feature(R, point_count, N) ), EN),
+    assertion(maplist([A, B]>>(A >= B), PN, EN)),
     region_points_(t60_far, PP),
     region_points_(t60_r7f12, EP),
-    assertion(PP == EP).
+    assertion(PP > EP).
 
 % Explicit values win over the preset's, in either order of the list.
 test(explicit_values_win_over_the_preset) :-
