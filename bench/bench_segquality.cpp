@@ -157,6 +157,53 @@ Texture texture(const OrganizedCloud& cloud, const cv::Mat& depth, const std::ve
   return {double(spikes) / double(runs), angles[angles.size() / 2], angles[angles.size() * 9 / 10]};
 }
 
+// A region's least-squares plane: the mean of its points and the normal
+// (smallest eigenvector of their scatter) turned toward the camera.
+struct PlaneFit {
+  Eigen::Vector3d mean, normal;
+};
+PlaneFit fit_plane(const OrganizedCloud& cloud, const Region& region) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int i : region.indices) mean += cloud.points[std::size_t(i)].cast<double>();
+  mean /= double(region.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i : region.indices) {
+    const Eigen::Vector3d d = cloud.points[std::size_t(i)].cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+  if (n.dot(mean) > 0) n = -n;
+  return {mean, n};
+}
+
+// The region's pixels whose (2 margin + 1)^2 neighbourhood is all region:
+// no edge effects.
+std::vector<int> interior_pixels(const OrganizedCloud& cloud, const Region& region, int margin) {
+  const int w = cloud.width, h = cloud.height;
+  std::vector<char> in(cloud.size(), 0);
+  for (int i : region.indices) in[std::size_t(i)] = 1;
+  std::vector<int> mask;
+  for (int i : region.indices) {
+    const int r = i / w, c = i % w;
+    bool inside = r >= margin && r < h - margin && c >= margin && c < w - margin;
+    for (int dr = -margin; dr <= margin && inside; ++dr)
+      for (int dc = -margin; dc <= margin && inside; ++dc) inside = in[std::size_t((r + dr) * w + c + dc)];
+    if (inside) mask.push_back(i);
+  }
+  return mask;
+}
+
+// One big polygon (40 m square) on the fitted plane, to ray-cast the same
+// plane simulated on the same pixels.
+SceneModel plane_model(const PlaneFit& fit, const std::string& name) {
+  const Eigen::Vector3d &mean = fit.mean, &n = fit.normal;
+  const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+  SceneModel plane;
+  plane.polygons.push_back(
+      make_polygon({mean - 20 * u - 20 * v, mean + 20 * u - 20 * v, mean + 20 * u + 20 * v, mean - 20 * u + 20 * v}, 1, 1, name));
+  return plane;
+}
+
 // The Kinect model against the real desk of table_1 frame 60.
 void check_noise_texture() {
   const std::string path = std::string(PLOCRL_SHARED_DATA) + "/uw-scenes/table_1/table_1_60_depth.png";
@@ -168,33 +215,12 @@ void check_noise_texture() {
       desk = int(i);
   if (desk < 0 || seg.regions[std::size_t(desk)].size() < 40000) throw std::runtime_error(path + ": desk not found");
   const Region& region = seg.regions[std::size_t(desk)];
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (int i : region.indices) mean += seg.cloud.points[std::size_t(i)].cast<double>();
-  mean /= double(region.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int i : region.indices) {
-    const Eigen::Vector3d d = seg.cloud.points[std::size_t(i)].cast<double>() - mean;
-    cov += d * d.transpose();
-  }
-  Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
-  if (n.dot(mean) > 0) n = -n;
-  // Pixels whose 9x9 neighbourhood is all desk: no edge effects.
-  std::vector<char> in(seg.cloud.size(), 0);
-  for (int i : region.indices) in[std::size_t(i)] = 1;
-  std::vector<int> mask;
-  for (int i : region.indices) {
-    const int r = i / 640, c = i % 640;
-    bool inside = r >= 4 && r < 476 && c >= 4 && c < 636;
-    for (int dr = -4; dr <= 4 && inside; ++dr)
-      for (int dc = -4; dc <= 4 && inside; ++dc) inside = in[std::size_t((r + dr) * 640 + c + dc)];
-    if (inside) mask.push_back(i);
-  }
+  const PlaneFit fit = fit_plane(seg.cloud, region);
+  const Eigen::Vector3d &mean = fit.mean, &n = fit.normal;
+  const std::vector<int> mask = interior_pixels(seg.cloud, region, 4);
   const Texture real = texture(seg.cloud, read_depth_image(path), mask, n);
   // The same plane simulated: one big polygon on it, the same pixels.
-  const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
-  SceneModel plane;
-  plane.polygons.push_back(make_polygon({mean - 20 * u - 20 * v, mean + 20 * u - 20 * v, mean + 20 * u + 20 * v, mean - 20 * u + 20 * v}, 1, 1, "desk"));
-  const RaycastImage image = raycast(plane, kinect);
+  const RaycastImage image = raycast(plane_model(fit, "desk"), kinect);
   std::printf("  Kinect noise texture, desk of table_1_60 (%zu pixels, mean z %.2f m, incidence %.0f deg):\n", mask.size(),
               mean.z(), std::acos(std::abs(n.dot(mean.normalized()))) * 180 / 3.14159265358979);
   std::printf("    %-44s %8s %14s %10s\n", "", "spikes %", "normal median", "p90");
@@ -258,32 +284,12 @@ void check_plane_spread() {
     const cv::Mat depth = read_depth_image(path);
     for (const Region& region : seg.regions) {
       if (region.size() < 15000) continue;
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (int i : region.indices) mean += seg.cloud.points[std::size_t(i)].cast<double>();
-      mean /= double(region.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (int i : region.indices) {
-        const Eigen::Vector3d d = seg.cloud.points[std::size_t(i)].cast<double>() - mean;
-        cov += d * d.transpose();
-      }
-      Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
-      if (n.dot(mean) > 0) n = -n;
-      std::vector<char> in(seg.cloud.size(), 0);
-      for (int i : region.indices) in[std::size_t(i)] = 1;
-      std::vector<int> mask;
-      for (int i : region.indices) {
-        const int r = i / 640, c = i % 640;
-        bool inside = r >= 4 && r < 476 && c >= 4 && c < 636;
-        for (int dr = -4; dr <= 4 && inside; ++dr)
-          for (int dc = -4; dc <= 4 && inside; ++dc) inside = in[std::size_t((r + dr) * 640 + c + dc)];
-        if (inside) mask.push_back(i);
-      }
+      const PlaneFit fit = fit_plane(seg.cloud, region);
+      const Eigen::Vector3d &mean = fit.mean, &n = fit.normal;
+      const std::vector<int> mask = interior_pixels(seg.cloud, region, 4);
       if (mask.size() < 5000) continue;
       const Spread real = spread(seg.cloud, depth, mask, n, n.dot(mean));
-      const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
-      SceneModel plane;
-      plane.polygons.push_back(make_polygon({mean - 20 * u - 20 * v, mean + 20 * u - 20 * v, mean + 20 * u + 20 * v, mean - 20 * u + 20 * v}, 1, 1, "plane"));
-      const SensorFrame f = apply_kinect_noise(raycast(plane, kinect), model, std::uint32_t(frame));
+      const SensorFrame f = apply_kinect_noise(raycast(plane_model(fit, "plane"), kinect), model, std::uint32_t(frame));
       const Spread sim = spread(depth_to_cloud(f.depth_mm, kinect, nullptr, "simulated plane"), f.depth_mm, mask, n, n.dot(mean));
       const double incidence = std::acos(std::abs(n.dot(mean.normalized()))) * 180 / 3.14159265358979;
       std::printf("    %5d %7zu %6.2f %4.0f° | %6.2f %6.2f %6.2f | %6.2f %6.2f %6.2f | %9.2f %7.2f\n", frame, mask.size(), mean.z(),
