@@ -10,7 +10,8 @@
             decision_choose/3,          % +Candidates, +Rule, -Choice
             decision_rule/1,            % ?Rule
             decision_default_rule/1,    % -Rule
-            decision_flush_cache/0
+            decision_flush_cache/0,
+            example_sets/2              % +ExampleFile, -RegionSets
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, type_error/2]).
 :- autoload(library(lists), [member/2, append/3, append/2, nth1/3, sum_list/2]).
@@ -401,6 +402,11 @@ job_dir(Dir, T, C, JD) :-
     result_file(Dir, T, C, RF),
     file_name_extension(JD, result, RF).
 
+%!  example_sets(+File, -Sets) is det.
+%
+%   The region sets of the examples in an ALEPH example file (X.f, X.n,
+%   test.f, test.n as the runner writes them): `class(_, Set)` or a
+%   one-argument example `p(Set)`; [] when the file does not exist.
 example_sets(File, Sets) :-
     (   exists_file(File)
     ->  read_file_to_terms(File, Terms, [encoding(utf8)]),

@@ -23,7 +23,7 @@
 :- use_module(library(plocrl/classify), [load_theory/2, classify_regions/4, laplace/3]).
 :- use_module(library(plocrl/decision),
               [ results_decisions/4, decision_tables/3, decision_default_rule/1,
-                decision_rule/1 ]).
+                decision_rule/1, example_sets/2 ]).
 :- use_module(library(plocrl/render), [scene_picture/3]).
 
 /** <module> The HTML report of an experiment folder
@@ -112,16 +112,6 @@ test_files(Dir, T, C, test(C, Pos, Neg)) :-
     directory_file_path(JobDir, 'test.n', NF),
     example_sets(FF, Pos),
     example_sets(NF, Neg).
-
-example_sets(File, Sets) :-
-    (   exists_file(File)
-    ->  read_file_to_terms(File, Terms, [encoding(utf8)]),
-        findall(S, ( member(E, Terms), example_set(E, S) ), Sets)
-    ;   Sets = []
-    ).
-
-example_set(class(_, S), S) :- !.
-example_set(E, S) :- compound(E), compound_name_arguments(E, _, [S]).
 
 binary_outcome(Examples, test(C, Pos, Neg), binary(C, TP, FP, FN, TN, FPs, FNs)) :-
     partition_sets(Pos, C, Examples, PosCovered, FNs),
