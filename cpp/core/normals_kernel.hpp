@@ -241,6 +241,97 @@ inline void gated_window(const GatedWindow& g, int radius, GatedSums& out) {
 }
 
 // The normals of `cloud` into `normals` (all NaN on entry), before smoothing.
+// The crease path (straight_chord, bend, normalized3, cross3 above) for
+// kLanes pixels at once whose four half windows are all non-empty, one
+// pixel per vector lane: each lane does the one-pixel code's operations in
+// its order, its branches become selects (both sides computed, no side
+// effects), so the normals are the same bit for bit. Divisions and square
+// roots stay divisions and square roots (a reciprocal would round
+// differently); kLanes at a time is what makes them cheap: this path was
+// about 40 % of the normals' time with one pixel at a time (table_1_60:
+// about 38 000 pixels, ~300 cycles each).
+struct V3 {
+  FloatV x, y, z;
+};
+inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline FloatV dotv(const V3& a, const V3& b) { return a.x * b.x + (a.y * b.y + a.z * b.z); }  // as dot3
+inline V3 crossv(const V3& a, const V3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline FloatV selectv(IntV m, FloatV a, FloatV b) { return (FloatV)(((IntV)a & m) | ((IntV)b & ~m)); }
+inline V3 selectv(IntV m, const V3& a, const V3& b) { return {selectv(m, a.x, b.x), selectv(m, a.y, b.y), selectv(m, a.z, b.z)}; }
+inline FloatV sqrtv(FloatV x) {
+#if defined(PLOCRL_KERNEL_SQRT)
+  return PLOCRL_KERNEL_SQRT(x);
+#else
+  for (int l = 0; l < kLanes; ++l) x[l] = std::sqrt(x[l]);
+  return x;
+#endif
+}
+// The line means' sums (x, y, z, count) at offsets k = -R..R (index k + R)
+// from the centre line, per lane.
+typedef FloatV LineSums[2 * kMaxRadius + 1][4];
+inline V3 line_mean_v(const FloatV (&l)[4]) { return {l[0] / l[3], l[1] / l[3], l[2] / l[3]}; }  // Point / n
+
+// bend() per lane (an absent outer line: infinity; absent inner lines add nothing).
+inline FloatV bend_v(const V3& centre, int sign, int R, const LineSums& lines) {
+  const FloatV(&o)[4] = lines[R + sign * R];
+  const IntV has_outer = o[3] != 0.0f;
+  const V3 d = line_mean_v(o) - centre;
+  const FloatV z = dotv(d, d);
+  const FloatV s = sqrtv(z);
+  const V3 dir = selectv(z > 0.0f, V3{d.x / s, d.y / s, d.z / s}, d);  // normalized3
+  FloatV sum = FloatV{};
+  for (int k = 1; k < R; ++k) {
+    const FloatV(&l)[4] = lines[R + sign * k];
+    const V3 e = crossv(line_mean_v(l) - centre, dir);
+    sum += selectv(l[3] != 0.0f, dotv(e, e), FloatV{});  // x + 0 = x: as skipping
+  }
+  return selectv(has_outer, sum, FloatV{} + std::numeric_limits<float>::infinity());
+}
+
+// straight_chord() per lane.
+inline V3 straight_chord_v(const V3& centre, const V3& before, const V3& after, const LineSums& lines, int R) {
+  const V3 a = centre - before, b = after - centre, chord = after - before;
+  constexpr float kCosBend = 0.70710678f;  // as straight_chord
+  constexpr float kRatio = 4.0f;
+  constexpr float kCos2 = kCosBend * kCosBend;
+  const FloatV ab = dotv(a, b);
+  const IntV straight = (ab > 0.0f) & (ab * ab >= kCos2 * dotv(a, a) * dotv(b, b));
+  if (R < 2) return chord;
+  const FloatV before_bend = bend_v(centre, -1, R, lines), after_bend = bend_v(centre, +1, R, lines);
+  const IntV take_a = ~straight & (before_bend * kRatio < after_bend);
+  const IntV take_b = ~straight & ~take_a & (after_bend * kRatio < before_bend);
+  return selectv(take_a, a, selectv(take_b, b, chord));
+}
+
+struct CreaseLanes {
+  LineSums cols, rows;  // column sums at c + k, row sums at r + k
+  FloatV half[4][4];    // [left, right, up, down][x, y, z, n]
+  FloatV p[3];          // the point
+  FloatV out[3];        // its normal
+  IntV ok;              // all ones: it has one
+};
+
+inline V3 half_mean_v(const FloatV (&s)[4]) {
+  const FloatV inv = 1.0f / s[3];
+  return {s[0] * inv, s[1] * inv, s[2] * inv};
+}
+
+inline void crease_normals(CreaseLanes& in, int R) {
+  const FloatV ic = 1.0f / in.cols[R][3], irow = 1.0f / in.rows[R][3];
+  const V3 centre_col{in.cols[R][0] * ic, in.cols[R][1] * ic, in.cols[R][2] * ic};
+  const V3 centre_row{in.rows[R][0] * irow, in.rows[R][1] * irow, in.rows[R][2] * irow};
+  const V3 tu = straight_chord_v(centre_col, half_mean_v(in.half[0]), half_mean_v(in.half[1]), in.cols, R);
+  const V3 tv = straight_chord_v(centre_row, half_mean_v(in.half[2]), half_mean_v(in.half[3]), in.rows, R);
+  const V3 t = crossv(tu, tv);
+  const FloatV len = sqrtv(dotv(t, t));
+  in.ok = len > 1e-12f;
+  const V3 n{t.x / len, t.y / len, t.z / len};
+  const IntV flip = (dotv(n, V3{in.p[0], in.p[1], in.p[2]}) > 0.0f) & (IntV{} + std::int32_t(0x80000000u));
+  in.out[0] = (FloatV)((IntV)n.x ^ flip), in.out[1] = (FloatV)((IntV)n.y ^ flip), in.out[2] = (FloatV)((IntV)n.z ^ flip);
+}
+
 void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspace& ws, std::vector<Point>& normals) {
   const int w = cloud.width, h = cloud.height, R = options.radius;
   const double factor = options.depth_change_factor;
@@ -344,12 +435,15 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
           float(std::max(std::abs(dc), std::abs(dr)));
 
   const float* window_rows[4][2 * kMaxRadius + 1];
+  const float* window_horz[4][2 * kMaxRadius + 1];  // the row sums of padded rows r .. r + 2R
   GatedSums gated;  // the gated path's rows: padded r + dr, index dr + R
+  CreaseLanes lanes;  // the crease path's queued pixels
+  int crease_cols[kLanes];
   for (int r = 0; r < h; ++r) {
     fill_row(r + 2 * R);  // the window's last padded row; rows r .. r + 2R are now in the ring
     int gated_group = -1;  // first column of the kLanes-pixel group in `gated`
     for (int ch = 0; ch < 4; ++ch)
-      for (int k = 0; k <= 2 * R; ++k) window_rows[ch][k] = grid_row(ch, r + k);
+      for (int k = 0; k <= 2 * R; ++k) window_rows[ch][k] = grid_row(ch, r + k), window_horz[ch][k] = horz_row(ch, r + k);
     for (int ch = 0; ch < kChannels; ++ch) {
       float* __restrict out = vert[ch].data();
       const float* rows[2 * kMaxRadius + 1];
@@ -462,6 +556,24 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
       const float *nx = ws.nx.data(), *ny = ws.ny.data(), *nz = ws.nz.data();
       for (int c = 0; c < w; ++c) out[c] = Point(nx[c], ny[c], nz[c]);
     }
+    int n_crease = 0;  // pixels queued in `lanes`
+    auto flush_crease = [&] {
+      if (n_crease == 0) return;
+      for (int l = n_crease; l < kLanes; ++l) {  // unused lanes: copies of lane 0, discarded
+        for (int k = 0; k <= 2 * R; ++k)
+          for (int ch = 0; ch < 4; ++ch) {
+            lanes.cols[k][ch][l] = lanes.cols[k][ch][0];
+            lanes.rows[k][ch][l] = lanes.rows[k][ch][0];
+          }
+        for (int side = 0; side < 4; ++side)
+          for (int ch = 0; ch < 4; ++ch) lanes.half[side][ch][l] = lanes.half[side][ch][0];
+        for (int j = 0; j < 3; ++j) lanes.p[j][l] = lanes.p[j][0];
+      }
+      crease_normals(lanes, R);
+      for (int l = 0; l < n_crease; ++l)
+        if (lanes.ok[l]) normals[std::size_t(r) * w + std::size_t(crease_cols[l])] = Point(lanes.out[0][l], lanes.out[1][l], lanes.out[2][l]);
+      n_crease = 0;
+    };
     for (int c = 0; c < w; ++c) {
       if (ws.special[std::size_t(c)] == 0.0f) continue;
       const std::size_t i = std::size_t(r) * w + c;
@@ -469,6 +581,22 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
       if (!is_valid(p)) continue;
       if (ws.jumps[std::size_t(c)] == 0.0f) {
         if (ws.count[std::size_t(c)] < min_count) continue;
+        if (half[0][N][std::size_t(c)] > 0 && half[1][N][std::size_t(c)] > 0 && half[2][N][std::size_t(c)] > 0 &&
+            half[3][N][std::size_t(c)] > 0) {
+          // All four halves: queued for the kLanes-pixel crease path.
+          const int l = n_crease++;
+          crease_cols[l] = c;
+          for (int k = 0; k <= 2 * R; ++k)
+            for (int ch = 0; ch < 4; ++ch) {
+              lanes.cols[k][ch][l] = vert[ch][std::size_t(c + k)];
+              lanes.rows[k][ch][l] = window_horz[ch][k][c];
+            }
+          for (int side = 0; side < 4; ++side)
+            for (int ch = 0; ch < 4; ++ch) lanes.half[side][ch][l] = half[side][ch][std::size_t(c)];
+          for (int j = 0; j < 3; ++j) lanes.p[j][l] = p[j];
+          if (n_crease == kLanes) flush_crease();
+          continue;
+        }
         // Near a crease (two planes meeting without a depth jump) one half
         // window reaches over it and bends the central tangent; there the
         // one-sided chord of the straighter side is used instead (ours:
@@ -553,5 +681,6 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
       if (neighbours < options.min_valid_neighbours) continue;
       normals[i] = normal_from_halves(left, right, up, down, centre_col, centre_row, p);
     }
+    flush_crease();
   }
 }
