@@ -28,6 +28,7 @@
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
 :- use_module(aleph_group_cache).
+:- use_module(aleph_join, []).
 
 /** <module> Coverage: which examples a clause proves
 
@@ -285,8 +286,8 @@ recs_prove([rec(Gs, _, B)|Rs], I, ex(Arr, XIds), L, H) :-
     ;   arg(2, B, F),
         F /\ Bit =:= 0,
         arg(I, Arr, E),
-        group_goal(B, H, Gs, G),
-        (   proves_group(L, G, E)
+        group_prover(B, H, Gs, G),
+        (   prove_group(G, L, E, XI, B, H, Gs)
         ->  T1 is T \/ Bit, nb_setarg(1, B, T1), nb_setarg(3, B, changed)
         ;   F1 is F \/ Bit, nb_setarg(2, B, F1), nb_setarg(3, B, changed),
             fail
@@ -294,21 +295,59 @@ recs_prove([rec(Gs, _, B)|Rs], I, ex(Arr, XIds), L, H) :-
     ),
     recs_prove(Rs, I, ex(Arr, XIds), L, H).
 
+%   A group's prover: its element join (aleph_join) when it fits and the
+%   `element_join` setting is true, else its compiled clause.
+group_prover(B, H, Gs, P) :-
+    arg(4, B, P0),
+    (   P0 \== none
+    ->  P = P0
+    ;   setting(element_join, true),
+        aleph_state:problem_module(M),
+        group_cache(XC), arg(7, XC, Store),
+        aleph_join:join_plan(M, H, Gs, Store, Plan)
+    ->  nb_setarg(4, B, j(Plan)),
+        arg(4, B, P)                % the stored copy, read without copying
+    ;   group_goal(B, H, Gs, P)
+    ).
+
+%   The join decides, or leaves the example to the compiled clause (the
+%   list is not a ground proper list, a test raised an error, or the
+%   join ran out of inferences).
+prove_group(j(Plan), L, E, XI, B, H, Gs) :- !,
+    aleph_join:join_proves(Plan, L, E, XI, R),
+    (   R == true -> true
+    ;   R == false -> fail
+    ;   compiled_goal(B, H, Gs, G),
+        proves_group(L, G, E)
+    ).
+prove_group(G, L, E, _, _, _, _) :-
+    proves_group(L, G, E).
+
+compiled_goal(B, H, Gs, G) :-
+    arg(5, B, G0),
+    (   G0 == none
+    ->  compile_group(H, Gs, G),
+        nb_setarg(5, B, G)
+    ;   G = G0
+    ).
+
 %   '$aleph_group'(Id, Example) :- Goals, in the problem module (each
 %   thread has its own; a temporary module cannot be referenced by a
 %   clause reference, so the clause is retracted by its Id).
 group_goal(B, H, Gs, G) :-
     arg(4, B, G0),
     (   G0 == none
-    ->  aleph_state:problem_module(M),
-        flag(aleph_group_id, Id, Id + 1),
-        list_conj_(M, Gs, Body),
-        assertz(M:('$aleph_group'(Id, H) :- Body)),
-        G = g(M, Id),
+    ->  compile_group(H, Gs, G),
         nb_setarg(4, B, G),
         nb_setarg(5, B, G)
     ;   G = G0
     ).
+
+compile_group(H, Gs, g(M, Id)) :-
+    aleph_state:problem_module(M),
+    flag(aleph_group_id, Id, Id + 1),
+    list_conj_(M, Gs, Body),
+    assertz(M:('$aleph_group'(Id, H) :- Body)).
 
 %   The body in M: M's own goals unqualified (a clause may not name a
 %   temporary module).
@@ -340,8 +379,10 @@ limit_hits(N) :- flag(aleph_limit_hits, N, N).
 with_comp_cache(G) :-
     with_group_cache(fresh, G).
 
-%   rec(Goals, Key, b(TrueBits, FalseBits, Changed, Compiled, Compiled))
-%   per group: the examples (by id) it is known to prove and not to prove.
+%   rec(Goals, Key, b(TrueBits, FalseBits, Changed, Prover, Compiled))
+%   per group: the examples (by id) it is known to prove and not to
+%   prove; Prover its join plan j(Plan) or its compiled clause g(M, Id),
+%   Compiled the compiled clause (none until made), retracted afterwards.
 comp_records([], _, _, _, []).
 comp_records([Gs|Cs], M, H, XC, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) :-
     group_key(M, H, Gs, Key),

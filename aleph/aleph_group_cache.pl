@@ -5,12 +5,14 @@
             group_key/4,            % +Module, +Head, +Goals, -Key
             example_xids/3,         % +XC, +Type, -XIds
             group_bits/4,           % +XC, +Key, -True, -False
-            group_store/4           % +XC, +Key, +True, +False
+            group_store/4,          % +XC, +Key, +True, +False
+            head_terms/2            % +Example, -Terms
           ]).
 :- use_module(library(lists), [member/2]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
 :- use_module(aleph_modes, [mode_instance/3]).
+:- use_module(aleph_join, [join_store_new/1, join_store_destroy/1, join_store_size/2]).
 
 /** <module> The group cache: what each goal group proves, across problems
 
@@ -37,6 +39,7 @@ the cache's key: read the problem again.
 :- meta_predicate with_group_cache(+, 0).
 
 max_groups(300000).
+max_tables(200000).     % element join tables (a binary one: 2 x 66 integers at most)
 
 %!  note_background(+BFile) is det.
 %
@@ -75,22 +78,27 @@ with_group_cache(Kind, G) :-
 current_tag(Tag) :-
     (   nb_current('$aleph_background', BG), BG \== none
     ->  setting(proof_inferences, L),
-        Tag = tag(BG, L)
+        setting(element_join, J),
+        Tag = tag(BG, L, J)
     ;   Tag = none
     ).
 
-%   xc(Tag, Groups, Ids, NextId, Count, XIds): Groups maps a group key to
-%   v(True, False) bitsets over example ids, Ids an example's head terms
-%   to its id; XIds the ids of the current problem's examples by type.
-new_xc(Tag, xc(Tag, G, I, 0, 0, xa(none, none, none))) :-
-    trie_new(G), trie_new(I).
+%   xc(Tag, Groups, Ids, NextId, Count, XIds, Join): Groups maps a group
+%   key to v(True, False) bitsets over example ids, Ids an example's head
+%   terms to its id; XIds the ids of the current problem's examples by
+%   type; Join the element join's tables (aleph_join), by example id.
+new_xc(Tag, xc(Tag, G, I, 0, 0, xa(none, none, none), J)) :-
+    trie_new(G), trie_new(I),
+    join_store_new(J).
 
-destroy_xc(xc(_, G, I, _, _, _)) :-
-    trie_destroy(G), trie_destroy(I).
+destroy_xc(xc(_, G, I, _, _, _, J)) :-
+    trie_destroy(G), trie_destroy(I),
+    join_store_destroy(J).
 
 shared_cache(Tag) :-
-    (   nb_current('$aleph_xcache', XC0), XC0 = xc(Tag0, _, _, _, Count, _)
-    ->  (   Tag0 == Tag, max_groups(Max), Count =< Max
+    (   nb_current('$aleph_xcache', XC0), XC0 = xc(Tag0, _, _, _, Count, _, J)
+    ->  (   Tag0 == Tag, max_groups(Max), Count =< Max,
+            join_store_size(J, NT), max_tables(MaxT), NT =< MaxT
         ->  true
         ;   destroy_xc(XC0),
             new_xc(Tag, XC), nb_setval('$aleph_xcache', XC)
@@ -119,16 +127,23 @@ unqualify_all([Q|Qs], M, [G|Gs]) :-
     (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ),
     unqualify_all(Qs, M, Gs).
 
+%!  head_terms(+Example, -Terms) is det.
+%
 %   The terms at the head mode's + and - places (the whole term when
-%   there is no head mode).
+%   there is no head mode), Example's own terms (its variables shared:
+%   the element join numbers a clause head's variables by them).
 head_terms(E, Ts) :-
     (   target(N/A), mode_decl(head, _, HT, N/A),
         mode_instance(HT, G, Places),
         G = E
-    ->  findall(V, ( member(place(V, R, _), Places), R \== const ), Ts0),
-        Ts = Ts0
+    ->  place_terms(Places, Ts)
     ;   Ts = E
     ).
+
+place_terms([], []).
+place_terms([place(V, R, _)|Ps], Ts) :-
+    (   R == const -> Ts = Ts1 ; Ts = [V|Ts1] ),
+    place_terms(Ps, Ts1).
 
 %!  example_xids(+XC, +Type, -XIds) is det.
 %

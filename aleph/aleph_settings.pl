@@ -51,6 +51,7 @@ default_setting(maxbottom, 10000).           % ours: literal bound of a bottom c
 default_setting(inducetime, inf).            % ours: wall seconds of one induce
 default_setting(prefix_reuse, false).        % ours: memo of prefix solutions (slower on our problems)
 default_setting(split_proofs, true).         % ours: prove independent goal groups apart
+default_setting(element_join, true).         % ours: member/test groups by bitset joins
 
 known_values(evalfn, [coverage, compression, accuracy, laplace, mestimate,
                       auto_m, wracc, entropy, gini, pbayes, posonly]).
@@ -60,6 +61,7 @@ known_values(record, [true, false]).
 known_values(explore, [true, false]).
 known_values(prefix_reuse, [true, false]).
 known_values(split_proofs, [true, false]).
+known_values(element_join, [true, false]).
 
 %!  reset_settings is det.
 %

@@ -1,0 +1,459 @@
+:- module(aleph_join,
+          [ join_plan/5,            % +Module, +Head, +Goals, +Store, -Plan
+            join_proves/5,          % +Plan, +Limit, +Example, +XId, -Result
+            join_store_new/1,       % -Store
+            join_store_destroy/1,   % +Store
+            join_store_size/2,      % +Store, -Tables
+            join_stats/1            % -Stats
+          ]).
+:- use_module(library(lists), [member/2]).
+
+/** <module> The element join: a goal group proved over bitsets of list positions
+
+A group of a clause's body (aleph_refine:sb_components/5) such as
+
+    member(C,S), member(D,S), angle(D,C,'0 ± 15'),
+    member(E,S), angle(E,C,'90 ± 15'), angle(E,D,'90 ± 15')
+
+is proved by Prolog by backtracking over the elements of S: on a region
+set of 30 regions that fails, up to 30^3 angle/3 calls, and again for the
+next group that shares a test. Here such a group is proved as a small
+constraint problem over the positions of its lists instead:
+
+- the group "fits" when, with the head bound to a ground example, every
+  variable that is not the head's is an element variable: introduced, at
+  its first occurrence, by member(V, L) (lists:member/2) with L a head
+  variable; and every other literal is a test of at most two distinct
+  element variables, the rest head variables and constants (no output
+  variable, no recursive target literal);
+- per example, each test has a truth table over the element positions,
+  made by calling the test on the elements (the calls the Prolog proof
+  makes, with the same constants; so the same truth): a unary test one
+  bitset (bit I: the test holds of element I), a binary test t(X, Y) a
+  row per position of X (the positions J of Y with t(e_I, e_J)) and a
+  column per position of Y, each row and column made when first needed.
+  t(X, X) is a unary test (the diagonal);
+- the variables are chosen in clause order, each from its domain: its
+  list's positions AND its unary tables AND, for each binary test with a
+  variable chosen before, that variable's row or column; backtracking
+  over the set bits, lowest first. As member/2, two variables of one
+  list may take the same element.
+
+Tables are kept by the test with its element variables abstracted (and
+the head's variables numbered) and by the example's id of the group
+cache (aleph_group_cache), so they live and die with the group cache:
+across clauses, searches, induces and the problems of one background.
+
+Exactness: the background's tests are pure and deterministic (as ALEPH
+assumes), so a group fits-and-joins exactly when the Prolog proof of the
+group succeeds. Two cases are left to the Prolog proof, so they give
+what they gave before: an example whose list is not a ground proper
+list, and a test call that raises an error (the Prolog proof counts a
+raised error as failure of the whole group). The join itself runs
+within `proof_inferences`; beyond it the group is proved by Prolog as
+before. The only possible difference: a group the join proves within
+the bound where the Prolog proof would have run out of inferences (it
+then fails and counts a limit hit; the join gives the true answer).
+*/
+
+%   Store: js(Tests, Tables, Counts, Ground): Tests maps an abstracted
+%   test to its id, Tables t(TestId, XId) to a table (an integer bitset
+%   for a unary test, tab(Rows, Cols) for a binary one, -1 where a row or
+%   a column is not made yet); Counts c(NextTestId, Tables); Ground
+%   g(Flags), Flags by XId + 1: 1 for a ground example, 2 for one that is
+%   not, unbound when not checked yet.
+
+%!  join_store_new(-Store) is det.
+join_store_new(js(T, B, c(0, 0), g(F))) :-
+    trie_new(T), trie_new(B),
+    functor(F, f, 1024).
+
+%!  join_store_destroy(+Store) is det.
+join_store_destroy(js(T, B, _, _)) :-
+    trie_destroy(T), trie_destroy(B).
+
+%!  join_store_size(+Store, -Tables) is det.
+join_store_size(js(_, _, c(_, N), _), N).
+
+%!  join_stats(-Stats) is det.
+%
+%   Stats = join(Proofs, Fallbacks, Tables, Rows): group proofs by the
+%   join, those left to the Prolog proof, and the tables and binary rows
+%   and columns made, so far in this process.
+join_stats(join(P, F, T, R)) :-
+    flag(aleph_join_proofs, P, P),
+    flag(aleph_join_fallbacks, F, F),
+    flag(aleph_join_tables, T, T),
+    flag(aleph_join_rows, R, R).
+
+		 /*******************************
+		 *            PLANS             *
+		 *******************************/
+
+%!  join_plan(+Module, +Head, +Goals, +Store, -Plan) is semidet.
+%
+%   Plan: the join of the group Goals (module-qualified, in clause order)
+%   of a clause with head Head, in problem Module; fails when the group
+%   does not fit. Plan has its own copy of Head and Goals, so it can be
+%   kept (nb_setarg/3) apart from them.
+join_plan(M, H0, Gs0, Store, plan(H, Lists, Vars, Slots)) :-
+    copy_term(H0-Gs0, H-Gs),
+    aleph_group_cache:head_terms(H, HTs),
+    term_variables(H, HVs),
+    term_variables(HTs, HTVs),
+    forall(member(V, HVs), var_in(V, HTVs)),
+    plan_goals(Gs, M, HTs, HVs, [], Es, [], Tests0),
+    Es \== [],
+    reverse_(Es, [], Elems),
+    reverse_(Tests0, [], Tests),
+    list_binds(Elems, [], Lists),
+    var_records(Elems, Elems, Tests, Store, [], SlotsR, Vars),
+    reverse_(SlotsR, [], SlotList),
+    Slots =.. [slots|SlotList].
+
+var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
+
+reverse_([], R, R).
+reverse_([X|Xs], R0, R) :- reverse_(Xs, [X|R0], R).
+
+%   Es: e(Var, ListVar, Arr, All, Pos) per element variable (latest
+%   first); Tests: test(Q, ElemVars, Key).
+plan_goals([], _, _, _, Es, Es, Ts, Ts).
+plan_goals([Q|Qs], M, HTs, HVs, Es0, Es, Ts0, Ts) :-
+    Q = M1:G,
+    atom(M1), M1 \== aleph_coverage,        % not a recursive literal
+    (   G = member(V, L), var(V), var(L),
+        \+ var_in(V, HVs), \+ elem_of(V, Es0, _),
+        var_in(L, HVs),
+        lists_member(M1)
+    ->  Es1 = [e(V, L, _Arr, _All, _Pos)|Es0], Ts1 = Ts0
+    ;   term_variables(G, Vs),
+        test_vars(Vs, HVs, Es0, EVs),
+        EVs = [_|Rest], ( Rest = [] ; Rest = [_] ),
+        (   M1 == M -> G0 = G ; G0 = Q ),
+        test_key(HTs, EVs, Es0, G0, Key),
+        Es1 = Es0, Ts1 = [test(Q, EVs, Key)|Ts0]
+    ),
+    plan_goals(Qs, M, HTs, HVs, Es1, Es, Ts1, Ts).
+
+lists_member(M) :-
+    (   M == lists -> true
+    ;   predicate_property(M:member(_, _), imported_from(lists))
+    ).
+
+elem_of(V, [E|Es], E1) :-
+    E = e(W, _, _, _, _),
+    (   V == W -> E1 = E ; elem_of(V, Es, E1) ).
+
+%   The element variables of a test (in order of first occurrence); every
+%   variable is a head or an element variable.
+test_vars([], _, _, []).
+test_vars([V|Vs], HVs, Es, EVs) :-
+    (   var_in(V, HVs)
+    ->  EVs = EVs1
+    ;   elem_of(V, Es, _)
+    ->  EVs = [V|EVs1]
+    ),
+    test_vars(Vs, HVs, Es, EVs1).
+
+%   A test's key: the head's terms, the lists of its element variables
+%   and its goal, the element variables as '$e'(1) and '$e'(2) and the
+%   head's variables numbered: ground, the same for the same test in any
+%   clause of any problem with this head.
+test_key(HTs, EVs, Es, G, Key) :-
+    findall(L, ( member(V, EVs), elem_of(V, Es, e(_, L, _, _, _)) ), Ls),
+    copy_term(k(EVs, HTs, Ls, G), k(EVs1, HTs1, Ls1, G1)),
+    bind_slots(EVs1, 1),
+    Key = k(HTs1, Ls1, G1),
+    numbervars(Key, 0, _),
+    ground(Key).
+
+bind_slots([], _).
+bind_slots(['$e'(I)|Vs], I) :- I1 is I + 1, bind_slots(Vs, I1).
+
+%   The distinct lists: lb(ListVar, Arr, All) (Arr and All shared with
+%   the element variables of that list, bound per example).
+list_binds([], Ls, Ls).
+list_binds([e(_, L, Arr, All, _)|Es], Ls0, Ls) :-
+    (   member(lb(L1, Arr1, All1), Ls0), L1 == L
+    ->  Arr = Arr1, All = All1, Ls1 = Ls0
+    ;   Ls1 = [lb(L, Arr, All)|Ls0]
+    ),
+    list_binds(Es, Ls1, Ls).
+
+%   v(Arr, All, Unary, Links, Dom, Pos) per element variable in clause
+%   order (Dom and Pos bound per example: its base domain, its position):
+%   Unary u(TestId, X, Q, L) its unary tests (X of list L), Links its
+%   binary tests t(X, Y) with a variable chosen before it:
+%   l(Slot, Side, PosJ, Fixed, FixedArr, Var, VarList, Q), Side 1 (it is
+%   Y: the row of X's position PosJ) or 2 (it is X: the column of Y's
+%   position PosJ); Slot indexes the binary tables of the plan,
+%   s(TestId, ArrX, ArrY) each.
+var_records([], _, _, _, Ss, Ss, []).
+var_records([E|Es], Elems, Tests, Store, Ss0, Ss, [v(Arr, All, Us, Ls, _Dom, Pos)|Vs]) :-
+    E = e(V, L, Arr, All, Pos),
+    unary_tests(Tests, V, L, Store, Us),
+    links(Tests, V, Elems, Store, Ss0, Ss1, Ls),
+    var_records(Es, Elems, Tests, Store, Ss1, Ss, Vs).
+
+unary_tests([], _, _, _, []).
+unary_tests([test(Q, [X], Key)|Ts], V, L, Store, Us) :-
+    X == V, !,
+    test_id(Store, Key, Id),
+    Us = [u(Id, X, Q, L)|Us1],
+    unary_tests(Ts, V, L, Store, Us1).
+unary_tests([_|Ts], V, L, Store, Us) :-
+    unary_tests(Ts, V, L, Store, Us).
+
+%   A binary test belongs to the later of its two variables.
+links([], _, _, _, Ss, Ss, []).
+links([test(Q, [X, Y], Key)|Ts], V, Es, Store, Ss0, Ss, Ls) :-
+    ( X == V ; Y == V ),
+    later(Es, X, Y, V), !,
+    test_id(Store, Key, Id),
+    elem_of(X, Es, e(_, LX, ArrX, _, PX)),
+    elem_of(Y, Es, e(_, LY, ArrY, _, PY)),
+    slot(Ss0, Id, ArrX, ArrY, Slot, Ss1),
+    (   V == Y
+    ->  Ls = [l(Slot, 1, PX, X, ArrX, Y, LY, Q)|Ls1]
+    ;   Ls = [l(Slot, 2, PY, Y, ArrY, X, LX, Q)|Ls1]
+    ),
+    links(Ts, V, Es, Store, Ss1, Ss, Ls1).
+links([_|Ts], V, Es, Store, Ss0, Ss, Ls) :-
+    links(Ts, V, Es, Store, Ss0, Ss, Ls).
+
+%   V is the one of X and Y that comes later in clause order (Es).
+later([e(W, _, _, _, _)|Es], X, Y, V) :-
+    (   W == X -> V == Y
+    ;   W == Y -> V == X
+    ;   later(Es, X, Y, V)
+    ).
+
+%   Ss: the slots made so far, latest first; slot numbers from 1.
+slot(Ss, Id, _, _, Slot, Ss) :-
+    nth_slot(Ss, Id, Slot), !.
+slot(Ss, Id, ArrX, ArrY, Slot, [s(Id, ArrX, ArrY)|Ss]) :-
+    length(Ss, N), Slot is N + 1.
+
+nth_slot(Ss, Id, Slot) :-
+    length(Ss, N),
+    nth_slot_(Ss, Id, N, Slot).
+nth_slot_([s(Id0, _, _)|Ss], Id, N, Slot) :-
+    (   Id0 == Id -> Slot = N
+    ;   N1 is N - 1, nth_slot_(Ss, Id, N1, Slot)
+    ).
+
+test_id(js(T, _, C, _), Key, Id) :-
+    (   trie_lookup(T, Key, Id0)
+    ->  Id = Id0
+    ;   arg(1, C, Id),
+        trie_insert(T, Key, Id),
+        Id1 is Id + 1, nb_setarg(1, C, Id1)
+    ).
+
+		 /*******************************
+		 *            PROOFS            *
+		 *******************************/
+
+%!  join_proves(+Plan, +Limit, +Example, +XId, -Result) is det.
+%
+%   Result is true or false (the group's proof on Example, whose id in
+%   the group cache is XId), or fallback: the Prolog proof must decide
+%   (the list is not a ground proper list, a test raised an error, or
+%   the join ran out of Limit inferences).
+join_proves(Plan, L, E, XI, Res) :-
+    aleph_group_cache:group_cache(XC),
+    arg(7, XC, Store),
+    (   L == inf
+    ->  catch(( join_goal(Plan, E, XI, Store) -> Res0 = true ; Res0 = false ),
+              _, Res0 = fallback)
+    ;   catch(( call_with_inference_limit(join_goal(Plan, E, XI, Store), L, R)
+              ->  ( R == inference_limit_exceeded -> Res0 = fallback ; Res0 = true )
+              ;   Res0 = false ),
+              _, Res0 = fallback)
+    ),
+    (   Res0 == fallback
+    ->  flag(aleph_join_fallbacks, F, F + 1)
+    ;   flag(aleph_join_proofs, P, P + 1)
+    ),
+    Res = Res0.
+
+join_goal(plan(H, Lists, Vars, Slots), E, XI, Store) :-
+    ground_example(Store, XI, E),
+    \+ \+ ( H = E,
+            bind_lists(Lists),
+            functor(Slots, _, NS),
+            functor(Tabs, tabs, NS),
+            fetch_tabs(1, NS, Slots, Tabs, XI, Store),
+            base_domains(Vars, XI, Store),
+            (   solve(Vars, Tabs) -> Ok = true ; Ok = false ),
+            store_tabs(1, NS, Slots, Tabs, XI, Store),
+            Ok == true
+          ).
+
+%   The example's terms at the head's variable places are ground
+%   (checked once per example id), else the Prolog proof decides: tests
+%   on elements with variables could bind them for the tests after.
+ground_example(js(_, _, _, G), XI, E) :-
+    arg(1, G, F0),
+    I is XI + 1,
+    functor(F0, _, N),
+    (   I =< N
+    ->  F = F0
+    ;   N1 is max(2 * N, I),
+        functor(F1, f, N1),
+        copy_flags(N, F0, F1),
+        nb_setarg(1, G, F1),
+        arg(1, G, F)            % the stored copy
+    ),
+    arg(I, F, V),
+    (   var(V)
+    ->  aleph_group_cache:head_terms(E, HTs),     % what the id stands for
+        ( ground(HTs) -> V1 = 1 ; V1 = 2 ),
+        nb_setarg(I, F, V1)
+    ;   V1 = V
+    ),
+    (   V1 == 1 -> true ; throw(aleph_join(not_ground)) ).
+
+copy_flags(I, F0, F1) :-
+    (   I =:= 0
+    ->  true
+    ;   arg(I, F0, V), ( nonvar(V) -> arg(I, F1, V) ; true ),
+        I1 is I - 1,
+        copy_flags(I1, F0, F1)
+    ).
+
+bind_lists([]).
+bind_lists([lb(L, Arr, All)|Ls]) :-
+    (   is_list(L)
+    ->  true
+    ;   throw(aleph_join(not_a_list))
+    ),
+    Arr =.. [e|L],
+    functor(Arr, _, N),
+    All is (1 << N) - 1,
+    bind_lists(Ls).
+
+%   Each variable's domain: its list's positions and its unary tables.
+base_domains([], _, _).
+base_domains([v(Arr, All, Us, _, D, _)|Vs], XI, Store) :-
+    unary_and(Us, Arr, XI, Store, All, D),
+    base_domains(Vs, XI, Store).
+
+unary_and([], _, _, _, D, D).
+unary_and([u(Id, X, Q, L)|Us], Arr, XI, Store, D0, D) :-
+    unary_table(Store, Id, XI, X, Q, L, Bits),
+    D1 is D0 /\ Bits,
+    unary_and(Us, Arr, XI, Store, D1, D).
+
+unary_table(js(_, B, C, _), Id, XI, X, Q, L, Bits) :-
+    (   trie_lookup(B, t(Id, XI), Bits0)
+    ->  Bits = Bits0
+    ;   unary_bits(L, 1, X, Q, 0, Bits),
+        trie_insert(B, t(Id, XI), Bits),
+        arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
+        flag(aleph_join_tables, F, F + 1)
+    ).
+
+%   Bit: the bit of the list's first element (the calls in list order).
+unary_bits([], _, _, _, B, B).
+unary_bits([E|Es], Bit, X, Q, B0, B) :-
+    (   \+ \+ ( X = E, call(Q) ) -> B1 is B0 \/ Bit ; B1 = B0 ),
+    Bit1 is Bit << 1,
+    unary_bits(Es, Bit1, X, Q, B1, B).
+
+%   The binary tables of the plan for this example: tab(Rows, Cols,
+%   Changed), Rows and Cols with -1 where not made yet.
+fetch_tabs(I, N, Slots, Tabs, XI, Store) :-
+    (   I > N
+    ->  true
+    ;   arg(I, Slots, s(Id, ArrX, ArrY)),
+        Store = js(_, B, _, _),
+        (   trie_lookup(B, t(Id, XI), tab(Rs, Cs))
+        ->  T = tab(Rs, Cs, same)
+        ;   functor(ArrX, _, NX), functor(ArrY, _, NY),
+            unmade(NX, Rs), unmade(NY, Cs),
+            T = tab(Rs, Cs, new)
+        ),
+        arg(I, Tabs, T),
+        I1 is I + 1,
+        fetch_tabs(I1, N, Slots, Tabs, XI, Store)
+    ).
+
+unmade(N, T) :-
+    functor(T, r, N),
+    unmade_(N, T).
+
+unmade_(I, T) :-
+    (   I =:= 0 -> true ; arg(I, T, -1), I1 is I - 1, unmade_(I1, T) ).
+
+store_tabs(I, N, Slots, Tabs, XI, Store) :-
+    (   I > N
+    ->  true
+    ;   arg(I, Slots, s(Id, _, _)),
+        arg(I, Tabs, tab(Rs, Cs, Ch)),
+        Store = js(_, B, C, _),
+        (   Ch == same
+        ->  true
+        ;   Ch == new
+        ->  trie_insert(B, t(Id, XI), tab(Rs, Cs)),
+            arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
+            flag(aleph_join_tables, F, F + 1)
+        ;   trie_update(B, t(Id, XI), tab(Rs, Cs))
+        ),
+        I1 is I + 1,
+        store_tabs(I1, N, Slots, Tabs, XI, Store)
+    ).
+
+%   The variables in clause order, each on a position of its domain.
+solve([], _).
+solve([v(_, _, _, Ls, D0, Pos)|Vs], Tabs) :-
+    links_and(Ls, Tabs, D0, D),
+    D =\= 0,
+    bit(D, Pos),
+    solve(Vs, Tabs).
+
+%   bit(+Bits, -I): I is a set bit of Bits, lowest first.
+bit(B, I) :-
+    L is lsb(B),
+    (   I = L
+    ;   B1 is B xor (1 << L),
+        B1 =\= 0,
+        bit(B1, I)
+    ).
+
+links_and([], _, D, D).
+links_and([l(Slot, Side, PJ, F, FArr, V, VL, Q)|Ls], Tabs, D0, D) :-
+    arg(Slot, Tabs, T),
+    line(Side, T, PJ, F, FArr, V, VL, Q, Bits),
+    D1 is D0 /\ Bits,
+    (   D1 =:= 0
+    ->  D = 0
+    ;   links_and(Ls, Tabs, D1, D)
+    ).
+
+%   Side 1: the row of X's position PJ (the positions of Y); side 2: the
+%   column of Y's position PJ (the positions of X); made when first
+%   asked for, with the fixed variable F on its element.
+line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
+    arg(Side, T, Lines),
+    J1 is PJ + 1,
+    arg(J1, Lines, B0),
+    (   B0 >= 0
+    ->  Bits = B0
+    ;   arg(J1, FArr, EF),
+        line_bits(VL, 1, V, F, EF, Q, 0, Bits),
+        nb_setarg(J1, Lines, Bits),
+        changed(T)
+    ).
+
+changed(T) :-
+    flag(aleph_join_rows, F, F + 1),
+    (   arg(3, T, same) -> nb_setarg(3, T, changed) ; true ).
+
+%   Bit set when Q holds with V on that element of the list and F = EF.
+line_bits([], _, _, _, _, _, B, B).
+line_bits([E|Es], Bit, V, F, EF, Q, B0, B) :-
+    (   \+ \+ ( V = E, F = EF, call(Q) ) -> B1 is B0 \/ Bit ; B1 = B0 ),
+    Bit1 is Bit << 1,
+    line_bits(Es, Bit1, V, F, EF, Q, B1, B).
