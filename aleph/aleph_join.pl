@@ -184,10 +184,10 @@ list_binds([e(_, L, Arr, All, _)|Es], Ls0, Ls) :-
 %   v(Arr, All, Unary, Links, Dom, Pos) per element variable in clause
 %   order (Dom and Pos bound per example: its base domain, its position):
 %   Unary u(TestId, X, Q, L) its unary tests (X of list L), Links its
-%   binary tests t(X, Y) with a variable chosen before it:
-%   l(Slot, Side, PosJ, Fixed, FixedArr, Var, VarList, Q), Side 1 (it is
-%   Y: the row of X's position PosJ) or 2 (it is X: the column of Y's
-%   position PosJ); Slot indexes the binary tables of the plan,
+%   binary tests t(X, Y): l(Slot, Side, PosJ, Fixed, FixedArr, Var,
+%   VarList, Q), Side 1 (it is Y: the row of X's position PosJ) or 2 (it
+%   is X: the column of Y's position PosJ), used when the other variable
+%   is chosen first; Slot indexes the binary tables of the plan,
 %   s(TestId, ArrX, ArrY) each.
 var_records([], _, _, _, Ss, Ss, []).
 var_records([E|Es], Elems, Tests, Store, Ss0, Ss, [v(Arr, All, Us, Ls, _Dom, Pos)|Vs]) :-
@@ -205,11 +205,11 @@ unary_tests([test(Q, [X], Key)|Ts], V, L, Store, Us) :-
 unary_tests([_|Ts], V, L, Store, Us) :-
     unary_tests(Ts, V, L, Store, Us).
 
-%   A binary test belongs to the later of its two variables.
+%   A binary test is a link of both its variables: it narrows the one
+%   chosen second.
 links([], _, _, _, Ss, Ss, []).
 links([test(Q, [X, Y], Key)|Ts], V, Es, Store, Ss0, Ss, Ls) :-
-    ( X == V ; Y == V ),
-    later(Es, X, Y, V), !,
+    ( X == V ; Y == V ), !,
     test_id(Store, Key, Id),
     elem_of(X, Es, e(_, LX, ArrX, _, PX)),
     elem_of(Y, Es, e(_, LY, ArrY, _, PY)),
@@ -221,13 +221,6 @@ links([test(Q, [X, Y], Key)|Ts], V, Es, Store, Ss0, Ss, Ls) :-
     links(Ts, V, Es, Store, Ss1, Ss, Ls1).
 links([_|Ts], V, Es, Store, Ss0, Ss, Ls) :-
     links(Ts, V, Es, Store, Ss0, Ss, Ls).
-
-%   V is the one of X and Y that comes later in clause order (Es).
-later([e(W, _, _, _, _)|Es], X, Y, V) :-
-    (   W == X -> V == Y
-    ;   W == Y -> V == X
-    ;   later(Es, X, Y, V)
-    ).
 
 %   Ss: the slots made so far, latest first; slot numbers from 1.
 slot(Ss, Id, _, _, Slot, Ss) :-
@@ -285,8 +278,9 @@ join_goal(plan(H, Lists, Vars, Slots), E, XI, Store) :-
             functor(Slots, _, NS),
             functor(Tabs, tabs, NS),
             fetch_tabs(1, NS, Slots, Tabs, XI, Store),
-            base_domains(Vars, XI, Store),
-            (   solve(Vars, Tabs) -> Ok = true ; Ok = false ),
+            base_domains(Vars, XI, Store, Keyed),
+            keysort(Keyed, Sorted),
+            (   solve(Sorted, Tabs) -> Ok = true ; Ok = false ),
             store_tabs(1, NS, Slots, Tabs, XI, Store),
             Ok == true
           ).
@@ -335,10 +329,12 @@ bind_lists([lb(L, Arr, All)|Ls]) :-
     bind_lists(Ls).
 
 %   Each variable's domain: its list's positions and its unary tables.
-base_domains([], _, _).
-base_domains([v(Arr, All, Us, _, D, _)|Vs], XI, Store) :-
+base_domains([], _, _, []).
+base_domains([V|Vs], XI, Store, [K-V|Ks]) :-
+    V = v(Arr, All, Us, _, D, _),
     unary_and(Us, Arr, XI, Store, All, D),
-    base_domains(Vs, XI, Store).
+    K is popcount(D),
+    base_domains(Vs, XI, Store, Ks).
 
 unary_and([], _, _, _, D, D).
 unary_and([u(Id, X, Q, L)|Us], Arr, XI, Store, D0, D) :-
@@ -349,18 +345,11 @@ unary_and([u(Id, X, Q, L)|Us], Arr, XI, Store, D0, D) :-
 unary_table(js(_, B, C, _), Id, XI, X, Q, L, Bits) :-
     (   trie_lookup(B, t(Id, XI), Bits0)
     ->  Bits = Bits0
-    ;   unary_bits(L, 1, X, Q, 0, Bits),
+    ;   line_bits(L, X, Q, Bits),
         trie_insert(B, t(Id, XI), Bits),
         arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
         flag(aleph_join_tables, F, F + 1)
     ).
-
-%   Bit: the bit of the list's first element (the calls in list order).
-unary_bits([], _, _, _, B, B).
-unary_bits([E|Es], Bit, X, Q, B0, B) :-
-    (   \+ \+ ( X = E, call(Q) ) -> B1 is B0 \/ Bit ; B1 = B0 ),
-    Bit1 is Bit << 1,
-    unary_bits(Es, Bit1, X, Q, B1, B).
 
 %   The binary tables of the plan for this example: tab(Rows, Cols,
 %   Changed), Rows and Cols with -1 where not made yet.
@@ -405,9 +394,13 @@ store_tabs(I, N, Slots, Tabs, XI, Store) :-
         store_tabs(I1, N, Slots, Tabs, XI, Store)
     ).
 
-%   The variables in clause order, each on a position of its domain.
+%   The variables, the smallest domain first (ties in clause order), each
+%   on a position of its domain narrowed by the tests with the variables
+%   chosen before it. The order changes which table lines are made, not
+%   whether a choice exists.
 solve([], _).
-solve([v(_, _, _, Ls, D0, Pos)|Vs], Tabs) :-
+solve([_-v(_, _, _, Ls, D0, Pos)|Vs], Tabs) :-
+    D0 =\= 0,
     links_and(Ls, Tabs, D0, D),
     D =\= 0,
     bit(D, Pos),
@@ -424,12 +417,15 @@ bit(B, I) :-
 
 links_and([], _, D, D).
 links_and([l(Slot, Side, PJ, F, FArr, V, VL, Q)|Ls], Tabs, D0, D) :-
-    arg(Slot, Tabs, T),
-    line(Side, T, PJ, F, FArr, V, VL, Q, Bits),
-    D1 is D0 /\ Bits,
-    (   D1 =:= 0
-    ->  D = 0
-    ;   links_and(Ls, Tabs, D1, D)
+    (   var(PJ)                 % the other variable comes later
+    ->  links_and(Ls, Tabs, D0, D)
+    ;   arg(Slot, Tabs, T),
+        line(Side, T, PJ, F, FArr, V, VL, Q, Bits),
+        D1 is D0 /\ Bits,
+        (   D1 =:= 0
+        ->  D = 0
+        ;   links_and(Ls, Tabs, D1, D)
+        )
     ).
 
 %   Side 1: the row of X's position PJ (the positions of Y); side 2: the
@@ -442,8 +438,10 @@ line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
     (   B0 >= 0
     ->  Bits = B0
     ;   arg(J1, FArr, EF),
-        line_bits(VL, 1, V, F, EF, Q, 0, Bits),
-        nb_setarg(J1, Lines, Bits),
+        \+ \+ ( F = EF,
+                line_bits(VL, V, Q, B),
+                nb_setarg(J1, Lines, B) ),
+        arg(J1, Lines, Bits),
         changed(T)
     ).
 
@@ -451,9 +449,10 @@ changed(T) :-
     flag(aleph_join_rows, F, F + 1),
     (   arg(3, T, same) -> nb_setarg(3, T, changed) ; true ).
 
-%   Bit set when Q holds with V on that element of the list and F = EF.
-line_bits([], _, _, _, _, _, B, B).
-line_bits([E|Es], Bit, V, F, EF, Q, B0, B) :-
-    (   \+ \+ ( V = E, F = EF, call(Q) ) -> B1 is B0 \/ Bit ; B1 = B0 ),
-    Bit1 is Bit << 1,
-    line_bits(Es, Bit1, V, F, EF, Q, B1, B).
+%   Bit I set when Q holds with V on the I-th element of the list (the
+%   calls in list order).
+line_bits([], _, _, 0).
+line_bits([E|Es], V, Q, B) :-
+    (   \+ \+ ( V = E, call(Q) ) -> T = 1 ; T = 0 ),
+    line_bits(Es, V, Q, B0),
+    B is (B0 << 1) \/ T.
