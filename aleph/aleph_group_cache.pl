@@ -28,9 +28,11 @@ after it from the same background file: the jobs of a learning run (one
 class against the others, trial after trial) meet the same region sets
 and many of the same groups again.
 
-The cache is dropped when the background file (path, modification time
-or size) or the proof_inferences setting differs from the one it was
-made for, and when it holds more than 300000 groups. A problem not read
+The cache also holds the element join's truth tables (aleph_join), by
+the same example ids. It is dropped when the background file (path,
+modification time or size) or the proof_inferences or element_join
+setting differs from the one it was made for, and when it holds more
+than 300000 groups or 200000 join tables. A problem not read
 from a file (no note_background/1) gets a fresh cache per induce.
 Clauses added to a problem module by hand after read_all are not seen by
 the cache's key: read the problem again.
