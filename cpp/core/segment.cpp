@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -70,6 +71,8 @@ namespace {
 struct Workspace {
   std::vector<float> xyz[2][3];  // this row and the next, as x, y, z arrays
   std::vector<float> d2[4];      // this row's squared forward distances
+  std::vector<float> d2_frame[4];  // or the whole frame's, kept for the mask pass
+  std::vector<double> roots;     // the spacing pass's square roots of a row
   std::vector<std::uint8_t> usable, near, state;
   std::vector<int> candidates, members;
 };
@@ -86,10 +89,15 @@ Workspace& workspace() {
 // vectorise; the spacing pass and the mask pass get the same values.
 class ForwardDistances {
  public:
-  PLOCRL_INLINE ForwardDistances(const OrganizedCloud& cloud, Workspace& ws) : cloud_(cloud), ws_(ws), w_(cloud.width) {
+  // keep: the distances of every row are kept (d2_frame, row r at r * w)
+  // instead of only the current row's.
+  PLOCRL_INLINE ForwardDistances(const OrganizedCloud& cloud, Workspace& ws, bool keep = false)
+      : cloud_(cloud), ws_(ws), w_(cloud.width), keep_(keep) {
     for (auto& row : ws_.xyz)
       for (auto& v : row) v.resize(std::size_t(w_) + 2);
     for (auto& d : ws_.d2) d.resize(std::size_t(w_) + 1);
+    if (keep)
+      for (auto& d : ws_.d2_frame) d.resize(cloud.size() + 1);
     if (cloud.height > 0) split(0, 0);
   }
   // Computes row r's distances (rows in increasing order, from 0).
@@ -105,8 +113,9 @@ class ForwardDistances {
     const float* __restrict y1 = ws_.xyz[below][1].data() + 1;
     const float* __restrict z1 = ws_.xyz[below][2].data() + 1;
     const int w = w_;
+    row_ = r;
     for (int k = 0; k < 4; ++k) {
-      float* __restrict d = ws_.d2[k].data();
+      float* __restrict d = row_d2(k);
       const int dc = kForwardDc[k];
       if (kForwardDr[k] == 0) {
         for (int c = 0; c < w; ++c) {
@@ -123,7 +132,7 @@ class ForwardDistances {
       }
     }
   }
-  const float* d2(int k) const { return ws_.d2[k].data(); }
+  const float* d2(int k) { return row_d2(k); }
 
  private:
   // Row r into buffer b, with a NaN column on each side (off the grid).
@@ -140,19 +149,56 @@ class ForwardDistances {
       z[c + 1] = P[3 * c + 2];
     }
   }
+  PLOCRL_INLINE float* row_d2(int k) {
+    return keep_ ? ws_.d2_frame[k].data() + std::size_t(row_) * std::size_t(w_) : ws_.d2[k].data();
+  }
   const OrganizedCloud& cloud_;
   Workspace& ws_;
   int w_;
+  bool keep_;
+  int row_ = 0;
 };
+
+// root[c] = sqrt(double(d[c])) for c in 0..n-1, correctly rounded as
+// std::sqrt; d >= 0 or +infinity.
+void sqrt_row_baseline(const float* d, double* root, int n) {
+  int c = 0;
+#if defined(__SSE2__)
+  typedef double Double2 __attribute__((vector_size(16)));
+  for (; c + 2 <= n; c += 2) {
+    Double2 v = {double(d[c]), double(d[c + 1])};
+    v = __builtin_ia32_sqrtpd(v);
+    std::memcpy(root + c, &v, sizeof v);
+  }
+#endif
+  for (; c < n; ++c) root[c] = std::sqrt(double(d[c]));
+}
+#ifdef PLOCRL_SEGMENT_AVX2
+__attribute__((target("avx2"))) void sqrt_row_avx2(const float* d, double* root, int n) {
+  typedef double Double4 __attribute__((vector_size(32)));
+  int c = 0;
+  for (; c + 4 <= n; c += 4) {
+    Double4 v = {double(d[c]), double(d[c + 1]), double(d[c + 2]), double(d[c + 3])};
+    v = __builtin_ia32_sqrtpd256(v);
+    std::memcpy(root + c, &v, sizeof v);
+  }
+  for (; c < n; ++c) root[c] = std::sqrt(double(d[c]));
+}
+#else
+void sqrt_row_avx2(const float* d, double* root, int n) { sqrt_row_baseline(d, root, n); }  // never called
+#endif
 
 // s of 3.2.1 in one pass over the grid, with two rows of "smallest squared
 // distance so far": the pairs of row r with its forward neighbours finish
 // row r's minimum, whose square roots are then summed in grid order.
-PLOCRL_INLINE double mean_spacing_impl(const OrganizedCloud& cloud, Workspace& ws) {
+// keep: the distances stay in ws.d2_frame for near_masks_impl.
+template <bool kAvx2>
+PLOCRL_INLINE double mean_spacing_impl(const OrganizedCloud& cloud, Workspace& ws, bool keep) {
   const int w = cloud.width, h = cloud.height;
+  ws.roots.resize(std::size_t(w));
   const float inf = std::numeric_limits<float>::infinity();
   std::vector<float> cur_v(std::size_t(w) + 2, inf), next_v(std::size_t(w) + 2, inf);
-  ForwardDistances distances(cloud, ws);
+  ForwardDistances distances(cloud, ws, keep);
   double sum = 0;
   std::size_t count = 0;
   for (int r = 0; r < h; ++r) {
@@ -168,11 +214,16 @@ PLOCRL_INLINE double mean_spacing_impl(const OrganizedCloud& cloud, Workspace& w
       for (int c = 0; c < w; ++c) cur[c] = d[c] < cur[c] ? d[c] : cur[c];
       for (int c = 0; c < w; ++c) other[c + dc] = d[c] < other[c + dc] ? d[c] : other[c + dc];
     }
-    for (int c = 0; c < w; ++c)
-      if (cur[c] < inf) {
-        sum += std::sqrt(double(cur[c]));
-        ++count;
-      }
+    // The square roots 2 or 4 at a time (they were most of this pass one
+    // by one), then summed in grid order: the same sum bit for bit (a
+    // skipped point adds +0.0, which leaves the sum as it is).
+    double* __restrict root = ws.roots.data();
+    if constexpr (kAvx2) sqrt_row_avx2(cur, root, w); else sqrt_row_baseline(cur, root, w);
+    for (int c = 0; c < w; ++c) {
+      const bool near = cur[c] < inf;
+      sum += near ? root[c] : 0.0;
+      count += near;
+    }
     std::fill(cur_v.begin(), cur_v.end(), inf);
     cur_v.swap(next_v);
   }
@@ -184,8 +235,10 @@ PLOCRL_INLINE double mean_spacing_impl(const OrganizedCloud& cloud, Workspace& w
 // four forward neighbours (right, down-left, down, down-right), setting the
 // bit of both ends. NaN distances (an invalid end, off the grid) fail
 // "d < delta2".
+// kept: the distances are those mean_spacing_impl kept in ws.d2_frame
+// (computed once for both passes), else they are computed here.
 PLOCRL_INLINE void near_masks_impl(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws,
-                                   float delta2) {
+                                   float delta2, bool kept) {
   const int w = cloud.width, h = cloud.height;
   // Usable: a valid point with a normal.
   std::uint8_t* __restrict usable = ws.usable.data();
@@ -195,7 +248,7 @@ PLOCRL_INLINE void near_masks_impl(const OrganizedCloud& cloud, const std::vecto
   ForwardDistances distances(cloud, ws);
   std::uint8_t* nb = ws.near.data();
   for (int r = 0; r < h; ++r) {
-    distances.row(r);
+    if (!kept) distances.row(r);
     const std::size_t row = std::size_t(r) * std::size_t(w);
     for (int k = 0; k < 4; ++k) {
       const int dc = kForwardDc[k], dr = kForwardDr[k];
@@ -203,7 +256,7 @@ PLOCRL_INLINE void near_masks_impl(const OrganizedCloud& cloud, const std::vecto
       const int c0 = dc < 0 ? 1 : 0, c1 = dc > 0 ? w - 1 : w;
       const std::size_t off = std::size_t(std::ptrdiff_t(dr) * w + dc);
       const unsigned bit = unsigned(kForwardBit[k]), back = unsigned(kOpposite[kForwardBit[k]]);
-      const float* __restrict d = distances.d2(k);
+      const float* __restrict d = kept ? ws.d2_frame[k].data() + row : distances.d2(k);
       const std::uint8_t* __restrict u = ws.usable.data() + row;
       std::uint8_t* __restrict here = nb + row;
       for (int c = c0; c < c1; ++c) {
@@ -223,17 +276,20 @@ PLOCRL_INLINE void near_masks_impl(const OrganizedCloud& cloud, const std::vecto
 // The two passes over the cloud, built for the baseline and for AVX2 (the
 // same code inlined into each; only "avx2", not "fma", so the same
 // roundings), picked at run time: the flat row loops run 8 floats wide.
-double mean_spacing_baseline(const OrganizedCloud& cloud, Workspace& ws) { return mean_spacing_impl(cloud, ws); }
-void near_masks_baseline(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws, float delta2) {
-  near_masks_impl(cloud, normals, ws, delta2);
+double mean_spacing_baseline(const OrganizedCloud& cloud, Workspace& ws, bool keep) {
+  return mean_spacing_impl<false>(cloud, ws, keep);
+}
+void near_masks_baseline(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws, float delta2,
+                         bool kept) {
+  near_masks_impl(cloud, normals, ws, delta2, kept);
 }
 #ifdef PLOCRL_SEGMENT_AVX2
-__attribute__((target("avx2"))) double mean_spacing_avx2(const OrganizedCloud& cloud, Workspace& ws) {
-  return mean_spacing_impl(cloud, ws);
+__attribute__((target("avx2"))) double mean_spacing_avx2(const OrganizedCloud& cloud, Workspace& ws, bool keep) {
+  return mean_spacing_impl<true>(cloud, ws, keep);
 }
 __attribute__((target("avx2"))) void near_masks_avx2(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                                     Workspace& ws, float delta2) {
-  near_masks_impl(cloud, normals, ws, delta2);
+                                                     Workspace& ws, float delta2, bool kept) {
+  near_masks_impl(cloud, normals, ws, delta2, kept);
 }
 #endif
 
@@ -252,20 +308,22 @@ bool use_avx2(detail::SegmentKernel kernel) {
   return kernel == detail::SegmentKernel::avx2 || (kernel == detail::SegmentKernel::automatic && cpu_has_avx2());
 }
 
-double mean_spacing(const OrganizedCloud& cloud, Workspace& ws, bool avx2) {
+// keep: the forward distances stay in the workspace for near_masks (kept).
+double mean_spacing(const OrganizedCloud& cloud, Workspace& ws, bool avx2, bool keep = false) {
 #ifdef PLOCRL_SEGMENT_AVX2
-  if (avx2) return mean_spacing_avx2(cloud, ws);
+  if (avx2) return mean_spacing_avx2(cloud, ws, keep);
 #endif
   (void)avx2;
-  return mean_spacing_baseline(cloud, ws);
+  return mean_spacing_baseline(cloud, ws, keep);
 }
 
-void near_masks(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws, float delta2, bool avx2) {
+void near_masks(const OrganizedCloud& cloud, const std::vector<Point>& normals, Workspace& ws, float delta2, bool avx2,
+                bool kept) {
 #ifdef PLOCRL_SEGMENT_AVX2
-  if (avx2) return near_masks_avx2(cloud, normals, ws, delta2);
+  if (avx2) return near_masks_avx2(cloud, normals, ws, delta2, kept);
 #endif
   (void)avx2;
-  near_masks_baseline(cloud, normals, ws, delta2);
+  near_masks_baseline(cloud, normals, ws, delta2, kept);
 }
 
 // SegmentParams::fill_passes (segment.hpp): rounds of giving unassigned
@@ -358,12 +416,15 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
   std::vector<std::uint8_t>& usable = ws.usable;
   usable.resize(n);
   double delta = std::numeric_limits<double>::infinity();
+  // The spacing pass keeps its distances for the mask pass (one distance
+  // pass instead of two).
+  const bool kept = params.use_distance_threshold && !(params.distance_threshold > 0);
   if (params.use_distance_threshold)
-    delta = params.distance_threshold > 0 ? params.distance_threshold : params.distance_factor * mean_spacing(cloud, ws, avx2);
+    delta = kept ? params.distance_factor * mean_spacing(cloud, ws, avx2, true) : params.distance_threshold;
   const float delta2 = std::isinf(delta) ? std::numeric_limits<float>::infinity() : float(delta * delta);
   std::vector<std::uint8_t>& near = ws.near;
   near.assign(n, 0);
-  near_masks(cloud, normals, ws, delta2, avx2);
+  near_masks(cloud, normals, ws, delta2, avx2, kept);
   int offset[8];
   for (int k = 0; k < 8; ++k) offset[k] = kDr[k] * w + kDc[k];
 
@@ -393,22 +454,38 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
   std::uint8_t* const st = state.data() + pad;
   const std::uint8_t* const nb = near.data();
 
+  const std::uint8_t* const usable_begin = usable.data();
   for (std::size_t seed = 0; seed < n; ++seed) {
-    if ((st[seed] & kVisited) || !usable[seed]) continue;
-    const unsigned mask = nb[seed];
-    int free_neighbours = 0;
-    for (int k = 0; k < 8; ++k)
-      if ((mask >> k) & 1u) free_neighbours += !(st[std::ptrdiff_t(seed) + offset[k]] & kVisited);
+    // Between regions every state is 0 or kVisited, so 8 points at a time
+    // can be skipped when none is usable and unvisited.
+    if ((seed & 7) == 0 && seed + 8 <= n) {
+      std::uint64_t u, v;
+      std::memcpy(&u, usable_begin + seed, 8);
+      std::memcpy(&v, st + seed, 8);
+      if ((u & ~v) == 0) {
+        seed += 7;
+        continue;
+      }
+    }
+    if ((st[seed] & kVisited) || !usable_begin[seed]) continue;
+    // Nonzero states are the visited ones here (no candidates between regions).
+    const int free_neighbours = __builtin_popcount(nb[seed] & ~busy_neighbours(st + seed, w));
     if (free_neighbours < params.min_neighbour_num) continue;
 
     std::size_t n_candidates = 0, size = 0;
     // The running sum of the members' normals gives the "average normal"
     // of line 13 in O(1); float is ample (a unit vector per point).
     Eigen::Vector3f normal_sum = Eigen::Vector3f::Zero();
+    // The kept region's normal and mass in double, summed in acceptance
+    // order as the members are accepted (a pass over the members afterwards
+    // cost about as much again in scattered loads).
+    Eigen::Vector3d nsum = Eigen::Vector3d::Zero(), psum = Eigen::Vector3d::Zero();
     auto accept = [&](int q) {
       st[q] = kVisited;
       members_begin[size++] = q;
       normal_sum += normals[std::size_t(q)];
+      nsum += normals[std::size_t(q)].cast<double>();
+      psum += cloud.points[std::size_t(q)].cast<double>();
       // The near usable neighbours that are neither visited nor already
       // candidates (state 0), as a mask built branch-free from the 8
       // states, then pushed in ascending bit order (a fixed neighbour
@@ -440,12 +517,6 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     for (std::size_t k = 0; k < n_candidates; ++k) st[candidates[k]] &= std::uint8_t(~kCandidate);
     const int* members = members_begin;
     if (double(size) > min_size) {
-      // Final normal and mass in double, once per kept region.
-      Eigen::Vector3d nsum = Eigen::Vector3d::Zero(), psum = Eigen::Vector3d::Zero();
-      for (std::size_t k = 0; k < size; ++k) {
-        nsum += normals[std::size_t(members[k])].cast<double>();
-        psum += cloud.points[std::size_t(members[k])].cast<double>();
-      }
       Region region;
       region.indices.assign(members, members + size);
       region.mass = (psum / double(size)).cast<float>();
