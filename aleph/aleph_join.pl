@@ -96,7 +96,7 @@ join_stats(join(P, F, T, R)) :-
 %   of a clause with head Head, in problem Module; fails when the group
 %   does not fit. Plan has its own copy of Head and Goals, so it can be
 %   kept (nb_setarg/3) apart from them.
-join_plan(M, H0, Gs0, Store, plan(H, Lists, Vars, Slots)) :-
+join_plan(M, H0, Gs0, Store, Plan) :-
     copy_term(H0-Gs0, H-Gs),
     aleph_group_cache:head_terms(H, HTs),
     term_variables(H, HVs),
@@ -109,7 +109,11 @@ join_plan(M, H0, Gs0, Store, plan(H, Lists, Vars, Slots)) :-
     list_binds(Elems, [], Lists),
     var_records(Elems, Elems, Tests, Store, [], SlotsR, Vars),
     reverse_(SlotsR, [], SlotList),
-    Slots =.. [slots|SlotList].
+    Slots =.. [slots|SlotList],
+    (   Vars = [v(_, _, Us, [], _, _)], Us \== [], Lists = [lb(L, _, _)]
+    ->  Plan = unary(H, L, Us)       % one variable, unary tests only
+    ;   Plan = plan(H, Lists, Vars, Slots)
+    ).
 
 var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
 
@@ -257,7 +261,7 @@ test_id(js(T, _, C, _), Key, Id) :-
 join_proves(Plan, L, E, XI, Res) :-
     aleph_group_cache:group_cache(XC),
     arg(7, XC, Store),
-    (   L == inf
+    (   ( L == inf ; \+ unbounded(Plan) )
     ->  catch(( join_goal(Plan, E, XI, Store) -> Res0 = true ; Res0 = false ),
               _, Res0 = fallback)
     ;   catch(( call_with_inference_limit(join_goal(Plan, E, XI, Store), L, R)
@@ -271,6 +275,15 @@ join_proves(Plan, L, E, XI, Res) :-
     ),
     Res = Res0.
 
+%   A join of one or two variables makes at most a line per position and
+%   test and chooses among at most n^2 position pairs: it runs without
+%   the bound (so it decides where the Prolog proof may have run out).
+%   Three or more: within the bound, as the Prolog proof.
+unbounded(plan(_, _, [_, _, _|_], _)).
+
+join_goal(unary(H, L, Us), E, XI, Store) :-
+    ground_example(Store, XI, E),
+    unary_only(Us, H, L, E, XI, Store, -1).
 join_goal(plan(H, Lists, Vars, Slots), E, XI, Store) :-
     ground_example(Store, XI, E),
     \+ \+ ( H = E,
@@ -284,6 +297,23 @@ join_goal(plan(H, Lists, Vars, Slots), E, XI, Store) :-
             store_tabs(1, NS, Slots, Tabs, XI, Store),
             Ok == true
           ).
+
+%   One variable: its unary tables ANDed, those not made yet made (with
+%   the head bound to the example) as they are needed.
+unary_only([], _, _, _, _, _, D) :-
+    D =\= 0.
+unary_only([u(Id, X, Q, _)|Us], H, L, E, XI, Store, D0) :-
+    Store = js(_, B, _, _),
+    (   trie_lookup(B, t(Id, XI), Bits)
+    ->  true
+    ;   \+ \+ ( H = E,
+                ( is_list(L) -> true ; throw(aleph_join(not_a_list)) ),
+                unary_table(Store, Id, XI, X, Q, L, _) ),
+        trie_lookup(B, t(Id, XI), Bits)
+    ),
+    D is D0 /\ Bits,
+    D =\= 0,
+    unary_only(Us, H, L, E, XI, Store, D).
 
 %   The example's terms at the head's variable places are ground
 %   (checked once per example id), else the Prolog proof decides: tests
@@ -340,7 +370,10 @@ unary_and([], _, _, _, D, D).
 unary_and([u(Id, X, Q, L)|Us], Arr, XI, Store, D0, D) :-
     unary_table(Store, Id, XI, X, Q, L, Bits),
     D1 is D0 /\ Bits,
-    unary_and(Us, Arr, XI, Store, D1, D).
+    (   D1 =:= 0
+    ->  D = 0                   % the rest need not be made
+    ;   unary_and(Us, Arr, XI, Store, D1, D)
+    ).
 
 unary_table(js(_, B, C, _), Id, XI, X, Q, L, Bits) :-
     (   trie_lookup(B, t(Id, XI), Bits0)
