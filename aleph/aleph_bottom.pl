@@ -91,12 +91,16 @@ mode_layer(L, M, E, Tg, Terms, MaxB, mode(Recall, Tmpl, NA), S0, S) :-
 
 %   A commutative predicate is called once per unordered pair of inputs:
 %   the features it stands for (angle/3) may be expensive to compute.
-%   (The combinations are ground: a sorted copy finds a mirror in log time.)
+%   (Ground combinations: a trie of them finds a mirror in constant time;
+%   ord_memberchk/2 on a sorted list is linear, quadratic over all.)
 commutative_combos(NA, Combos0, Combos) :-
     (   commutative_(NA)
     ->  (   ground(Combos0)
-        ->  sort(Combos0, Set),
-            exclude(mirrored_combo(Set), Combos0, Combos)
+        ->  setup_call_cleanup(
+                trie_new(Set),
+                ( forall(member(C, Combos0), ignore(trie_insert(Set, C))),
+                  exclude(mirrored_combo(Set), Combos0, Combos) ),
+                trie_destroy(Set))
         ;   exclude(mirrored_combo_(Combos0), Combos0, Combos)
         )
     ;   Combos = Combos0
@@ -104,7 +108,7 @@ commutative_combos(NA, Combos0, Combos) :-
 
 mirrored_combo(Set, [X, Y|R]) :-
     X @> Y,
-    ord_memberchk([Y, X|R], Set).
+    trie_lookup(Set, [Y, X|R], _).
 
 mirrored_combo_(Combos, [X, Y|R]) :-
     X @> Y,

@@ -62,10 +62,11 @@ search_bottom(Bottom, M, sb(Bottom, HeadMask, Masks, index(NoIn, ByVar), Goals))
     maplist(lit_qgoal(M), BLits, QGs),
     Goals =.. [goals|QGs],
     foldl(max_var, BLits, 0, MaxVar),
-    length(Buckets, MaxVar),
-    ByVar =.. [byvar|Buckets],
-    bucket_lits(Scan, ByVar, NoIn),
-    close_buckets(Buckets).
+    functor(ByVar, byvar, MaxVar),
+    bucket_lits(Scan, Keyed, NoIn),
+    keysort(Keyed, Sorted),             % stable: bottom order in a bucket
+    fill_buckets(Sorted, ByVar),
+    close_buckets(MaxVar, ByVar).
 
 lit_masks(lit(Id, _, Ins, Outs, _, _), m(I, O, IO), c(Id, I, O)) :-
     var_mask(Ins, I), var_mask(Outs, O), IO is I \/ O.
@@ -77,27 +78,39 @@ max_var(lit(_, _, Ins, Outs, _, _), M0, M) :-
     foldl([V, A, B]>>(B is max(A, V)), Ins, M0, M1),
     foldl([V, A, B]>>(B is max(A, V)), Outs, M1, M).
 
-%   Buckets are open lists while they are filled, in bottom order.
-bucket_lits([], _, []).
-bucket_lits([C|Cs], ByVar, NoIn) :-
+%   Each literal with inputs keyed by its highest input variable (its
+%   bucket), the others in NoIn; the buckets, in bottom order, are the
+%   runs of a stable keysort (appending each literal at the end of an
+%   open list made this quadratic: buckets of thousands of pair literals).
+bucket_lits([], [], []).
+bucket_lits([C|Cs], Keyed, NoIn) :-
     C = c(_, In, _),
     (   In =:= 0
-    ->  NoIn = [C|NoIn1]
+    ->  NoIn = [C|NoIn1], Keyed = Keyed1
     ;   V is msb(In),
-        arg(V, ByVar, Bucket),
-        add_open(Bucket, C),
-        NoIn = NoIn1
+        Keyed = [V-C|Keyed1], NoIn = NoIn1
     ),
-    bucket_lits(Cs, ByVar, NoIn1).
+    bucket_lits(Cs, Keyed1, NoIn1).
 
-add_open(L, X) :- var(L), !, L = [X|_].
-add_open([_|T], X) :- add_open(T, X).
+fill_buckets([], _).
+fill_buckets([V-C|Ps], ByVar) :-
+    same_key(Ps, V, Cs, Rest),
+    arg(V, ByVar, [C|Cs]),
+    fill_buckets(Rest, ByVar).
 
-close_buckets([]).
-close_buckets([B|Bs]) :- close_open(B), close_buckets(Bs).
+same_key([V0-C|Ps], V, [C|Cs], Rest) :-
+    V0 == V, !,
+    same_key(Ps, V, Cs, Rest).
+same_key(Ps, _, [], Ps).
 
-close_open(L) :- var(L), !, L = [].
-close_open([_|T]) :- close_open(T).
+close_buckets(I, ByVar) :-
+    (   I =:= 0
+    ->  true
+    ;   arg(I, ByVar, B),
+        ( var(B) -> B = [] ; true ),
+        I1 is I - 1,
+        close_buckets(I1, ByVar)
+    ).
 
 var_mask(Vs, Mask) :- var_mask(Vs, 0, Mask).
 var_mask([], M, M).
