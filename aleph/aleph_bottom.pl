@@ -47,8 +47,10 @@ saturate(E, Bottom) :-
     body_modes(N/A, Modes),
     setting(i, I),
     setting(maxbottom, MaxB),
-    empty_assoc(Seen0),
-    layers(1, I, M, E, N/A, Modes, MaxB, T1, T, Seen0, []-0, RawRev-_),
+    setup_call_cleanup(
+        trie_new(Seen),
+        layers(1, I, M, E, N/A, Modes, MaxB, T1, T, Seen, []-0, RawRev-_),
+        trie_destroy(Seen)),
     reverse(RawRev, Raw),
     variabilise(HT, HPlaces, Raw, T, E, Bottom).
 
@@ -159,10 +161,10 @@ exclude_head(_, _, _, As, As).
 add_literal(M, Tmpl, Places, G, NA, Lazy, L, Answer, s(T0, Seen0, R0, N0), S) :-
     copy_term(G-Places, Answer-Ps),
     (   literal_values(Ps, Lazy, M, Values),
-        \+ get_assoc(Answer, Seen0, _),
+        \+ seen(Seen0, Answer),
         \+ mirrored_seen(NA, Ps, Answer, Seen0)
     ->  foldl(output_term(M, L), Ps, T0, T1),
-        put_assoc(Answer, Seen0, true, Seen1),
+        see(Seen0, Answer), Seen1 = Seen0,
         N1 is N0 + 1,
         S = s(T1, Seen1, [raw(Tmpl, Values, NA, Lazy)|R0], N1)
     ;   Lazy == false, literal_values(Ps, Lazy, M, _)
@@ -192,7 +194,18 @@ mirrored_seen(NA, Ps, Answer, Seen) :-
     Answer =.. [F|Args],
     swap_first(Args, A, B, Args1),
     Mirror =.. [F|Args1],
-    get_assoc(Mirror, Seen, _).
+    seen(Seen, Mirror).
+
+%   The literals added so far, in a trie (was an assoc: its garbage and
+%   term comparisons were a sixth of saturation). Only ground literals
+%   are looked up, as the assoc found a literal with variables (a lazy
+%   one) only as the very same term, never as a later copy.
+seen(Seen, Lit) :-
+    ground(Lit),
+    trie_lookup(Seen, Lit, _).
+
+see(Seen, Lit) :-
+    (   ground(Lit) -> ignore(trie_insert(Seen, Lit)) ; true ).
 
 swap_first(Args, A, B, Args1) :-
     append(Pre, [A|Rest], Args),
