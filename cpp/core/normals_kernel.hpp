@@ -307,13 +307,22 @@ inline V3 straight_chord_v(const V3& centre, const V3& before, const V3& after, 
 
 struct CreaseLanes {
   LineSums cols, rows;  // column sums at c + k, row sums at r + k
-  FloatV half[4][4];    // [left, right, up, down][x, y, z, n]
   FloatV p[3];          // the point
   FloatV out[3];        // its normal
   IntV ok;              // all ones: it has one
 };
 
-inline V3 half_mean_v(const FloatV (&s)[4]) {
+// half_mean() of the half window on one side (sign -1: left or up, +1:
+// right or down), its sums taken from the line sums in the order of the
+// row passes (sum_shifted, sum_rows: lines 1, 2, .. R from the centre),
+// so the same sums bit for bit.
+inline V3 half_mean_v(const LineSums& lines, int sign, int R) {
+  FloatV s[4];
+  for (int ch = 0; ch < 4; ++ch) {
+    FloatV acc = lines[R + sign][ch];
+    for (int k = 2; k <= R; ++k) acc += lines[R + sign * k][ch];
+    s[ch] = acc;
+  }
   const FloatV inv = 1.0f / s[3];
   return {s[0] * inv, s[1] * inv, s[2] * inv};
 }
@@ -322,8 +331,8 @@ inline void crease_normals(CreaseLanes& in, int R) {
   const FloatV ic = 1.0f / in.cols[R][3], irow = 1.0f / in.rows[R][3];
   const V3 centre_col{in.cols[R][0] * ic, in.cols[R][1] * ic, in.cols[R][2] * ic};
   const V3 centre_row{in.rows[R][0] * irow, in.rows[R][1] * irow, in.rows[R][2] * irow};
-  const V3 tu = straight_chord_v(centre_col, half_mean_v(in.half[0]), half_mean_v(in.half[1]), in.cols, R);
-  const V3 tv = straight_chord_v(centre_row, half_mean_v(in.half[2]), half_mean_v(in.half[3]), in.rows, R);
+  const V3 tu = straight_chord_v(centre_col, half_mean_v(in.cols, -1, R), half_mean_v(in.cols, +1, R), in.cols, R);
+  const V3 tv = straight_chord_v(centre_row, half_mean_v(in.rows, -1, R), half_mean_v(in.rows, +1, R), in.rows, R);
   const V3 t = crossv(tu, tv);
   const FloatV len = sqrtv(dotv(t, t));
   in.ok = len > 1e-12f;
@@ -354,7 +363,19 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
   for (auto& g : grid) g.resize(std::size_t(Wp) * S);
   for (auto& hz : horz) hz.resize(std::size_t(w) * S);
   ws.z_here.resize(std::size_t(w) + 1);
-  ws.z_below.resize(std::size_t(w));
+  ws.z_below.resize(std::size_t(w) + 1);
+  int z_below_row = -1;  // the grid row whose depths z_below holds
+  // Row rr's depths, NaN where not finite, in bits so that the loop
+  // vectorises (the isfinite() select did not).
+  auto finite_depths = [&](int rr, float* __restrict z) {
+    const float* __restrict P = cloud.points[std::size_t(rr) * std::size_t(w)].data();
+    const std::int32_t nan_bits = __builtin_bit_cast(std::int32_t, std::numeric_limits<float>::quiet_NaN());
+    for (int c = 0; c < w; ++c) {
+      const std::int32_t b = __builtin_bit_cast(std::int32_t, P[3 * c + 2]);
+      const std::int32_t finite = -std::int32_t((b & 0x7f800000) != 0x7f800000);
+      z[c] = __builtin_bit_cast(float, (b & finite) | (nan_bits & ~finite));
+    }
+  };
   // Padded row R0 into its slot, then its row sums. Separable sums of at
   // most 49 floats each: exact enough (the sums stay below a few hundred)
   // and flat loops the compiler vectorises.
@@ -376,25 +397,33 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
       // is no point (jump() is false with a NaN on either side), then the
       // channels, then the jump flags.
       const float nan = std::numeric_limits<float>::quiet_NaN();
+      // This row's depths are the previous row's z_below (rows come in order).
+      if (z_below_row == r)
+        ws.z_here.swap(ws.z_below);
+      else
+        finite_depths(r, ws.z_here.data());
       float* __restrict z_here = ws.z_here.data();
       float* __restrict z_below = ws.z_below.data();
-      for (int c = 0; c < w; ++c) z_here[c] = std::isfinite(row[c].z()) ? row[c].z() : nan;
       z_here[w] = nan;
       if (below)
-        for (int c = 0; c < w; ++c) z_below[c] = std::isfinite(below[c].z()) ? below[c].z() : nan;
+        finite_depths(r + 1, z_below);
       else
         std::fill(z_below, z_below + w, nan);
+      z_below_row = r + 1;
       float* __restrict gx = g[X] + R;
       float* __restrict gy = g[Y] + R;
       float* __restrict gz = g[Z] + R;
       float* __restrict gn = g[N] + R;
       float* __restrict gj = g[J] + R;
+      const float* __restrict P = row->data();
       for (int c = 0; c < w; ++c) {
-        const bool valid = z_here[c] == z_here[c];  // not NaN: finite
-        gx[c] = valid ? row[c].x() : 0.0f;
-        gy[c] = valid ? row[c].y() : 0.0f;
-        gz[c] = valid ? z_here[c] : 0.0f;
-        gn[c] = valid ? 1.0f : 0.0f;
+        // All ones where the depth is not NaN (finite), else 0: the
+        // channels are the point or +0.0, and 1.0f or 0.0f.
+        const std::int32_t valid = -std::int32_t(z_here[c] == z_here[c]);
+        gx[c] = __builtin_bit_cast(float, __builtin_bit_cast(std::int32_t, P[3 * c]) & valid);
+        gy[c] = __builtin_bit_cast(float, __builtin_bit_cast(std::int32_t, P[3 * c + 1]) & valid);
+        gz[c] = __builtin_bit_cast(float, __builtin_bit_cast(std::int32_t, z_here[c]) & valid);
+        gn[c] = __builtin_bit_cast(float, 0x3f800000 & valid);
       }
       for (int c = 0; c < w; ++c)
         gj[c] = (int(jump(z_here[c], z_here[c + 1], factor)) | int(jump(z_here[c], z_below[c], factor))) ? 1.0f : 0.0f;
@@ -559,16 +588,22 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
     int n_crease = 0;  // pixels queued in `lanes`
     auto flush_crease = [&] {
       if (n_crease == 0) return;
-      for (int l = n_crease; l < kLanes; ++l) {  // unused lanes: copies of lane 0, discarded
-        for (int k = 0; k <= 2 * R; ++k)
-          for (int ch = 0; ch < 4; ++ch) {
-            lanes.cols[k][ch][l] = lanes.cols[k][ch][0];
-            lanes.rows[k][ch][l] = lanes.rows[k][ch][0];
-          }
-        for (int side = 0; side < 4; ++side)
-          for (int ch = 0; ch < 4; ++ch) lanes.half[side][ch][l] = lanes.half[side][ch][0];
-        for (int j = 0; j < 3; ++j) lanes.p[j][l] = lanes.p[j][0];
-      }
+      for (int l = n_crease; l < kLanes; ++l) crease_cols[l] = crease_cols[0];  // unused lanes: lane 0 again, discarded
+      // The lanes' line sums, one field at a time (column sums at c + k,
+      // row sums of padded row r + k), and the points.
+      IntV cols;
+      for (int l = 0; l < kLanes; ++l) cols[l] = crease_cols[l];
+      for (int ch = 0; ch < 4; ++ch)
+        for (int k = 0; k <= 2 * R; ++k) {
+          const float* v = vert[ch].data() + k;
+          const float* hz = window_horz[ch][k];
+          FloatV a, b;
+          for (int l = 0; l < kLanes; ++l) a[l] = v[cols[l]], b[l] = hz[cols[l]];
+          lanes.cols[k][ch] = a, lanes.rows[k][ch] = b;
+        }
+      const Point* row_points = cloud.points.data() + std::size_t(r) * std::size_t(w);
+      for (int j = 0; j < 3; ++j)
+        for (int l = 0; l < kLanes; ++l) lanes.p[j][l] = row_points[cols[l]][j];
       crease_normals(lanes, R);
       for (int l = 0; l < n_crease; ++l)
         if (lanes.ok[l]) normals[std::size_t(r) * w + std::size_t(crease_cols[l])] = Point(lanes.out[0][l], lanes.out[1][l], lanes.out[2][l]);
@@ -584,16 +619,7 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
         if (half[0][N][std::size_t(c)] > 0 && half[1][N][std::size_t(c)] > 0 && half[2][N][std::size_t(c)] > 0 &&
             half[3][N][std::size_t(c)] > 0) {
           // All four halves: queued for the kLanes-pixel crease path.
-          const int l = n_crease++;
-          crease_cols[l] = c;
-          for (int k = 0; k <= 2 * R; ++k)
-            for (int ch = 0; ch < 4; ++ch) {
-              lanes.cols[k][ch][l] = vert[ch][std::size_t(c + k)];
-              lanes.rows[k][ch][l] = window_horz[ch][k][c];
-            }
-          for (int side = 0; side < 4; ++side)
-            for (int ch = 0; ch < 4; ++ch) lanes.half[side][ch][l] = half[side][ch][std::size_t(c)];
-          for (int j = 0; j < 3; ++j) lanes.p[j][l] = p[j];
+          crease_cols[n_crease++] = c;
           if (n_crease == kLanes) flush_crease();
           continue;
         }
