@@ -75,8 +75,12 @@ lit_qgoal(M, lit(_, G, _, _, _, _), Q) :-
     (   G = _:_ -> Q = G ; Q = M:G ).
 
 max_var(lit(_, _, Ins, Outs, _, _), M0, M) :-
-    foldl([V, A, B]>>(B is max(A, V)), Ins, M0, M1),
-    foldl([V, A, B]>>(B is max(A, V)), Outs, M1, M).
+    max_of(Ins, M0, M1),
+    max_of(Outs, M1, M).
+
+%   (Not a foldl/4 lambda: yall copies an uncompiled lambda on every call.)
+max_of([], M, M).
+max_of([V|Vs], M0, M) :- M1 is max(M0, V), max_of(Vs, M1, M).
 
 %   Each literal with inputs keyed by its highest input variable (its
 %   bucket), the others in NoIn; the buckets, in bottom order, are the

@@ -109,8 +109,8 @@ check_value(_, _).
 %
 %   Current value of a setting.
 setting(Name, Value) :-
-    ensure_settings,
-    setting_(Name, Value).
+    (   settings_ready_ -> true ; reset_settings ),   % ensure_settings, inline:
+    setting_(Name, Value).                            % a million calls a search
 
 %!  noset(+Name) is det.
 %

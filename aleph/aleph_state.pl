@@ -45,7 +45,7 @@ each learn their own problem at once.
 
 :- thread_local
     problem_module_/1, mode_/4, determination_/2, commutative_/1, lazy_/1,
-    constraint_/1, example_/3, example_count_/2, theory_/3, bottom_/1,
+    constraint_/1, example_/3, example_count_/2, theory_/3,
     reduced_/1, constructed_/1, examples_array_/2, exit_hook_/0.
 
 :- initialization(retractall(constructed_(_))).
@@ -95,7 +95,7 @@ clear_problem :-
     retractall(example_count_(_, _)),
     forall(member(T, [pos, neg, rand]), forget_array(T)),
     clear_theory,
-    retractall(bottom_(_)),
+    nb_setval('$aleph_last_bottom', none),
     retractall(reduced_(_)),
     retractall(constructed_(_)).
 
@@ -210,14 +210,16 @@ clear_theory :-
 %   The bottom clause of the last saturation.
 %   @error existence_error(bottom_clause, current) before any.
 last_bottom(B) :-
-    (   bottom_(B0) -> B = B0
+    (   nb_current('$aleph_last_bottom', B0), B0 \== none -> B = B0
     ;   throw(error(existence_error(bottom_clause, current),
                     context(_, 'no bottom clause: call sat/1 first')))
     ).
 %!  set_last_bottom(+Bottom) is det.
 %!  last_reduced(-Clause) is semidet.
 %!  set_last_reduced(+Clause) is det.
-set_last_bottom(B) :- retractall(bottom_(_)), assertz(bottom_(B)).
+%   The bottom in a (per-thread) global variable: asserting a clause of
+%   thousands of literals per search cost more than its copy.
+set_last_bottom(B) :- nb_setval('$aleph_last_bottom', B).
 last_reduced(C) :- reduced_(C).
 set_last_reduced(C) :- retractall(reduced_(_)), assertz(reduced_(C)).
 
