@@ -83,13 +83,14 @@ layers(L, I, M, E, Tg, Modes, MaxB, T0, T, Seen0, R0-N0, R) :-
     layers(L1, I, M, E, Tg, Modes, MaxB, T1, T, Seen1, R1-N1, R).
 
 mode_layer(L, M, E, Tg, Terms, MaxB, mode(Recall, Tmpl, NA), S0, S) :-
-    mode_instance(Tmpl, _, Places0),
+    mode_instance(Tmpl, G0, Places0),
+    Inst = inst(G0, Places0),       % copied per call (cheaper than rebuilt)
     findall(Type, member(place(_, in, Type), Places0), InTypes),
     Prev is L - 1,
     findall(Vals, input_combination(InTypes, Terms, Prev, Vals), Combos0),
     commutative_combos(NA, Combos0, Combos),
     (   lazy_(NA) -> Lazy = true ; Lazy = false ),
-    foldl(call_mode(M, E, Tg, Tmpl, NA, Recall, Lazy, L, MaxB), Combos, S0, S).
+    foldl(call_mode(M, E, Tg, Inst, NA, Recall, Lazy, L, MaxB), Combos, S0, S).
 
 %   A commutative predicate is called once per unordered pair of inputs:
 %   the features it stands for (angle/3) may be expensive to compute.
@@ -132,14 +133,14 @@ combo([Ty|Tys], Terms, Prev, [V|Vs], [L|Ls]) :-
 
 call_mode(_, _, _, _, _, _, _, _, MaxB, _, S, S) :-
     arg(4, S, N), N >= MaxB, !.     % the literals so far, counted as added
-call_mode(M, E, Tg, Tmpl, NA, Recall, Lazy, L, _, InVals, S0, S) :-
-    mode_instance(Tmpl, G, Places),
+call_mode(M, E, Tg, Inst, NA, Recall, Lazy, L, _, InVals, S0, S) :-
+    copy_term(Inst, inst(G, Places)),
     bind_inputs(Places, InVals),
     (   Lazy == true
     ->  Answers = [G]
     ;   answers(M, E, Tg, NA, Recall, G, Answers)
     ),
-    foldl(add_literal(M, Tmpl, Places, G, NA, Lazy, L), Answers, S0, S).
+    foldl(add_literal(M, Inst, Places, G, NA, Lazy, L), Answers, S0, S).
 
 bind_inputs([], []).
 bind_inputs([place(V, in, _)|Ps], [V|Vs]) :- !, bind_inputs(Ps, Vs).
@@ -158,7 +159,7 @@ exclude_head(Tg, Tg, E, As0, As) :- !,
     exclude(==(E), As0, As).
 exclude_head(_, _, _, As, As).
 
-add_literal(M, Tmpl, Places, G, NA, Lazy, L, Answer, s(T0, Seen0, R0, N0), S) :-
+add_literal(M, Inst, Places, G, NA, Lazy, L, Answer, s(T0, Seen0, R0, N0), S) :-
     copy_term(G-Places, Answer-Ps),
     (   literal_values(Ps, Lazy, M, Values),
         \+ seen(Seen0, Answer),
@@ -166,7 +167,7 @@ add_literal(M, Tmpl, Places, G, NA, Lazy, L, Answer, s(T0, Seen0, R0, N0), S) :-
     ->  foldl(output_term(M, L), Ps, T0, T1),
         see(Seen0, Answer), Seen1 = Seen0,
         N1 is N0 + 1,
-        S = s(T1, Seen1, [raw(Tmpl, Values, NA, Lazy)|R0], N1)
+        S = s(T1, Seen1, [raw(Inst, Values, NA, Lazy)|R0], N1)
     ;   Lazy == false, literal_values(Ps, Lazy, M, _)
     ->  % a duplicate still gives its output terms their types
         foldl(output_term(M, L), Ps, T0, T1),
@@ -237,10 +238,10 @@ head_place(Index, Vars, place(X, Role, _), place(V, _, _), In) :-
         ( Role == in -> In = [I] ; In = [] )
     ).
 
-variable_literal(Index, Vars, raw(Tmpl, Values, NA, Lazy),
+variable_literal(Index, Vars, raw(Inst, Values, NA, Lazy),
                  lit(Id, G, Ins, Outs, NA, LazyConsts), Id, Id1) :-
     Id1 is Id + 1,
-    mode_instance(Tmpl, G, Places),
+    copy_term(Inst, inst(G, Places)),
     foldl(variable_place(Index, Vars, Lazy), Places, Values,
           r([], [], []), r(InsR, OutsR, LCR)),
     sort(InsR, Ins), sort(OutsR, Outs),
