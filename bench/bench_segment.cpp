@@ -34,6 +34,20 @@
 // alone takes about 8 ms, a serial chain of dependent loads and tests
 // that fewer instructions did not shorten; the rest needs rounding
 // changes (sliding box sums) that this bit-for-bit round did not make.
+// Round seg3 (same normals and regions bit for bit on all 125 table_1
+// frames, 2051 crops and 31 PCDs at the default radius, on the frames and
+// crops at radii 1, 5 and 7, on the frames at 2 and 15, with smoothing, and
+// with kinect_far's radius 7, factor 12 and back-fill): the crease path in
+// vector lanes, fill_row's channels branch-free, one distance pass for
+// spacing and masks, the region sums taken during growing. Three
+// alternating runs of 21 of this bench (the round's starting commit
+// be8c943, then the new build; load 2-3, one other job on the other core):
+// normals 8.7-9.9 -> 7.0-7.3 ms CPU, planes 9.0-10.5 -> 8.4-9.4, normals +
+// planes 17.8-20.2 -> 15.5-16.7 ms against PCL's 40.2-44.2, ratio
+// 0.44-0.48 -> 0.35-0.40. Callgrind: normals 74.9 M -> 65.8 M, growing
+// 65.0 M -> 65.9 M. The 10 ms target is still missed: the growing loop
+// alone is about 6 ms (serial, see segment.hpp), the box sums about
+// 1.2-1.8 ms and the gated and crease paths about 3 ms.
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"

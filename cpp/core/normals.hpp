@@ -37,10 +37,21 @@
 // kernel (normals_kernel.hpp) is compiled twice, for the baseline (SSE2)
 // and for AVX2 (8-float row loops; "avx2" only, not "fma", so every
 // operation rounds as in the baseline), and picked at run time: the same
-// normals bit for bit. table_1_60 (640x480), callgrind instructions per
-// frame: 140 M before the two builds; now 123 M baseline, 74 M AVX2. CPU
-// (AVX2, shared 2-core VM under load, alternating A/B pairs of 41 runs):
-// 13.5 -> 8.7-9.0 ms.
+// normals bit for bit. The crease path (about 36 000 pixels of table_1_60,
+// one to three per group of 8) runs kLanes queued pixels at once, one per
+// vector lane, its branches as selects; one pixel at a time it was about
+// 300 cycles a pixel, mostly its 57 divisions. table_1_60 (640x480),
+// callgrind instructions per frame: 140 M before the two builds, 74.9 M
+// AVX2 before the crease lanes, now 65.8 M. CPU (AVX2, shared 2-core VM,
+// load 2-3, one other engineer's job on the other core), in-process
+// alternating A/B of 41 runs against commit be8c943: 8.6-8.9 -> 7.0-7.3
+// ms (paired ratio 0.81-0.83). Tried and dropped: an AVX-512 build (16
+// lanes, fp-contract off: bit-identical, but only 1 % faster on this Zen
+// 4, which splits 512-bit operations), the gated path's normal in double
+// vectors for the whole 8-pixel group (bit-identical, no measurable gain).
+// Sliding (running) box sums were not made: the float sums would then
+// round differently (the regions would need the all-frames check) and the
+// box sums are only about 1.2-1.8 ms of the 7 (rdtsc phase timers).
 //
 // Measured defaults (tests/cpp/test_segment.cpp staircase at 0.5 mm z^2
 // noise, and table_1 frames 10, 30, 60, 90, 120 with SegmentParams()):

@@ -28,18 +28,33 @@
 // Cost: one byte per point precomputed once (usable flag, the bit mask of
 // its near usable neighbours) and one byte of state (visited, candidate of
 // the current region), so the growing loop's scattered reads stay in the
-// L2 cache; s and the mask come from two row-by-row passes over the cloud
-// (distances recomputed, not stored); no allocation per point; scratch
-// buffers are kept per thread between calls. An accepted point's new
-// candidates come from one branch-free mask of its 8 neighbours' states
-// (byte loads: word loads stalled on store forwarding). The two passes
-// (spacing, masks) are compiled for the baseline and for AVX2 ("avx2"
-// only, not "fma": the same roundings), picked at run time: the same
-// regions bit for bit. table_1_60 (640x480), callgrind instructions per
-// frame: 105 M before; now 98 M baseline, 65 M AVX2. CPU (shared 2-core
-// VM under load, alternating A/B pairs of 41 runs): 11.3-15.0 -> 10.6-11.3
-// ms; the rest is the growing loop itself (about 8 ms), a serial chain of
-// dependent loads and tests that fewer instructions did not shorten.
+// L2 cache; s and the masks come from one distance pass over the cloud
+// (the spacing pass keeps the frame's squared forward distances, 4 floats
+// a point, for the mask pass; without a computed delta the mask pass
+// computes them itself); no allocation per point; scratch buffers are kept
+// per thread between calls. An accepted point's new candidates come from
+// one branch-free mask of its 8 neighbours' states (byte loads: word loads
+// stalled on store forwarding); a kept region's double sums (normal, mass)
+// are taken as its members are accepted, in the same order as a pass
+// afterwards. The passes are compiled for the baseline and for AVX2
+// ("avx2" only, not "fma": the same roundings), picked at run time: the
+// same regions bit for bit. table_1_60 (640x480), callgrind instructions
+// per frame: 105 M before the two builds, 65.0 M AVX2 before the one
+// distance pass, now 65.9 M (the sums run for every region, kept or not).
+// CPU: minimum TSC cycles (2.6 GHz) per part over 41 in-process alternating
+// runs against commit be8c943 (shared VM, load 2-3): spacing 3.0-3.4
+// -> 3.2-3.5 M (the kept distances' stores cost what the 2- or 4-wide
+// square roots saved), masks 2.0-2.2 -> 1.3-1.5 M, final sums 1.5-1.6 ->
+// 0.3 M, growing loop 15.0-15.6 -> 15.7-16.3 M; grow_regions CPU paired
+// ratio 0.97. The growing loop (about 6 ms) is the rest: on table_1_60
+// 364 000 candidates, 276 000 accepted, in 6230 regions of which 34 are
+// kept (half the accepted points are in the small ones, where every
+// accept refreshes the base normal on the loop's critical path). Tried and
+// dropped: a branch-free candidate step (accept/reject and the push as
+// masks, 8 state bytes rewritten: 30-37 % slower, as the state stores then
+// carry data the next step's loads wait for), prefetching a pushed
+// candidate's normal, normalized() with one 4-lane division, the mass sum
+// back in a pass after growing (no gain or slower, same regions).
 
 #include "cloud.hpp"
 #include "region.hpp"
