@@ -131,18 +131,32 @@ test(not_fitting) :-
     assertion(\+ join_cover(p(S), [member(X, S), length(S, 2), red(X)], _)),
     assertion(\+ join_cover(p(S), [member(X, S), member(_, X)], _)).
 
-% boom/1 raises on d: the join leaves those examples to the Prolog
-% proof (fallback), and decides the others as Prolog does.
+% boom/1 raises on d: the join makes its table by calling boom/1 on
+% every element, so it leaves the examples holding d to the Prolog proof
+% (fallback), and decides the others as Prolog does.
 test(error_falls_back) :-
     join_cover(p(S), [member(X, S), boom(X)], Join),
     prolog_cover(p(S), [member(X, S), boom(X)], Prolog),
-    tiny_examples(Es),
-    forall(nth1(I, Es, p(L)),
-           (   nth1(I, Join, J), nth1(I, Prolog, P),
-               (   memberchk(d, L) -> assertion(J == fallback)
-               ;   assertion(J == P)
-               ) )),
-    assertion(Prolog == [true, false, false, false, true, true, false, false]).
+    assertion(Prolog == [true, false, false, false, true, true, false, false]),
+    assertion(Join == [true, fallback, fallback, false, true, fallback, false, fallback]).
+
+% Groups proved one after the other in one cache share the tables of
+% red/1 and left/2: the same answers as each alone.
+test(tables_shared) :-
+    Groups = [unary, binary, reversed, three_red, unary],
+    aleph_state:problem_module(M),
+    with_group_cache(fresh,
+        ( aleph_group_cache:group_cache(XC), arg(7, XC, Store),
+          aleph_group_cache:example_xids(XC, pos, XIds),
+          aleph_state:examples_array(pos, Arr),
+          functor(Arr, _, N),
+          forall(member(Name, Groups),
+                 ( tiny_group(Name, H, Gs, Expected),
+                   maplist(qualify(M), Gs, QGs),
+                   join_plan(M, H, QGs, Store, Plan),
+                   findall(R, ( between(1, N, I), arg(I, Arr, E), arg(I, XIds, XI),
+                                join_proves(Plan, 200000, E, XI, R) ), Cover),
+                   assertion(Name-Cover == Name-Expected) )) )).
 
 % A second proof of the same group on the same example makes no table.
 test(tables_reused) :-
