@@ -49,11 +49,13 @@ assumes), so a group fits-and-joins exactly when the Prolog proof of the
 group succeeds. Two cases are left to the Prolog proof, so they give
 what they gave before: an example whose list is not a ground proper
 list, and a test call that raises an error (the Prolog proof counts a
-raised error as failure of the whole group). The join itself runs
-within `proof_inferences`; beyond it the group is proved by Prolog as
-before. The only possible difference: a group the join proves within
-the bound where the Prolog proof would have run out of inferences (it
-then fails and counts a limit hit; the join gives the true answer).
+raised error as failure of the whole group). A join of three or more
+variables runs within `proof_inferences`, beyond it the group is proved
+by Prolog as before; one of one or two variables is polynomial (a line
+per position and test) and runs unbounded. The only possible
+difference: a group the join decides where the Prolog proof would have
+run out of inferences (it then fails and counts a limit hit; the join
+gives the true answer).
 */
 
 %   Store: js(Tests, Tables, Counts, Ground): Tests maps an abstracted
