@@ -81,12 +81,24 @@ join_store_size(js(_, _, c(_, N), _), N).
 %
 %   Stats = join(Proofs, Fallbacks, Tables, Rows): group proofs by the
 %   join, those left to the Prolog proof, and the tables and binary rows
-%   and columns made, so far in this process.
+%   and columns made, so far in this thread.
 join_stats(join(P, F, T, R)) :-
-    flag(aleph_join_proofs, P, P),
-    flag(aleph_join_fallbacks, F, F),
-    flag(aleph_join_tables, T, T),
-    flag(aleph_join_rows, R, R).
+    stats(S),
+    S = s(P, F, T, R).
+
+%   The counts in a per-thread global variable (flag/3 takes a mutex:
+%   5 % of a job at a count per group proof).
+stats(S) :-
+    (   nb_current('$aleph_join_stats', S0), S0 \== []
+    ->  S = S0
+    ;   nb_setval('$aleph_join_stats', s(0, 0, 0, 0)),
+        nb_getval('$aleph_join_stats', S)
+    ).
+
+count(I) :-
+    stats(S),
+    arg(I, S, N0), N is N0 + 1,
+    nb_setarg(I, S, N).
 
 		 /*******************************
 		 *            PLANS             *
@@ -272,8 +284,8 @@ join_proves(Plan, L, E, XI, Res) :-
               _, Res0 = fallback)
     ),
     (   Res0 == fallback
-    ->  flag(aleph_join_fallbacks, F, F + 1)
-    ;   flag(aleph_join_proofs, P, P + 1)
+    ->  count(2)
+    ;   count(1)
     ),
     Res = Res0.
 
@@ -383,7 +395,7 @@ unary_table(js(_, B, C, _), Id, XI, X, Q, L, Bits) :-
     ;   line_bits(L, X, Q, Bits),
         trie_insert(B, t(Id, XI), Bits),
         arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
-        flag(aleph_join_tables, F, F + 1)
+        count(3)
     ).
 
 %   The binary tables of the plan for this example: tab(Rows, Cols,
@@ -422,7 +434,7 @@ store_tabs(I, N, Slots, Tabs, XI, Store) :-
         ;   Ch == new
         ->  trie_insert(B, t(Id, XI), tab(Rs, Cs)),
             arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
-            flag(aleph_join_tables, F, F + 1)
+            count(3)
         ;   trie_update(B, t(Id, XI), tab(Rs, Cs))
         ),
         I1 is I + 1,
@@ -481,7 +493,7 @@ line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
     ).
 
 changed(T) :-
-    flag(aleph_join_rows, F, F + 1),
+    count(4),
     (   arg(3, T, same) -> nb_setarg(3, T, changed) ; true ).
 
 %   Bit I set when Q holds with V on the I-th element of the list (the
