@@ -434,6 +434,10 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
   const std::size_t initial = std::size_t(params.num_initial_points);
   const std::size_t step = std::size_t(params.base_update_step);
   const double min_size = params.min_region_size();
+  // The smallest region size that is kept (size > min_size): a region's
+  // double sums are only needed once it reaches it (sizes only grow), so
+  // the thousands of small regions skip them.
+  const std::size_t keep_size = min_size >= double(n) ? n + 1 : std::size_t(std::floor(min_size)) + 1;
 
   // One byte per point: kVisited once accepted by a region (kept or not);
   // kCandidate while it is among the current region's candidates (cleared
@@ -478,14 +482,26 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     Eigen::Vector3f normal_sum = Eigen::Vector3f::Zero();
     // The kept region's normal and mass in double, summed in acceptance
     // order as the members are accepted (a pass over the members afterwards
-    // cost about as much again in scattered loads).
+    // cost about as much again in scattered loads), from the accept that
+    // makes the region large enough to keep (keep_size); the 6000 or so
+    // small regions of a frame never take them.
     Eigen::Vector3d nsum = Eigen::Vector3d::Zero(), psum = Eigen::Vector3d::Zero();
     auto accept = [&](int q) {
       st[q] = kVisited;
       members_begin[size++] = q;
       normal_sum += normals[std::size_t(q)];
-      nsum += normals[std::size_t(q)].cast<double>();
-      psum += cloud.points[std::size_t(q)].cast<double>();
+      if (size > keep_size) {
+        nsum += normals[std::size_t(q)].cast<double>();
+        psum += cloud.points[std::size_t(q)].cast<double>();
+      } else if (size == keep_size) {
+        // The region is now kept: catch up on its members so far, in
+        // acceptance order (the same sums as taking each as accepted).
+        for (std::size_t k = 0; k < size; ++k) {
+          const std::size_t m = std::size_t(members_begin[k]);
+          nsum += normals[m].cast<double>();
+          psum += cloud.points[m].cast<double>();
+        }
+      }
       // The near usable neighbours that are neither visited nor already
       // candidates (state 0), as a mask built branch-free from the 8
       // states, then pushed in ascending bit order (a fixed neighbour
