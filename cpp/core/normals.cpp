@@ -53,6 +53,7 @@ struct Workspace {
   // and whether the pixel needs the scalar path.
   std::vector<float> nx, ny, nz, length;
   std::vector<float> special;  // float, like the rest of the loop, so it vectorises
+  std::vector<std::uint8_t> todo;  // 1 where the per-pixel loop has work (8 zero bytes past the row)
 };
 
 Workspace& workspace() {

@@ -447,6 +447,7 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
     for (auto& ch : side) ch.resize(row_size);
   for (auto* v : {&ws.count, &ws.jumps, &ws.scratch_left, &ws.scratch_right, &ws.nx, &ws.ny, &ws.nz, &ws.length}) v->resize(row_size);
   ws.special.resize(row_size);
+  ws.todo.assign(row_size + 8, 0);
   const float min_count = float(options.min_valid_neighbours + 1);  // the window counts p itself
   // Measured on the synthetic staircase (tests/cpp/test_segment.cpp) with
   // 0, 0.5 and 1 mm z^2 depth noise: a 10 degree trigger or a ratio of 2
@@ -609,103 +610,122 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
         if (lanes.ok[l]) normals[std::size_t(r) * w + std::size_t(crease_cols[l])] = Point(lanes.out[0][l], lanes.out[1][l], lanes.out[2][l]);
       n_crease = 0;
     };
-    for (int c = 0; c < w; ++c) {
-      if (ws.special[std::size_t(c)] == 0.0f) continue;
-      const std::size_t i = std::size_t(r) * w + c;
-      const Point& p = cloud.points[i];
-      if (!is_valid(p)) continue;
-      if (ws.jumps[std::size_t(c)] == 0.0f) {
-        if (ws.count[std::size_t(c)] < min_count) continue;
-        if (half[0][N][std::size_t(c)] > 0 && half[1][N][std::size_t(c)] > 0 && half[2][N][std::size_t(c)] > 0 &&
-            half[3][N][std::size_t(c)] > 0) {
-          // All four halves: queued for the kLanes-pixel crease path.
-          crease_cols[n_crease++] = c;
-          if (n_crease == kLanes) flush_crease();
+    {
+      // The pixels the loop below has work for, in a flat loop (it
+      // vectorises): special, a point (valid flag), and a gated window or
+      // enough neighbours. The loop then skips 8 idle pixels at a time
+      // instead of testing each of the row's pixels (a quarter are special,
+      // a fifth of those without a point).
+      const float* __restrict special = ws.special.data();
+      const float* __restrict jumps = ws.jumps.data();
+      const float* __restrict count = ws.count.data();
+      const float* __restrict pn = window_rows[N][R] + R;
+      std::uint8_t* __restrict todo = ws.todo.data();
+      for (int c = 0; c < w; ++c)
+        todo[c] = std::uint8_t(int(special[c] != 0.0f) & int(pn[c] != 0.0f) & (int(jumps[c] != 0.0f) | int(count[c] >= min_count)));
+    }
+    for (int c8 = 0; c8 < w; c8 += 8) {
+      std::uint64_t todo8;  // one byte (0 or 1) a pixel
+      std::memcpy(&todo8, ws.todo.data() + c8, 8);
+      while (todo8) {
+        const int c = c8 + (__builtin_ctzll(todo8) >> 3);
+        todo8 &= todo8 - 1;
+        const std::size_t i = std::size_t(r) * w + c;
+        const Point& p = cloud.points[i];
+        if (!is_valid(p)) continue;
+        if (ws.jumps[std::size_t(c)] == 0.0f) {
+          if (ws.count[std::size_t(c)] < min_count) continue;
+          if (half[0][N][std::size_t(c)] > 0 && half[1][N][std::size_t(c)] > 0 && half[2][N][std::size_t(c)] > 0 &&
+              half[3][N][std::size_t(c)] > 0) {
+            // All four halves: queued for the kLanes-pixel crease path.
+            crease_cols[n_crease++] = c;
+            if (n_crease == kLanes) flush_crease();
+            continue;
+          }
+          // Near a crease (two planes meeting without a depth jump) one half
+          // window reaches over it and bends the central tangent; there the
+          // one-sided chord of the straighter side is used instead (ours:
+          // keeps normals of a plane's last rows before a crease). At the
+          // grid's border or a hole's, an empty half is replaced by the centre
+          // line, giving a one-sided chord.
+          const float ic = 1.0f / vert[N][std::size_t(c + R)], irow = 1.0f / horz_row(N, r + R)[c];
+          const Point centre_col(vert[X][std::size_t(c + R)] * ic, vert[Y][std::size_t(c + R)] * ic,
+                                 vert[Z][std::size_t(c + R)] * ic);
+          const Point centre_row(horz_row(X, r + R)[c] * irow, horz_row(Y, r + R)[c] * irow, horz_row(Z, r + R)[c] * irow);
+          const bool has[4] = {half[0][N][std::size_t(c)] > 0, half[1][N][std::size_t(c)] > 0,
+                               half[2][N][std::size_t(c)] > 0, half[3][N][std::size_t(c)] > 0};
+          if ((!has[0] && !has[1]) || (!has[2] && !has[3])) continue;
+          const Point tu = has[0] && has[1]
+                               ? straight_chord(
+                                     centre_col, half_mean(half[0], c), half_mean(half[1], c),
+                                     [&](int k, Point& m) { return column_mean(vert, c + R + k, m); }, R)
+                               : Point((has[1] ? half_mean(half[1], c) : centre_col) -
+                                       (has[0] ? half_mean(half[0], c) : centre_col));
+          const Point tv = has[2] && has[3]
+                               ? straight_chord(
+                                     centre_row, half_mean(half[2], c), half_mean(half[3], c),
+                                     [&](int k, Point& m) { return row_mean(horz, w, S, r + R + k, c, m); }, R)
+                               : Point((has[3] ? half_mean(half[3], c) : centre_row) -
+                                       (has[2] ? half_mean(half[2], c) : centre_row));
+          const Point t = cross3(tu, tv);
+          const float len = std::sqrt(squared_norm3(t));
+          if (!(len > 1e-12f)) continue;  // parallel tangents: no normal
+          const Point n(t[0] / len, t[1] / len, t[2] / len);
+          normals[i] = dot3(n, p) > 0 ? Point(-n) : n;
           continue;
         }
-        // Near a crease (two planes meeting without a depth jump) one half
-        // window reaches over it and bends the central tangent; there the
-        // one-sided chord of the straighter side is used instead (ours:
-        // keeps normals of a plane's last rows before a crease). At the
-        // grid's border or a hole's, an empty half is replaced by the centre
-        // line, giving a one-sided chord.
-        const float ic = 1.0f / vert[N][std::size_t(c + R)], irow = 1.0f / horz_row(N, r + R)[c];
-        const Point centre_col(vert[X][std::size_t(c + R)] * ic, vert[Y][std::size_t(c + R)] * ic,
-                               vert[Z][std::size_t(c + R)] * ic);
-        const Point centre_row(horz_row(X, r + R)[c] * irow, horz_row(Y, r + R)[c] * irow, horz_row(Z, r + R)[c] * irow);
-        const bool has[4] = {half[0][N][std::size_t(c)] > 0, half[1][N][std::size_t(c)] > 0,
-                             half[2][N][std::size_t(c)] > 0, half[3][N][std::size_t(c)] > 0};
-        if ((!has[0] && !has[1]) || (!has[2] && !has[3])) continue;
-        const Point tu = has[0] && has[1]
-                             ? straight_chord(
-                                   centre_col, half_mean(half[0], c), half_mean(half[1], c),
-                                   [&](int k, Point& m) { return column_mean(vert, c + R + k, m); }, R)
-                             : Point((has[1] ? half_mean(half[1], c) : centre_col) -
-                                     (has[0] ? half_mean(half[0], c) : centre_col));
-        const Point tv = has[2] && has[3]
-                             ? straight_chord(
-                                   centre_row, half_mean(half[2], c), half_mean(half[3], c),
-                                   [&](int k, Point& m) { return row_mean(horz, w, S, r + R + k, c, m); }, R)
-                             : Point((has[3] ? half_mean(half[3], c) : centre_row) -
-                                     (has[2] ? half_mean(half[2], c) : centre_row));
-        const Point t = cross3(tu, tv);
-        const float len = std::sqrt(squared_norm3(t));
-        if (!(len > 1e-12f)) continue;  // parallel tangents: no normal
-        const Point n(t[0] / len, t[1] / len, t[2] / len);
-        normals[i] = dot3(n, p) > 0 ? Point(-n) : n;
-        continue;
-      }
-      // Exact path near depth edges: gate each neighbour against p, on the
-      // padded grid (no bounds checks; padding and holes have N = 0). Sums
-      // per window row, branch-free, then split into halves.
-      // The kLanes-pixel group of column c, computed once for its pixels.
-      const int lane = c & (kLanes - 1);
-      if (gated_group != c - lane) {
-        gated_group = c - lane;
-        FloatV zp, tol;
-        for (int l = 0; l < kLanes; ++l) {
-          const int cl = std::min(gated_group + l, w - 1);  // lanes past the grid: discarded
-          zp[l] = cloud.points[std::size_t(r) * w + std::size_t(cl)].z();
-          tol[l] = float(factor) * zp[l];
+        // Exact path near depth edges: gate each neighbour against p, on the
+        // padded grid (no bounds checks; padding and holes have N = 0). Sums
+        // per window row, branch-free, then split into halves.
+        // The kLanes-pixel group of column c, computed once for its pixels.
+        const int lane = c & (kLanes - 1);
+        if (gated_group != c - lane) {
+          gated_group = c - lane;
+          FloatV zp, tol;
+          for (int l = 0; l < kLanes; ++l) {
+            const int cl = std::min(gated_group + l, w - 1);  // lanes past the grid: discarded
+            zp[l] = cloud.points[std::size_t(r) * w + std::size_t(cl)].z();
+            tol[l] = float(factor) * zp[l];
+          }
+          const GatedWindow win{{window_rows[0], window_rows[1], window_rows[2], window_rows[3]}, gate_steps.data(),
+                                std::size_t(gated_group + R), zp, tol};
+          if (R == 3)  // the default, with loops the compiler unrolls
+            gated_window<3>(win, 3, gated);
+          else
+            gated_window<0>(win, R, gated);
         }
-        const GatedWindow win{{window_rows[0], window_rows[1], window_rows[2], window_rows[3]}, gate_steps.data(),
-                              std::size_t(gated_group + R), zp, tol};
-        if (R == 3)  // the default, with loops the compiler unrolls
-          gated_window<3>(win, 3, gated);
-        else
-          gated_window<0>(win, R, gated);
+        float sx[2 * kMaxRadius + 1][3], sn[2 * kMaxRadius + 1];  // per row: all columns
+        for (int k = 0; k <= 2 * R; ++k) {
+          for (int j = 0; j < 3; ++j) sx[k][j] = gated.sx[k][j][lane];
+          sn[k] = gated.sn[k][lane];
+        }
+        const float lx = gated.sums[0][0][lane], ly = gated.sums[0][1][lane], lz = gated.sums[0][2][lane],
+                    ln = gated.sums[0][3][lane];
+        const float cx = gated.sums[1][0][lane], cy = gated.sums[1][1][lane], cz = gated.sums[1][2][lane],
+                    cn = gated.sums[1][3][lane];
+        const float rx = gated.sums[2][0][lane], ry = gated.sums[2][1][lane], rz = gated.sums[2][2][lane],
+                    rn = gated.sums[2][3][lane];
+        // The centre point itself passes the gate (steps 0, difference 0).
+        Sum left, right, up, down, centre_col, centre_row;
+        auto set = [](Sum& s, double x, double y, double z, float n) {
+          s.x = x, s.y = y, s.z = z, s.n = int(n + 0.5f);
+        };
+        set(left, lx, ly, lz, ln);
+        set(right, rx, ry, rz, rn);
+        set(centre_col, cx, cy, cz, cn);
+        set(centre_row, sx[R][0], sx[R][1], sx[R][2], sn[R]);
+        double ux = 0, uy = 0, uz = 0, dx = 0, dy = 0, dz = 0;
+        float un = 0, dn = 0;
+        for (int k = 0; k < R; ++k) {
+          ux += sx[k][0], uy += sx[k][1], uz += sx[k][2], un += sn[k];
+          dx += sx[R + 1 + k][0], dy += sx[R + 1 + k][1], dz += sx[R + 1 + k][2], dn += sn[R + 1 + k];
+        }
+        set(up, ux, uy, uz, un);
+        set(down, dx, dy, dz, dn);
+        const int neighbours = left.n + right.n + centre_col.n - 1;
+        if (neighbours < options.min_valid_neighbours) continue;
+        normals[i] = normal_from_halves(left, right, up, down, centre_col, centre_row, p);
       }
-      float sx[2 * kMaxRadius + 1][3], sn[2 * kMaxRadius + 1];  // per row: all columns
-      for (int k = 0; k <= 2 * R; ++k) {
-        for (int j = 0; j < 3; ++j) sx[k][j] = gated.sx[k][j][lane];
-        sn[k] = gated.sn[k][lane];
-      }
-      const float lx = gated.sums[0][0][lane], ly = gated.sums[0][1][lane], lz = gated.sums[0][2][lane],
-                  ln = gated.sums[0][3][lane];
-      const float cx = gated.sums[1][0][lane], cy = gated.sums[1][1][lane], cz = gated.sums[1][2][lane],
-                  cn = gated.sums[1][3][lane];
-      const float rx = gated.sums[2][0][lane], ry = gated.sums[2][1][lane], rz = gated.sums[2][2][lane],
-                  rn = gated.sums[2][3][lane];
-      // The centre point itself passes the gate (steps 0, difference 0).
-      Sum left, right, up, down, centre_col, centre_row;
-      auto set = [](Sum& s, double x, double y, double z, float n) {
-        s.x = x, s.y = y, s.z = z, s.n = int(n + 0.5f);
-      };
-      set(left, lx, ly, lz, ln);
-      set(right, rx, ry, rz, rn);
-      set(centre_col, cx, cy, cz, cn);
-      set(centre_row, sx[R][0], sx[R][1], sx[R][2], sn[R]);
-      double ux = 0, uy = 0, uz = 0, dx = 0, dy = 0, dz = 0;
-      float un = 0, dn = 0;
-      for (int k = 0; k < R; ++k) {
-        ux += sx[k][0], uy += sx[k][1], uz += sx[k][2], un += sn[k];
-        dx += sx[R + 1 + k][0], dy += sx[R + 1 + k][1], dz += sx[R + 1 + k][2], dn += sn[R + 1 + k];
-      }
-      set(up, ux, uy, uz, un);
-      set(down, dx, dy, dz, dn);
-      const int neighbours = left.n + right.n + centre_col.n - 1;
-      if (neighbours < options.min_valid_neighbours) continue;
-      normals[i] = normal_from_halves(left, right, up, down, centre_col, centre_row, p);
     }
     flush_crease();
   }
