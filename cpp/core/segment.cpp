@@ -476,7 +476,7 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     const int free_neighbours = __builtin_popcount(nb[seed] & ~busy_neighbours(st + seed, w));
     if (free_neighbours < params.min_neighbour_num) continue;
 
-    std::size_t n_candidates = 0, size = 0;
+    std::size_t n_candidates = 0, size = 0, n_rejected = 0;
     // The running sum of the members' normals gives the "average normal"
     // of line 13 in O(1); float is ample (a unit vector per point).
     Eigen::Vector3f normal_sum = Eigen::Vector3f::Zero();
@@ -527,10 +527,14 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
         base_size = size;
       }
       const float cos_angle = base.dot(normals[std::size_t(q)]);
-      if (cos_angle > (size < initial ? cos_initial : cos_later)) accept(q);
+      if (cos_angle > (size < initial ? cos_initial : cos_later))
+        accept(q);
+      else
+        candidates[n_rejected++] = q;  // a slot already read (n_rejected <= head)
     }
-    // Rejected candidates may seed or join later regions.
-    for (std::size_t k = 0; k < n_candidates; ++k) st[candidates[k]] &= std::uint8_t(~kCandidate);
+    // Rejected candidates may seed or join later regions: their state goes
+    // back to 0 (the accepted ones' kVisited overwrote kCandidate).
+    for (std::size_t k = 0; k < n_rejected; ++k) st[candidates[k]] = 0;
     const int* members = members_begin;
     if (double(size) > min_size) {
       Region region;
