@@ -517,20 +517,28 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     };
     accept(int(seed));
     Point base = normals[seed];
-    std::size_t base_size = 0;        // region size when base was last refreshed
+    float threshold = cos_initial;
     std::size_t next_refresh = step;  // the next multiple of base_update_step
+    // Line 12 right after each accept, the only place the size changes
+    // (each size once): the base for the next candidates, refreshed while
+    // the region is small or at a multiple of base_update_step; the same
+    // base as refreshing before a candidate's test, but its square root
+    // and divisions start while the accept's new candidates are pushed.
+    auto update_base = [&] {
+      const bool on_step = size == next_refresh;
+      if (on_step) next_refresh += step;
+      if (size < initial || on_step) base = normal_sum.normalized();
+      threshold = size < initial ? cos_initial : cos_later;
+    };
+    update_base();
     for (std::size_t head = 0; head < n_candidates; ++head) {
       const int q = candidates[head];
-      while (next_refresh < size) next_refresh += step;
-      if ((size < initial || size == next_refresh) && size != base_size) {
-        base = normal_sum.normalized();
-        base_size = size;
-      }
-      const float cos_angle = base.dot(normals[std::size_t(q)]);
-      if (cos_angle > (size < initial ? cos_initial : cos_later))
+      if (base.dot(normals[std::size_t(q)]) > threshold) {
         accept(q);
-      else
+        update_base();
+      } else {
         candidates[n_rejected++] = q;  // a slot already read (n_rejected <= head)
+      }
     }
     // Rejected candidates may seed or join later regions: their state goes
     // back to 0 (the accepted ones' kVisited overwrote kCandidate).
