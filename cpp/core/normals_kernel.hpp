@@ -621,7 +621,11 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
       const float* __restrict count = ws.count.data();
       const float* __restrict pn = window_rows[N][R] + R;
       std::uint8_t* __restrict todo = ws.todo.data();
-      for (int c = 0; c < w; ++c)
+      // The bound in a fresh local: a byte store may alias anything, and w
+      // is captured by reference (in memory), so with w as the bound the
+      // loop's trip count was unknown and it did not vectorise.
+      const int n = w;
+      for (int c = 0; c < n; ++c)
         todo[c] = std::uint8_t(int(special[c] != 0.0f) & int(pn[c] != 0.0f) & (int(jumps[c] != 0.0f) | int(count[c] >= min_count)));
     }
     for (int c8 = 0; c8 < w; c8 += 8) {
