@@ -48,6 +48,17 @@
 // 65.0 M -> 65.9 M. The 10 ms target is still missed: the growing loop
 // alone is about 6 ms (serial, see segment.hpp), the box sums about
 // 1.2-1.8 ms and the gated and crease paths about 3 ms.
+// Next round (same normals and regions bit for bit on all 2176 frames;
+// see normals.hpp and segment.hpp): four alternating runs of 41 of this
+// bench (commit 2a73fe0's normals and segment, then the new build; load
+// 2.6-2.9, swinging: PCL's own figures moved by a third between runs):
+// normals 9.62, 7.85, 7.44, 9.84 -> 9.40, 6.63, 6.43, 6.57 ms CPU, planes
+// 11.8, 10.8, 9.7, 12.4 -> 12.9, 9.3, 9.1, 10.4, normals + planes 21.4,
+// 18.7, 17.2, 22.2 -> 22.3, 15.9, 15.6, 16.9. The steadier in-process
+// alternating A/B (41 pairs, three times): normals paired ratio 0.93,
+// growing 0.90-0.91. Callgrind: normals 65.8 M -> 62.2 M, grow_regions
+// (with its passes) 69.8 M -> 64.4 M. The 10 ms target is still missed
+// (15.5-16.7 ms times these ratios: about 14.2-15.4 ms on a quieter VM).
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"

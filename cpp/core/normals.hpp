@@ -52,6 +52,24 @@
 // Sliding (running) box sums were not made: the float sums would then
 // round differently (the regions would need the all-frames check) and the
 // box sums are only about 1.2-1.8 ms of the 7 (rdtsc phase timers).
+// Next round (table_1_60): of the 81 800 special pixels 18 000 have no
+// point, 36 200 take the crease lanes (4735 flushes, 7.6 of 8 lanes
+// used), 25 200 the gated path (4570 groups of 8, 5.5 gated pixels each,
+// so a group is computed once for several), 2300 the one-pixel crease
+// code. Minimum TSC cycles (rdtsc phase timers): gated groups 2.2 M
+// (about 475 a group), gated pixels 1.8 M, crease lanes 1.1 M, and the
+// loop itself (a test per pixel of the frame, the lane fill, the one-pixel
+// pixels) 4.7 M, more than any of its arithmetic; and the first version
+// of the work flags below ran scalar (1.4 M: its bound w, captured by
+// reference, might alias its byte stores). Now the per-pixel loop visits
+// only the pixels with work (a byte each from a flat vectorised loop, 8
+// idle ones skipped at a time). callgrind normals 65.8 -> 62.2 M; CPU,
+// in-process alternating A/B of 41 runs against commit 2a73fe0 (loaded
+// VM, load 2.9): 9.45-9.63 -> 8.74-8.96 ms, paired ratio 0.93 (the
+// steps: 0.96, then 0.94). Tried and dropped: vgatherdps for the crease
+// lanes' line sums (5 % slower: the lane fill is not the store-forwarding
+// stall it looked like), the gate's bounds tol * steps made once per step
+// count (1-2 % slower).
 //
 // Measured defaults (tests/cpp/test_segment.cpp staircase at 0.5 mm z^2
 // noise, and table_1 frames 10, 30, 60, 90, 120 with SegmentParams()):
