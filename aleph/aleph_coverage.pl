@@ -277,7 +277,7 @@ split_([I|Is], K, H, Recs, New, Ex, L, Max, N0, Cov, N, Rest) :-
 %   is proved by a clause compiled for it (on its first proof, retracted
 %   after covers_split/6), not by calling its goals in turn.
 recs_prove([], _, _, _, _).
-recs_prove([rec(Gs, Key, B)|Rs], I, ex(Arr, XIds), L, H) :-
+recs_prove([rec(Gs, _, B)|Rs], I, ex(Arr, XIds), L, H) :-
     arg(I, XIds, XI),
     Bit is 1 << XI,
     arg(1, B, T),
@@ -286,7 +286,7 @@ recs_prove([rec(Gs, Key, B)|Rs], I, ex(Arr, XIds), L, H) :-
     ;   arg(2, B, F),
         F /\ Bit =:= 0,
         arg(I, Arr, E),
-        group_prover(B, H, Gs, Key, G),
+        group_prover(B, H, Gs, G),
         (   prove_group(G, L, E, XI, B, H, Gs)
         ->  T1 is T \/ Bit, nb_setarg(1, B, T1), nb_setarg(3, B, changed)
         ;   F1 is F \/ Bit, nb_setarg(2, B, F1), nb_setarg(3, B, changed),
@@ -296,16 +296,15 @@ recs_prove([rec(Gs, Key, B)|Rs], I, ex(Arr, XIds), L, H) :-
     recs_prove(Rs, I, ex(Arr, XIds), L, H).
 
 %   A group's prover: its element join (aleph_join) when it fits and the
-%   `element_join` setting is true, else its compiled clause. Key is the
-%   group's key in the group cache (the join keeps plans by it).
-group_prover(B, H, Gs, Key, P) :-
+%   `element_join` setting is true, else its compiled clause.
+group_prover(B, H, Gs, P) :-
     arg(4, B, P0),
     (   P0 \== none
     ->  P = P0
     ;   setting(element_join, true),
         aleph_state:problem_module(M),
         group_cache(XC), arg(7, XC, Store),
-        aleph_join:group_plan(M, H, Gs, Key, Store, Plan)
+        aleph_join:join_plan(M, H, Gs, Store, Plan)
     ->  nb_setarg(4, B, j(Plan)),
         arg(4, B, P)                % the stored copy, read without copying
     ;   group_goal(B, H, Gs, P)

@@ -1,6 +1,5 @@
 :- module(aleph_join,
           [ join_plan/5,            % +Module, +Head, +Goals, +Store, -Plan
-            group_plan/6,           % +Module, +Head, +Goals, +Key, +Store, -Plan
             join_proves/5,          % +Plan, +Limit, +Example, +XId, -Result
             join_store_new/1,       % -Store
             join_store_destroy/1,   % +Store
@@ -62,14 +61,12 @@ gives the true answer).
 %   Store: js(Tests, Tables, Counts, Ground): Tests maps an abstracted
 %   test to its id, Tables t(TestId, XId) to a table (an integer bitset
 %   for a unary test, tab(Rows, Cols) for a binary one, -1 where a row or
-%   a column is not made yet), and plan(Module, Head, GroupKey) to
-%   yes(Plan) or no (group_plan/6); Counts c(NextTestId, Tables, Plans);
-%   Ground
+%   a column is not made yet); Counts c(NextTestId, Tables); Ground
 %   g(Flags), Flags by XId + 1: 1 for a ground example, 2 for one that is
 %   not, unbound when not checked yet.
 
 %!  join_store_new(-Store) is det.
-join_store_new(js(T, B, c(0, 0, 0), g(F))) :-
+join_store_new(js(T, B, c(0, 0), g(F))) :-
     trie_new(T), trie_new(B),
     functor(F, f, 1024).
 
@@ -78,7 +75,7 @@ join_store_destroy(js(T, B, _, _)) :-
     trie_destroy(T), trie_destroy(B).
 
 %!  join_store_size(+Store, -Tables) is det.
-join_store_size(js(_, _, c(_, N, _), _), N).
+join_store_size(js(_, _, c(_, N), _), N).
 
 %!  join_stats(-Stats) is det.
 %
@@ -131,28 +128,6 @@ join_plan(M, H0, Gs0, Store, Plan) :-
     ->  Plan = unary(H, L, Us)       % one variable, unary tests only
     ;   Plan = plan(H, Lists, Vars, Slots)
     ).
-
-%!  group_plan(+Module, +Head, +Goals, +Key, +Store, -Plan) is semidet.
-%
-%   join_plan/5 of a group whose group-cache key is Key, kept in Store by
-%   the module, the head and the key (a variant group has the same plan
-%   up to renaming; many clauses meet the same group), fitting or not;
-%   at most max_plans/1 of them.
-group_plan(M, H, Gs, Key, Store, Plan) :-
-    Store = js(T, _, C, _),
-    (   trie_lookup(T, plan(M, H, Key), V)
-    ->  true
-    ;   (   join_plan(M, H, Gs, Store, P) -> V = yes(P) ; V = no ),
-        arg(3, C, N),
-        (   max_plans(Max), N < Max
-        ->  trie_insert(T, plan(M, H, Key), V),
-            N1 is N + 1, nb_setarg(3, C, N1)
-        ;   true
-        )
-    ),
-    V = yes(Plan).
-
-max_plans(50000).
 
 var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
 
