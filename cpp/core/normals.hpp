@@ -69,7 +69,10 @@
 // steps: 0.96, then 0.94). Tried and dropped: vgatherdps for the crease
 // lanes' line sums (5 % slower: the lane fill is not the store-forwarding
 // stall it looked like), the gate's bounds tol * steps made once per step
-// count (1-2 % slower).
+// count (1-2 % slower). fill_row's channel loop did not vectorise either
+// (its stride-3 point loads: 1.0 M cycles, 3.3 a pixel): now kLanes points
+// at a time from three loads and two shuffles per channel, paired ratio
+// 0.965-0.968 against a16bb52.
 //
 // Measured defaults (tests/cpp/test_segment.cpp staircase at 0.5 mm z^2
 // noise, and table_1 frames 10, 30, 60, 90, 120 with SegmentParams()):

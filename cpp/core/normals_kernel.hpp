@@ -130,6 +130,21 @@ inline FloatV loadv(const float* p) {
   return v;
 }
 
+// The x and y of kLanes consecutive points (x, y, z interleaved from p):
+// three vector loads and two two-source shuffles each (data movement only).
+inline void load_xy(const float* p, FloatV& x, FloatV& y) {
+  const FloatV a0 = loadv(p), a1 = loadv(p + kLanes), a2 = loadv(p + 2 * kLanes);
+  IntV first[2], second[2];  // [x, y]: picks from a0|a1, then from that|a2
+  for (int j = 0; j < 2; ++j)
+    for (int l = 0; l < kLanes; ++l) {
+      const int k = 3 * l + j;  // the float's index in a0|a1|a2
+      first[j][l] = k < 2 * kLanes ? k : 0;
+      second[j][l] = k < 2 * kLanes ? l : kLanes + k - 2 * kLanes;
+    }
+  x = __builtin_shuffle(__builtin_shuffle(a0, a1, first[0]), a2, second[0]);
+  y = __builtin_shuffle(__builtin_shuffle(a0, a1, first[1]), a2, second[1]);
+}
+
 // v[c] = sqrt(v[c]) for c in 0..n-1 (correctly rounded, as std::sqrt).
 inline void sqrt_row(float* v, int n) {
   int c = 0;
@@ -416,7 +431,22 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
       float* __restrict gn = g[N] + R;
       float* __restrict gj = g[J] + R;
       const float* __restrict P = row->data();
-      for (int c = 0; c < w; ++c) {
+      int c0 = 0;
+      // kLanes points at a time (the one-point loop below did not vectorise:
+      // its stride-3 loads), the same bits.
+      for (; c0 + kLanes <= w; c0 += kLanes) {
+        FloatV x, y;
+        load_xy(P + 3 * c0, x, y);
+        const FloatV z = loadv(z_here + c0);
+        const IntV valid = z == z;
+        const FloatV vx = (FloatV)((IntV)x & valid), vy = (FloatV)((IntV)y & valid), vz = (FloatV)((IntV)z & valid);
+        const FloatV vn = (FloatV)((IntV{} + 0x3f800000) & valid);
+        std::memcpy(gx + c0, &vx, sizeof vx);
+        std::memcpy(gy + c0, &vy, sizeof vy);
+        std::memcpy(gz + c0, &vz, sizeof vz);
+        std::memcpy(gn + c0, &vn, sizeof vn);
+      }
+      for (int c = c0; c < w; ++c) {
         // All ones where the depth is not NaN (finite), else 0: the
         // channels are the point or +0.0, and 1.0f or 0.0f.
         const std::int32_t valid = -std::int32_t(z_here[c] == z_here[c]);
