@@ -56,9 +56,11 @@
 // 11.8, 10.8, 9.7, 12.4 -> 12.9, 9.3, 9.1, 10.4, normals + planes 21.4,
 // 18.7, 17.2, 22.2 -> 22.3, 15.9, 15.6, 16.9. The steadier in-process
 // alternating A/B (41 pairs, three times): normals paired ratio 0.93,
-// growing 0.90-0.91. Callgrind: normals 65.8 M -> 62.2 M, grow_regions
-// (with its passes) 69.8 M -> 64.4 M. The 10 ms target is still missed
-// (15.5-16.7 ms times these ratios: about 14.2-15.4 ms on a quieter VM).
+// growing 0.90-0.91 (load 2.9); with the channel loads too and at load
+// 1.8: normals 7.15-7.72 -> 6.24-6.68 ms (0.87-0.88), growing 9.45-10.26
+// -> 8.96-9.88 (0.94-0.95), sum 16.6-18.0 -> 15.3-16.6 ms. Callgrind:
+// normals 65.8 M -> 62.2 M (before the channel loads), grow_regions (with
+// its passes) 69.8 M -> 64.4 M. The 10 ms target is still missed.
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"

@@ -62,8 +62,8 @@
 // region's end. callgrind grow_regions 69.8 -> 64.4 M (one frame, with
 // valgrind's byte-counted memsets); CPU, in-process alternating A/B of 41
 // runs against commit 2a73fe0 (loaded VM, load 2.9): 13.6-14.2 -> 12.4-
-// 12.8 ms, paired ratio 0.90-0.91 (the steps: 0.96, 0.98-0.99,
-// 0.97). Tried and dropped: the push of new candidates branch-free (all 8
+// 12.8 ms, paired ratio 0.90-0.91; at load 1.8: 9.45-10.26 -> 8.96-9.88
+// ms, 0.94-0.95 (the steps: 0.96, 0.98-0.99, 0.97). Tried and dropped: the push of new candidates branch-free (all 8
 // bits, or up to 3 with a sink byte for unused slots: 2-5 % and 23 %
 // slower; the cmov'd store addresses hold up the next accept's state
 // loads), the loop's data pointers hoisted into locals (no change).
