@@ -19,7 +19,7 @@
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(plocrl/support).
 :- use_module(library(lists)).
-:- use_module(library(filesex), [copy_file/2, directory_file_path/3,
+:- use_module(library(filesex), [directory_file_path/3,
                                  delete_directory_and_contents/1]).
 
 :- initialization(use_temp_cache(_)).
@@ -187,36 +187,9 @@ test(tables_reused) :-
 		 *      REAL REGION SETS        *
 		 *******************************/
 
-frames_(Class, Files) :-
-    format(atom(Rel), 'data/uw-objects/~w', [Class]),
-    shared_file(Rel, Dir),
-    directory_file_path(Dir, '*/*_depthcrop.png', Pat),
-    expand_file_name(Pat, All0), sort(All0, All),
-    findall(F, ( nth0(I, All, F), I mod 20 =:= 0 ), Files).
-
-:- dynamic real_stem_/1.
-
 %   ball.b (config5), .f, .n: every 20th crop of ball against cereal_box
 %   and coffee_mug.
-real_stem(Stem) :-
-    (   real_stem_(Stem) -> true
-    ;   findall(C-Rs, ( member(C, [ball, cereal_box, coffee_mug]),
-                        frames_(C, Fs), member(F, Fs),
-                        scene_open(F, S, [min_region_base(10)]),
-                        segment(S, Rs), Rs \== [] ), Exs),
-        tmp_file(aleph_join_real, Dir), make_directory(Dir),
-        at_halt(catch(delete_directory_and_contents(Dir), _, true)),
-        directory_file_path(Dir, ball, Stem),
-        absolute_file_name('specs/config5.b', Spec, [access(read)]),
-        file_name_extension(Stem, b, B), copy_file(Spec, B),
-        file_name_extension(Stem, f, FF), file_name_extension(Stem, n, NF),
-        setup_call_cleanup(( open(FF, write, P), open(NF, write, N) ),
-            forall(member(C-Rs, Exs),
-                   (   C == ball -> format(P, '~q.~n', [class(ball, Rs)])
-                   ;   format(N, '~q.~n', [class(ball, Rs)]) )),
-            ( close(P), close(N) )),
-        assertz(real_stem_(Stem))
-    ).
+real_stem(Stem) :- ball_problem(20, aleph_join_real, Stem).
 
 %   The covers of the join and of the Prolog proof on both example sets.
 covers_both(H, Gs0, Join, Prolog) :-

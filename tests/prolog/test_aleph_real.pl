@@ -13,42 +13,14 @@
 :- use_module(library(plocrl)).
 :- use_module(library(aleph)).
 :- use_module(plocrl/support).
-:- use_module(library(filesex), [copy_file/2, directory_file_path/3,
-                                 delete_directory_and_contents/1]).
 
 test_aleph_real :- run_tests([aleph_real]).
 
 :- initialization(use_temp_cache(_)).
 
-frames_(Class, Files) :-
-    format(atom(Rel), 'data/uw-objects/~w', [Class]),
-    shared_file(Rel, Dir),
-    directory_file_path(Dir, '*/*_depthcrop.png', Pat),
-    expand_file_name(Pat, All0), sort(All0, All),
-    findall(F, ( nth0(I, All, F), I mod 60 =:= 0 ), Files).
-
-:- dynamic problem_stem_/1.
-
-%   One problem folder for the whole file: ball.b (config5), .f, .n.
-problem_stem(Stem) :-
-    (   problem_stem_(Stem) -> true
-    ;   findall(C-Rs, ( member(C, [ball, cereal_box, coffee_mug]),
-                        frames_(C, Fs), member(F, Fs),
-                        scene_open(F, S, [min_region_base(10)]),
-                        segment(S, Rs), Rs \== [] ), Exs),
-        tmp_file(aleph_real, Dir), make_directory(Dir),
-        at_halt(catch(delete_directory_and_contents(Dir), _, true)),
-        directory_file_path(Dir, ball, Stem),
-        absolute_file_name('specs/config5.b', Spec, [access(read)]),
-        file_name_extension(Stem, b, B), copy_file(Spec, B),
-        file_name_extension(Stem, f, FF), file_name_extension(Stem, n, NF),
-        setup_call_cleanup(( open(FF, write, P), open(NF, write, N) ),
-            forall(member(C-Rs, Exs),
-                   (   C == ball -> format(P, '~q.~n', [class(ball, Rs)])
-                   ;   format(N, '~q.~n', [class(ball, Rs)]) )),
-            ( close(P), close(N) )),
-        assertz(problem_stem_(Stem))
-    ).
+%   One problem folder for the whole file: ball.b (config5), .f, .n of
+%   every 60th crop.
+problem_stem(Stem) :- ball_problem(60, aleph_real, Stem).
 
 learn_(Settings, Theory, Clauses, Hits, Wall) :-
     learn_(Settings, Theory, Clauses, Hits, Wall, _).

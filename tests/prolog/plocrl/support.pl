@@ -6,10 +6,12 @@
             open_table/2,               % +FrameNumber, -Id
             open_object/2,              % +Name, -Id
             all_answers/2,              % +Regions, -Answers
-            fixture_file/2              % +Name, -Path
+            fixture_file/2,             % +Name, -Path
+            ball_problem/3              % +Step, +Tag, -Stem
           ]).
 :- use_module(library(plocrl)).
-:- autoload(library(filesex), [delete_directory_and_contents/1]).
+:- autoload(library(filesex), [delete_directory_and_contents/1, directory_file_path/3,
+                               copy_file/2]).
 
 /** <module> Helpers shared by the library(plocrl) tests
 
@@ -88,3 +90,39 @@ answer_(Rs, F) :-
     member(P, [n_of_parts, rs_obb_ratio12, rs_obb_ratio13, rs_obb_ratio23]),
     F =.. [P, Rs, _],
     call(F).
+
+%!  ball_problem(+Step, +Tag, -Stem) is det.
+%
+%   An ALEPH problem on real region sets, written once per process into
+%   a temporary folder (removed at halt): Stem.b is specs/config5.b,
+%   Stem.f every Step-th uw-objects crop of ball, Stem.n those of
+%   cereal_box and coffee_mug, each class(ball, Regions).
+:- dynamic ball_problem_/3.
+
+ball_problem(Step, Tag, Stem) :-
+    (   ball_problem_(Step, Tag, Stem0)
+    ->  Stem = Stem0
+    ;   findall(C-Rs, ( member(C, [ball, cereal_box, coffee_mug]),
+                        every_nth_crop(C, Step, Fs), member(F, Fs),
+                        scene_open(F, S, [min_region_base(10)]),
+                        segment(S, Rs), Rs \== [] ), Exs),
+        tmp_file(Tag, Dir), make_directory(Dir),
+        at_halt(catch(delete_directory_and_contents(Dir), _, true)),
+        directory_file_path(Dir, ball, Stem),
+        absolute_file_name('specs/config5.b', Spec, [access(read)]),
+        file_name_extension(Stem, b, B), copy_file(Spec, B),
+        file_name_extension(Stem, f, FF), file_name_extension(Stem, n, NF),
+        setup_call_cleanup(( open(FF, write, P), open(NF, write, N) ),
+            forall(member(C-Rs, Exs),
+                   (   C == ball -> format(P, '~q.~n', [class(ball, Rs)])
+                   ;   format(N, '~q.~n', [class(ball, Rs)]) )),
+            ( close(P), close(N) )),
+        assertz(ball_problem_(Step, Tag, Stem))
+    ).
+
+every_nth_crop(Class, Step, Files) :-
+    format(atom(Rel), 'data/uw-objects/~w', [Class]),
+    shared_file(Rel, Dir),
+    directory_file_path(Dir, '*/*_depthcrop.png', Pat),
+    expand_file_name(Pat, All0), sort(All0, All),
+    findall(F, ( nth0(I, All, F), I mod Step =:= 0 ), Files).
