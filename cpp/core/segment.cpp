@@ -72,7 +72,6 @@ struct Workspace {
   std::vector<float> xyz[2][3];  // this row and the next, as x, y, z arrays
   std::vector<float> d2[4];      // this row's squared forward distances
   std::vector<float> d2_frame[4];  // or the whole frame's, kept for the mask pass
-  std::vector<double> roots;     // the spacing pass's square roots of a row
   std::vector<std::uint8_t> usable, near, state;
   std::vector<int> candidates, members;
 };
@@ -159,33 +158,65 @@ class ForwardDistances {
   int row_ = 0;
 };
 
-// root[c] = sqrt(double(d[c])) for c in 0..n-1, correctly rounded as
-// std::sqrt; d >= 0 or +infinity.
-void sqrt_row_baseline(const float* d, double* root, int n) {
+// sum += sqrt(double(m[c])) and ++count for each c in 0..n-1 with m[c] <
+// +infinity (m >= 0, never NaN), in order: the same sum bit for bit as
+// adding +0.0 for the others (sum is never -0.0). The square roots 2 or 4
+// at a time in the same loop as the sum's serial chain of adds, so that
+// they run beside it (in a pass of their own before it, they and the chain
+// took turns); groups with no such point are skipped.
+PLOCRL_INLINE void sum_roots_baseline(const float* m, int n, double& sum, std::size_t& count) {
+  const float inf = std::numeric_limits<float>::infinity();
   int c = 0;
+  double s = sum;
+  std::size_t k = count;
 #if defined(__SSE2__)
   typedef double Double2 __attribute__((vector_size(16)));
   for (; c + 2 <= n; c += 2) {
-    Double2 v = {double(d[c]), double(d[c + 1])};
+    const bool n0 = m[c] < inf, n1 = m[c + 1] < inf;
+    if (!(n0 | n1)) continue;
+    Double2 v = {double(m[c]), double(m[c + 1])};
     v = __builtin_ia32_sqrtpd(v);
-    std::memcpy(root + c, &v, sizeof v);
+    s += n0 ? v[0] : 0.0;
+    s += n1 ? v[1] : 0.0;
+    k += std::size_t(n0) + std::size_t(n1);
   }
 #endif
-  for (; c < n; ++c) root[c] = std::sqrt(double(d[c]));
+  for (; c < n; ++c) {
+    const bool near = m[c] < inf;
+    s += near ? std::sqrt(double(m[c])) : 0.0;
+    k += near;
+  }
+  sum = s;
+  count = k;
 }
 #ifdef PLOCRL_SEGMENT_AVX2
-__attribute__((target("avx2"))) void sqrt_row_avx2(const float* d, double* root, int n) {
+__attribute__((target("avx2"))) void sum_roots_avx2(const float* m, int n, double& sum, std::size_t& count) {
+  const float inf = std::numeric_limits<float>::infinity();
   typedef double Double4 __attribute__((vector_size(32)));
   int c = 0;
+  double s = sum;
+  std::size_t k = count;
   for (; c + 4 <= n; c += 4) {
-    Double4 v = {double(d[c]), double(d[c + 1]), double(d[c + 2]), double(d[c + 3])};
+    const bool n0 = m[c] < inf, n1 = m[c + 1] < inf, n2 = m[c + 2] < inf, n3 = m[c + 3] < inf;
+    if (!(n0 | n1 | n2 | n3)) continue;
+    Double4 v = {double(m[c]), double(m[c + 1]), double(m[c + 2]), double(m[c + 3])};
     v = __builtin_ia32_sqrtpd256(v);
-    std::memcpy(root + c, &v, sizeof v);
+    s += n0 ? v[0] : 0.0;
+    s += n1 ? v[1] : 0.0;
+    s += n2 ? v[2] : 0.0;
+    s += n3 ? v[3] : 0.0;
+    k += std::size_t(n0) + std::size_t(n1) + std::size_t(n2) + std::size_t(n3);
   }
-  for (; c < n; ++c) root[c] = std::sqrt(double(d[c]));
+  for (; c < n; ++c) {
+    const bool near = m[c] < inf;
+    s += near ? std::sqrt(double(m[c])) : 0.0;
+    k += near;
+  }
+  sum = s;
+  count = k;
 }
 #else
-void sqrt_row_avx2(const float* d, double* root, int n) { sqrt_row_baseline(d, root, n); }  // never called
+void sum_roots_avx2(const float* m, int n, double& sum, std::size_t& count) { sum_roots_baseline(m, n, sum, count); }  // never called
 #endif
 
 // s of 3.2.1 in one pass over the grid, with two rows of "smallest squared
@@ -195,7 +226,6 @@ void sqrt_row_avx2(const float* d, double* root, int n) { sqrt_row_baseline(d, r
 template <bool kAvx2>
 PLOCRL_INLINE double mean_spacing_impl(const OrganizedCloud& cloud, Workspace& ws, bool keep) {
   const int w = cloud.width, h = cloud.height;
-  ws.roots.resize(std::size_t(w));
   const float inf = std::numeric_limits<float>::infinity();
   std::vector<float> cur_v(std::size_t(w) + 2, inf), next_v(std::size_t(w) + 2, inf);
   ForwardDistances distances(cloud, ws, keep);
@@ -214,16 +244,8 @@ PLOCRL_INLINE double mean_spacing_impl(const OrganizedCloud& cloud, Workspace& w
       for (int c = 0; c < w; ++c) cur[c] = d[c] < cur[c] ? d[c] : cur[c];
       for (int c = 0; c < w; ++c) other[c + dc] = d[c] < other[c + dc] ? d[c] : other[c + dc];
     }
-    // The square roots 2 or 4 at a time (they were most of this pass one
-    // by one), then summed in grid order: the same sum bit for bit (a
-    // skipped point adds +0.0, which leaves the sum as it is).
-    double* __restrict root = ws.roots.data();
-    if constexpr (kAvx2) sqrt_row_avx2(cur, root, w); else sqrt_row_baseline(cur, root, w);
-    for (int c = 0; c < w; ++c) {
-      const bool near = cur[c] < inf;
-      sum += near ? root[c] : 0.0;
-      count += near;
-    }
+    // The square roots summed in grid order (sum_roots_*).
+    if constexpr (kAvx2) sum_roots_avx2(cur, w, sum, count); else sum_roots_baseline(cur, w, sum, count);
     std::fill(cur_v.begin(), cur_v.end(), inf);
     cur_v.swap(next_v);
   }
