@@ -481,6 +481,8 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
   const std::uint8_t* const nb = near.data();
 
   const std::uint8_t* const usable_begin = usable.data();
+  const std::uintptr_t normal_addr = reinterpret_cast<std::uintptr_t>(normals.data());
+  const std::uintptr_t prefetch_ahead = 2 * std::uintptr_t(w);
   for (std::size_t seed = 0; seed < n; ++seed) {
     // Between regions every state is 0 or kVisited, so 8 points at a time
     // can be skipped when none is usable and unvisited.
@@ -509,6 +511,13 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     // small regions of a frame never take them.
     Eigen::Vector3d nsum = Eigen::Vector3d::Zero(), psum = Eigen::Vector3d::Zero();
     auto accept = [&](int q) {
+      // The normals two rows below q, which the region reaches soon (it
+      // grows mostly downward from its seed, the first free point in grid
+      // order): the candidates' normal loads missed the L2 cache, and each
+      // miss held up the test that a mispredicted accept waits for. By
+      // address arithmetic in integers: past the last row it is only a
+      // hint (a prefetch never faults).
+      __builtin_prefetch(reinterpret_cast<const void*>(normal_addr + (std::uintptr_t(q) + prefetch_ahead) * sizeof(Point)));
       st[q] = kVisited;
       members_begin[size++] = q;
       normal_sum += normals[std::size_t(q)];
