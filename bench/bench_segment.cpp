@@ -61,6 +61,16 @@
 // -> 8.96-9.88 (0.94-0.95), sum 16.6-18.0 -> 15.3-16.6 ms. Callgrind:
 // normals 65.8 M -> 62.2 M (before the channel loads), grow_regions (with
 // its passes) 69.8 M -> 64.4 M. The 10 ms target is still missed.
+// Round seg5 (same normals and regions bit for bit on all 2176 frames; see
+// segment.hpp): the growing loop's prefetch two rows ahead and the spacing
+// pass's square roots beside its serial sum. In-process A/B against
+// 5985b44 with the order alternated per pair (load 3.8): grow_regions
+// 9.52-9.75 -> 8.51-8.72 ms CPU (paired ratio 0.90-0.91), normals
+// unchanged, sum 15.8-16.3 -> 14.8-15.3 ms. This bench, 41 runs, same
+// loaded VM: normals 7.26, planes 9.79, normals + planes 17.06 ms CPU
+// against PCL's 45.51 (0.37); the quiet machine's 13.2-14.0 ms of 16:43
+// UTC should be about 1 ms lower now (not measured quiet). The 10 ms
+// target is still missed.
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"

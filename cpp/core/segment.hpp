@@ -67,6 +67,25 @@
 // bits, or up to 3 with a sink byte for unused slots: 2-5 % and 23 %
 // slower; the cmov'd store addresses hold up the next accept's state
 // loads), the loop's data pointers hoisted into locals (no change).
+// Round seg5: each accept prefetches the normals and the points two rows
+// below it (the region grows mostly downward from its seed; the
+// candidates' normal loads had missed the L2 cache, and a mispredicted
+// accept waits for its test: perf's samples sat on that load), and the
+// spacing pass takes its square roots in the loop of the sum's serial
+// adds, so they run beside that chain instead of taking turns with it.
+// Same regions bit for bit on all 2176 frames. In-process A/B, the order
+// alternated within each pair (the earlier tools always ran the old build
+// first, which favours the second: the same code against itself gave
+// 0.84-0.86 for the spacing pass that way), loaded VM (load 3.8-8.5),
+// CPU: mean_neighbour_spacing 1.02 -> 0.90 ms (paired ratio 0.83),
+// grow_regions against 5985b44 9.52-9.75 -> 8.51-8.72 ms (0.90-0.91, three
+// runs of 41; the normals prefetch alone 0.95, the points' 0.97-0.98,
+// same code against itself 0.99-1.00). Tried and dropped: prefetching
+// one or three rows ahead (0.965, 0.974 against two's 0.95), the state
+// and mask bytes too (no change), the kept sums in six scalar doubles
+// (the Eigen vectors live on the stack: no measurable change), an inline
+// popcount for the seed test (this baseline build calls libgcc's: no
+// measurable change). Still serial: the growing loop is most of the 8.5 ms.
 
 #include "cloud.hpp"
 #include "region.hpp"
