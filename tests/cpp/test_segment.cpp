@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -95,6 +96,53 @@ TEST_CASE("Segment/MeanNeighbourSpacingOfRegularGrid") {
   OrganizedCloud lonely(3, 3);
   lonely.at(1, 1) = Point(0, 0, 1);
   CHECK(mean_neighbour_spacing(lonely) == 0.0);
+}
+
+TEST_CASE("Segment/MeanNeighbourSpacingIsTheGridOrderSum") {
+  // s bit for bit as the plain definition gives it: per point the smallest
+  // float squared distance to a valid 8-neighbour, its square root in
+  // double, summed in grid order. Real frames cut to odd widths, so that
+  // the 2- and 4-wide square-root groups end in a partial group.
+  const std::string data = PLOCRL_SHARED_DATA;
+  const OrganizedCloud frame = load_frame(data + "/uw-scenes/table_1/table_1_60_depth.png");
+  for (int width : {637, 189, 3}) {
+    const int h = width == 3 ? 5 : 120;
+    OrganizedCloud cloud(width, h);
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < width; ++c) cloud.at(c, r) = frame.points[std::size_t(r + 200) * 640 + std::size_t(c + (640 - width) / 2)];
+    double sum = 0;
+    std::size_t count = 0;
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < width; ++c) {
+        const Point& p = cloud.at(c, r);
+        if (!is_valid(p)) continue;
+        float best = std::numeric_limits<float>::infinity();
+        for (int dr = -1; dr <= 1; ++dr)
+          for (int dc = -1; dc <= 1; ++dc) {
+            const int rr = r + dr, cc = c + dc;
+            if ((dr == 0 && dc == 0) || rr < 0 || rr >= h || cc < 0 || cc >= width) continue;
+            const Point& q = cloud.at(cc, rr);
+            if (!is_valid(q)) continue;
+            const float ex = q.x() - p.x(), ey = q.y() - p.y(), ez = q.z() - p.z();
+            const float d2 = ex * ex + ey * ey + ez * ez;
+            best = std::min(best, d2);
+          }
+        if (best < std::numeric_limits<float>::infinity()) sum += std::sqrt(double(best)), ++count;
+      }
+    REQUIRE(count > 0);
+    CHECK(mean_neighbour_spacing(cloud) == sum / double(count));
+    // Both builds' partial groups: the same delta, so the same regions.
+    if (detail::segment_avx2_available() && width > 3) {
+      SegmentParams params;
+      params.min_region_size_base = 10;
+      const std::vector<Point> normals = estimate_normals(cloud);
+      const auto a = detail::grow_regions_with(cloud, normals, params, detail::SegmentKernel::baseline);
+      const auto b = detail::grow_regions_with(cloud, normals, params, detail::SegmentKernel::avx2);
+      REQUIRE(a.size() == b.size());
+      CHECK(a.size() >= 3);
+      for (std::size_t k = 0; k < a.size(); ++k) CHECK(a[k].indices == b[k].indices);
+    }
+  }
 }
 
 TEST_CASE("Segment/StaircaseGivesOneRegionPerPlane") {
