@@ -66,11 +66,13 @@
 // pass's square roots beside its serial sum. In-process A/B against
 // 5985b44 with the order alternated per pair (load 3.8): grow_regions
 // 9.52-9.75 -> 8.51-8.72 ms CPU (paired ratio 0.90-0.91), normals
-// unchanged, sum 15.8-16.3 -> 14.8-15.3 ms. This bench, 41 runs, same
-// loaded VM: normals 7.26, planes 9.79, normals + planes 17.06 ms CPU
-// against PCL's 45.51 (0.37); the quiet machine's 13.2-14.0 ms of 16:43
-// UTC should be about 1 ms lower now (not measured quiet). The 10 ms
-// target is still missed.
+// unchanged, sum 15.8-16.3 -> 14.8-15.3 ms. This bench, 41 runs, built
+// from 5985b44's normals and segment and from the new ones, alternating
+// twice (load 3.5): planes 9.90, 10.35 -> 9.04, 8.85 ms CPU, normals 6.42,
+// 6.80 -> 6.33, 7.79 (unchanged code: the load's swing), normals + planes
+// 16.32, 17.16 -> 15.37, 16.64 against PCL's 41.7-47.1. Not measured on a
+// quiet machine (the 16:43 UTC quiet figure before: 13.2-14.0 ms). The 10
+// ms target is still missed.
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"
