@@ -274,8 +274,10 @@ split_([I|Is], K, H, Recs, New, Ex, L, Max, N0, Cov, N, Rest) :-
 
 %   Each group proves example I: known from its record (bits by the
 %   example's id in the group cache), else proved and recorded. A group
-%   is proved by a clause compiled for it (on its first proof, retracted
-%   after covers_split/6), not by calling its goals in turn.
+%   is proved by the element join (aleph_join) when it fits, else (or
+%   when the join leaves the example to Prolog) by a clause compiled for
+%   it (on its first proof, retracted after covers_split/6), not by
+%   calling its goals in turn.
 recs_prove([], _, _, _, _).
 recs_prove([rec(Gs, _, B)|Rs], I, ex(Arr, XIds), L, H) :-
     arg(I, XIds, XI),
@@ -311,8 +313,8 @@ group_prover(B, H, Gs, P) :-
     ).
 
 %   The join decides, or leaves the example to the compiled clause (the
-%   list is not a ground proper list, a test raised an error, or the
-%   join ran out of inferences).
+%   list is not a ground proper list, a test raised an error, a table
+%   line or the join ran out of inferences).
 prove_group(j(Plan), L, E, XI, B, H, Gs) :- !,
     aleph_join:join_proves(Plan, L, E, XI, R),
     (   R == true -> true

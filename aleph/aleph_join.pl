@@ -7,6 +7,7 @@
             join_stats/1            % -Stats
           ]).
 :- use_module(library(lists), [member/2]).
+:- use_module(aleph_settings, [setting/2]).
 
 /** <module> The element join: a goal group proved over bitsets of list positions
 
@@ -46,16 +47,21 @@ across clauses, searches, induces and the problems of one background.
 
 Exactness: the background's tests are pure and deterministic (as ALEPH
 assumes), so a group fits-and-joins exactly when the Prolog proof of the
-group succeeds. Two cases are left to the Prolog proof, so they give
-what they gave before: an example whose list is not a ground proper
-list, and a test call that raises an error (the Prolog proof counts a
-raised error as failure of the whole group). A join of three or more
-variables runs within `proof_inferences`, beyond it the group is proved
-by Prolog as before; one of one or two variables is polynomial (a line
-per position and test) and runs unbounded. The only possible
-difference: a group the join decides where the Prolog proof would have
+group succeeds. Left to the Prolog proof, which then gives what it gave
+before: an example whose list is not a ground proper list, a test call
+that raises an error (the Prolog proof counts a raised error as failure
+of the whole group), a table line that needs more than
+`proof_inferences` inferences (a test that does not end on some element:
+the Prolog proof, bounded, may never call it there), and a join of three
+or more variables that needs more than `proof_inferences` in all. A
+join of one or two variables is otherwise polynomial (a line per
+position and test) and is not bounded as a whole. Two differences are
+possible: a group the join decides where the Prolog proof would have
 run out of inferences (it then fails and counts a limit hit; the join
-gives the true answer).
+gives the true answer), and a group the join proves without making the
+line on which a test would raise an error that the Prolog proof meets
+first (the Prolog proof fails; the join, choosing the smallest domain
+first, may never call the test there).
 */
 
 %   Store: js(Tests, Tables, Counts, Ground): Tests maps an abstracted
@@ -270,12 +276,13 @@ test_id(js(T, _, C, _), Key, Id) :-
 %
 %   Result is true or false (the group's proof on Example, whose id in
 %   the group cache is XId), or fallback: the Prolog proof must decide
-%   (the list is not a ground proper list, a test raised an error, or
-%   the join ran out of Limit inferences).
+%   (the list is not a ground proper list, a test raised an error, a
+%   table line needed more than `proof_inferences`, or a join of three or
+%   more variables ran out of Limit inferences).
 join_proves(Plan, L, E, XI, Res) :-
     aleph_group_cache:group_cache(XC),
     arg(7, XC, Store),
-    (   ( L == inf ; \+ unbounded(Plan) )
+    (   ( L == inf ; \+ needs_bound(Plan) )
     ->  catch(( join_goal(Plan, E, XI, Store) -> Res0 = true ; Res0 = false ),
               _, Res0 = fallback)
     ;   catch(( call_with_inference_limit(join_goal(Plan, E, XI, Store), L, R)
@@ -290,10 +297,11 @@ join_proves(Plan, L, E, XI, Res) :-
     Res = Res0.
 
 %   A join of one or two variables makes at most a line per position and
-%   test and chooses among at most n^2 position pairs: it runs without
-%   the bound (so it decides where the Prolog proof may have run out).
-%   Three or more: within the bound, as the Prolog proof.
-unbounded(plan(_, _, [_, _, _|_], _)).
+%   test (each line within the bound: bounded_line_bits/4) and chooses
+%   among at most n^2 position pairs: it runs without a bound as a whole
+%   (so it decides where the Prolog proof may have run out). Three or
+%   more need the bound, as the Prolog proof.
+needs_bound(plan(_, _, [_, _, _|_], _)).
 
 join_goal(unary(H, L, Us), E, XI, Store) :-
     ground_example(Store, XI, E),
@@ -392,7 +400,7 @@ unary_and([u(Id, X, Q, L)|Us], Arr, XI, Store, D0, D) :-
 unary_table(js(_, B, C, _), Id, XI, X, Q, L, Bits) :-
     (   trie_lookup(B, t(Id, XI), Bits0)
     ->  Bits = Bits0
-    ;   line_bits(L, X, Q, Bits),
+    ;   bounded_line_bits(L, X, Q, Bits),
         trie_insert(B, t(Id, XI), Bits),
         arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
         count(3)
@@ -486,7 +494,7 @@ line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
     ->  Bits = B0
     ;   arg(J1, FArr, EF),
         \+ \+ ( F = EF,
-                line_bits(VL, V, Q, B),
+                bounded_line_bits(VL, V, Q, B),
                 nb_setarg(J1, Lines, B) ),
         arg(J1, Lines, Bits),
         changed(T)
@@ -495,6 +503,23 @@ line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
 changed(T) :-
     count(4),
     (   arg(3, T, same) -> nb_setarg(3, T, changed) ; true ).
+
+%   A line within `proof_inferences`: a test that does not end on some
+%   element (which the Prolog proof, stopping at its first solution, may
+%   never reach) or costs more than a whole proof may leaves the example
+%   to the Prolog proof (join_proves/5 catches aleph_join(limit)). One
+%   bound per line, not per call: the bound's set-up costs about as much
+%   as a feature call.
+bounded_line_bits(L, V, Q, Bits) :-
+    setting(proof_inferences, Lim),
+    (   Lim == inf
+    ->  line_bits(L, V, Q, Bits)
+    ;   call_with_inference_limit(line_bits(L, V, Q, Bits0), Lim, R),
+        (   R == inference_limit_exceeded
+        ->  throw(aleph_join(limit))
+        ;   Bits = Bits0
+        )
+    ).
 
 %   Bit I set when Q holds with V on the I-th element of the list (the
 %   calls in list order).

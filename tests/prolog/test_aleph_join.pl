@@ -29,7 +29,9 @@
 		 *******************************/
 
 %   Elements a..e; red/1, left/2 a chain a-b-c-d plus the loop e-e;
-%   boom/1 raises on d (a background error counts as failure).
+%   boom/1 raises on d (a background error counts as failure); spin/1
+%   holds of a and never ends on anything else; odd/2 raises when its
+%   first argument is a and holds of (b, b); blue/1 holds of b.
 tiny_background(
 "% tiny element-join problem (written by test_aleph_join.pl)
 :- modeh(1, p(+set)).
@@ -44,6 +46,11 @@ left(a, b). left(b, c). left(c, d). left(e, e).
 boom(X) :- X == d, !, throw(error(boom, _)).
 boom(X) :- X == a.
 next(a, b).
+spin(X) :- X == a, !.
+spin(X) :- spin(X).
+odd(X, _) :- X == a, !, throw(error(odd, _)).
+odd(b, b).
+blue(b).
 ").
 
 tiny_examples([ p([a,b,c]), p([b,d]), p([d]), p([]), p([c,a]),
@@ -139,6 +146,26 @@ test(error_falls_back) :-
     prolog_cover(p(S), [member(X, S), boom(X)], Prolog),
     assertion(Prolog == [true, false, false, false, true, true, false, false]),
     assertion(Join == [true, fallback, fallback, false, true, fallback, false, fallback]).
+
+% spin/1 never ends on b..e: each line that calls it there passes
+% proof_inferences, and the example goes to the (bounded) Prolog proof,
+% which stops at a's solution before it reaches the others. The join
+% itself ends; the empty list needs no call.
+test(endless_test_falls_back) :-
+    join_cover(p(S), [member(X, S), spin(X)], Join),
+    assertion(Join == [fallback, fallback, fallback, false, fallback, fallback,
+                       fallback, fallback]).
+
+% The one documented difference besides the inference bound: choosing
+% X from blue/1's table ({b}) first, the join never calls odd(a, _),
+% which raises; the Prolog proof tries X = a first where a comes before b
+% and fails on the error.
+test(error_never_met_by_the_join) :-
+    Gs = [member(X, S), member(Y, S), odd(X, Y), blue(X)],
+    join_cover(p(S), Gs, Join),
+    prolog_cover(p(S), Gs, Prolog),
+    assertion(Join == [true, true, false, false, false, true, false, true]),
+    assertion(Prolog == [false, true, false, false, false, false, false, true]).
 
 % Groups proved one after the other in one cache share the tables of
 % red/1 and left/2: the same answers as each alone.
