@@ -52,8 +52,11 @@ void check_params(const SegmentParams& p) {
   if (!(p.angle_mf > 0 && p.angle_mf <= 1)) throw std::invalid_argument("angle_mf must be in (0, 1]");
   if (!(p.distance_factor > 0)) throw std::invalid_argument("distance_factor must be > 0");
   if (!(p.distance_threshold >= 0)) throw std::invalid_argument("distance_threshold must be >= 0 (0 = compute)");
-  if (!(p.min_region_size_base >= 0)) throw std::invalid_argument("min_region_size_base must be >= 0");
-  if (!(p.camera_density > 0)) throw std::invalid_argument("camera_density must be > 0");
+  // Finite: the minimum region size becomes an integer count (keep_size).
+  if (!(p.min_region_size_base >= 0 && std::isfinite(p.min_region_size_base)))
+    throw std::invalid_argument("min_region_size_base must be finite and >= 0");
+  if (!(p.camera_density > 0 && std::isfinite(p.camera_density)))
+    throw std::invalid_argument("camera_density must be finite and > 0");
   if (p.xstep < 1 || p.ystep < 1) throw std::invalid_argument("xstep and ystep must be >= 1");
   if (p.fill_passes < 0) throw std::invalid_argument("fill_passes must be >= 0 (0 = off)");
   if (!(p.fill_distance >= 0) || !(p.fill_distance_z2 >= 0))

@@ -287,6 +287,15 @@ TEST_CASE("Segment/BadParametersThrow") {
   p = SegmentParams();
   p.base_update_step = 0;
   CHECK_THROWS_AS(grow_regions(cloud, normals, p), std::invalid_argument);
+  // An infinite density or base would make the minimum region size inf or NaN (0 x inf).
+  p = SegmentParams();
+  p.camera_density = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(grow_regions(cloud, normals, p), std::invalid_argument);
+  p.min_region_size_base = 0;
+  CHECK_THROWS_AS(grow_regions(cloud, normals, p), std::invalid_argument);
+  p = SegmentParams();
+  p.min_region_size_base = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(grow_regions(cloud, normals, p), std::invalid_argument);
   CHECK_THROWS_AS(grow_regions(cloud, std::vector<Point>(3), SegmentParams()), std::invalid_argument);
 }
 
