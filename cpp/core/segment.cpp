@@ -161,6 +161,15 @@ class ForwardDistances {
   int row_ = 0;
 };
 
+// The one-at-a-time rest of sum_roots_*, from c on (into s and k).
+PLOCRL_INLINE void sum_roots_tail(const float* m, int c, int n, double& s, std::size_t& k) {
+  const float inf = std::numeric_limits<float>::infinity();
+  for (; c < n; ++c) {
+    const bool near = m[c] < inf;
+    s += near ? std::sqrt(double(m[c])) : 0.0;
+    k += near;
+  }
+}
 // sum += sqrt(double(m[c])) and ++count for each c in 0..n-1 with m[c] <
 // +infinity (m >= 0, never NaN), in order: the same sum bit for bit as
 // adding +0.0 for the others (sum is never -0.0). The square roots 2 or 4
@@ -184,11 +193,7 @@ PLOCRL_INLINE void sum_roots_baseline(const float* m, int n, double& sum, std::s
     k += std::size_t(n0) + std::size_t(n1);
   }
 #endif
-  for (; c < n; ++c) {
-    const bool near = m[c] < inf;
-    s += near ? std::sqrt(double(m[c])) : 0.0;
-    k += near;
-  }
+  sum_roots_tail(m, c, n, s, k);
   sum = s;
   count = k;
 }
@@ -210,11 +215,7 @@ __attribute__((target("avx2"))) void sum_roots_avx2(const float* m, int n, doubl
     s += n3 ? v[3] : 0.0;
     k += std::size_t(n0) + std::size_t(n1) + std::size_t(n2) + std::size_t(n3);
   }
-  for (; c < n; ++c) {
-    const bool near = m[c] < inf;
-    s += near ? std::sqrt(double(m[c])) : 0.0;
-    k += near;
-  }
+  sum_roots_tail(m, c, n, s, k);
   sum = s;
   count = k;
 }
