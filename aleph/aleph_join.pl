@@ -6,7 +6,7 @@
             join_store_size/2,      % +Store, -Tables
             join_stats/1            % -Stats
           ]).
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, reverse/2]).
 :- use_module(aleph_settings, [setting/2]).
 
 /** <module> The element join: a goal group proved over bitsets of list positions
@@ -124,11 +124,11 @@ join_plan(M, H0, Gs0, Store, Plan) :-
     forall(member(V, HVs), var_in(V, HTVs)),
     plan_goals(Gs, M, HTs, HVs, [], Es, [], Tests0),
     Es \== [],
-    reverse_(Es, [], Elems),
-    reverse_(Tests0, [], Tests),
+    reverse(Es, Elems),
+    reverse(Tests0, Tests),
     list_binds(Elems, [], Lists),
     var_records(Elems, Elems, Tests, Store, [], SlotsR, Vars),
-    reverse_(SlotsR, [], SlotList),
+    reverse(SlotsR, SlotList),
     Slots =.. [slots|SlotList],
     (   Vars = [v(_, _, Us, [], _, _)], Us \== [], Lists = [lb(L, _, _)]
     ->  Plan = unary(H, L, Us)       % one variable, unary tests only
@@ -136,9 +136,6 @@ join_plan(M, H0, Gs0, Store, Plan) :-
     ).
 
 var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
-
-reverse_([], R, R).
-reverse_([X|Xs], R0, R) :- reverse_(Xs, [X|R0], R).
 
 %   Es: e(Var, ListVar, Arr, All, Pos) per element variable (latest
 %   first); Tests: test(Q, ElemVars, Key).
@@ -329,7 +326,7 @@ unary_only([u(Id, X, Q, _)|Us], H, L, E, XI, Store, D0) :-
     (   trie_lookup(B, t(Id, XI), Bits)
     ->  true
     ;   \+ \+ ( H = E,
-                ( is_list(L) -> true ; throw(aleph_join(not_a_list)) ),
+                proper_list(L),
                 unary_table(Store, Id, XI, X, Q, L, _) ),
         trie_lookup(B, t(Id, XI), Bits)
     ),
@@ -369,12 +366,13 @@ copy_flags(I, F0, F1) :-
         copy_flags(I1, F0, F1)
     ).
 
+%   A list the join can index, else the Prolog proof decides.
+proper_list(L) :-
+    (   is_list(L) -> true ; throw(aleph_join(not_a_list)) ).
+
 bind_lists([]).
 bind_lists([lb(L, Arr, All)|Ls]) :-
-    (   is_list(L)
-    ->  true
-    ;   throw(aleph_join(not_a_list))
-    ),
+    proper_list(L),
     Arr =.. [e|L],
     functor(Arr, _, N),
     All is (1 << N) - 1,
@@ -402,9 +400,14 @@ unary_table(js(_, B, C, _), Id, XI, X, Q, L, Bits) :-
     ->  Bits = Bits0
     ;   bounded_line_bits(L, X, Q, Bits),
         trie_insert(B, t(Id, XI), Bits),
-        arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
-        count(3)
+        new_table(C)
     ).
+
+%   One more table in the store's count (the cache's size bound) and in
+%   this thread's statistics.
+new_table(C) :-
+    arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
+    count(3).
 
 %   The binary tables of the plan for this example: tab(Rows, Cols,
 %   Changed), Rows and Cols with -1 where not made yet.
@@ -441,8 +444,7 @@ store_tabs(I, N, Slots, Tabs, XI, Store) :-
         ->  true
         ;   Ch == new
         ->  trie_insert(B, t(Id, XI), tab(Rs, Cs)),
-            arg(2, C, K), K1 is K + 1, nb_setarg(2, C, K1),
-            count(3)
+            new_table(C)
         ;   trie_update(B, t(Id, XI), tab(Rs, Cs))
         ),
         I1 is I + 1,
