@@ -22,6 +22,7 @@
 
 #include "errors_pl.hpp"
 #include "region_term.hpp"
+#include "remembered_scene.hpp"
 #include "scene_cache.hpp"
 #include "terms_pl.hpp"
 
@@ -117,10 +118,9 @@ std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneD
 
 // The curved summary of scene id, computed on first use.
 std::shared_ptr<const CurvedSummary> summary_of(atom_t id_atom) {
-  thread_local atom_t last_id = 0;
-  thread_local std::weak_ptr<SceneData> last_data;
-  thread_local std::shared_ptr<const CurvedSummary> last_summary;
-  if (id_atom == last_id && last_summary && !last_data.expired()) return last_summary;
+  // Each thread remembers its last scene with its summary (remembered_scene.hpp).
+  thread_local RememberedScene<std::shared_ptr<const CurvedSummary>> last;
+  if (last.recall(id_atom)) return last.derived();
 
   const std::string id = atom_string(id_atom);
   std::shared_ptr<SceneData> data = SceneCache::instance().get(id);
@@ -135,13 +135,7 @@ std::shared_ptr<const CurvedSummary> summary_of(atom_t id_atom) {
     std::lock_guard<std::mutex> lock(cache_mutex);
     cache[id] = Entry{data, summary};
   }
-  if (id_atom != last_id) {
-    PL_register_atom(id_atom);
-    if (last_id) PL_unregister_atom(last_id);
-    last_id = id_atom;
-  }
-  last_data = data;
-  last_summary = summary;
+  last.remember(id_atom, data, summary);
   return summary;
 }
 

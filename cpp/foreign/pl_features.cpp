@@ -5,6 +5,7 @@
 
 #include "errors_pl.hpp"
 #include "region_term.hpp"
+#include "remembered_scene.hpp"
 #include "scene_cache.hpp"
 #include "terms_pl.hpp"
 
@@ -136,36 +137,21 @@ bool unify_region_value(const PlTerm& t, const RegionFeatures& f, RegionFeature 
   return false;
 }
 
-// The loaded scene of an id atom. Each thread remembers the last scene it
-// asked the cache for (a proof asks about one example's scene many times in
-// a row) as a weak reference: only the cache's slot and calls in progress
-// own a scene, so one the cache drops (flush, eviction, re-registration)
-// expires here too and the next query asks the cache again. The atom is
-// registered while remembered, so that its handle cannot be reused for
-// another id; the last one of an ending thread stays registered (one atom).
-struct LastScene {
-  atom_t id = 0;
-  std::weak_ptr<SceneData> scene;
-};
-thread_local LastScene last_scene;
+// The loaded scene of an id atom; each thread remembers the last one
+// (remembered_scene.hpp).
+thread_local RememberedScene<> last_scene;
 
 // Lookups served by last_scene: memory hits the SceneCache does not see,
 // added to its `hits` by library(plocrl/cache).
 std::atomic<long> remembered_hits{0};
 
 std::shared_ptr<SceneData> scene_of(atom_t id) {
-  if (id == last_scene.id)
-    if (std::shared_ptr<SceneData> scene = last_scene.scene.lock()) {
-      remembered_hits.fetch_add(1, std::memory_order_relaxed);
-      return scene;
-    }
-  std::shared_ptr<SceneData> scene = SceneCache::instance().get(atom_string(id));
-  if (id != last_scene.id) {
-    PL_register_atom(id);
-    if (last_scene.id) PL_unregister_atom(last_scene.id);
-    last_scene.id = id;
+  if (std::shared_ptr<SceneData> scene = last_scene.recall(id)) {
+    remembered_hits.fetch_add(1, std::memory_order_relaxed);
+    return scene;
   }
-  last_scene.scene = scene;
+  std::shared_ptr<SceneData> scene = SceneCache::instance().get(atom_string(id));
+  last_scene.remember(id, scene);
   return scene;
 }
 

@@ -13,6 +13,7 @@
 
 #include "errors_pl.hpp"
 #include "region_term.hpp"
+#include "remembered_scene.hpp"
 #include "scene_cache.hpp"
 
 #include "size_features.hpp"
@@ -66,15 +67,8 @@ std::shared_ptr<SceneSizes> sizes_of_scene(const std::shared_ptr<SceneData>& sce
   return sizes;
 }
 
-// A proof asks about one example's scene many times in a row: each thread
-// remembers its last scene (weakly, so a dropped scene is asked for again)
-// with its sizes. The id atom is registered while remembered.
-struct LastScene {
-  atom_t id = 0;
-  std::weak_ptr<SceneData> scene;
-  std::shared_ptr<SceneSizes> sizes;
-};
-thread_local LastScene last_scene;
+// Each thread remembers its last scene with its sizes (remembered_scene.hpp).
+thread_local RememberedScene<std::shared_ptr<SceneSizes>> last_scene;
 
 struct SceneRef {
   std::shared_ptr<SceneData> scene;
@@ -82,17 +76,10 @@ struct SceneRef {
 };
 
 SceneRef scene_of(atom_t id) {
-  if (id == last_scene.id)
-    if (std::shared_ptr<SceneData> scene = last_scene.scene.lock()) return {scene, last_scene.sizes};
+  if (std::shared_ptr<SceneData> scene = last_scene.recall(id)) return {scene, last_scene.derived()};
   std::shared_ptr<SceneData> scene = SceneCache::instance().get(atom_string(id));
   std::shared_ptr<SceneSizes> sizes = sizes_of_scene(scene);
-  if (id != last_scene.id) {
-    PL_register_atom(id);
-    if (last_scene.id) PL_unregister_atom(last_scene.id);
-    last_scene.id = id;
-  }
-  last_scene.scene = scene;
-  last_scene.sizes = sizes;
+  last_scene.remember(id, scene, sizes);
   return {scene, sizes};
 }
 

@@ -6,6 +6,7 @@
 
 #include "errors_pl.hpp"
 #include "region_term.hpp"
+#include "remembered_scene.hpp"
 #include "scene_cache.hpp"
 #include "terms_pl.hpp"
 
@@ -91,30 +92,16 @@ struct SceneSupport {
 };
 
 // The scene of an id atom and its classification. Each thread remembers
-// the last scene it asked about, weakly (as pl_features.cpp does): a scene
-// the cache drops expires here too, and the next query asks the cache
-// again. A proof's run of queries on one example skips both lookups. The
-// atom is registered while remembered, so that its handle cannot be
-// reused for another id.
-struct LastSupport {
-  atom_t id = 0;
-  std::weak_ptr<SceneData> scene;
-  std::shared_ptr<const SupportScene> support;
-};
-thread_local LastSupport last_support;
+// the last scene it asked about with its classification
+// (remembered_scene.hpp): a proof's run of queries on one example skips
+// both lookups.
+thread_local RememberedScene<std::shared_ptr<const SupportScene>> last_support;
 
 SceneSupport scene_support(atom_t id) {
-  if (id == last_support.id)
-    if (std::shared_ptr<SceneData> scene = last_support.scene.lock()) return {scene, last_support.support};
+  if (std::shared_ptr<SceneData> scene = last_support.recall(id)) return {scene, last_support.derived()};
   std::shared_ptr<SceneData> scene = SceneCache::instance().get(atom_string(id));
   std::shared_ptr<const SupportScene> support = support_table().get(scene);
-  if (id != last_support.id) {
-    PL_register_atom(id);
-    if (last_support.id) PL_unregister_atom(last_support.id);
-    last_support.id = id;
-  }
-  last_support.scene = scene;
-  last_support.support = support;
+  last_support.remember(id, scene, support);
   return {std::move(scene), std::move(support)};
 }
 
@@ -216,8 +203,7 @@ PREDICATE(support_scene_native, 2) {
 // support_cache_flush_native, support_cache_statistics_native(-Computed, -Held)
 PREDICATE(support_cache_flush_native, 0) {
   support_table().flush();
-  last_support.scene.reset();  // the id stays registered until replaced
-  last_support.support.reset();
+  last_support.forget();
   return true;
 }
 
