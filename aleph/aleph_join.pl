@@ -9,6 +9,17 @@
 :- use_module(library(lists), [member/2, reverse/2]).
 :- use_module(aleph_settings, [setting/2]).
 
+%!  test_line(+Test, +Var, -Line) is semidet.
+%
+%   Hook for the background: call(Line, List, Bits), List a proper list,
+%   gives the bits line_bits/4 gives for Test with Var on each element of
+%   List (bit I set when Test holds with Var on the I-th element; the
+%   error the calls in turn would raise first), by a faster way, such as
+%   one foreign call. Test is qualified by the module that defines its
+%   predicate; Var and the test's other element variable (bound when the
+%   line is made) are its variables. Asked once per test of a plan.
+:- multifile test_line/3.
+
 /** <module> The element join: a goal group proved over bitsets of list positions
 
 A group of a clause's body (aleph_refine:sb_components/5) such as
@@ -204,9 +215,10 @@ list_binds([e(_, L, Arr, All, _)|Es], Ls0, Ls) :-
 
 %   v(Arr, All, Unary, Links, Dom, Pos) per element variable in clause
 %   order (Dom and Pos bound per example: its base domain, its position):
-%   Unary u(TestId, X, Q, L) its unary tests (X of list L), Links its
+%   Unary u(TestId, X, Line, L) its unary tests (X of list L), Links its
 %   binary tests t(X, Y): l(Slot, Side, PosJ, Fixed, FixedArr, Var,
-%   VarList, Q), Side 1 (it is Y: the row of X's position PosJ) or 2 (it
+%   VarList, Line), Line how a line of the test is made (line_maker/3),
+%   Side 1 (it is Y: the row of X's position PosJ) or 2 (it
 %   is X: the column of Y's position PosJ), used when the other variable
 %   is chosen first; Slot indexes the binary tables of the plan,
 %   s(TestId, ArrX, ArrY) each.
@@ -221,7 +233,8 @@ unary_tests([], _, _, _, []).
 unary_tests([test(Q, [X], Key)|Ts], V, L, Store, Us) :-
     X == V, !,
     test_id(Store, Key, Id),
-    Us = [u(Id, X, Q, L)|Us1],
+    line_maker(Q, X, Line),
+    Us = [u(Id, X, Line, L)|Us1],
     unary_tests(Ts, V, L, Store, Us1).
 unary_tests([_|Ts], V, L, Store, Us) :-
     unary_tests(Ts, V, L, Store, Us).
@@ -236,8 +249,8 @@ links([test(Q, [X, Y], Key)|Ts], V, Es, Store, Ss0, Ss, Ls) :-
     elem_of(Y, Es, e(_, LY, ArrY, _, PY)),
     slot(Ss0, Id, ArrX, ArrY, Slot, Ss1),
     (   V == Y
-    ->  Ls = [l(Slot, 1, PX, X, ArrX, Y, LY, Q)|Ls1]
-    ;   Ls = [l(Slot, 2, PY, Y, ArrY, X, LX, Q)|Ls1]
+    ->  line_maker(Q, Y, Line), Ls = [l(Slot, 1, PX, X, ArrX, Y, LY, Line)|Ls1]
+    ;   line_maker(Q, X, Line), Ls = [l(Slot, 2, PY, Y, ArrY, X, LX, Line)|Ls1]
     ),
     links(Ts, V, Es, Store, Ss1, Ss, Ls1).
 links([_|Ts], V, Es, Store, Ss0, Ss, Ls) :-
@@ -321,13 +334,13 @@ join_goal(plan(H, Lists, Vars, Slots), E, XI, Store) :-
 %   the head bound to the example) as they are needed.
 unary_only([], _, _, _, _, _, D) :-
     D =\= 0.
-unary_only([u(Id, X, Q, _)|Us], H, L, E, XI, Store, D0) :-
+unary_only([u(Id, X, Line, _)|Us], H, L, E, XI, Store, D0) :-
     Store = js(_, B, _, _),
     (   trie_lookup(B, t(Id, XI), Bits)
     ->  true
     ;   \+ \+ ( H = E,
                 proper_list(L),
-                unary_table(Store, Id, XI, X, Q, L, _) ),
+                unary_table(Store, Id, XI, X, Line, L, _) ),
         trie_lookup(B, t(Id, XI), Bits)
     ),
     D is D0 /\ Bits,
@@ -387,18 +400,18 @@ base_domains([V|Vs], XI, Store, [K-V|Ks]) :-
     base_domains(Vs, XI, Store, Ks).
 
 unary_and([], _, _, _, D, D).
-unary_and([u(Id, X, Q, L)|Us], Arr, XI, Store, D0, D) :-
-    unary_table(Store, Id, XI, X, Q, L, Bits),
+unary_and([u(Id, X, Line, L)|Us], Arr, XI, Store, D0, D) :-
+    unary_table(Store, Id, XI, X, Line, L, Bits),
     D1 is D0 /\ Bits,
     (   D1 =:= 0
     ->  D = 0                   % the rest need not be made
     ;   unary_and(Us, Arr, XI, Store, D1, D)
     ).
 
-unary_table(js(_, B, C, _), Id, XI, X, Q, L, Bits) :-
+unary_table(js(_, B, C, _), Id, XI, X, Line, L, Bits) :-
     (   trie_lookup(B, t(Id, XI), Bits0)
     ->  Bits = Bits0
-    ;   bounded_line_bits(L, X, Q, Bits),
+    ;   make_line(Line, L, X, Bits),
         trie_insert(B, t(Id, XI), Bits),
         new_table(C)
     ).
@@ -473,11 +486,11 @@ bit(B, I) :-
     ).
 
 links_and([], _, D, D).
-links_and([l(Slot, Side, PJ, F, FArr, V, VL, Q)|Ls], Tabs, D0, D) :-
+links_and([l(Slot, Side, PJ, F, FArr, V, VL, Line)|Ls], Tabs, D0, D) :-
     (   var(PJ)                 % the other variable comes later
     ->  links_and(Ls, Tabs, D0, D)
     ;   arg(Slot, Tabs, T),
-        line(Side, T, PJ, F, FArr, V, VL, Q, Bits),
+        line(Side, T, PJ, F, FArr, V, VL, Line, Bits),
         D1 is D0 /\ Bits,
         (   D1 =:= 0
         ->  D = 0
@@ -488,7 +501,7 @@ links_and([l(Slot, Side, PJ, F, FArr, V, VL, Q)|Ls], Tabs, D0, D) :-
 %   Side 1: the row of X's position PJ (the positions of Y); side 2: the
 %   column of Y's position PJ (the positions of X); made when first
 %   asked for, with the fixed variable F on its element.
-line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
+line(Side, T, PJ, F, FArr, V, VL, Line, Bits) :-
     arg(Side, T, Lines),
     J1 is PJ + 1,
     arg(J1, Lines, B0),
@@ -496,7 +509,7 @@ line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
     ->  Bits = B0
     ;   arg(J1, FArr, EF),
         \+ \+ ( F = EF,
-                bounded_line_bits(VL, V, Q, B),
+                make_line(Line, VL, V, B),
                 nb_setarg(J1, Lines, B) ),
         arg(J1, Lines, Bits),
         changed(T)
@@ -505,6 +518,22 @@ line(Side, T, PJ, F, FArr, V, VL, Q, Bits) :-
 changed(T) :-
     count(4),
     (   arg(3, T, same) -> nb_setarg(3, T, changed) ; true ).
+
+%   How a line of a test is made: by a faster way the background offers
+%   through the hook test_line/3 (asked once, when the plan is made), else
+%   by calling the test on each element in turn.
+line_maker(Q, V, Line) :-
+    (   Q = M:G,
+        (   predicate_property(Q, imported_from(DM)) -> true ; DM = M ),
+        catch(test_line(DM:G, V, Native), _, fail)
+    ->  Line = native(Native)
+    ;   Line = calls(Q)
+    ).
+
+make_line(native(Native), L, _, Bits) :-
+    call(Native, L, Bits).
+make_line(calls(Q), L, V, Bits) :-
+    bounded_line_bits(L, V, Q, Bits).
 
 %   A line within `proof_inferences`: a test that does not end on some
 %   element (which the Prolog proof, stopping at its first solution, may

@@ -57,6 +57,7 @@
           ]).
 :- use_module(plocrl/scenes).
 :- use_module(plocrl/features).
+:- use_module(plocrl/feature_lines).     % the element join's lines, one call each
 :- use_module(plocrl/export).
 :- use_module(plocrl/cache).
 

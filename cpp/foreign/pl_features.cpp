@@ -365,6 +365,121 @@ PREDICATE(pair_feature_bin_native, 4) {
   });
 }
 
+// Lines: one test over every element of a list in one call, for the ILP
+// engine's element join (aleph_join.pl, through library(plocrl/feature_lines)),
+// which otherwise calls the predicate once per element (a third of a
+// learning job's CPU went to those calls and their Prolog around them).
+// Bit I of the line is set when the documented predicate holds with the
+// I-th element; an element on which the predicate would raise an error
+// raises it here, the first one in list order, as the calls in turn would.
+
+namespace {
+
+// A line's bits as Prolog gets them: an integer when they fit 60 bits,
+// else the list of their 60-bit chunks, lowest first (joined in Prolog,
+// so that the library needs no GMP headers).
+constexpr int kChunkBits = 60;
+
+class LineBits {
+ public:
+  void push(bool bit) {
+    if (count_ % kChunkBits == 0) chunks_.push_back(0);
+    if (bit) chunks_.back() |= std::int64_t(1) << (count_ % kChunkBits);
+    ++count_;
+  }
+  bool unify(term_t t) const {
+    if (chunks_.size() <= 1) return PL_unify_int64(t, chunks_.empty() ? 0 : chunks_.front());
+    const term_t list = PL_copy_term_ref(t), head = PL_new_term_ref();
+    for (std::int64_t c : chunks_)
+      if (!PL_unify_list(list, head, list) || !PL_unify_int64(head, c)) return false;
+    return PL_unify_nil(list);
+  }
+
+ private:
+  std::vector<std::int64_t> chunks_;
+  std::size_t count_ = 0;
+};
+
+// The elements of a list, one at a time: type_error(list, List) for a
+// partial or improper one, raised when the walk reaches its end (as the
+// calls in turn would have met each element first).
+template <class F>
+void for_each_element(term_t list, F&& f) {
+  const term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
+  while (PL_get_list(tail, head, tail)) f(head);
+  if (PL_is_variable(tail)) instantiation_error();
+  if (!PL_get_nil(tail)) throw PlTypeError("list", PlTerm_term_t(list));
+}
+
+// The bin a line compares with (bound: a line compares, it does not
+// enumerate), checked once; when it is not a bin of the type, each
+// element raises the error the single call's check would.
+struct LineBin {
+  atom_t atom = 0;
+  bool valid = false;
+  LineBin(const BinAtoms::Type& type, term_t bin) {
+    if (PL_is_variable(bin)) instantiation_error();  // a line compares, never enumerates
+    if (!PL_get_atom(bin, &atom)) return;
+    const auto& atoms = bin_atoms().atoms;
+    for (BinCode c = type.begin; c < type.end && !valid; ++c) valid = atoms[c] == atom;
+  }
+};
+
+}  // namespace
+
+// region_line_native(+Feature, +List, +Bin, -Bits): Bits has bit I set when
+// region_feature_bin_native(Feature, E, Bin) holds for the I-th element E.
+PREDICATE(region_line_native, 4) {
+  return translate_errors([&]() -> foreign_t {
+    const RegionBinQuery& q = region_bin_query(PL_A1.C_);
+    const LineBin bin(*q.type, PL_A3.C_);
+    LineBits bits;
+    for_each_element(PL_A2.C_, [&](term_t e) {
+      atom_t id;
+      long n;
+      region_parts(e, id, n);
+      auto scene = scene_of(id);
+      const BinCode code = scene->region_bin(region_index(id, *scene, n), q.bin);
+      if (!bin.valid) check_bin(*q.type, PL_A3.C_);  // raises
+      bits.push(bin_atom(code) == bin.atom);
+    });
+    return bits.unify(PL_A4.C_);
+  });
+}
+
+// pair_line_native(+Feature, +Fixed, +Side, +List, +Bin, -Bits): Bits has
+// bit I set when pair_feature_bin_native(Feature, Fixed, E, Bin) (Side 1)
+// or pair_feature_bin_native(Feature, E, Fixed, Bin) (Side 2) holds for
+// the I-th element E.
+PREDICATE(pair_line_native, 6) {
+  return translate_errors([&]() -> foreign_t {
+    const PairFeature feature = pair_feature(PL_A1);
+    const BinAtoms::Type& type = pair_bin_type(feature);
+    const long side = integer_of(PL_A3);
+    if (side != 1 && side != 2) throw PlDomainError("line_side", PL_A3);
+    const LineBin bin(type, PL_A5.C_);
+    LineBits bits;
+    for_each_element(PL_A4.C_, [&](term_t e) {
+      atom_t id1, id2;
+      long n1, n2;
+      region_parts(side == 1 ? PL_A2.C_ : e, id1, n1);
+      region_parts(side == 1 ? e : PL_A2.C_, id2, n2);
+      // An invalid bin raises on every path of the single call, after the
+      // region checks of that path.
+      if (id1 != id2) {
+        if (!bin.valid) check_bin(type, PL_A5.C_);
+        return bits.push(false);
+      }
+      auto scene = scene_of(id1);
+      const std::size_t a = region_index(id1, *scene, n1), b = region_index(id1, *scene, n2);
+      if (!bin.valid) check_bin(type, PL_A5.C_);
+      BinCode code;
+      bits.push(a != b && pair_bin_code(*scene, a, b, feature, code) && bin_atom(code) == bin.atom);
+    });
+    return bits.unify(PL_A6.C_);
+  });
+}
+
 // region_bin_native(+Id, +N, +Feature, -Bin)
 PREDICATE(region_bin_native, 4) {
   return translate_errors([&] {

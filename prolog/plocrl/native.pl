@@ -10,6 +10,8 @@
             scene_id_from_path_native/2, % +Path, -Id
             region_feature_bin_native/3, % +Feature, +Region, ?Bin
             pair_feature_bin_native/4,  % +Feature, +Region1, +Region2, ?Bin
+            region_line_native/4,       % +Feature, +List, +Bin, -Bits
+            pair_line_native/6,         % +Feature, +Fixed, +Side, +List, +Bin, -Bits
             remembered_scene_hits_native/1, % -Hits
             remembered_scene_hits_reset_native/0,
             region_bin_native/4,        % +Id, +N, +Feature, -Bin
@@ -78,6 +80,18 @@ Scene handles are blobs of type `plocrl_scene`, printed as
 %   a bin of the feature's type, checked only when it is not the answer).
 %   The pair version fails for regions of two scenes, a region with itself
 %   and a dropped directional relation.
+
+%!  region_line_native(+Feature, +List, +Bin, -Bits) is det.
+%!  pair_line_native(+Feature, +Fixed, +Side, +List, +Bin, -Bits) is det.
+%
+%   The same over every element E of List at once: bit I of Bits is set
+%   when region_feature_bin_native(Feature, E, Bin), resp.
+%   pair_feature_bin_native(Feature, Fixed, E, Bin) (Side 1) or
+%   pair_feature_bin_native(Feature, E, Fixed, Bin) (Side 2), holds for
+%   the I-th element E; an element on which that call would raise raises
+%   the same error, the first in list order. Bin must be bound. Bits is
+%   an integer when it fits 60 bits, else the list of its 60-bit chunks,
+%   lowest first (library(plocrl/feature_lines) joins them).
 
 %   Each thread remembers the scene of its last query (weakly: a scene
 %   the cache drops is asked for again), so that a run of queries on one
