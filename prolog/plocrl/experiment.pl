@@ -89,7 +89,11 @@ Threads: the jobs run on a pool of threads in this process. The engine
 (library(aleph)) keeps its problem and settings in global dynamic
 predicates, so when those are not thread-local, the engine part of a
 job (read_all, induce, test) runs under one mutex; segmentation, the
-feature precomputation and the example files use every thread.
+feature precomputation and the example files use every thread. A worker
+takes the next job of the class of its last job while there is one, else
+the next job in trial order: the engine's group cache is per thread, and
+the searches of one class meet its groups again (uw_config5, 60 jobs on
+2 threads: 266 s of job CPU by trial order, less by class).
 */
 
                  /*******************************
@@ -542,7 +546,10 @@ drain(Q, Ms) :-
     ).
 
 worker(Prep, Q, Out, Key, Max, Bar, Verbose) :-
-    thread_get_message(Q, Msg),
+    worker(Prep, Q, Out, Key, Max, Bar, Verbose, none).
+
+worker(Prep, Q, Out, Key, Max, Bar, Verbose, Last) :-
+    next_job(Q, Last, Msg),
     (   Msg == stop
     ->  true
     ;   with_mutex(plocrl_job_count,
@@ -565,7 +572,16 @@ worker(Prep, Q, Out, Key, Max, Bar, Verbose) :-
             progress_step(Bar, Note)
         ;   true
         ),
-        worker(Prep, Q, Out, Key, Max, Bar, Verbose)
+        worker(Prep, Q, Out, Key, Max, Bar, Verbose, Msg)
+    ).
+
+%   The next job of the last one's class (the first such in the queue),
+%   else the queue's next message.
+next_job(Q, Last, Msg) :-
+    (   Last = job(_, C),
+        thread_get_message(Q, job(T, C), [timeout(0)])
+    ->  Msg = job(T, C)
+    ;   thread_get_message(Q, Msg)
     ).
 
 message_to_codes_(E, Codes) :-
