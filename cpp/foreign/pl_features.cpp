@@ -425,6 +425,23 @@ struct LineBin {
   }
 };
 
+// The scene of a line's elements, looked up again only when the id
+// changes (a line's elements are nearly always of one scene).
+class LineScene {
+ public:
+  SceneData& of(atom_t id) {
+    if (id != id_ || !scene_) {
+      scene_ = scene_of(id);
+      id_ = id;
+    }
+    return *scene_;
+  }
+
+ private:
+  atom_t id_ = 0;
+  std::shared_ptr<SceneData> scene_;
+};
+
 }  // namespace
 
 // region_line_native(+Feature, +List, +Bin, -Bits): Bits has bit I set when
@@ -434,12 +451,13 @@ PREDICATE(region_line_native, 4) {
     const RegionBinQuery& q = region_bin_query(PL_A1.C_);
     const LineBin bin(*q.type, PL_A3.C_);
     LineBits bits;
+    LineScene scenes;
     for_each_element(PL_A2.C_, [&](term_t e) {
       atom_t id;
       long n;
       region_parts(e, id, n);
-      auto scene = scene_of(id);
-      const BinCode code = scene->region_bin(region_index(id, *scene, n), q.bin);
+      SceneData& scene = scenes.of(id);
+      const BinCode code = scene.region_bin(region_index(id, scene, n), q.bin);
       if (!bin.valid) check_bin(*q.type, PL_A3.C_);  // raises
       bits.push(bin_atom(code) == bin.atom);
     });
@@ -458,23 +476,43 @@ PREDICATE(pair_line_native, 6) {
     const long side = integer_of(PL_A3);
     if (side != 1 && side != 2) throw PlDomainError("line_side", PL_A3);
     const LineBin bin(type, PL_A5.C_);
+    // The fixed region taken apart once; when it is not a region, each
+    // element raises its error where the single call would (after the
+    // element's own, on side 2).
+    atom_t fixed_id = 0;
+    long fixed_n = 0;
+    bool fixed_ok = true;
+    try {
+      region_parts(PL_A2.C_, fixed_id, fixed_n);
+    } catch (...) {
+      fixed_ok = false;
+      PL_clear_exception();  // raised again, by the element that meets it
+    }
     LineBits bits;
+    LineScene scenes;
     for_each_element(PL_A4.C_, [&](term_t e) {
       atom_t id1, id2;
       long n1, n2;
-      region_parts(side == 1 ? PL_A2.C_ : e, id1, n1);
-      region_parts(side == 1 ? e : PL_A2.C_, id2, n2);
+      if (side == 1) {
+        if (!fixed_ok) region_parts(PL_A2.C_, id1, n1);  // raises
+        id1 = fixed_id, n1 = fixed_n;
+        region_parts(e, id2, n2);
+      } else {
+        region_parts(e, id1, n1);
+        if (!fixed_ok) region_parts(PL_A2.C_, id2, n2);  // raises
+        id2 = fixed_id, n2 = fixed_n;
+      }
       // An invalid bin raises on every path of the single call, after the
       // region checks of that path.
       if (id1 != id2) {
         if (!bin.valid) check_bin(type, PL_A5.C_);
         return bits.push(false);
       }
-      auto scene = scene_of(id1);
-      const std::size_t a = region_index(id1, *scene, n1), b = region_index(id1, *scene, n2);
+      SceneData& scene = scenes.of(id1);
+      const std::size_t a = region_index(id1, scene, n1), b = region_index(id1, scene, n2);
       if (!bin.valid) check_bin(type, PL_A5.C_);
       BinCode code;
-      bits.push(a != b && pair_bin_code(*scene, a, b, feature, code) && bin_atom(code) == bin.atom);
+      bits.push(a != b && pair_bin_code(scene, a, b, feature, code) && bin_atom(code) == bin.atom);
     });
     return bits.unify(PL_A6.C_);
   });

@@ -151,7 +151,8 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
     ;   write_experiment_tables(Out, Name, Results),
         prep(Prep, spec, SpecFile),
         import_spec_libraries(SpecFile),
-        write_decision_tables_if_any(Out, Results)
+        threads(RunOs, Threads),
+        write_decision_tables_if_any(Out, Results, Threads)
     ),
     get_time(T3),
     statistics(process_cputime, C1),
@@ -168,13 +169,13 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
 %   The true multi-class decision's tables (library(plocrl/decision)),
 %   when that library is there.
 %   A failure there is a warning: the runner's own tables are written.
-write_decision_tables_if_any(Out, Results) :-
+write_decision_tables_if_any(Out, Results, Threads) :-
     (   absolute_file_name(library(plocrl/decision), F,
                            [file_type(prolog), access(read), file_errors(fail)]),
         catch(use_module(F, []), E, ( print_message(warning, E), fail )),
         module_property(M, file(F)),
-        current_predicate(M:write_decision_tables/2)
-    ->  catch(M:write_decision_tables(Out, Results), E2,
+        current_predicate(M:write_decision_tables/3)
+    ->  catch(M:write_decision_tables(Out, Results, [threads(Threads)]), E2,
               print_message(warning, E2))
     ;   true
     ).

@@ -114,6 +114,19 @@ test(errors_are_those_of_the_first_call) :-
              assertion(Line = error(_)),
              assertion(Line =@= Calls) )).
 
+test(bad_fixed_region_raises_where_the_calls_would) :-
+    open_table(60, Id),
+    forall(( member(Fixed, [foo, _, r(Id, x), r(Id, 9999)]),
+             member(L, [[r(Id, 2)], [bar], [r(Id, 2), r(Id, 3)]]),
+             member(Side, [1, 2]) ),
+           ( outcome(plocrl_feature_lines:pair_line(angle, Fixed, Side, '0 ± 15', L, _), Line),
+             (   Side == 1 -> G = angle(Fixed, V, '0 ± 15') ; G = angle(V, Fixed, '0 ± 15') ),
+             outcome(calls_line(L, V, plocrl_features:G, _), Calls),
+             assertion(Line = error(_)),
+             assertion(Line =@= Calls) )),
+    plocrl_feature_lines:pair_line(angle, foo, 1, '0 ± 15', [], Bits),
+    assertion(Bits == 0).
+
 test(improper_lists_raise) :-
     open_table(60, Id),
     catch(plocrl_feature_lines:region_line(obb_ratio12, '2.0 ± 0.25', [r(Id, 1)|_], _), E1, true),
