@@ -281,17 +281,16 @@ split_([I|Is], K, H, Recs, New, Ex, L, Max, N0, Cov, N, Rest) :-
 recs_prove([], _, _, _, _).
 recs_prove([rec(Gs, _, B)|Rs], I, ex(Arr, XIds), L, H) :-
     arg(I, XIds, XI),
-    Bit is 1 << XI,
     arg(1, B, T),
-    (   T /\ Bit =\= 0
+    (   getbit(T, XI) =:= 1     % getbit/2: no bigint 1 << XI made per test
     ->  true
     ;   arg(2, B, F),
-        F /\ Bit =:= 0,
+        getbit(F, XI) =:= 0,
         arg(I, Arr, E),
         group_prover(B, H, Gs, G),
         (   prove_group(G, L, E, XI, B, H, Gs)
-        ->  T1 is T \/ Bit, nb_setarg(1, B, T1), nb_setarg(3, B, changed)
-        ;   F1 is F \/ Bit, nb_setarg(2, B, F1), nb_setarg(3, B, changed),
+        ->  T1 is T \/ (1 << XI), nb_setarg(1, B, T1), nb_setarg(3, B, changed)
+        ;   F1 is F \/ (1 << XI), nb_setarg(2, B, F1), nb_setarg(3, B, changed),
             fail
         )
     ),

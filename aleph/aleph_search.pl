@@ -429,7 +429,7 @@ ids_bits([I|Is], B0, B) :- B1 is B0 \/ (1 << I), ids_bits(Is, B1, B).
 
 in_bits([], _, []).
 in_bits([I|Is], B, Out) :-
-    (   B /\ (1 << I) =\= 0 -> Out = [I|Out1] ; Out = Out1 ),
+    (   getbit(B, I) =:= 1 -> Out = [I|Out1] ; Out = Out1 ),
     in_bits(Is, B, Out1).
 
 %   Set minus the K ids of Ex, all in Set: copied only up to the last of
