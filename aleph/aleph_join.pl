@@ -40,7 +40,9 @@ constraint problem over the positions of its lists instead:
   variable, no recursive target literal);
 - per example, each test has a truth table over the element positions,
   made by calling the test on the elements (the calls the Prolog proof
-  makes, with the same constants; so the same truth): a unary test one
+  makes, with the same constants; so the same truth), or by one call
+  where the background answers the hook test_line/3 with the same bits
+  and the same first error: a unary test one
   bitset (bit I: the test holds of element I), a binary test t(X, Y) a
   row per position of X (the positions J of Y with t(e_I, e_J)) and a
   column per position of Y, each row and column made when first needed.
@@ -61,10 +63,13 @@ assumes), so a group fits-and-joins exactly when the Prolog proof of the
 group succeeds. Left to the Prolog proof, which then gives what it gave
 before: an example whose list is not a ground proper list, a test call
 that raises an error (the Prolog proof counts a raised error as failure
-of the whole group), a table line that needs more than
+of the whole group), a table line made by calls in turn that needs more than
 `proof_inferences` inferences (a test that does not end on some element:
 the Prolog proof, bounded, may never call it there), and a join of three
-or more variables that needs more than `proof_inferences` in all. A
+or more variables that needs more than `proof_inferences` in all (a
+line of test_line/3 is one foreign call, about one inference, so such
+joins are now decided more often where the Prolog proof would have run
+out: the first difference below). A
 join of one or two variables is otherwise polynomial (a line per
 position and test) and is not bounded as a whole. Two differences are
 possible: a group the join decides where the Prolog proof would have

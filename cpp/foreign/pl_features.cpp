@@ -375,8 +375,8 @@ PREDICATE(pair_feature_bin_native, 4) {
 
 namespace {
 
-// A line's bits as Prolog gets them: an integer when they fit 60 bits,
-// else the list of their 60-bit chunks, lowest first (joined in Prolog,
+// A line's bits as Prolog gets them: an integer for a list of at most 60
+// elements, else the list of their 60-bit chunks, lowest first (joined in Prolog,
 // so that the library needs no GMP headers).
 constexpr int kChunkBits = 60;
 
@@ -406,7 +406,11 @@ class LineBits {
 template <class F>
 void for_each_element(term_t list, F&& f) {
   const term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
-  while (PL_get_list(tail, head, tail)) f(head);
+  while (PL_get_list(tail, head, tail)) {
+    const term_t mark = PL_new_term_ref();  // the element's own term refs are freed after it
+    f(head);
+    PL_reset_term_refs(mark);
+  }
   if (PL_is_variable(tail)) instantiation_error();
   if (!PL_get_nil(tail)) throw PlTypeError("list", PlTerm_term_t(list));
 }

@@ -67,7 +67,8 @@ An experiment is `experiment(Name, Options)` (experiments/experiments.pl):
 
 Run options (not part of what the results mean, so they may change
 between a run and its resumption): threads(N) (default: the cores),
-max_jobs(N) (stop after N jobs of this run: tests, bounded runs),
+max_jobs(N) (stop after N jobs of this run: tests, bounded runs; taken
+class by class, see Threads below),
 quiet(Bool) (no progress bar), precompute(Bool) (default true: every
 feature the spec names is computed for every region, on all threads,
 before the jobs; the jobs then only search), verbose(Bool) (a line per
@@ -92,8 +93,12 @@ job (read_all, induce, test) runs under one mutex; segmentation, the
 feature precomputation and the example files use every thread. A worker
 takes the next job of the class of its last job while there is one, else
 the next job in trial order: the engine's group cache is per thread, and
-the searches of one class meet its groups again (uw_config5, 60 jobs on
-2 threads: 266 s of job CPU by trial order, less by class).
+the searches of one class meet its groups again (uw_config5 cold, 60
+jobs on 2 threads: 278.5 s of process CPU by trial order, 244.9 s by
+class, the same tables). So jobs are taken class by class: a run stopped
+early (max_jobs, a kill) has finished every trial of the first classes
+rather than the first trials of every class, and the tables written then
+cover what finished; a resumed run completes them.
 */
 
                  /*******************************

@@ -90,8 +90,9 @@ Scene handles are blobs of type `plocrl_scene`, printed as
 %   pair_feature_bin_native(Feature, E, Fixed, Bin) (Side 2), holds for
 %   the I-th element E; an element on which that call would raise raises
 %   the same error, the first in list order. Bin must be bound. Bits is
-%   an integer when it fits 60 bits, else the list of its 60-bit chunks,
-%   lowest first (library(plocrl/feature_lines) joins them).
+%   an integer for a list of at most 60 elements, else the list of its
+%   60-bit chunks, lowest first (library(plocrl/feature_lines) joins
+%   them).
 
 %   Each thread remembers the scene of its last query (weakly: a scene
 %   the cache drops is asked for again), so that a run of queries on one

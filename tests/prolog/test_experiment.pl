@@ -44,7 +44,9 @@ run_quiet(Exp, RunOs, Report) :-
 table_texts(Out, Texts) :-
     findall(T-Text,
             ( member(T, ['table_7_2.md', 'table_7_3.md', 'multiclass.md', 'table_7_6.md', 'trials.md',
-                         'table_7_2.csv', 'trials.csv']),
+                         'table_7_2.csv', 'trials.csv', 'decision_summary.md',
+                         'decision_multiclass.md', 'decision_classes.md',
+                         'decision_confusion_nearest.md']),
               directory_file_path(Out, T, F),
               read_file_to_string(F, Text, []) ),
             Texts).

@@ -62,6 +62,22 @@ test(region_lines_are_the_calls) :-
              calls_line(L, V, plocrl_features:G, Expected),
              assertion(Bits == Expected) )).
 
+% Lists of 59, 60, 61, 119, 120 and 121 regions: the lengths where the
+% native result turns from one integer into chunks and gains a chunk.
+test(lines_at_the_chunk_boundaries_are_the_calls) :-
+    long_list(Id, _, L0),
+    append(L0, L0, L1),
+    obb_ratio12(r(Id, 1), B),
+    angle(r(Id, 1), r(Id, 2), AB),
+    forall(member(N, [59, 60, 61, 119, 120, 121]),
+           ( length(L, N), append(L, _, L1),
+             plocrl_feature_lines:region_line(obb_ratio12, B, L, Bits),
+             calls_line(L, V, plocrl_features:obb_ratio12(V, B), Expected),
+             assertion(Bits == Expected),
+             plocrl_feature_lines:pair_line(angle, r(Id, 1), 2, AB, L, PBits),
+             calls_line(L, W, plocrl_features:angle(W, r(Id, 1), AB), PExpected),
+             assertion(PBits == PExpected) )).
+
 test(some_region_line_is_not_empty) :-
     long_list(Id, _, L),
     obb_ratio12(r(Id, 1), B),
