@@ -165,4 +165,15 @@ test(hook_declines_other_tests) :-
     \+ aleph_join:test_line(plocrl_features:n_of_parts(X, 3), X, _),
     \+ aleph_join:test_line(user:angle(X, _, '0 ± 15'), X, _).               % another module's angle/3
 
+% The join asks the hook with the module the test's predicate comes from:
+% a background that imports plocrl's angle/3 gets lines, one that defines
+% its own angle/3 gets the calls in turn.
+test(join_follows_the_import_to_the_hook) :-
+    plocrl_lines_importer:use_module(library(plocrl)),
+    aleph_join:line_maker(plocrl_lines_importer:angle(X, Y, '0 ± 15'), Y, L1),
+    assertion(L1 == native(plocrl_feature_lines:pair_line(angle, X, 1, '0 ± 15'))),
+    assertz(plocrl_lines_owner:angle(_, _, _)),
+    aleph_join:line_maker(plocrl_lines_owner:angle(X, Y, '0 ± 15'), Y, L2),
+    assertion(L2 == calls(plocrl_lines_owner:angle(X, Y, '0 ± 15'))).
+
 :- end_tests(feature_lines).
