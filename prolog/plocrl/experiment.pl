@@ -98,7 +98,8 @@ jobs on 2 threads: 278.5 s of process CPU by trial order, 244.9 s by
 class, the same tables). So jobs are taken class by class: a run stopped
 early (max_jobs, a kill) has finished every trial of the first classes
 rather than the first trials of every class, and the tables written then
-cover what finished; a resumed run completes them.
+cover what finished (a verbose run says how many of the jobs have a
+result); a resumed run completes them.
 */
 
                  /*******************************
@@ -158,6 +159,12 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
         import_spec_libraries(SpecFile),
         threads(RunOs, Threads),
         write_decision_tables_if_any(Out, Results, Threads)
+    ),
+    (   option(verbose(true), RunOs, true),
+        length(Results, NResults), all_job_count(Prep, All), NResults < All
+    ->  format("the tables cover the ~w of ~w jobs with a result; the same command resumes the rest~n",
+               [NResults, All])
+    ;   true
     ),
     get_time(T3),
     statistics(process_cputime, C1),

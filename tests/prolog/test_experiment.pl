@@ -168,6 +168,16 @@ test(stopped_by_max_jobs_then_resumed, [setup(fresh_dir(D)), cleanup(remove_dir(
     table_texts(D, Texts),
     assertion(Texts == RefTexts).
 
+test(a_stopped_run_says_what_its_tables_cover, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    fixture_experiment(tiny, D, Exp),
+    with_output_to(string(Out),
+                   experiment_run(Exp, [threads(1), max_jobs(1), quiet(true), verbose(true)], _)),
+    assertion(sub_string(Out, _, _, _, "the tables cover the 1 of 4 jobs with a result")),
+    run_quiet(Exp, [threads(2)], _),
+    with_output_to(string(Out2),
+                   experiment_run(Exp, [threads(2), quiet(true), verbose(true)], _)),
+    assertion(\+ sub_string(Out2, _, _, _, "the tables cover")).
+
 test(other_experiment_in_the_folder, [setup(fresh_dir(D)), cleanup(remove_dir(D)),
                                       error(permission_error(resume, experiment_folder(_), _))]) :-
     fixture_experiment(tiny, D, experiment(N, Os)),
