@@ -63,14 +63,14 @@ assumes), so a group fits-and-joins exactly when the Prolog proof of the
 group succeeds. Left to the Prolog proof, which then gives what it gave
 before: an example whose list is not a ground proper list, a test call
 that raises an error (the Prolog proof counts a raised error as failure
-of the whole group), a table line made by calls in turn that needs more than
-`proof_inferences` inferences (a test that does not end on some element:
-the Prolog proof, bounded, may never call it there), and a join of three
-or more variables that needs more than `proof_inferences` in all (a
-line of test_line/3 is one foreign call, about one inference, so such
-joins are now decided more often where the Prolog proof would have run
-out: the first difference below). A
-join of one or two variables is otherwise polynomial (a line per
+of the whole group), a table line made by calls in turn that needs
+more than `proof_inferences` inferences (a test that does not end on
+some element: the Prolog proof, bounded, may never call it there), and
+a join of three or more variables that needs more than
+`proof_inferences` in all (a line of test_line/3 is one foreign call,
+about one inference, so such joins are now decided more often where the
+Prolog proof would have run out: the first difference below). A join
+of one or two variables is otherwise polynomial (a line per
 position and test) and is not bounded as a whole. Two differences are
 possible: a group the join decides where the Prolog proof would have
 run out of inferences (it then fails and counts a limit hit; the join

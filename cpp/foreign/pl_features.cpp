@@ -376,8 +376,8 @@ PREDICATE(pair_feature_bin_native, 4) {
 namespace {
 
 // A line's bits as Prolog gets them: an integer for a list of at most 60
-// elements, else the list of their 60-bit chunks, lowest first (joined in Prolog,
-// so that the library needs no GMP headers).
+// elements, else the list of their 60-bit chunks, lowest first (joined in
+// Prolog, so that the library needs no GMP headers).
 constexpr int kChunkBits = 60;
 
 class LineBits {
