@@ -26,6 +26,7 @@
             rule_cover/3,           % +Clause, -P, -N
             op(500, fy, #)          % constant places of modes, as in ALEPH
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(error), [must_be/2, domain_error/2]).
 :- use_module(library(lists), [member/2]).
 :- use_module(aleph_settings).

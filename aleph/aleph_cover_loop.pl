@@ -7,6 +7,7 @@
             print_theory/0,
             rule_cover/3            % +Clause, -P, -N
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2, nth1/3]).
 :- use_module(library(apply), [maplist/3, foldl/4]).
 :- use_module(library(random)).

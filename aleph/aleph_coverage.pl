@@ -24,6 +24,7 @@
             with_hypothesis/2,      % +Clause, :Goal
             theory_only/1           % :Goal
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [append/3]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).

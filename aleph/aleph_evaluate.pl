@@ -4,6 +4,7 @@
             acceptable/2,           % +Label0, +Score
             improvable/2            % +Label0, +Score
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(aleph_settings).
 
 /** <module> Evaluation functions

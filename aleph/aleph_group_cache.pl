@@ -8,6 +8,7 @@
             group_store/4,          % +XC, +Key, +True, +False
             head_terms/2            % +Example, -Terms
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).

@@ -6,6 +6,7 @@
             join_store_size/2,      % +Store, -Tables
             join_stats/1            % -Stats
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2, reverse/2]).
 :- use_module(aleph_settings, [setting/2]).
 

@@ -4,6 +4,7 @@
             body_modes/2,           % +Target, -Modes
             head_mode/3             % +Example, -Recall, -Template
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2]).
 :- use_module(aleph_state).
 

@@ -9,6 +9,7 @@
             with_recording/1,       % :Goal
             label_list/2            % +Label, -List
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [nth0/3]).
 :- use_module(aleph_settings).
 

@@ -4,6 +4,7 @@
             read_examples/2,        % +File, -Terms
             file_terms/3            % +File, +Module, -TermsWithLines
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(error), [must_be/2, type_error/2]).
 :- use_module(library(lists), [member/2]).
 :- use_module(aleph_settings).

@@ -12,6 +12,7 @@
             sb_candidate/5,         % +SB, +Lits, +LazyConsts, -Head, -Goals
             sb_components/5         % +SB, +Lits, +Goals, +NewId, -Components
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2, append/3, reverse/2]).
 :- use_module(library(ordsets)).
 :- use_module(library(apply), [maplist/3, foldl/4]).

@@ -2,6 +2,7 @@
           [ search/3,               % +Bottom, +Space, -Result
             cover_cache_hits/1      % -Hits
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [append/3, member/2, reverse/2]).
 :- use_module(library(apply), [foldl/4, partition/4, maplist/3]).
 :- use_module(library(pairs), [pairs_values/2]).

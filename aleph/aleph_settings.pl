@@ -6,6 +6,7 @@
             default_setting/2,      % ?Name, ?Value
             with_settings/2         % +Pairs, :Goal
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(error), [must_be/2, domain_error/2]).
 
 /** <module> Engine settings

@@ -28,6 +28,7 @@
             count_clauses/1,        % +N
             clauses_constructed/1   % -N
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 
 /** <module> Problem state
 
