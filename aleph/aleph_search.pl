@@ -117,7 +117,7 @@ best_result(ctx(B, _, _, _, _, _, _, _), node(Lits, LC, _, Label, Score, PC, _, 
 
 run(Strategy, Ctx, space(P, N, R), State) :-
     trie_new(Seen),
-    trie_insert(Seen, []),
+    trie_insert(Seen, 0),           % the empty clause's literal set
     (   root_node(Ctx, State, P, N, R, Root)
     ->  (   Strategy == bf -> bf([Root], [], Ctx, State, Seen, inf)
         ;   Strategy == df -> df([Root], Ctx, State, Seen)
@@ -135,7 +135,7 @@ ibs(Ctx, Space, W, Prev, N0, Best, Nodes) :-
 ibs(Ctx, Space, W, Prev, Stall0, N0, Best, Nodes) :-
     State = st(none, 0, false),
     trie_new(Seen),
-    trie_insert(Seen, []),
+    trie_insert(Seen, 0),           % the empty clause's literal set
     Space = space(P, N, R),
     (   root_node(Ctx, State, P, N, R, Root)
     ->  bf([Root], [], Ctx, State, Seen, W)
@@ -263,7 +263,8 @@ expand(Node, Ctx, State, Seen, Children) :-
                 prefix_table(Parent, Table)
             ;   Table = none
             ),
-            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Children)
+            lits_mask(Lits, 0, Mask),
+            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Children)
         )
     ;   Children = []
     ).
@@ -281,9 +282,9 @@ worth_refining(Label, Score, Totals, State) :-
     ).
 
 children([], _, _, _, _, _, _, _, _, _, []).
-children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Children) :-
+children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Children) :-
     Ctx = ctx(Bottom, _, _, M, _, _, fast(SB, _, _, Keep, _, _, _), _),
-    msort([Id|Lits], Key),
+    Key is Mask \/ (1 << Id),
     (   trie_insert(Seen, Key)
     ->  (   budget_left(Ctx, State)
         ->  (   sb_insert_literal(SB, Lits, Id, Avail, Lits1),
@@ -298,10 +299,10 @@ children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen
             ->  Children = [Child0|Rest]
             ;   Children = Rest
             ),
-            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Rest)
+            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Rest)
         ;   Children = []
         )
-    ;   children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen, Children)
+    ;   children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Children)
     ).
 
 %   A child refinement cannot expand (too long, or not worth refining now,
@@ -312,6 +313,11 @@ keep_child(expandable, node(Lits, _, _, Label, Score, _, _, _),
     length(Lits, N),
     N + 2 =< CL,
     worth_refining(Label, Score, Totals, State).
+
+%   The set of a clause's literal ids as a bitset: the key of the Seen
+%   trie (one integer instead of a sorted list per refinement).
+lits_mask([], M, M).
+lits_mask([Id|Ids], M0, M) :- M1 is M0 \/ (1 << Id), lits_mask(Ids, M1, M).
 
 root_node(Ctx, State, P, N, R, Root) :-
     Ctx = ctx(_, _, _, _, _, _, fast(sb(_, HeadMask, _, _, _), _, _, _, _, _, _), _),
@@ -399,15 +405,16 @@ eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN) :-
 %   `caching`, in a later search of the same induce, is not proved again.
 %   Its entry e(NC, NN, Stopped, PosBits, RN) keeps what its evaluation
 %   found: NC the negatives it covers (all of them, or the first NMax+1
-%   when Stopped), the positives it covers (a bitset, or none when they
-%   were not tested) and its random examples. Any set a clause is scored
+%   when Stopped is stopped(NCBits), NC as a bitset; else false), the
+%   positives it covers (a bitset, or none when they were not tested) and
+%   its random examples. Any set a clause is scored
 %   on contains all the examples of that set it covers (the parent
 %   covers them), so the entry gives the same label on any set: the
 %   positives are PosBits within the set, and after an early stop the
 %   untested negatives are the set minus NC. Not used for recursive
 %   clauses, whose proofs depend on the theory.
 cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, e(NC, NN, Stopped, PB, RN)) :-
-    (   NRest == [] -> Stopped = false ; Stopped = true ),
+    (   NRest == [] -> Stopped = false ; ids_bits(NC, 0, NB), Stopped = stopped(NB) ),
     (   ( NN =< NMax ; Exact == true )
     ->  ids_bits(PC, 0, PB)
     ;   PB = none
@@ -416,8 +423,9 @@ cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, e(NC, NN, Stopped, PB, RN)) :-
 cached_cover(e(NC, NN, Stopped, PB, RN), NSet, NMax, Exact, PSet, NC, NN, NRest, PC, PN, RN) :-
     (   Stopped == false
     ->  NRest = []
-    ;   length(NC, K),
-        exclude_ids(K, NSet, NC, NRest)
+    ;   Stopped = stopped(NB),
+        length(NC, K),
+        exclude_bits(K, NSet, NB, NRest)
     ),
     (   ( NN =< NMax ; Exact == true )
     ->  in_bits(PSet, PB, PC),
@@ -433,17 +441,17 @@ in_bits([I|Is], B, Out) :-
     (   getbit(B, I) =:= 1 -> Out = [I|Out1] ; Out = Out1 ),
     in_bits(Is, B, Out1).
 
-%   Set minus the K ids of Ex, all in Set: copied only up to the last of
-%   them (the covered negatives come first in a clause's negative set),
-%   the rest shared.
-exclude_ids(0, Is, _, Is) :- !.
-exclude_ids(_, [], _, []).
-exclude_ids(K, [I|Is], Ex, Out) :-
-    (   memberchk(I, Ex)
+%   Set minus the K ids of the bitset Ex, all in Set: copied only up to
+%   the last of them (the covered negatives come first in a clause's
+%   negative set), the rest shared.
+exclude_bits(0, Is, _, Is) :- !.
+exclude_bits(_, [], _, []).
+exclude_bits(K, [I|Is], Ex, Out) :-
+    (   getbit(Ex, I) =:= 1
     ->  K1 is K - 1, Out = Out1
     ;   K1 = K, Out = [I|Out1]
     ),
-    exclude_ids(K1, Is, Ex, Out1).
+    exclude_bits(K1, Is, Ex, Out1).
 
 rand_set(0, R) :- !,
     (   setting(evalfn, posonly) -> all_bits(rand, B), bits_list(B, R) ; R = [] ).
