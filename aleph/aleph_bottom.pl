@@ -12,6 +12,7 @@
 :- use_module(aleph_state).
 :- use_module(aleph_modes).
 :- use_module(aleph_coverage, [rec_call/3, bounded_once/1]).
+:- use_module(aleph_bottom_cache).
 
 /** <module> Saturation: the bottom clause of an example
 
@@ -33,9 +34,13 @@ LitArray holds the same lits as arguments, for access by id.
 
 %!  saturate(+Example, -Bottom) is det.
 %
-%   The bottom clause of Example.
+%   The bottom clause of Example (kept across problems of the same
+%   background: aleph_bottom_cache).
 %   @error existence_error(modeh, Example) when no head mode matches.
 saturate(E, Bottom) :-
+    cached_bottom(E, make_bottom, Bottom).
+
+make_bottom(E, Bottom) :-
     problem_module(M),
     (   head_mode(E, _, HT) -> true
     ;   throw(error(existence_error(modeh, E), _))

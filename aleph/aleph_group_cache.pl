@@ -6,7 +6,8 @@
             example_xids/3,         % +XC, +Type, -XIds
             group_bits/4,           % +XC, +Key, -True, -False
             group_store/4,          % +XC, +Key, +True, +False
-            head_terms/2            % +Example, -Terms
+            head_terms/2,           % +Example, -Terms
+            background_tag/1        % -Tag
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2]).
@@ -77,6 +78,15 @@ with_group_cache(Kind, G) :-
                              nb_setval('$aleph_xcache_tmp', none),
                              nb_setval('$aleph_group_cache', none) ))
     ).
+
+%!  background_tag(-Tag) is semidet.
+%
+%   What the caches across problems are kept for: the background file
+%   of the current problem (path, modification time, size) and the
+%   proof settings; fails when the problem was not read from a file.
+background_tag(Tag) :-
+    current_tag(Tag),
+    Tag \== none.
 
 current_tag(Tag) :-
     (   nb_current('$aleph_background', BG), BG \== none
