@@ -1,8 +1,9 @@
 :- module(aleph_evaluate,
-          [ score/3,                % +Label0, +Totals, -Score
-            optimistic/3,           % +Label0, +Totals, -Bound
-            acceptable/2,           % +Label0, +Score
-            improvable/2            % +Label0, +Score
+          [ evaluation/2,           % +Totals, -Ev
+            score/3,                % +Label0, +Ev, -Score
+            optimistic/3,           % +Label0, +Ev, -Bound
+            acceptable/3,           % +Label0, +Ev, +Score
+            improvable/2            % +Label0, +Ev
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(aleph_settings).
@@ -14,11 +15,24 @@ negatives covered, L literals (head included), R random examples covered
 (posonly only). Totals is totals(Pos, Neg, Rand), the sizes of the sets
 searched. The functions are those the ALEPH manual lists for `evalfn`;
 larger is better for every one (entropy and gini are negated).
+
+A search scores every clause it meets with the same settings, so it
+takes them once, with the totals, into an evaluation (evaluation/2):
+looking them up for each clause was a million setting/2 calls a job.
 */
 
-%!  score(+Label, +Totals, -Score) is det.
-score(Label, Totals, S) :-
+%!  evaluation(+Totals, -Ev) is det.
+%
+%   The settings scoring depends on, taken now, with Totals.
+evaluation(Totals, ev(F, Totals, MinPos, Noise, MinAcc, MinScore)) :-
     setting(evalfn, F),
+    setting(minpos, MinPos),
+    setting(noise, Noise),
+    setting(minacc, MinAcc),
+    setting(minscore, MinScore).
+
+%!  score(+Label, +Ev, -Score) is det.
+score(Label, ev(F, Totals, _, _, _, _), S) :-
     score(F, Label, Totals, S).
 
 score(coverage, l(P, N, _, _), _, S) :- S is P - N.
@@ -75,8 +89,7 @@ prior(totals(TP, TN, _), Pr) :-
 %
 %   The best score any refinement of the clause could reach: refinements
 %   cover a subset of its examples and have one literal more at least.
-optimistic(l(P, _, L, _), T, B) :-
-    setting(evalfn, F),
+optimistic(l(P, _, L, _), ev(F, T, _, _, _, _), B) :-
     (   F == posonly
     ->  B = inf
     ;   L1 is L + 1,
@@ -86,19 +99,21 @@ optimistic(l(P, _, L, _), T, B) :-
         )
     ).
 
-%!  acceptable(+Label, +Score) is semidet.
+%!  acceptable(+Label, +Ev, +Score) is semidet.
 %
 %   The clause may enter the theory: minpos, noise, minacc and minscore.
-acceptable(l(P, N, _, _), S) :-
-    setting(minpos, MinPos), P >= MinPos,
-    setting(noise, Noise), N =< Noise,
-    setting(minacc, MinAcc), ratio(P, P + N, Acc), Acc >= MinAcc,
-    setting(minscore, MinScore), S >= MinScore,
+acceptable(l(P, N, _, _), ev(_, _, MinPos, Noise, MinAcc, MinScore), S) :-
+    P >= MinPos,
+    N =< Noise,
+    ratio(P, P + N, Acc), Acc >= MinAcc,
+    S >= MinScore,
     S > -inf.
 
-%!  improvable(+Label, +Score) is semidet.
+%!  improvable(+Label, +Ev) is semidet.
 %
-%   Refinements might beat the clause: not when it covers no negative
-%   already (they can only lose positives), except for posonly.
-improvable(l(_, N, _, _), _) :-
-    (   N > 0 -> true ; setting(evalfn, posonly) ).
+%   Refinements might beat the clause: it covers minpos positives at
+%   least (a refinement covers no more), and a negative (else they can
+%   only lose positives), except for posonly.
+improvable(l(P, N, _, _), ev(F, _, MinPos, _, _, _)) :-
+    P >= MinPos,
+    (   N > 0 -> true ; F == posonly ).

@@ -50,8 +50,8 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     bits_list(PB, P), bits_list(NB, N0), bits_list(RB, R),
     negative_order(N0, N),
     Space = space(P, N, R),
-    Totals = totals(PT, NT, RT),
     length(P, PT), length(N, NT), length(R, RT),
+    evaluation(totals(PT, NT, RT), Ev),
     (   Strategy == heuristic -> Exact = true ; Exact = false ),
     get_time(T0),
     setting(searchtime, ST),
@@ -72,7 +72,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     keep_leaves(Strategy, Keep),
     (   nb_current('$aleph_cache_hits', _) -> true ; nb_setval('$aleph_cache_hits', 0) ),
     cover_cache(Cache),
-    Ctx = ctx(Bottom, Totals, Prune, M, Deadline, Exact,
+    Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
               fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace), Cache),
     (   Strategy == ibs
     ->  ibs(Ctx, Space, 1, none, 0, Best, Nodes)
@@ -252,9 +252,9 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
 %   The evaluated refinements of Node, when refining can improve on the
 %   best clause so far.
 expand(Node, Ctx, State, Seen, Children) :-
-    Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
-    Ctx = ctx(Bottom, Totals, _, _, _, _, fast(SB, _, _, _, CL, _, _), _),
-    (   worth_refining(Label, Score, Totals, State)
+    Node = node(Lits, LC, Avail, Label, _, PC, NB, Ver),
+    Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, _, _, _, CL, _, _), _),
+    (   worth_refining(Label, Ev, State)
     ->  sb_refinements(SB, Lits, Avail, CL, Cands),
         (   Cands == []
         ->  Children = []
@@ -269,15 +269,13 @@ expand(Node, Ctx, State, Seen, Children) :-
     ;   Children = []
     ).
 
-worth_refining(Label, Score, Totals, State) :-
-    Label = l(P, _, _, _),
-    setting(minpos, MinPos), P >= MinPos,
-    improvable(Label, Score),
+worth_refining(Label, Ev, State) :-
+    improvable(Label, Ev),
     arg(1, State, Best),
     (   Best == none
     ->  true
     ;   node_score(Best, BS),
-        optimistic(Label, Totals, Bound),
+        optimistic(Label, Ev, Bound),
         Bound > BS
     ).
 
@@ -308,11 +306,11 @@ children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen
 %   A child refinement cannot expand (too long, or not worth refining now,
 %   hence never: the best score only grows) is dropped when Keep allows.
 keep_child(all, _, _, _) :- !.
-keep_child(expandable, node(Lits, _, _, Label, Score, _, _, _),
-           ctx(_, Totals, _, _, _, _, fast(_, _, _, _, CL, _, _), _), State) :-
+keep_child(expandable, node(Lits, _, _, Label, _, _, _, _),
+           ctx(_, Ev, _, _, _, _, fast(_, _, _, _, CL, _, _), _), State) :-
     length(Lits, N),
     N + 2 =< CL,
-    worth_refining(Label, Score, Totals, State).
+    worth_refining(Label, Ev, State).
 
 %   The set of a clause's literal ids as a bitset: the key of the Seen
 %   trie (one integer instead of a sorted list per refinement).
@@ -330,7 +328,7 @@ root_node(Ctx, State, P, N, R, Root) :-
 %   only when needed (prune/1, tracing, an acceptable clause, recursion):
 %   covers/5 proves its goals list.
 evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node) :-
-    Ctx = ctx(Bottom, Totals, Prune, M, _, Exact, fast(SB, Rec, NMax, _, _, _, Trace), _),
+    Ctx = ctx(Bottom, Ev, Prune, M, _, Exact, fast(SB, Rec, NMax, _, _, _, Trace), _),
     \+ ( Prune == true,
           node_clause(Bottom, Lits, LC, C0),
           bounded_once(M:prune(C0)) ),
@@ -369,7 +367,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     ),
     length(Lits, L0), L is L0 + 1,
     Label = l(PN, NN, L, RN),
-    score(Label, Totals, Score),
+    score(Label, Ev, Score),
     append(NC, NRest, NB),
     Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
     (   Trace == true
@@ -459,8 +457,8 @@ rand_set(R, R).
 
 consider_best(Ctx, State, Node) :-
     Node = node(Lits, LC, _, Label, Score, _, _, _),
-    (   acceptable(Label, Score),
-        Ctx = ctx(Bottom, _, _, _, _, _, _, _),
+    (   Ctx = ctx(Bottom, Ev, _, _, _, _, _, _),
+        acceptable(Label, Ev, Score),
         node_clause(Bottom, Lits, LC, C),
         \+ violates_constraints(Ctx, C)
     ->  report_good(C, Label),
