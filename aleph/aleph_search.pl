@@ -334,10 +334,9 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
           bounded_once(M:prune(C0)) ),
     arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count),
     rand_set(RSet0, RSet),
-    Eval = eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN),
     (   Rec == true
     ->  node_clause(Bottom, Lits, LC, C1),
-        with_candidate(C1, Eval),
+        with_candidate(C1, eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)),
         Ver = ver(0, false)
     ;   sb_candidate(SB, Lits, LC, H, Gs),
         arg(8, Ctx, Cache),
@@ -353,7 +352,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
                 ),
                 sb_components(SB, Lits, Gs, NewId, Comps),
                 split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet, RSet, NC, NN, NRest, PC, PN, RN)
-            ;   call(Eval)
+            ;   eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)
             ),
             cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, Entry),
             trie_insert(Cache, H-Gs, Entry)
@@ -368,7 +367,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     length(Lits, L0), L is L0 + 1,
     Label = l(PN, NN, L, RN),
     score(Label, Ev, Score),
-    append(NC, NRest, NB),
+    (   NRest == [] -> NB = NC ; append(NC, NRest, NB) ),
     Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
     (   Trace == true
     ->  node_clause(Bottom, Lits, LC, C2),
