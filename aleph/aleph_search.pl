@@ -24,7 +24,9 @@ the negatives its parent covered, stopping as soon as the noise bound is
 passed, then the positives its parent covered. A node is
 node(Lits, LazyConsts, Avail, Label, Score, PosCover, NegBound, Ver); NegBound
 contains the negatives it covers (and, after an early stop, the untested
-ones), a superset of what any refinement can cover. Ver = ver(NK, PV):
+ones), a superset of what any refinement can cover (for a clause served
+from the cover cache after an early stop, NC-untested(Set, Bits) until
+the node is expanded: negative_bound/2). Ver = ver(NK, PV):
 the first NK of NegBound are proved covered, and PosCover is proved
 (PV true) or only a bound (PV false, its positives were not tested), so
 a refinement proves only its new literal's group of goals there
@@ -252,13 +254,14 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
 %   The evaluated refinements of Node, when refining can improve on the
 %   best clause so far.
 expand(Node, Ctx, State, Seen, Children) :-
-    Node = node(Lits, LC, Avail, Label, _, PC, NB, Ver),
+    Node = node(Lits, LC, Avail, Label, _, PC, NB0, Ver),
     Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, _, _, _, CL, _, _), _),
     (   worth_refining(Label, Ev, State)
     ->  sb_refinements(SB, Lits, Avail, CL, Cands),
         (   Cands == []
         ->  Children = []
-        ;   (   setting(prefix_reuse, true)
+        ;   negative_bound(NB0, NB),
+            (   setting(prefix_reuse, true)
             ->  node_clause(Bottom, Lits, LC, Parent),
                 prefix_table(Parent, Table)
             ;   Table = none
@@ -302,6 +305,16 @@ children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen
         )
     ;   children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Children)
     ).
+
+%   A node's negative bound (node/8): its covered negatives, then the
+%   untested ones. Served from the cover cache after an early stop, the
+%   untested ones are the set it was scored on minus the covered ones,
+%   found only when the node is expanded (most nodes never are).
+negative_bound(NC-untested(Set, Bits), NB) :- !,
+    length(NC, K),
+    exclude_bits(K, Set, Bits, Rest),
+    append(NC, Rest, NB).
+negative_bound(NB, NB).
 
 %   A child refinement cannot expand (too long, or not worth refining now,
 %   hence never: the best score only grows) is dropped when Keep allows.
@@ -367,7 +380,10 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     length(Lits, L0), L is L0 + 1,
     Label = l(PN, NN, L, RN),
     score(Label, Ev, Score),
-    (   NRest == [] -> NB = NC ; append(NC, NRest, NB) ),
+    (   NRest == [] -> NB = NC
+    ;   NRest = untested(_, _) -> NB = NC-NRest     % made when expanded
+    ;   append(NC, NRest, NB)
+    ),
     Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
     (   Trace == true
     ->  node_clause(Bottom, Lits, LC, C2),
@@ -421,8 +437,7 @@ cached_cover(e(NC, NN, Stopped, PB, RN), NSet, NMax, Exact, PSet, NC, NN, NRest,
     (   Stopped == false
     ->  NRest = []
     ;   Stopped = stopped(NB),
-        length(NC, K),
-        exclude_bits(K, NSet, NB, NRest)
+        NRest = untested(NSet, NB)      % NSet minus NC, when needed
     ),
     (   ( NN =< NMax ; Exact == true )
     ->  in_bits(PSet, PB, PC),
