@@ -262,11 +262,13 @@ split_([], _, _, _, _, _, _, _, N, [], N, []) :- !.
 split_(Ids, _, _, _, _, _, _, Max, N, [], N, Ids) :-
     N > Max, !.
 split_([I|Is], K, H, Recs, New, Ex, L, Max, N0, Cov, N, Rest) :-
-    (   K > 0 -> Rs = New ; Rs = Recs ),
-    Ex = ex(Arr, _),
-    arg(I, Arr, E),
-    (   \+ H \= E,            % the head's constants match (the groups see
-        recs_prove(Rs, I, Ex, L, H) % only its variable places)
+    (   (   K > 0               % covered by the parent, so its head matches
+        ->  recs_prove(New, I, Ex, L, H)
+        ;   Ex = ex(Arr, _),
+            arg(I, Arr, E),
+            \+ H \= E,         % the head's constants match (the groups
+            recs_prove(Recs, I, Ex, L, H)   % see only its variable places)
+        )
     ->  Cov = [I|Cov1], N1 is N0 + 1
     ;   Cov = Cov1, N1 = N0
     ),
