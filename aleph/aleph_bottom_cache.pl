@@ -66,9 +66,26 @@ bottom_trie(Trie) :-
     (   nb_current('$aleph_bottoms', bt(Trie0, N)),
         max_bottoms(Max), N < Max
     ->  Trie = Trie0
-    ;   (   nb_current('$aleph_bottoms', bt(Old, _)) -> trie_destroy(Old) ; true ),
+    ;   (   nb_current('$aleph_bottoms', bt(Old, _))
+        ->  trie_destroy(Old)
+        ;   free_at_thread_exit         % this thread's first
+        ),
         trie_new(Trie),
         nb_setval('$aleph_bottoms', bt(Trie, 0))
+    ).
+
+%   As the group cache: a thread other than main frees its bottoms when
+%   it ends.
+free_at_thread_exit :-
+    (   thread_self(main) -> true
+    ;   thread_at_exit(catch(free_bottoms, _, true))
+    ).
+
+free_bottoms :-
+    (   nb_current('$aleph_bottoms', bt(T, _))
+    ->  trie_destroy(T),
+        nb_setval('$aleph_bottoms', none)
+    ;   true
     ).
 
 count_bottom :-

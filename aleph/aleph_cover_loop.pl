@@ -66,7 +66,8 @@ run_induce_(Kind, Theory) :-
           nb_setval('$aleph_cover_cache', Cache) ),
         with_group_cache(shared, induce_recorded(Kind, T0)),
         ( nb_setval('$aleph_induce_deadline', inf),
-          nb_setval('$aleph_cover_cache', none) )),
+          nb_setval('$aleph_cover_cache', none),
+          ( Cache == none -> true ; trie_destroy(Cache) ) )),
     theory_list(Theory).
 
 induce_recorded(Kind, T0) :-

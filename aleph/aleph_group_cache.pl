@@ -116,7 +116,23 @@ shared_cache(Tag) :-
         ;   destroy_xc(XC0),
             new_xc(Tag, XC), nb_setval('$aleph_xcache', XC)
         )
-    ;   new_xc(Tag, XC), nb_setval('$aleph_xcache', XC)
+    ;   new_xc(Tag, XC), nb_setval('$aleph_xcache', XC),
+        free_at_thread_exit
+    ).
+
+%   A thread other than main frees its cache when it ends, not at some
+%   later atom garbage collection: a learning run's workers end with the
+%   run, and the next run's would otherwise hold theirs beside it.
+free_at_thread_exit :-
+    (   thread_self(main) -> true
+    ;   thread_at_exit(catch(free_cache, _, true))
+    ).
+
+free_cache :-
+    (   nb_current('$aleph_xcache', XC), XC = xc(_, _, _, _, _, _, _)
+    ->  destroy_xc(XC),
+        nb_setval('$aleph_xcache', none)
+    ;   true
     ).
 
 %!  group_cache(-XC) is semidet.

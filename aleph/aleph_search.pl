@@ -73,16 +73,19 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(verbose, V), ( V >= 3 -> Trace = true ; Trace = false ),
     keep_leaves(Strategy, Keep),
     (   nb_current('$aleph_cache_hits', _) -> true ; nb_setval('$aleph_cache_hits', 0) ),
-    cover_cache(Cache),
     Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
               fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace), Cache),
-    (   Strategy == ibs
-    ->  ibs(Ctx, Space, 1, none, 0, Best, Nodes)
-    ;   State = st(none, 0, false),
-        run(Strategy, Ctx, Space, State),
-        arg(1, State, Best0), arg(2, State, Nodes),
-        best_result(Ctx, Best0, Best)
-    ).
+    setup_call_cleanup(
+        cover_cache(Cache, Own),
+        (   Strategy == ibs
+        ->  ibs(Ctx, Space, 1, none, 0, Best, Nodes)
+        ;   State = st(none, 0, false),
+            run(Strategy, Ctx, Space, State),
+            arg(1, State, Best0), arg(2, State, Nodes),
+            best_result(Ctx, Best0, Best)
+        ),
+        ( Own == true -> trie_destroy(Cache) ; true )).
+
 
 %!  cover_cache_hits(-Hits) is det.
 %
@@ -92,11 +95,14 @@ cover_cache_hits(N) :-
     (   nb_current('$aleph_cache_hits', N0) -> N = N0 ; N = 0 ).
 
 %   The cover cache of this search: the induce's when `caching` is on
-%   (aleph_cover_loop keeps one per induce), else a fresh one.
-cover_cache(Cache) :-
+%   (aleph_cover_loop keeps one per induce), else a fresh one of its own
+%   (Own true), destroyed when the search ends. A trie left to atom
+%   garbage collection instead (it counts as one atom) stays in memory
+%   until thousands of them are: gigabytes over a learning run.
+cover_cache(Cache, Own) :-
     (   nb_current('$aleph_cover_cache', C), C \== none
-    ->  Cache = C
-    ;   trie_new(Cache)
+    ->  Cache = C, Own = false
+    ;   trie_new(Cache), Own = true
     ).
 
 %   Which children go into the open list: all of them when a beam or the
@@ -118,15 +124,22 @@ best_result(ctx(B, _, _, _, _, _, _, _), node(Lits, LC, _, Label, Score, PC, _, 
     list_bits(PC, PCBits).
 
 run(Strategy, Ctx, space(P, N, R), State) :-
+    setup_call_cleanup(
+        seen_trie(Seen),
+        (   root_node(Ctx, State, P, N, R, Root)
+        ->  (   Strategy == bf -> bf([Root], [], Ctx, State, Seen, inf)
+            ;   Strategy == df -> df([Root], Ctx, State, Seen)
+            ;   heuristic(Root, Ctx, State, Seen)
+            )
+        ;   true
+        ),
+        trie_destroy(Seen)).
+
+%   The literal sets seen so far (destroyed when the search ends, as the
+%   cover cache).
+seen_trie(Seen) :-
     trie_new(Seen),
-    trie_insert(Seen, 0),           % the empty clause's literal set
-    (   root_node(Ctx, State, P, N, R, Root)
-    ->  (   Strategy == bf -> bf([Root], [], Ctx, State, Seen, inf)
-        ;   Strategy == df -> df([Root], Ctx, State, Seen)
-        ;   heuristic(Root, Ctx, State, Seen)
-        )
-    ;   true
-    ).
+    trie_insert(Seen, 0).           % the empty clause's literal set
 
 %   Iterative beam search: widen the beam (1, 2, 4, ...) until a search
 %   truncates no level (it was complete) or two widenings in a row bring
@@ -136,13 +149,14 @@ ibs(Ctx, Space, W, Prev, N0, Best, Nodes) :-
 
 ibs(Ctx, Space, W, Prev, Stall0, N0, Best, Nodes) :-
     State = st(none, 0, false),
-    trie_new(Seen),
-    trie_insert(Seen, 0),           % the empty clause's literal set
     Space = space(P, N, R),
-    (   root_node(Ctx, State, P, N, R, Root)
-    ->  bf([Root], [], Ctx, State, Seen, W)
-    ;   true
-    ),
+    setup_call_cleanup(
+        seen_trie(Seen),
+        (   root_node(Ctx, State, P, N, R, Root)
+        ->  bf([Root], [], Ctx, State, Seen, W)
+        ;   true
+        ),
+        trie_destroy(Seen)),
     arg(1, State, B0), arg(2, State, N1), arg(3, State, Truncated),
     N2 is N0 + N1,
     node_score(B0, S0), node_score(Prev, SP),

@@ -117,4 +117,30 @@ test(same_theory_from_cached_bottoms) :-
     assertion(N0 == N1),
     assertion(T0 =@= T1).
 
+% A worker thread's bottoms and group cache are freed when it ends (the
+% runner's workers end with each run), not left to atom garbage
+% collection.
+test(freed_when_the_thread_ends) :-
+    stem(trains, Stem),
+    thread_self(Main),
+    thread_create(( with_output_to(string(_),
+                                   ( read_all(Stem), aleph_induce([verbose=0], _) )),
+                    nb_getval('$aleph_bottoms', bt(BT, _)),
+                    nb_getval('$aleph_xcache', XC), arg(2, XC, GT),
+                    thread_self(Me), thread_send_message(Main, tries(Me, BT, GT)),
+                    thread_get_message(go) ),
+                  Id, []),
+    thread_get_message(tries(Id, B, G)),
+    assertion(\+ freed(B)),            % in use while the thread lives
+    assertion(\+ freed(G)),
+    thread_send_message(Id, go),
+    thread_join(Id, Status),
+    assertion(Status == true),
+    assertion(freed(B)),
+    assertion(freed(G)).
+
+freed(Trie) :-
+    catch(( trie_gen(Trie, _), fail ; true ), E, true),
+    nonvar(E), E = error(existence_error(_, _), _).
+
 :- end_tests(aleph_bottom_cache).
