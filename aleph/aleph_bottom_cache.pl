@@ -4,7 +4,7 @@
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
-:- use_module(aleph_group_cache, [background_tag/1]).
+:- use_module(aleph_group_cache, [background_tag/1, free_at_thread_exit/1]).
 
 /** <module> The bottom cache: an example's bottom clause, across problems
 
@@ -37,14 +37,12 @@ cached_bottom(E, Saturate, Bottom) :-
     (   ground(E),
         bottom_key(E, Key)
     ->  bottom_trie(Trie),
-        (   trie_lookup(Trie, Key, b(E1, H, HI, Lits))
-        ->  E1 = E,
-            LitArray =.. [lits|Lits],
+        (   trie_lookup(Trie, Key, b(H, HI, Lits))     % the key holds E
+        ->  LitArray =.. [lits|Lits],
             Bottom = bottom(E, H, HI, Lits, LitArray)
         ;   call(Saturate, E, Bottom),
             Bottom = bottom(E, H, HI, Lits, _),
-            trie_insert(Trie, Key, b(E, H, HI, Lits)),
-            count_bottom
+            trie_insert(Trie, Key, b(H, HI, Lits))
         )
     ;   call(Saturate, E, Bottom)
     ).
@@ -63,32 +61,25 @@ bottom_key(E, k(Tag, I, MaxB, Modes, Dets, Comm, Lazy, E)) :-
     findall(L, lazy_(L), Lazy).
 
 bottom_trie(Trie) :-
-    (   nb_current('$aleph_bottoms', bt(Trie0, N)),
+    (   current_bottoms(Trie0),
+        trie_property(Trie0, value_count(N)),
         max_bottoms(Max), N < Max
     ->  Trie = Trie0
-    ;   (   nb_current('$aleph_bottoms', bt(Old, _))
+    ;   (   current_bottoms(Old)
         ->  trie_destroy(Old)
-        ;   free_at_thread_exit         % this thread's first
+        ;   free_at_thread_exit(free_bottoms)   % this thread's first
         ),
         trie_new(Trie),
-        nb_setval('$aleph_bottoms', bt(Trie, 0))
+        nb_setval('$aleph_bottoms', Trie)
     ).
 
-%   As the group cache: a thread other than main frees its bottoms when
-%   it ends.
-free_at_thread_exit :-
-    (   thread_self(main) -> true
-    ;   thread_at_exit(catch(free_bottoms, _, true))
-    ).
+current_bottoms(Trie) :-
+    nb_current('$aleph_bottoms', Trie),
+    Trie \== none.
 
 free_bottoms :-
-    (   nb_current('$aleph_bottoms', bt(T, _))
+    (   current_bottoms(T)
     ->  trie_destroy(T),
         nb_setval('$aleph_bottoms', none)
     ;   true
     ).
-
-count_bottom :-
-    nb_getval('$aleph_bottoms', BT),
-    arg(2, BT, N0), N is N0 + 1,
-    nb_setarg(2, BT, N).

@@ -7,7 +7,8 @@
             group_bits/4,           % +XC, +Key, -True, -False
             group_store/4,          % +XC, +Key, +True, +False
             head_terms/2,           % +Example, -Terms
-            background_tag/1        % -Tag
+            background_tag/1,       % -Tag
+            free_at_thread_exit/1   % :Free
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2]).
@@ -40,7 +41,7 @@ Clauses added to a problem module by hand after read_all are not seen by
 the cache's key: read the problem again.
 */
 
-:- meta_predicate with_group_cache(+, 0).
+:- meta_predicate with_group_cache(+, 0), free_at_thread_exit(0).
 
 max_groups(300000).
 max_tables(200000).     % element join tables (a binary one: 2 x 66 integers at most)
@@ -117,15 +118,18 @@ shared_cache(Tag) :-
             new_xc(Tag, XC), nb_setval('$aleph_xcache', XC)
         )
     ;   new_xc(Tag, XC), nb_setval('$aleph_xcache', XC),
-        free_at_thread_exit
+        free_at_thread_exit(free_cache)
     ).
 
-%   A thread other than main frees its cache when it ends, not at some
-%   later atom garbage collection: a learning run's workers end with the
-%   run, and the next run's would otherwise hold theirs beside it.
-free_at_thread_exit :-
+%!  free_at_thread_exit(:Free) is det.
+%
+%   In a thread other than main, Free runs when the thread ends: its
+%   caches (tries) are freed then, not at some later atom garbage
+%   collection. A learning run's workers end with the run, and the next
+%   run's would otherwise hold theirs beside it.
+free_at_thread_exit(Free) :-
     (   thread_self(main) -> true
-    ;   thread_at_exit(catch(free_cache, _, true))
+    ;   thread_at_exit(catch(Free, _, true))
     ).
 
 free_cache :-

@@ -28,7 +28,10 @@ read_quietly(Problem) :-
     with_output_to(string(_), read_all(Stem)).
 
 cached_count(N) :-
-    (   nb_current('$aleph_bottoms', bt(_, N0)) -> N = N0 ; N = 0 ).
+    (   nb_current('$aleph_bottoms', T), T \== none
+    ->  trie_property(T, value_count(N))
+    ;   N = 0
+    ).
 
 forget_bottoms :-
     nb_setval('$aleph_bottoms', none).
@@ -125,7 +128,7 @@ test(freed_when_the_thread_ends) :-
     thread_self(Main),
     thread_create(( with_output_to(string(_),
                                    ( read_all(Stem), aleph_induce([verbose=0], _) )),
-                    nb_getval('$aleph_bottoms', bt(BT, _)),
+                    nb_getval('$aleph_bottoms', BT),
                     nb_getval('$aleph_xcache', XC), arg(2, XC, GT),
                     thread_self(Me), thread_send_message(Main, tries(Me, BT, GT)),
                     thread_get_message(go) ),
