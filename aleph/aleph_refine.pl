@@ -10,7 +10,8 @@
             sb_refinements/5,       % +SB, +Lits, +Avail, +CL, -Children
             sb_insert_literal/5,    % +SB, +Lits, +Id, +Avail, -Lits1
             sb_candidate/5,         % +SB, +Lits, +LazyConsts, -Head, -Goals
-            sb_components/5         % +SB, +Lits, +Goals, +NewId, -Components
+            sb_components/5,        % +SB, +Lits, +Goals, +NewId, -Components
+            sb_free/1               % +SB
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2, append/3, reverse/2]).
@@ -53,9 +54,11 @@ refinements(bottom(_, _, _, BLits, _), Lits, Avail, Children) :-
 %   SB is sb(Bottom, HeadInMask, Masks, Index, Goals): Masks holds
 %   m(In, Out, InOut) by literal id, Goals the goals by id. Index finds
 %   the literals a clause may add without scanning the whole bottom:
-%   index(NoIn, ByVar), NoIn the literals without inputs and ByVar, by
-%   variable number, the literals whose highest input variable it is.
-search_bottom(Bottom, M, sb(Bottom, HeadMask, Masks, index(NoIn, ByVar), Goals)) :-
+%   index(NoIn, ByVar, Known), NoIn the literals without inputs and ByVar,
+%   by variable number, the literals whose highest input variable it is;
+%   Known a trie of the refinements made so far, by variable mask
+%   (sb_refinements/5), which sb_free/1 destroys.
+search_bottom(Bottom, M, sb(Bottom, HeadMask, Masks, index(NoIn, ByVar, Known), Goals)) :-
     Bottom = bottom(_, _, HeadIn, BLits, _),
     var_mask(HeadIn, HeadMask),
     maplist(lit_masks, BLits, MList, Scan),
@@ -67,7 +70,15 @@ search_bottom(Bottom, M, sb(Bottom, HeadMask, Masks, index(NoIn, ByVar), Goals))
     bucket_lits(Scan, Keyed, NoIn),
     keysort(Keyed, Sorted),             % stable: bottom order in a bucket
     fill_buckets(Sorted, ByVar),
-    close_buckets(MaxVar, ByVar).
+    close_buckets(MaxVar, ByVar),
+    trie_new(Known).
+
+%!  sb_free(+SB) is det.
+%
+%   Frees what search_bottom/3 made beside the terms (its trie of the
+%   refinements by Avail): a search calls it when it ends.
+sb_free(sb(_, _, _, index(_, _, Known), _)) :-
+    trie_destroy(Known).
 
 lit_masks(lit(Id, _, Ins, Outs, _, _), m(I, O, IO), c(Id, I, O)) :-
     var_mask(Ins, I), var_mask(Outs, O), IO is I \/ O.
@@ -126,24 +137,48 @@ var_mask([V|Vs], M0, M) :- M1 is M0 \/ (1 << V), var_mask(Vs, M1, M).
 %   As refinements/4, with Avail (and the Avail1 of each child) a mask:
 %   the literals with their inputs in Avail, in bottom order. Only the
 %   buckets of the variables in Avail are looked at.
-sb_refinements(sb(_, _, _, index(NoIn, ByVar), _), Lits, Avail, CL, Children) :-
+sb_refinements(sb(_, _, _, index(NoIn, ByVar, Known), _), Lits, Avail, CL, Children) :-
     length(Lits, N),
     (   N + 2 > CL
     ->  Children = []
-    ;   avail_buckets(Avail, ByVar, Cands0, NoIn),
-        msort(Cands0, Cands),
-        scan_refinements(Cands, Lits, Avail, Children)
+    ;   avail_refinements(Known, NoIn, ByVar, Avail, All),
+        exclude_lits(All, Lits, Children)
     ).
 
-scan_refinements([], _, _, []).
-scan_refinements([c(Id, In, Out)|Cs], Lits, Avail, Children) :-
-    (   In /\ \ Avail =:= 0,
-        \+ memberchk(Id, Lits)
+%   The literals whose inputs Avail binds, as Id-Avail1 in bottom order,
+%   made once per Avail in a search (the nodes of a search share few
+%   masks: the head's, and the outputs of the literals added). The trie
+%   key is Avail times an odd constant: the same set of keys (the product
+%   is injective), but sparse small masks hash badly in a trie (measured:
+%   10 times slower than dense keys).
+avail_refinements(Known, NoIn, ByVar, Avail, All) :-
+    Key is Avail * 0x9E3779B97F4A7C15,
+    (   trie_lookup(Known, Key, All0)
+    ->  All = All0
+    ;   avail_buckets(Avail, ByVar, Cands0, NoIn),
+        msort(Cands0, Cands),
+        scan_refinements(Cands, Avail, All),
+        trie_insert(Known, Key, All)
+    ).
+
+scan_refinements([], _, []).
+scan_refinements([c(Id, In, Out)|Cs], Avail, Children) :-
+    (   In /\ \ Avail =:= 0
     ->  Avail1 is Avail \/ Out,
         Children = [Id-Avail1|Rest]
     ;   Children = Rest
     ),
-    scan_refinements(Cs, Lits, Avail, Rest).
+    scan_refinements(Cs, Avail, Rest).
+
+%   The refinements whose literal the clause already has, left out.
+exclude_lits([], _, []).
+exclude_lits([C|Cs], Lits, Children) :-
+    C = Id-_,
+    (   memberchk(Id, Lits)
+    ->  Children = Rest
+    ;   Children = [C|Rest]
+    ),
+    exclude_lits(Cs, Lits, Rest).
 
 avail_buckets(0, _, L, L) :- !.
 avail_buckets(Avail, ByVar, L0, L) :-

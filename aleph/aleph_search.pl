@@ -60,7 +60,6 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     (   ST == inf -> Deadline0 = inf ; Deadline0 is T0 + ST ),
     (   nb_current('$aleph_induce_deadline', ID) -> true ; ID = inf ),
     min_limit(Deadline0, ID, Deadline),
-    search_bottom(Bottom, M, SB),
     (   target(Tg), determination_(Tg, Tg) -> Rec = true
     ;   setting(prefix_reuse, false), setting(split_proofs, true),
         ground_examples
@@ -76,7 +75,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
               fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace), Cache),
     setup_call_cleanup(
-        cover_cache(Cache, Own),
+        ( search_bottom(Bottom, M, SB), cover_cache(Cache, Own) ),
         (   Strategy == ibs
         ->  ibs(Ctx, Space, 1, none, 0, Best, Nodes)
         ;   State = st(none, 0, false),
@@ -84,7 +83,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
             arg(1, State, Best0), arg(2, State, Nodes),
             best_result(Ctx, Best0, Best)
         ),
-        ( Own == true -> trie_destroy(Cache) ; true )).
+        ( sb_free(SB), ( Own == true -> trie_destroy(Cache) ; true ) )).
 
 
 %!  cover_cache_hits(-Hits) is det.
