@@ -279,8 +279,10 @@ expand(Node, Ctx, State, Seen, Children) :-
                 prefix_table(Parent, Table)
             ;   Table = none
             ),
-            lits_mask(Lits, 0, Mask),
-            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Children)
+            msort(Lits, Sorted),
+            Bottom = bottom(_, _, _, _, Arr), functor(Arr, _, NL),
+            Shift is msb(NL) + 1,
+            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-key(Sorted, Shift), Children)
         )
     ;   Children = []
     ).
@@ -296,9 +298,10 @@ worth_refining(Label, Ev, State) :-
     ).
 
 children([], _, _, _, _, _, _, _, _, _, []).
-children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Children) :-
+children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-SK, Children) :-
     Ctx = ctx(Bottom, _, _, M, _, _, fast(SB, _, _, Keep, _, _, _), _),
-    Key is Mask \/ (1 << Id),
+    SK = key(Sorted, Shift),
+    seen_key(Sorted, Id, Shift, 0, Key),
     (   trie_insert(Seen, Key)
     ->  (   budget_left(Ctx, State)
         ->  (   sb_insert_literal(SB, Lits, Id, Avail, Lits1),
@@ -313,10 +316,10 @@ children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen
             ->  Children = [Child0|Rest]
             ;   Children = Rest
             ),
-            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Rest)
+            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-SK, Rest)
         ;   Children = []
         )
-    ;   children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-Mask, Children)
+    ;   children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-SK, Children)
     ).
 
 %   A node's negative bound (node/8): its covered negatives, then the
@@ -338,10 +341,24 @@ keep_child(expandable, node(Lits, _, _, Label, _, _, _, _),
     N + 2 =< CL,
     worth_refining(Label, Ev, State).
 
-%   The set of a clause's literal ids as a bitset: the key of the Seen
-%   trie (one integer instead of a sorted list per refinement).
-lits_mask([], M, M).
-lits_mask([Id|Ids], M0, M) :- M1 is M0 \/ (1 << Id), lits_mask(Ids, M1, M).
+%   The key of the Seen trie: the literal ids of the clause (Sorted) and
+%   Id, in ascending order, packed Shift bits each into one integer (ids
+%   are at least 1 and below 2^Shift, so different sets give different
+%   keys, and the empty set 0).
+seen_key([], Id, S, K0, K) :-
+    K is (K0 << S) \/ Id.
+seen_key([L|Ls], Id, S, K0, K) :-
+    (   L < Id
+    ->  K1 is (K0 << S) \/ L,
+        seen_key(Ls, Id, S, K1, K)
+    ;   K1 is (K0 << S) \/ Id,
+        pack_ids([L|Ls], S, K1, K)
+    ).
+
+pack_ids([], _, K, K).
+pack_ids([L|Ls], S, K0, K) :-
+    K1 is (K0 << S) \/ L,
+    pack_ids(Ls, S, K1, K).
 
 root_node(Ctx, State, P, N, R, Root) :-
     Ctx = ctx(_, _, _, _, _, _, fast(sb(_, HeadMask, _, _, _), _, _, _, _, _, _), _),
