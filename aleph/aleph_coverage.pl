@@ -258,46 +258,97 @@ covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     ),
     store_records(Recs, XC).
 
-split_([], _, _, _, _, _, _, _, N, [], N, []) :- !.
-split_(Ids, _, _, _, _, _, _, Max, N, [], N, Ids) :-
-    N > Max, !.
-split_([I|Is], K, H, Recs, New, Ex, L, Max, N0, Cov, N, Rest) :-
-    (   (   K > 0               % covered by the parent, so its head matches
-        ->  recs_prove(New, I, Ex, L, H)
-        ;   Ex = ex(Arr, _),
-            arg(I, Arr, E),
-            \+ H \= E,         % the head's constants match (the groups
-            recs_prove(Recs, I, Ex, L, H)   % see only its variable places)
-        )
-    ->  Cov = [I|Cov1], N1 is N0 + 1
-    ;   Cov = Cov1, N1 = N0
-    ),
-    K1 is K - 1,
-    split_(Is, K1, H, Recs, New, Ex, L, Max, N1, Cov1, N, Rest).
+split_(Ids, K, H, Recs, New, ex(Arr, XIds), L, Max, N0, Cov, N, Rest) :-
+    (   K > 0
+    ->  parent_split(New, Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ;   other_split(Ids, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ).
 
-%   Each group proves example I: known from its record (bits by the
-%   example's id in the group cache), else proved and recorded. A group
-%   is proved by the element join (aleph_join) when it fits, else (or
-%   when the join leaves the example to Prolog) by a clause compiled for
-%   it (on its first proof, retracted after covers_split/6), not by
-%   calling its goals in turn.
+%   The first K of Ids, covered by the parent (so its head matches them):
+%   only the new literal's group is proved on them (none: all covered).
+%   Testing stops once the count exceeds Max.
+parent_split([], Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+    parent_all(Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
+parent_split([rec(Gs, _, B)], Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+    parent_new(Ids, K, B, Gs, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
+
+parent_all([], _, _, _, _, _, _, _, N, [], N, []).
+parent_all([I|Is], K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+    (   K > 0
+    ->  Cov = [I|Cov1], N1 is N0 + 1,
+        (   N1 > Max
+        ->  Cov1 = [], N = N1, Rest = Is
+        ;   K1 is K - 1,
+            parent_all(Is, K1, H, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
+        )
+    ;   other_split([I|Is], H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ).
+
+parent_new([], _, _, _, _, _, _, _, _, _, N, [], N, []).
+parent_new([I|Is], K, B, Gs, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+    (   K > 0
+    ->  K1 is K - 1,
+        arg(I, XIds, XI),
+        arg(1, B, T),
+        (   (   getbit(T, XI) =:= 1
+            ->  true
+            ;   arg(I, Arr, E),
+                rec_unknown(B, Gs, XI, E, L, H)
+            )
+        ->  Cov = [I|Cov1], N1 is N0 + 1,
+            (   N1 > Max
+            ->  Cov1 = [], N = N1, Rest = Is
+            ;   parent_new(Is, K1, B, Gs, H, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
+            )
+        ;   parent_new(Is, K1, B, Gs, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+        )
+    ;   other_split([I|Is], H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ).
+
+%   The examples the parent is not known to cover: the head's constants
+%   must match (the groups see only its variable places), then every
+%   group must prove the example.
+other_split([], _, _, _, _, _, _, N, [], N, []).
+other_split([I|Is], H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+    arg(I, Arr, E),
+    (   \+ H \= E,
+        arg(I, XIds, XI),
+        recs_prove(Recs, XI, E, L, H)
+    ->  Cov = [I|Cov1], N1 is N0 + 1,
+        (   N1 > Max
+        ->  Cov1 = [], N = N1, Rest = Is
+        ;   other_split(Is, H, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
+        )
+    ;   other_split(Is, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ).
+
+%   Each group proves example E (id XI in the group cache): known from its
+%   record (bits by XI), else proved and recorded. A group is proved by
+%   the element join (aleph_join) when it fits, else (or when the join
+%   leaves the example to Prolog) by a clause compiled for it (on its
+%   first proof, retracted after covers_split/6), not by calling its
+%   goals in turn.
 recs_prove([], _, _, _, _).
-recs_prove([rec(Gs, _, B)|Rs], I, ex(Arr, XIds), L, H) :-
-    arg(I, XIds, XI),
+recs_prove([rec(Gs, _, B)|Rs], XI, E, L, H) :-
     arg(1, B, T),
     (   getbit(T, XI) =:= 1     % getbit/2: no bigint 1 << XI made per test
     ->  true
-    ;   arg(2, B, F),
-        getbit(F, XI) =:= 0,
-        arg(I, Arr, E),
-        group_prover(B, H, Gs, G),
-        (   prove_group(G, L, E, XI, B, H, Gs)
-        ->  T1 is T \/ (1 << XI), nb_setarg(1, B, T1), nb_setarg(3, B, changed)
-        ;   F1 is F \/ (1 << XI), nb_setarg(2, B, F1), nb_setarg(3, B, changed),
-            fail
-        )
+    ;   rec_unknown(B, Gs, XI, E, L, H)
     ),
-    recs_prove(Rs, I, ex(Arr, XIds), L, H).
+    recs_prove(Rs, XI, E, L, H).
+
+%   A group whose record does not say it proves E: fails when the record
+%   says it does not, else proves it and records the result.
+rec_unknown(B, Gs, XI, E, L, H) :-
+    arg(2, B, F),
+    getbit(F, XI) =:= 0,
+    group_prover(B, H, Gs, G),
+    (   prove_group(G, L, E, XI, B, H, Gs)
+    ->  arg(1, B, T),
+        T1 is T \/ (1 << XI), nb_setarg(1, B, T1), nb_setarg(3, B, changed)
+    ;   F1 is F \/ (1 << XI), nb_setarg(2, B, F1), nb_setarg(3, B, changed),
+        fail
+    ).
 
 %   A group's prover: its element join (aleph_join) when it fits and the
 %   `element_join` setting is true, else its compiled clause.
