@@ -248,7 +248,8 @@ covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     problem_module(M),
     (   group_cache(XC) -> true ; throw(error(existence_error(group_cache, active), _)) ),
     example_xids(XC, Type, XIds),
-    comp_records(Comps, M, H, XC, Recs),
+    clause_head_terms(H, HTs),
+    comp_records(Comps, M, HTs, XC, Recs),
     new_record(Recs, New, NewRecs),
     Ex = ex(Arr, XIds),
     (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
@@ -439,10 +440,21 @@ with_comp_cache(G) :-
 %   prove; Prover its join plan j(Plan) or its compiled clause g(M, Id),
 %   Compiled the compiled clause (none until made), retracted afterwards.
 comp_records([], _, _, _, []).
-comp_records([Gs|Cs], M, H, XC, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) :-
-    group_key(M, H, Gs, Key),
+comp_records([Gs|Cs], M, HTs, XC, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) :-
+    group_key(M, HTs, Gs, Key),
     group_bits(XC, Key, T, F),
-    comp_records(Cs, M, H, XC, Rs).
+    comp_records(Cs, M, HTs, XC, Rs).
+
+%   The terms at the head's variable places (head_terms/2) of the clause
+%   head H. Every candidate of a search has the bottom's head term itself
+%   (sb_candidate/5), so they are found once and kept, with that term,
+%   until backtracking (b_setval/2: no copy, so == tells the same head).
+clause_head_terms(H, HTs) :-
+    (   nb_current('$aleph_head_terms', H0-HTs0), H0 == H
+    ->  HTs = HTs0
+    ;   head_terms(H, HTs),
+        b_setval('$aleph_head_terms', H-HTs)
+    ).
 
 new_record(Recs, New, [R]) :-
     member(R, Recs), R = rec(Gs, _, _), Gs == New, !.

@@ -2,7 +2,7 @@
           [ note_background/1,      % +BFile
             with_group_cache/2,     % +Kind, :Goal
             group_cache/1,          % -XC
-            group_key/4,            % +Module, +Head, +Goals, -Key
+            group_key/4,            % +Module, +HeadTerms, +Goals, -Key
             example_xids/3,         % +XC, +Type, -XIds
             group_bits/4,           % +XC, +Key, -True, -False
             group_store/4,          % +XC, +Key, +True, +False
@@ -146,13 +146,13 @@ group_cache(XC) :-
     nb_current('$aleph_group_cache', Name), Name \== none,
     nb_getval(Name, XC).
 
-%!  group_key(+Module, +Head, +Goals, -Key) is det.
+%!  group_key(+Module, +HeadTerms, +Goals, -Key) is det.
 %
-%   The key of a group: the head's terms at its variable places and the
-%   goals, Module's own goals unqualified (the problem module changes
-%   from one problem to the next).
-group_key(M, H, Gs, HTs-UGs) :-
-    head_terms(H, HTs),
+%   The key of a group: the head's terms at its variable places
+%   (head_terms/2 of the clause head) and the goals, Module's own goals
+%   unqualified (the problem module changes from one problem to the
+%   next).
+group_key(M, HTs, Gs, HTs-UGs) :-
     unqualify_all(Gs, M, UGs).
 
 unqualify_all([], _, []).
