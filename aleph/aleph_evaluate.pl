@@ -3,7 +3,8 @@
             score/3,                % +Label0, +Ev, -Score
             optimistic/3,           % +Label0, +Ev, -Bound
             acceptable/3,           % +Label0, +Ev, +Score
-            improvable/2            % +Label0, +Ev
+            improvable/2,           % +Label0, +Ev
+            evaluation_function/2   % +Ev, -EvalFn
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(aleph_settings).
@@ -30,6 +31,11 @@ evaluation(Totals, ev(F, Totals, MinPos, Noise, MinAcc, MinScore)) :-
     setting(noise, Noise),
     setting(minacc, MinAcc),
     setting(minscore, MinScore).
+
+%!  evaluation_function(+Ev, -EvalFn) is det.
+%
+%   The `evalfn` setting Ev was taken with.
+evaluation_function(ev(F, _, _, _, _, _), F).
 
 %!  score(+Label, +Ev, -Score) is det.
 score(Label, ev(F, Totals, _, _, _, _), S) :-

@@ -335,10 +335,10 @@ negative_bound(NB, NB).
 %   A child refinement cannot expand (too long, or not worth refining now,
 %   hence never: the best score only grows) is dropped when Keep allows.
 keep_child(all, _, _, _) :- !.
-keep_child(expandable, node(Lits, _, _, Label, _, _, _, _),
+keep_child(expandable, node(_, _, _, Label, _, _, _, _),
            ctx(_, Ev, _, _, _, _, fast(_, _, _, _, CL, _, _), _), State) :-
-    length(Lits, N),
-    N + 2 =< CL,
+    Label = l(_, _, L, _),          % L: the clause's length, head included
+    L + 1 =< CL,
     worth_refining(Label, Ev, State).
 
 %   The key of the Seen trie: the literal ids of the clause (Sorted) and
@@ -376,7 +376,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
           node_clause(Bottom, Lits, LC, C0),
           bounded_once(M:prune(C0)) ),
     arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count),
-    rand_set(RSet0, RSet),
+    rand_set(RSet0, Ev, RSet),
     (   Rec == true
     ->  node_clause(Bottom, Lits, LC, C1),
         with_candidate(C1, eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)),
@@ -495,9 +495,9 @@ exclude_bits(K, [I|Is], Ex, Out) :-
     ),
     exclude_bits(K1, Is, Ex, Out1).
 
-rand_set(0, R) :- !,
-    (   setting(evalfn, posonly) -> all_bits(rand, B), bits_list(B, R) ; R = [] ).
-rand_set(R, R).
+rand_set(0, Ev, R) :- !,
+    (   evaluation_function(Ev, posonly) -> all_bits(rand, B), bits_list(B, R) ; R = [] ).
+rand_set(R, _, R).
 
 consider_best(Ctx, State, Node) :-
     Node = node(Lits, LC, _, Label, Score, _, _, _),
