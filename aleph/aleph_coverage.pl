@@ -360,7 +360,7 @@ group_prover(B, H, Gs, P) :-
     ;   setting(element_join, true),
         aleph_state:problem_module(M),
         group_cache(XC), arg(7, XC, Store),
-        aleph_join:join_plan(M, H, Gs, Store, Plan)
+        aleph_join:plan(M, H, Gs, Store, Plan)
     ->  nb_setarg(4, B, j(Plan)),
         arg(4, B, P)                % the stored copy, read without copying
     ;   group_goal(B, H, Gs, P)

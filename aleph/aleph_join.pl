@@ -1,5 +1,6 @@
 :- module(aleph_join,
           [ join_plan/5,            % +Module, +Head, +Goals, +Store, -Plan
+            plan/5,                 % +Module, +Head, +Goals, +Store, -Plan
             join_proves/5,          % +Plan, +Limit, +Example, +XId, -Result
             join_store_new/1,       % -Store
             join_store_destroy/1,   % +Store
@@ -8,6 +9,7 @@
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2, reverse/2]).
+:- use_module(library(terms), [mapsubterms/3]).
 :- use_module(aleph_settings, [setting/2]).
 
 %!  test_line(+Test, +Var, -Line) is semidet.
@@ -81,24 +83,25 @@ first (the Prolog proof fails; the join, choosing the smallest domain
 first, may never call the test there).
 */
 
-%   Store: js(Tests, Tables, Counts, Ground): Tests maps an abstracted
+%   Store: js(Tests, Tables, Counts, Ground, Plans): Tests maps an abstracted
 %   test to its id, Tables t(TestId, XId) to a table (an integer bitset
 %   for a unary test, tab(Rows, Cols) for a binary one, -1 where a row or
 %   a column is not made yet); Counts c(NextTestId, Tables); Ground
 %   g(Flags), Flags by XId + 1: 1 for a ground example, 2 for one that is
-%   not, unbound when not checked yet.
+%   not, unbound when not checked yet; Plans the plans made (plan/5), by
+%   head and goals with the problem module left out.
 
 %!  join_store_new(-Store) is det.
-join_store_new(js(T, B, c(0, 0), g(F))) :-
-    trie_new(T), trie_new(B),
+join_store_new(js(T, B, c(0, 0), g(F), P)) :-
+    trie_new(T), trie_new(B), trie_new(P),
     functor(F, f, 1024).
 
 %!  join_store_destroy(+Store) is det.
-join_store_destroy(js(T, B, _, _)) :-
-    trie_destroy(T), trie_destroy(B).
+join_store_destroy(js(T, B, _, _, P)) :-
+    trie_destroy(T), trie_destroy(B), trie_destroy(P).
 
 %!  join_store_size(+Store, -Tables) is det.
-join_store_size(js(_, _, c(_, N), _), N).
+join_store_size(js(_, _, c(_, N), _, _), N).
 
 %!  join_stats(-Stats) is det.
 %
@@ -153,6 +156,48 @@ join_plan(M, H0, Gs0, Store, Plan) :-
     ).
 
 var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
+
+%!  plan(+Module, +Head, +Goals, +Store, -Plan) is semidet.
+%
+%   As join_plan/5, made once per head and group (up to renaming) in the
+%   Store's life: the searches of one problem and the problems of one
+%   background (a class's trials) meet the same groups again, and a plan
+%   depends on the problem only through its module, which is left out of
+%   the plan kept (each problem module holds the same background). A
+%   group that does not fit is kept as `none`. At most max_plans/1 are
+%   kept, then they start afresh.
+plan(M, H, Gs, Store, Plan) :-
+    Store = js(_, _, _, _, Plans),
+    unqualified(Gs, M, UGs),
+    Key = k(H, UGs),
+    (   trie_lookup(Plans, Key, Kept)
+    ->  true
+    ;   (   join_plan(M, H, Gs, Store, Plan0)
+        ->  mapsubterms(module_var(M, MV), Plan0, Plan1),
+            Kept = p(MV, Plan1)
+        ;   Kept = none
+        ),
+        keep_plan(Store, Plans, Key, Kept)
+    ),
+    Kept = p(M, Plan).
+
+keep_plan(Store, Plans, Key, Kept) :-
+    (   trie_property(Plans, value_count(N)), max_plans(Max), N >= Max
+    ->  trie_destroy(Plans),
+        trie_new(Fresh),
+        nb_setarg(5, Store, Fresh),
+        trie_insert(Fresh, Key, Kept)
+    ;   trie_insert(Plans, Key, Kept)
+    ).
+
+max_plans(60000).                   % some 320 bytes each
+
+module_var(M, V, A, V) :- A == M.
+
+unqualified([], _, []).
+unqualified([Q|Qs], M, [G|Gs]) :-
+    (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ),
+    unqualified(Qs, M, Gs).
 
 %   Es: e(Var, ListVar, Arr, All, Pos) per element variable (latest
 %   first); Tests: test(Q, ElemVars, Key).
@@ -276,7 +321,7 @@ nth_slot_([s(Id0, _, _)|Ss], Id, N, Slot) :-
     ;   N1 is N - 1, nth_slot_(Ss, Id, N1, Slot)
     ).
 
-test_id(js(T, _, C, _), Key, Id) :-
+test_id(js(T, _, C, _, _), Key, Id) :-
     (   trie_lookup(T, Key, Id0)
     ->  Id = Id0
     ;   arg(1, C, Id),
@@ -341,7 +386,7 @@ join_goal(plan(H, Lists, Vars, Slots), E, XI, Store) :-
 unary_only([], _, _, _, _, _, D) :-
     D =\= 0.
 unary_only([u(Id, X, Line, _)|Us], H, L, E, XI, Store, D0) :-
-    Store = js(_, B, _, _),
+    Store = js(_, B, _, _, _),
     (   trie_lookup(B, t(Id, XI), Bits)
     ->  true
     ;   \+ \+ ( H = E,
@@ -356,7 +401,7 @@ unary_only([u(Id, X, Line, _)|Us], H, L, E, XI, Store, D0) :-
 %   The example's terms at the head's variable places are ground
 %   (checked once per example id), else the Prolog proof decides: tests
 %   on elements with variables could bind them for the tests after.
-ground_example(js(_, _, _, G), XI, E) :-
+ground_example(js(_, _, _, G, _), XI, E) :-
     arg(1, G, F0),
     I is XI + 1,
     functor(F0, _, N),
@@ -414,7 +459,7 @@ unary_and([u(Id, X, Line, L)|Us], Arr, XI, Store, D0, D) :-
     ;   unary_and(Us, Arr, XI, Store, D1, D)
     ).
 
-unary_table(js(_, B, C, _), Id, XI, X, Line, L, Bits) :-
+unary_table(js(_, B, C, _, _), Id, XI, X, Line, L, Bits) :-
     (   trie_lookup(B, t(Id, XI), Bits0)
     ->  Bits = Bits0
     ;   make_line(Line, L, X, Bits),
@@ -434,7 +479,7 @@ fetch_tabs(I, N, Slots, Tabs, XI, Store) :-
     (   I > N
     ->  true
     ;   arg(I, Slots, s(Id, ArrX, ArrY)),
-        Store = js(_, B, _, _),
+        Store = js(_, B, _, _, _),
         (   trie_lookup(B, t(Id, XI), tab(Rs, Cs))
         ->  T = tab(Rs, Cs, same)
         ;   functor(ArrX, _, NX), functor(ArrY, _, NY),
@@ -458,7 +503,7 @@ store_tabs(I, N, Slots, Tabs, XI, Store) :-
     ->  true
     ;   arg(I, Slots, s(Id, _, _)),
         arg(I, Tabs, tab(Rs, Cs, Ch)),
-        Store = js(_, B, C, _),
+        Store = js(_, B, C, _, _),
         (   Ch == same
         ->  true
         ;   Ch == new

@@ -4,8 +4,9 @@
     a hand-made problem with known answers, and on real region sets
     (uw-objects crops, configuration 5 features) for unary, binary,
     reversed, same-variable and three-variable groups; a group that does
-    not fit is left to Prolog; with `element_join` false the engine takes
-    the old path and learns the same theory.
+    not fit is left to Prolog; a plan is kept across the problems of one
+    background; with `element_join` false the engine takes the old path
+    and learns the same theory.
 
     swipl -p library=prolog -p library=aleph -p foreign=BUILD/lib \
           -g "load_test_files([])" -g run_tests -t halt tests/prolog/test_aleph_join.pl
@@ -208,7 +209,44 @@ test(tables_reused) :-
     assertion(T2 =:= T1),
     assertion(L2 =:= L1).
 
+% A plan is made once per head and group in the group cache's life, and
+% kept without the problem module: the same problem read again (a new
+% module, the same background) gets the kept plan, qualified with the
+% new module, and the same answers.
+test(plans_kept_across_problems) :-
+    tiny_stem(Stem),
+    tiny_group(three_red, H, Gs, Expected),
+    plan_in_problem(Stem, H, Gs, M1, P1, Cover1, N1),
+    plan_in_problem(Stem, H, Gs, M2, P2, Cover2, N2),
+    assertion(M1 \== M2),
+    assertion(Cover1 == Expected),
+    assertion(Cover2 == Expected),
+    assertion(N2 =:= N1),               % no plan made for the second
+    assertion(mentions(P1, M1)),
+    assertion(\+ mentions(P2, M1)),
+    assertion(mentions(P2, M2)).
+
 :- end_tests(aleph_join_tiny).
+
+mentions(T, A) :- sub_term(S, T), S == A, !.
+
+%   Reads the problem Stem, then, in the thread's group cache (shared by
+%   the problems of one background), the plan of H :- Gs in its module M,
+%   the join's cover of the positives and the plans kept.
+plan_in_problem(Stem, H, Gs0, M, Plan, Cover, Kept) :-
+    with_output_to(string(_), read_all(Stem)),
+    aleph_state:problem_module(M),
+    maplist(qualify(M), Gs0, Gs),
+    with_group_cache(shared,
+        ( aleph_group_cache:group_cache(XC), arg(7, XC, Store),
+          plan(M, H, Gs, Store, Plan),
+          arg(5, Store, Plans), trie_property(Plans, value_count(Kept)),
+          aleph_group_cache:example_xids(XC, pos, XIds),
+          aleph_state:examples_array(pos, Arr),
+          functor(Arr, _, N),
+          findall(R, ( between(1, N, I), arg(I, Arr, E), arg(I, XIds, XI),
+                       join_proves(Plan, 200000, E, XI, R) ), Cover) )).
+
 
 		 /*******************************
 		 *      REAL REGION SETS        *
