@@ -7,6 +7,7 @@
             group_bits/4,           % +XC, +Key, -True, -False
             group_store/4,          % +XC, +Key, +True, +False
             head_terms/2,           % +Example, -Terms
+            unqualify_all/3,        % +Goals, +Module, -Unqualified
             background_tag/1,       % -Tag
             free_at_thread_exit/1   % :Free
           ]).
@@ -155,6 +156,9 @@ group_cache(XC) :-
 group_key(M, HTs, Gs, HTs-UGs) :-
     unqualify_all(Gs, M, UGs).
 
+%!  unqualify_all(+Goals, +Module, -Unqualified) is det.
+%
+%   Goals with Module's own goals unqualified (the others as they are).
 unqualify_all([], _, []).
 unqualify_all([Q|Qs], M, [G|Gs]) :-
     (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ),

@@ -168,7 +168,7 @@ var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
 %   kept, then they start afresh.
 plan(M, H, Gs, Store, Plan) :-
     Store = js(_, _, _, _, Plans),
-    unqualified(Gs, M, UGs),
+    aleph_group_cache:unqualify_all(Gs, M, UGs),
     Key = k(H, UGs),
     (   trie_lookup(Plans, Key, Kept)
     ->  true
@@ -193,11 +193,6 @@ keep_plan(Store, Plans, Key, Kept) :-
 max_plans(60000).                   % some 320 bytes each
 
 module_var(M, V, A, V) :- A == M.
-
-unqualified([], _, []).
-unqualified([Q|Qs], M, [G|Gs]) :-
-    (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ),
-    unqualified(Qs, M, Gs).
 
 %   Es: e(Var, ListVar, Arr, All, Pos) per element variable (latest
 %   first); Tests: test(Q, ElemVars, Key).
