@@ -19,6 +19,7 @@
 :- use_module(aleph_coverage).
 :- use_module(aleph_output).
 :- use_module(aleph_group_cache, [with_group_cache/2]).
+:- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1]).
 
 /** <module> The cover loop: induce/0 and induce_max/0
 
@@ -60,14 +61,14 @@ run_induce_(Kind, Theory) :-
     get_time(W0),
     (   IT == inf -> Deadline = inf ; Deadline is W0 + IT ),
     setting(caching, Caching),
-    (   Caching == true -> trie_new(Cache) ; Cache = none ),
+    (   Caching == true -> cover_cache_create(Cache) ; Cache = none ),
     setup_call_cleanup(
         ( nb_setval('$aleph_induce_deadline', Deadline),
           nb_setval('$aleph_cover_cache', Cache) ),
         with_group_cache(shared, induce_recorded(Kind, T0)),
         ( nb_setval('$aleph_induce_deadline', inf),
           nb_setval('$aleph_cover_cache', none),
-          ( Cache == none -> true ; trie_destroy(Cache) ) )),
+          ( Cache == none -> true ; cover_cache_destroy(Cache) ) )),
     theory_list(Theory).
 
 induce_recorded(Kind, T0) :-

@@ -6,18 +6,21 @@
             child_extension/6,      % +Bottom, +Lits, +Id, +LazyConsts, -Vars, -Last
             insert_literal/4,       % +Bottom, +Lits, +Id, -Lits1
             available_vars/3,       % +Bottom, +Lits, -Avail
-            search_bottom/3,        % +Bottom, +Module, -SB
-            sb_refinements/5,       % +SB, +Lits, +Avail, +CL, -Children
-            sb_insert_literal/5,    % +SB, +Lits, +Id, +Avail, -Lits1
+            search_bottom/4,        % +Bottom, +Module, +Cache, -SB
+            sb_children/5,          % +SB, +Lits, +Avail, +CL, -Children
+            sb_forget_seen/1,       % +SB
+            sb_cover_lookup/4,      % +SB, +Cache, +Lits, -Found
             sb_candidate/5,         % +SB, +Lits, +LazyConsts, -Head, -Goals
             sb_components/5,        % +SB, +Lits, +Goals, +NewId, -Components
             sb_free/1               % +SB
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
-:- use_module(library(lists), [member/2, append/3, reverse/2]).
+:- use_module(library(lists), [member/2]).
 :- use_module(library(ordsets)).
-:- use_module(library(apply), [maplist/3, foldl/4]).
+:- use_module(library(apply), [maplist/3, maplist/4, foldl/4]).
 :- use_module(aleph_settings).
+:- use_module(aleph_native, [search_index_new/3, search_index_free/1, search_index_children/4, search_index_forget_seen/1]).
+:- use_module(aleph_cover_cache, [literal_keys/4, cover_lookup/4]).
 
 /** <module> Refinement: clauses that subsume the bottom clause
 
@@ -46,176 +49,71 @@ refinements(bottom(_, _, _, BLits, _), Lits, Avail, Children) :-
                 Children)
     ).
 
-%!  search_bottom(+Bottom, +Module, -SB) is det.
+%!  search_bottom(+Bottom, +Module, +Cache, -SB) is det.
 %
 %   The bottom clause prepared for one search, so each refinement costs
-%   little: variable sets as bitmasks (bit N for variable N), the input
-%   and output masks of every literal, and its goal qualified by Module.
-%   SB is sb(Bottom, HeadInMask, Masks, Index, Goals): Masks holds
-%   m(In, Out, InOut) by literal id, Goals the goals by id. Index finds
-%   the literals a clause may add without scanning the whole bottom:
-%   index(NoIn, ByVar, Known), NoIn the literals without inputs and ByVar,
-%   by variable number, the literals whose highest input variable it is;
-%   Known a trie of the refinements made so far, by variable mask
-%   (sb_refinements/5), which sb_free/1 destroys.
-search_bottom(Bottom, M, sb(Bottom, HeadMask, Masks, index(NoIn, ByVar, Known), Goals)) :-
+%   little: SB is sb(Bottom, HeadInMask, Masks, Index, Goals). Masks holds
+%   m(In, Out, InOut) by literal id, variable sets as bitmasks (bit N for
+%   variable N), for sb_components/5; Goals the goals by id, qualified by
+%   Module; Index the search index (aleph_native: the refinements by
+%   variable mask, the literal sets seen, and the clause keys of the
+%   cover cache Cache), which sb_free/1 frees.
+search_bottom(Bottom, M, Cache, sb(Bottom, HeadMask, Masks, Index, Goals)) :-
     Bottom = bottom(_, _, HeadIn, BLits, _),
     var_mask(HeadIn, HeadMask),
-    maplist(lit_masks, BLits, MList, Scan),
+    maplist(lit_masks, BLits, MList),
     Masks =.. [masks|MList],
     maplist(lit_qgoal(M), BLits, QGs),
     Goals =.. [goals|QGs],
-    foldl(max_var, BLits, 0, MaxVar),
-    functor(ByVar, byvar, MaxVar),
-    bucket_lits(Scan, Keyed, NoIn),
-    keysort(Keyed, Sorted),             % stable: bottom order in a bucket
-    fill_buckets(Sorted, ByVar),
-    close_buckets(MaxVar, ByVar),
-    trie_new(Known).
+    literal_keys(Cache, Bottom, k(HS, HVs), LitKeys),
+    maplist(index_literal, BLits, LitKeys, ILits),
+    search_index_new(l(HeadIn, [], HS, HVs), ILits, Index).
+
+index_literal(lit(_, _, Ins, Outs, _, _), k(S, Vs), l(Ins, Outs, S, Vs)).
 
 %!  sb_free(+SB) is det.
 %
-%   Frees what search_bottom/3 made beside the terms (its trie of the
-%   refinements by Avail): a search calls it when it ends.
-sb_free(sb(_, _, _, index(_, _, Known), _)) :-
-    trie_destroy(Known).
+%   Frees what search_bottom/3 made beside the terms (its index): a
+%   search calls it when it ends.
+sb_free(sb(_, _, _, Index, _)) :-
+    search_index_free(Index).
 
-lit_masks(lit(Id, _, Ins, Outs, _, _), m(I, O, IO), c(Id, I, O)) :-
+lit_masks(lit(_, _, Ins, Outs, _, _), m(I, O, IO)) :-
     var_mask(Ins, I), var_mask(Outs, O), IO is I \/ O.
 
 lit_qgoal(M, lit(_, G, _, _, _, _), Q) :-
     (   G = _:_ -> Q = G ; Q = M:G ).
 
-max_var(lit(_, _, Ins, Outs, _, _), M0, M) :-
-    max_of(Ins, M0, M1),
-    max_of(Outs, M1, M).
-
-%   (Not a foldl/4 lambda: yall copies an uncompiled lambda on every call.)
-max_of([], M, M).
-max_of([V|Vs], M0, M) :- M1 is max(M0, V), max_of(Vs, M1, M).
-
-%   Each literal with inputs keyed by its highest input variable (its
-%   bucket), the others in NoIn; the buckets, in bottom order, are the
-%   runs of a stable keysort (appending each literal at the end of an
-%   open list made this quadratic: buckets of thousands of pair literals).
-bucket_lits([], [], []).
-bucket_lits([C|Cs], Keyed, NoIn) :-
-    C = c(_, In, _),
-    (   In =:= 0
-    ->  NoIn = [C|NoIn1], Keyed = Keyed1
-    ;   V is msb(In),
-        Keyed = [V-C|Keyed1], NoIn = NoIn1
-    ),
-    bucket_lits(Cs, Keyed1, NoIn1).
-
-fill_buckets([], _).
-fill_buckets([V-C|Ps], ByVar) :-
-    same_key(Ps, V, Cs, Rest),
-    arg(V, ByVar, [C|Cs]),
-    fill_buckets(Rest, ByVar).
-
-same_key([V0-C|Ps], V, [C|Cs], Rest) :-
-    V0 == V, !,
-    same_key(Ps, V, Cs, Rest).
-same_key(Ps, _, [], Ps).
-
-close_buckets(I, ByVar) :-
-    (   I =:= 0
-    ->  true
-    ;   arg(I, ByVar, B),
-        ( var(B) -> B = [] ; true ),
-        I1 is I - 1,
-        close_buckets(I1, ByVar)
-    ).
-
 var_mask(Vs, Mask) :- var_mask(Vs, 0, Mask).
 var_mask([], M, M).
 var_mask([V|Vs], M0, M) :- M1 is M0 \/ (1 << V), var_mask(Vs, M1, M).
 
-%!  sb_refinements(+SB, +Lits, +Avail, +CL, -Children) is det.
+%!  sb_children(+SB, +Lits, +Avail, +CL, -Children) is det.
 %
-%   As refinements/4, with Avail (and the Avail1 of each child) a mask:
-%   the literals with their inputs in Avail, in bottom order. Only the
-%   buckets of the variables in Avail are looked at.
-sb_refinements(sb(_, _, _, index(NoIn, ByVar, Known), _), Lits, Avail, CL, Children) :-
+%   The refinements of the clause Lits within the clause length CL that
+%   the search has not met yet (they are met now), as in refinements/4:
+%   Children is a list of c(Id, Avail1, Lits1), Lits1 the clause with
+%   literal Id inserted in proof order (insert_literal/4), in bottom
+%   order. Avail and Avail1 are the search index's mask ids of the
+%   variables bound (the root's, the head's inputs, is 0).
+sb_children(sb(_, _, _, Index, _), Lits, Avail, CL, Children) :-
     length(Lits, N),
     (   N + 2 > CL
     ->  Children = []
-    ;   avail_refinements(Known, NoIn, ByVar, Avail, All),
-        exclude_lits(All, Lits, Children)
+    ;   search_index_children(Index, Lits, Avail, Children)
     ).
 
-%   The literals whose inputs Avail binds, as Id-Avail1 in bottom order,
-%   made once per Avail in a search (the nodes of a search share few
-%   masks: the head's, and the outputs of the literals added). The trie
-%   key is Avail times an odd constant: the same set of keys (the product
-%   is injective), but sparse small masks hash badly in a trie (measured:
-%   10 times slower than dense keys).
-avail_refinements(Known, NoIn, ByVar, Avail, All) :-
-    Key is Avail * 0x9E3779B97F4A7C15,
-    (   trie_lookup(Known, Key, All0)
-    ->  All = All0
-    ;   avail_buckets(Avail, ByVar, Cands0, NoIn),
-        msort(Cands0, Cands),
-        scan_refinements(Cands, Avail, All),
-        trie_insert(Known, Key, All)
-    ).
-
-scan_refinements([], _, []).
-scan_refinements([c(Id, In, Out)|Cs], Avail, Children) :-
-    (   In /\ \ Avail =:= 0
-    ->  Avail1 is Avail \/ Out,
-        Children = [Id-Avail1|Rest]
-    ;   Children = Rest
-    ),
-    scan_refinements(Cs, Avail, Rest).
-
-%   The refinements whose literal the clause already has, left out.
-exclude_lits([], _, []).
-exclude_lits([C|Cs], Lits, Children) :-
-    C = Id-_,
-    (   memberchk(Id, Lits)
-    ->  Children = Rest
-    ;   Children = [C|Rest]
-    ),
-    exclude_lits(Cs, Lits, Rest).
-
-avail_buckets(0, _, L, L) :- !.
-avail_buckets(Avail, ByVar, L0, L) :-
-    V is lsb(Avail),
-    A1 is Avail xor (1 << V),
-    (   V >= 1, functor(ByVar, _, Max), V =< Max
-    ->  arg(V, ByVar, Bucket),
-        append(Bucket, L1, L0)
-    ;   L0 = L1
-    ),
-    avail_buckets(A1, ByVar, L1, L).
-
-%!  sb_insert_literal(+SB, +Lits, +Id, +Avail, -Lits1) is det.
+%!  sb_forget_seen(+SB) is det.
 %
-%   As insert_literal/4; Avail is the mask of the variables Lits binds. A
-%   literal with a variable Lits does not bind goes last without a walk.
-sb_insert_literal(sb(_, HeadMask, Masks, _, _), Lits, Id, Avail, Lits1) :-
-    arg(Id, Masks, m(_, _, Vars)),
-    (   Vars /\ \ Avail =\= 0
-    ->  append(Lits, [Id], Lits1)
-    ;   mask_insert_test(Lits, Masks, HeadMask, Id, Vars, Lits1)
-    ).
+%   The search meets every literal set anew (a new beam).
+sb_forget_seen(sb(_, _, _, Index, _)) :-
+    search_index_forget_seen(Index).
 
-mask_insert_test(Lits, Masks, Avail, Id, Vars, Lits1) :-
-    Vars /\ \ Avail =:= 0, !,
-    mask_after_tests(Lits, Masks, Avail, Id, Lits1).
-mask_insert_test([], _, _, Id, _, [Id]).
-mask_insert_test([L|Ls], Masks, Avail, Id, Vars, [L|Ls1]) :-
-    arg(L, Masks, m(_, Outs, _)),
-    Avail1 is Avail \/ Outs,
-    mask_insert_test(Ls, Masks, Avail1, Id, Vars, Ls1).
-
-mask_after_tests([L|Ls], Masks, Avail, Id, [L|Ls1]) :-
-    arg(L, Masks, m(_, Outs, _)),
-    Outs /\ \ Avail =:= 0, !,
-    mask_after_tests(Ls, Masks, Avail, Id, Ls1).
-mask_after_tests(Ls, _, _, Id, [Id|Ls]).
+%!  sb_cover_lookup(+SB, +Cache, +Lits, -Found) is det.
+%
+%   The cover cache's entry of the clause Lits (aleph_cover_cache).
+sb_cover_lookup(sb(_, _, _, Index, _), Cache, Lits, Found) :-
+    cover_lookup(Cache, Index, Lits, Found).
 
 %!  sb_candidate(+SB, +Lits, +LazyConsts, -Head, -Goals) is det.
 %

@@ -13,6 +13,7 @@
 :- use_module(aleph_coverage).
 :- use_module(aleph_evaluate).
 :- use_module(aleph_lazy).
+:- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_store/3]).
 :- use_module(aleph_output, [report_good/2, report_best_so_far/2, report_node/2]).
 
 /** <module> Search of the lattice between the empty clause and the bottom
@@ -75,7 +76,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
               fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace), Cache),
     setup_call_cleanup(
-        ( search_bottom(Bottom, M, SB), cover_cache(Cache, Own) ),
+        ( cover_cache(Cache, Own), search_bottom(Bottom, M, Cache, SB) ),
         (   Strategy == ibs
         ->  ibs(Ctx, Space, 1, none, 0, Best, Nodes)
         ;   State = st(none, 0, false),
@@ -83,7 +84,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
             arg(1, State, Best0), arg(2, State, Nodes),
             best_result(Ctx, Best0, Best)
         ),
-        ( sb_free(SB), ( Own == true -> trie_destroy(Cache) ; true ) )).
+        ( sb_free(SB), ( Own == true -> cover_cache_destroy(Cache) ; true ) )).
 
 
 %!  cover_cache_hits(-Hits) is det.
@@ -95,13 +96,13 @@ cover_cache_hits(N) :-
 
 %   The cover cache of this search: the induce's when `caching` is on
 %   (aleph_cover_loop keeps one per induce), else a fresh one of its own
-%   (Own true), destroyed when the search ends. A trie left to atom
-%   garbage collection instead (it counts as one atom) stays in memory
+%   (Own true), destroyed when the search ends. Left to atom garbage
+%   collection instead (it counts as one atom), it would stay in memory
 %   until thousands of them are: gigabytes over a learning run.
 cover_cache(Cache, Own) :-
     (   nb_current('$aleph_cover_cache', C), C \== none
     ->  Cache = C, Own = false
-    ;   trie_new(Cache), Own = true
+    ;   cover_cache_create(Cache), Own = true
     ).
 
 %   Which children go into the open list: all of them when a beam or the
@@ -123,22 +124,13 @@ best_result(ctx(B, _, _, _, _, _, _, _), node(Lits, LC, _, Label, Score, PC, _, 
     list_bits(PC, PCBits).
 
 run(Strategy, Ctx, space(P, N, R), State) :-
-    setup_call_cleanup(
-        seen_trie(Seen),
-        (   root_node(Ctx, State, P, N, R, Root)
-        ->  (   Strategy == bf -> bf([Root], [], Ctx, State, Seen, inf)
-            ;   Strategy == df -> df([Root], Ctx, State, Seen)
-            ;   heuristic(Root, Ctx, State, Seen)
-            )
-        ;   true
-        ),
-        trie_destroy(Seen)).
-
-%   The literal sets seen so far (destroyed when the search ends, as the
-%   cover cache).
-seen_trie(Seen) :-
-    trie_new(Seen),
-    trie_insert(Seen, 0).           % the empty clause's literal set
+    (   root_node(Ctx, State, P, N, R, Root)
+    ->  (   Strategy == bf -> bf([Root], [], Ctx, State, inf)
+        ;   Strategy == df -> df([Root], Ctx, State)
+        ;   heuristic(Root, Ctx, State)
+        )
+    ;   true
+    ).
 
 %   Iterative beam search: widen the beam (1, 2, 4, ...) until a search
 %   truncates no level (it was complete) or two widenings in a row bring
@@ -149,13 +141,12 @@ ibs(Ctx, Space, W, Prev, N0, Best, Nodes) :-
 ibs(Ctx, Space, W, Prev, Stall0, N0, Best, Nodes) :-
     State = st(none, 0, false),
     Space = space(P, N, R),
-    setup_call_cleanup(
-        seen_trie(Seen),
-        (   root_node(Ctx, State, P, N, R, Root)
-        ->  bf([Root], [], Ctx, State, Seen, W)
-        ;   true
-        ),
-        trie_destroy(Seen)),
+    arg(7, Ctx, fast(SB, _, _, _, _, _, _)),
+    sb_forget_seen(SB),             % each beam meets every literal set anew
+    (   root_node(Ctx, State, P, N, R, Root)
+    ->  bf([Root], [], Ctx, State, W)
+    ;   true
+    ),
     arg(1, State, B0), arg(2, State, N1), arg(3, State, Truncated),
     N2 is N0 + N1,
     node_score(B0, S0), node_score(Prev, SP),
@@ -177,45 +168,45 @@ node_score(node(_, _, _, _, S, _, _, _), S).
 
 %   Breadth first: Level is explored best first; Next collects the
 %   children; Beam truncates each level (inf for bf).
-bf([], [], _, _, _, _) :- !.
-bf([], Next, Ctx, State, Seen, Beam) :- !,
+bf([], [], _, _, _) :- !.
+bf([], Next, Ctx, State, Beam) :- !,
     order_nodes(Next, Sorted),
     setting(openlist, OL),
     min_limit(OL, Beam, Lim),
     truncate(Sorted, Lim, Level),
     (   Level == Sorted -> true ; nb_setarg(3, State, true) ),
-    bf(Level, [], Ctx, State, Seen, Beam).
-bf([Node|Level], Next, Ctx, State, Seen, Beam) :-
+    bf(Level, [], Ctx, State, Beam).
+bf([Node|Level], Next, Ctx, State, Beam) :-
     (   budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Seen, Children),
+    ->  expand(Node, Ctx, State, Children),
         append(Children, Next, Next1),
-        bf(Level, Next1, Ctx, State, Seen, Beam)
+        bf(Level, Next1, Ctx, State, Beam)
     ;   true
     ).
 
-df([], _, _, _) :- !.
-df([Node|Stack], Ctx, State, Seen) :-
+df([], _, _) :- !.
+df([Node|Stack], Ctx, State) :-
     (   budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Seen, Children),
+    ->  expand(Node, Ctx, State, Children),
         order_nodes(Children, Sorted),
         append(Sorted, Stack, Stack1),
-        df(Stack1, Ctx, State, Seen)
+        df(Stack1, Ctx, State)
     ;   true
     ).
 
-heuristic(Root, Ctx, State, Seen) :-
+heuristic(Root, Ctx, State) :-
     setting(openlist, OL),
     (   OL == inf
     ->  singleton_heap(H0, Key, Root), node_key(Root, 0, Key),
-        heap_loop(H0, 1, Ctx, State, Seen)
-    ;   list_loop([Root], OL, Ctx, State, Seen)
+        heap_loop(H0, 1, Ctx, State)
+    ;   list_loop([Root], OL, Ctx, State)
     ).
 
-heap_loop(H0, Seq, Ctx, State, Seen) :-
+heap_loop(H0, Seq, Ctx, State) :-
     (   get_from_heap(H0, _, Node, H1), budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Seen, Children),
+    ->  expand(Node, Ctx, State, Children),
         foldl(push_node, Children, H1-Seq, H2-Seq1),
-        heap_loop(H2, Seq1, Ctx, State, Seen)
+        heap_loop(H2, Seq1, Ctx, State)
     ;   true
     ).
 
@@ -227,14 +218,14 @@ push_node(Node, H0-S0, H-S) :-
 node_key(node(Lits, _, _, _, Score, _, _, _), Seq, k(NS, Len, Seq)) :-
     NS is -Score, length(Lits, Len).
 
-list_loop([], _, _, _, _) :- !.
-list_loop([Node|Open], OL, Ctx, State, Seen) :-
+list_loop([], _, _, _) :- !.
+list_loop([Node|Open], OL, Ctx, State) :-
     (   budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Seen, Children),
+    ->  expand(Node, Ctx, State, Children),
         append(Open, Children, Open1),
         order_nodes(Open1, Sorted),
         truncate(Sorted, OL, Open2),
-        list_loop(Open2, OL, Ctx, State, Seen)
+        list_loop(Open2, OL, Ctx, State)
     ;   true
     ).
 
@@ -262,15 +253,16 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
     ( Max == inf -> true ; Count < Max ),
     (   Deadline == inf -> true ; get_time(T), T < Deadline ).
 
-%!  expand(+Node, +Ctx, +State, +Seen, -Children) is det.
+%!  expand(+Node, +Ctx, +State, -Children) is det.
 %
 %   The evaluated refinements of Node, when refining can improve on the
-%   best clause so far.
-expand(Node, Ctx, State, Seen, Children) :-
+%   best clause so far; a refinement whose literal set the search has
+%   met already is left out (sb_children/5).
+expand(Node, Ctx, State, Children) :-
     Node = node(Lits, LC, Avail, Label, _, PC, NB0, Ver),
     Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, _, _, _, CL, _, _), _),
     (   worth_refining(Label, Ev, State)
-    ->  sb_refinements(SB, Lits, Avail, CL, Cands),
+    ->  sb_children(SB, Lits, Avail, CL, Cands),
         (   Cands == []
         ->  Children = []
         ;   negative_bound(NB0, NB),
@@ -279,10 +271,7 @@ expand(Node, Ctx, State, Seen, Children) :-
                 prefix_table(Parent, Table)
             ;   Table = none
             ),
-            msort(Lits, Sorted),
-            Bottom = bottom(_, _, _, _, Arr), functor(Arr, _, NL),
-            Shift is msb(NL) + 1,
-            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-key(Sorted, Shift), Children)
+            children(Cands, Lits, LC, PC, NB-Ver, Table, Ctx, State, Children)
         )
     ;   Children = []
     ).
@@ -297,29 +286,23 @@ worth_refining(Label, Ev, State) :-
         Bound > BS
     ).
 
-children([], _, _, _, _, _, _, _, _, _, []).
-children([Id-Avail1|Cands], Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-SK, Children) :-
-    Ctx = ctx(Bottom, _, _, M, _, _, fast(SB, _, _, Keep, _, _, _), _),
-    SK = key(Sorted, Shift),
-    seen_key(Sorted, Id, Shift, 0, Key),
-    (   trie_insert(Seen, Key)
-    ->  (   budget_left(Ctx, State)
-        ->  (   sb_insert_literal(SB, Lits, Id, Avail, Lits1),
-                lazy_consts(Bottom, M, Lits, Id, LC, PC, NB, LC1),
-                (   Table == none
-                ->  Tab = none
-                ;   child_extension(Bottom, Lits, Id, LC1, Vars, Last),
-                    Tab = tab(Table, Vars, Last)
-                ),
-                evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver), Child0),
-                keep_child(Keep, Child0, Ctx, State)
-            ->  Children = [Child0|Rest]
-            ;   Children = Rest
+children([], _, _, _, _, _, _, _, []).
+children([c(Id, Avail1, Lits1)|Cands], Lits, LC, PC, NB-Ver, Table, Ctx, State, Children) :-
+    (   budget_left(Ctx, State)
+    ->  Ctx = ctx(Bottom, _, _, M, _, _, fast(_, _, _, Keep, _, _, _), _),
+        (   lazy_consts(Bottom, M, Lits, Id, LC, PC, NB, LC1),
+            (   Table == none
+            ->  Tab = none
+            ;   child_extension(Bottom, Lits, Id, LC1, Vars, Last),
+                Tab = tab(Table, Vars, Last)
             ),
-            children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-SK, Rest)
-        ;   Children = []
-        )
-    ;   children(Cands, Lits, LC, Avail, PC, NB-Ver, Table, Ctx, State, Seen-SK, Children)
+            evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver), Child0),
+            keep_child(Keep, Child0, Ctx, State)
+        ->  Children = [Child0|Rest]
+        ;   Children = Rest
+        ),
+        children(Cands, Lits, LC, PC, NB-Ver, Table, Ctx, State, Rest)
+    ;   Children = []
     ).
 
 %   A node's negative bound (node/8): its covered negatives, then the
@@ -341,28 +324,8 @@ keep_child(expandable, node(_, _, _, Label, _, _, _, _),
     L + 1 =< CL,
     worth_refining(Label, Ev, State).
 
-%   The key of the Seen trie: the literal ids of the clause (Sorted) and
-%   Id, in ascending order, packed Shift bits each into one integer (ids
-%   are at least 1 and below 2^Shift, so different sets give different
-%   keys, and the empty set 0).
-seen_key([], Id, S, K0, K) :-
-    K is (K0 << S) \/ Id.
-seen_key([L|Ls], Id, S, K0, K) :-
-    (   L < Id
-    ->  K1 is (K0 << S) \/ L,
-        seen_key(Ls, Id, S, K1, K)
-    ;   K1 is (K0 << S) \/ Id,
-        pack_ids([L|Ls], S, K1, K)
-    ).
-
-pack_ids([], _, K, K).
-pack_ids([L|Ls], S, K0, K) :-
-    K1 is (K0 << S) \/ L,
-    pack_ids(Ls, S, K1, K).
-
 root_node(Ctx, State, P, N, R, Root) :-
-    Ctx = ctx(_, _, _, _, _, _, fast(sb(_, HeadMask, _, _, _), _, _, _, _, _, _), _),
-    evaluate_node(Ctx, State, [], [], HeadMask, P, N, R, none, none, Root).
+    evaluate_node(Ctx, State, [], [], 0, P, N, R, none, none, Root).   % mask 0: the head's inputs
 
 %!  evaluate_node(+Ctx, +State, +Lits, +LC, +Avail, +PosSet, +NegSet, +RandSet, +Tab, +Parent, -Node) is semidet.
 %
@@ -381,14 +344,18 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     ->  node_clause(Bottom, Lits, LC, C1),
         with_candidate(C1, eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)),
         Ver = ver(0, false)
-    ;   sb_candidate(SB, Lits, LC, H, Gs),
-        arg(8, Ctx, Cache),
-        (   trie_lookup(Cache, H-Gs, Entry)
+    ;   arg(8, Ctx, Cache),
+        (   LC == []
+        ->  sb_cover_lookup(SB, Cache, Lits, Found)
+        ;   Found = uncached        % lazily evaluated constants: not in the key
+        ),
+        (   Found = hit(Entry)
         ->  nb_getval('$aleph_cache_hits', Hits0),
             Hits is Hits0 + 1,
             nb_setval('$aleph_cache_hits', Hits),
             cached_cover(Entry, NSet, NMax, Exact, PSet, NC, NN, NRest, PC, PN, RN)
-        ;   set_candidate(H, Gs),
+        ;   sb_candidate(SB, Lits, LC, H, Gs),
+            set_candidate(H, Gs),
             (   Rec == split
             ->  (   Parent = par(NewId, ver(NK, PV)) -> true
                 ;   NewId = none, NK = 0, PV = false
@@ -397,8 +364,11 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
                 split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet, RSet, NC, NN, NRest, PC, PN, RN)
             ;   eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)
             ),
-            cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, Entry),
-            trie_insert(Cache, H-Gs, Entry)
+            (   Found = miss(Slot)
+            ->  cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, Entry),
+                cover_store(Cache, Slot, Entry)
+            ;   true
+            )
         ),
         (   Rec == split, ( NN =< NMax ; Exact == true )
         ->  Ver = ver(NN, true)
@@ -455,7 +425,9 @@ eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN) :-
 %   covers them), so the entry gives the same label on any set: the
 %   positives are PosBits within the set, and after an early stop the
 %   untested negatives are the set minus NC. Not used for recursive
-%   clauses, whose proofs depend on the theory.
+%   clauses, whose proofs depend on the theory, nor for clauses with
+%   lazily evaluated constants, which the key (aleph_cover_cache) leaves
+%   out. The key is the clause up to renaming.
 cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, e(NC, NN, Stopped, PB, RN)) :-
     (   NRest == [] -> Stopped = false ; ids_bits(NC, 0, NB), Stopped = stopped(NB) ),
     (   ( NN =< NMax ; Exact == true )

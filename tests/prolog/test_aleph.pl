@@ -169,17 +169,21 @@ test(missing_file, [error(existence_error(source_sink, _))]) :-
 test(no_problem_loaded, [error(existence_error(aleph_problem, current))]) :-
     aleph_clear, induce(_).
 
-% A search's own tries (the literal sets seen, the cover cache) are
-% destroyed when it ends: left to atom garbage collection they piled up
-% to gigabytes over a learning run. Only the caches kept across problems
-% stay, and those are made once.
+% A search's own tries and native objects (its search index, the cover
+% cache) are freed when it ends: left to atom garbage collection they
+% piled up to gigabytes over a learning run. Only the caches kept across
+% problems stay, and those are made once.
 test(searches_leave_no_tries) :-
     learn(trains, [], _),
     aggregate_all(count, current_trie(_), N1),
+    aleph_native:aleph_native_objects(I1, C1),
     learn(trains, [], _),
     learn(trains, [search=ibs], _),
+    learn(trains, [caching=true], _),
     aggregate_all(count, current_trie(_), N2),
-    assertion(N2 =< N1).
+    aleph_native:aleph_native_objects(I2, C2),
+    assertion(N2 =< N1),
+    assertion(I2-C2 == I1-C1).
 
 % Learning trains and then grandparent gives what grandparent alone gives;
 % nothing of the trains (facts, settings) is left.

@@ -1,0 +1,34 @@
+:- module(aleph_native,
+          [ search_index_new/3,         % +Head, +Literals, -Index
+            search_index_free/1,        % +Index
+            search_index_children/4,    % +Index, +Lits, +Mask, -Children
+            search_index_forget_seen/1, % +Index
+            cover_cache_new/1,          % -Cache
+            cover_cache_free/1,         % +Cache
+            cover_cache_find/4,         % +Cache, +Index, +Lits, -Result
+            cover_cache_put/3,          % +Cache, +Slot, +Entry
+            cover_cache_size/2,         % +Cache, -Entries
+            aleph_native_objects/2      % -Indexes, -Caches
+          ]).
+
+/** <module> The engine's foreign library, as loaded
+
+aleph4pl (cpp/foreign/aleph/pl_search_index.cpp, on cpp/core's
+search_index.hpp): the search index of one search (refinements by
+variable mask, proof-order insertion, the literal sets seen) and the
+cover cache (clauses up to renaming, to their entries). Found on the
+`foreign` search path, or else in the build folder of the checkout that
+holds this file (`build/lib`, made by any `./plocrl` verb).
+*/
+
+:- prolog_load_context(directory, Dir),
+   atom_concat(Dir, '/../build/lib', Lib),
+   (   exists_directory(Lib)
+   ->  absolute_file_name(Lib, Abs),
+       (   user:file_search_path(foreign, Abs) -> true
+       ;   assertz(user:file_search_path(foreign, Abs))   % after any the user gave
+       )
+   ;   true
+   ).
+
+:- use_foreign_library(foreign(aleph4pl)).

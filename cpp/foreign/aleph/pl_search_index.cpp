@@ -1,0 +1,288 @@
+// The foreign library of aleph/ (aleph4pl): the search index of one
+// search (search_index.hpp) and the cover cache, as blobs, for
+// aleph/aleph_native.pl. Registered in module aleph_native. Each blob is
+// used by the thread whose search made it; *_free/1 releases its memory
+// at once (the search's cleanup), atom garbage collection the blob itself.
+//
+// Hot paths use the plain C interface (no PlTerm per list cell): they run
+// once or more per clause the search constructs.
+
+#define PROLOG_MODULE "aleph_native"
+
+#include "search_index.hpp"
+
+#include <SWI-Stream.h>
+#include <SWI-cpp2.h>
+
+#include <atomic>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+using plocrl::SearchIndex;
+
+namespace {
+
+// Objects made and not yet freed, by kind (aleph_native_objects/2: a
+// search that forgot to free its index shows there).
+std::atomic<long> live_indexes{0}, live_caches{0};
+template <class T>
+std::atomic<long>& live_count();
+template <>
+std::atomic<long>& live_count<SearchIndex>() { return live_indexes; }
+struct CoverCache;
+template <>
+std::atomic<long>& live_count<CoverCache>() { return live_caches; }
+
+// A blob's data: the object, or null once freed.
+template <class T>
+struct Holder {
+  std::unique_ptr<T> object;
+  void reset() {
+    if (object) --live_count<T>();
+    object.reset();
+  }
+  ~Holder() { reset(); }
+};
+
+template <class T>
+int release_holder(atom_t a) {
+  delete static_cast<Holder<T>*>(PL_blob_data(a, nullptr, nullptr));
+  return TRUE;
+}
+
+int write_index(IOSTREAM* s, atom_t, int) { return Sfprintf(s, "<aleph_search_index>") >= 0; }
+int write_cache(IOSTREAM* s, atom_t, int) { return Sfprintf(s, "<aleph_cover_cache>") >= 0; }
+
+PL_blob_t index_blob = {PL_BLOB_MAGIC, PL_BLOB_NOCOPY, "aleph_search_index", release_holder<SearchIndex>,
+                        nullptr, write_index, nullptr, nullptr, nullptr, 0, {}, 0, 0, nullptr, 0};
+
+// The cover cache: clause keys (SearchIndex::clause_key) to slots, and
+// each slot's entry as a record (none until cover_cache_put/3).
+struct CoverCache {
+  std::unordered_map<std::string, std::size_t> slots;
+  std::vector<record_t> entries;
+  std::string key;  // scratch
+  ~CoverCache() {
+    for (record_t r : entries)
+      if (r) PL_erase(r);
+  }
+};
+
+PL_blob_t cache_blob = {PL_BLOB_MAGIC, PL_BLOB_NOCOPY, "aleph_cover_cache", release_holder<CoverCache>,
+                        nullptr, write_cache, nullptr, nullptr, nullptr, 0, {}, 0, 0, nullptr, 0};
+
+template <class T>
+bool put_holder(const PlTerm& t, PL_blob_t* type, std::unique_ptr<T> object) {
+  PlTerm_var blob;
+  auto holder = std::make_unique<Holder<T>>();
+  holder->object = std::move(object);
+  ++live_count<T>();
+  PlCheck(PL_put_blob(blob.C_, holder.get(), sizeof(Holder<T>), type));
+  holder.release();  // the blob owns it now
+  return PL_unify(t.C_, blob.C_);
+}
+
+template <class T>
+Holder<T>& get_holder(term_t t, PL_blob_t* type, const char* name) {
+  void* data = nullptr;
+  PL_blob_t* found = nullptr;
+  if (!PL_get_blob(t, &data, nullptr, &found) || found != type) throw PlTypeError(name, PlTerm_term_t(t));
+  return *static_cast<Holder<T>*>(data);
+}
+
+template <class T>
+T& get_object(term_t t, PL_blob_t* type, const char* name) {
+  Holder<T>& h = get_holder<T>(t, type, name);
+  if (!h.object) throw PlExistenceError(name, PlTerm_term_t(t));
+  return *h.object;
+}
+
+SearchIndex& index_of(term_t t) { return get_object<SearchIndex>(t, &index_blob, "aleph_search_index"); }
+CoverCache& cache_of(term_t t) { return get_object<CoverCache>(t, &cache_blob, "aleph_cover_cache"); }
+
+int get_int(term_t t) {
+  int v;
+  if (!PL_get_integer(t, &v)) throw PlTypeError("integer", PlTerm_term_t(t));
+  return v;
+}
+
+// A proper list of integers into out.
+void get_ints(term_t list, std::vector<int>& out) {
+  out.clear();
+  term_t head = PL_new_term_ref(), tail = PL_copy_term_ref(list);
+  while (PL_get_list(tail, head, tail)) out.push_back(get_int(head));
+  if (!PL_get_nil(tail)) throw PlTypeError("list", PlTerm_term_t(list));
+}
+
+// t = the list of ints (t a fresh term ref).
+void put_ints(term_t t, const std::vector<int>& v) {
+  term_t item = PL_new_term_ref();
+  PlCheck(PL_put_nil(t));
+  for (auto it = v.rbegin(); it != v.rend(); ++it) {
+    PlCheck(PL_put_integer(item, *it));
+    PlCheck(PL_cons_list(t, item, t));
+  }
+}
+
+// l(Inputs, Outputs, Shape, Variables).
+SearchIndex::Literal get_literal(term_t t) {
+  static const functor_t l4 = PL_new_functor(PL_new_atom("l"), 4);
+  if (!PL_is_functor(t, l4)) throw PlTypeError("l(Inputs, Outputs, Shape, Variables)", PlTerm_term_t(t));
+  term_t a = PL_new_term_ref();
+  SearchIndex::Literal lit;
+  PlCheck(PL_get_arg(1, t, a));
+  get_ints(a, lit.inputs);
+  PlCheck(PL_get_arg(2, t, a));
+  get_ints(a, lit.outputs);
+  PlCheck(PL_get_arg(3, t, a));
+  lit.shape = get_int(a);
+  PlCheck(PL_get_arg(4, t, a));
+  get_ints(a, lit.variables);
+  return lit;
+}
+
+thread_local std::vector<int> lits_scratch, child_scratch;
+
+}  // namespace
+
+// search_index_new(+Head, +Literals, -Index): Head and each of Literals
+// (literal 1 first) are l(Inputs, Outputs, Shape, Variables).
+PREDICATE(search_index_new, 3) {
+  SearchIndex::Literal head = get_literal(PL_A1.C_);
+  std::vector<SearchIndex::Literal> literals;
+  term_t item = PL_new_term_ref(), tail = PL_copy_term_ref(PL_A2.C_);
+  while (PL_get_list(tail, item, tail)) literals.push_back(get_literal(item));
+  if (!PL_get_nil(tail)) throw PlTypeError("list", PL_A2);
+  std::unique_ptr<SearchIndex> index;
+  try {
+    index = std::make_unique<SearchIndex>(head, std::move(literals));
+  } catch (const std::invalid_argument& e) {
+    throw PlDomainError(e.what(), PL_A1);
+  }
+  return put_holder(PL_A3, &index_blob, std::move(index));
+}
+
+// search_index_free(+Index): its memory released; later use raises an
+// existence error. Freeing twice is allowed.
+PREDICATE(search_index_free, 1) {
+  get_holder<SearchIndex>(PL_A1.C_, &index_blob, "aleph_search_index").reset();
+  return true;
+}
+
+// search_index_children(+Index, +Lits, +Mask, -Children): the refinements
+// of the clause Lits (whose variables Mask binds) by a literal it does not
+// have, whose literal set the index has not seen (they are seen now), in
+// ascending literal id: c(Id, Mask1, Lits1), Lits1 the clause with Id
+// inserted in proof order.
+PREDICATE(search_index_children, 4) {
+  SearchIndex& index = index_of(PL_A1.C_);
+  std::vector<int>& lits = lits_scratch;
+  get_ints(PL_A2.C_, lits);
+  const int mask = get_int(PL_A3.C_);
+  static const functor_t c3 = PL_new_functor(PL_new_atom("c"), 3);
+  std::vector<SearchIndex::Refinement> fresh;
+  try {
+    for (const SearchIndex::Refinement& r : index.refinements(mask)) {
+      bool in_clause = false;
+      for (int l : lits) in_clause |= l == r.id;
+      if (!in_clause && index.see(lits, r.id)) fresh.push_back(r);
+    }
+    for (int l : lits)
+      if (l < 1 || l > index.literal_count()) throw std::out_of_range("not a literal id of the index");
+  } catch (const std::out_of_range&) {
+    throw PlDomainError("aleph_search_index_literal_or_mask", PL_A2);
+  }
+  term_t list = PL_new_term_ref(), child = PL_new_term_ref(), id = PL_new_term_ref(), mask1 = PL_new_term_ref(),
+         lits1 = PL_new_term_ref();
+  PlCheck(PL_put_nil(list));
+  for (auto it = fresh.rbegin(); it != fresh.rend(); ++it) {
+    index.insert_literal(lits, it->id, mask, child_scratch);
+    PlCheck(PL_put_integer(id, it->id));
+    PlCheck(PL_put_integer(mask1, it->mask));
+    put_ints(lits1, child_scratch);
+    PlCheck(PL_cons_functor(child, c3, id, mask1, lits1));
+    PlCheck(PL_cons_list(list, child, list));
+  }
+  return PL_unify(PL_A4.C_, list);
+}
+
+// search_index_forget_seen(+Index): no literal set is seen any more (a
+// new beam of an iterative beam search).
+PREDICATE(search_index_forget_seen, 1) {
+  index_of(PL_A1.C_).forget_seen();
+  return true;
+}
+
+// cover_cache_new(-Cache), cover_cache_free(+Cache) (as search_index_free/1).
+PREDICATE(cover_cache_new, 1) { return put_holder(PL_A1, &cache_blob, std::make_unique<CoverCache>()); }
+
+PREDICATE(cover_cache_free, 1) {
+  get_holder<CoverCache>(PL_A1.C_, &cache_blob, "aleph_cover_cache").reset();
+  return true;
+}
+
+// cover_cache_find(+Cache, +Index, +Lits, -Result): Result is hit(Entry)
+// when the clause Lits of Index's search, up to the renaming of its
+// variables, has an entry, else miss(Slot), the slot cover_cache_put/3
+// fills. The shapes of every index used with one cache must come from
+// one numbering.
+PREDICATE(cover_cache_find, 4) {
+  CoverCache& cache = cache_of(PL_A1.C_);
+  SearchIndex& index = index_of(PL_A2.C_);
+  std::vector<int>& lits = lits_scratch;
+  get_ints(PL_A3.C_, lits);
+  cache.key.clear();
+  try {
+    index.clause_key(lits, cache.key);
+  } catch (const std::out_of_range&) {
+    throw PlDomainError("aleph_search_index_literals", PL_A3);
+  }
+  auto found = cache.slots.find(cache.key);
+  std::size_t slot;
+  if (found == cache.slots.end()) {
+    slot = cache.entries.size();
+    cache.slots.emplace(cache.key, slot);
+    cache.entries.push_back(nullptr);
+  } else {
+    slot = found->second;
+  }
+  term_t result = PL_new_term_ref(), arg = PL_new_term_ref();
+  if (record_t r = cache.entries[slot]) {
+    static const functor_t hit1 = PL_new_functor(PL_new_atom("hit"), 1);
+    PlCheck(PL_recorded(r, arg));
+    PlCheck(PL_cons_functor(result, hit1, arg));
+  } else {
+    static const functor_t miss1 = PL_new_functor(PL_new_atom("miss"), 1);
+    PlCheck(PL_put_int64(arg, std::int64_t(slot)));
+    PlCheck(PL_cons_functor(result, miss1, arg));
+  }
+  return PL_unify(PL_A4.C_, result);
+}
+
+// cover_cache_put(+Cache, +Slot, +Entry): Entry kept for Slot's clause.
+PREDICATE(cover_cache_put, 3) {
+  CoverCache& cache = cache_of(PL_A1.C_);
+  const int slot = get_int(PL_A2.C_);
+  if (slot < 0 || std::size_t(slot) >= cache.entries.size()) throw PlDomainError("cover_cache_slot", PL_A2);
+  record_t& r = cache.entries[std::size_t(slot)];
+  if (r) PL_erase(r);
+  r = PL_record(PL_A3.C_);
+  return true;
+}
+
+// cover_cache_size(+Cache, -Entries): the entries kept.
+PREDICATE(cover_cache_size, 2) {
+  const CoverCache& cache = cache_of(PL_A1.C_);
+  long n = 0;
+  for (record_t r : cache.entries) n += r != nullptr;
+  return PL_A2.unify_integer(n);
+}
+
+// aleph_native_objects(-Indexes, -Caches): the search indexes and cover
+// caches made and not yet freed.
+PREDICATE(aleph_native_objects, 2) {
+  return PL_A1.unify_integer(live_indexes.load()) && PL_A2.unify_integer(live_caches.load());
+}

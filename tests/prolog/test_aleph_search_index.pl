@@ -1,0 +1,121 @@
+/*  Tests of the engine's search index and cover cache (aleph_native,
+    cpp/core/search_index.hpp) on a real bottom clause: the refinements,
+    their proof order and the seen sets agree with the list-based
+    refinements/4 and insert_literal/4, and the cover cache's keys tell
+    clauses apart exactly as variant checks of Head-Goals do.
+*/
+:- module(test_aleph_search_index, []).
+:- use_module(library(plunit)).
+:- use_module(library(aleph)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(ordsets)).
+
+:- prolog_load_context(directory, D),
+   directory_file_path(D, 'aleph/trains/trains', S),
+   retractall(trains_stem(_)),
+   assertz(trains_stem(S)).
+:- dynamic trains_stem/1.
+
+%   The bottom clause of east1 at i 2 (has_car/2 for each of its four
+%   cars, then each car's features: many clauses recur up to renaming),
+%   prepared for a search with a fresh cover cache.
+with_east1_bottom(Goal) :-
+    trains_stem(S),
+    with_output_to(string(_), read_all(S)),
+    aleph_bottom:saturate(eastbound(east1), Bottom),
+    aleph_state:problem_module(M),
+    setup_call_cleanup(
+        ( aleph_cover_cache:cover_cache_create(Cache),
+          aleph_refine:search_bottom(Bottom, M, Cache, SB) ),
+        call(Goal, Bottom, SB, Cache),
+        ( aleph_refine:sb_free(SB), aleph_cover_cache:cover_cache_destroy(Cache) )).
+
+%   Clauses of up to two literals, breadth first from the empty clause,
+%   each as Lits-Mask, every literal set once (the index's seen set).
+clauses_to_2(SB, Clauses) :-
+    aleph_refine:sb_children(SB, [], 0, 4, Cs1),
+    findall(L1-A1, member(c(_, A1, L1), Cs1), Level1),
+    findall(L2-A2, ( member(L1-A1, Level1),
+                     aleph_refine:sb_children(SB, L1, A1, 4, Cs2),
+                     member(c(_, A2, L2), Cs2) ),
+            Level2),
+    append(Level1, Level2, Clauses).
+
+children_agree(Bottom, SB, _) :-
+    aleph_refine:sb_children(SB, [], 0, 4, Roots),
+    Roots \== [],
+    forall(member(c(_, A, Lits), [c(none, 0, [])|Roots]),
+           ( aleph_refine:sb_forget_seen(SB),      % every refinement comes back
+             aleph_refine:sb_children(SB, Lits, A, 4, Cs),
+             aleph_refine:available_vars(Bottom, Lits, Avail),
+             aleph_refine:refinements(Bottom, Lits, Avail, Refs0),
+             exclude([Id-_]>>memberchk(Id, Lits), Refs0, Refs),
+             findall(Id-L1, ( member(Id-_, Refs),
+                              aleph_refine:insert_literal(Bottom, Lits, Id, L1) ),
+                     Expected),
+             findall(Id-L1, member(c(Id, _, L1), Cs), Got),
+             assertion(Got == Expected) )).
+
+seen_once(_, SB, _) :-
+    clauses_to_2(SB, Clauses),
+    findall(S, ( member(L-_, Clauses), msort(L, S) ), Sets),
+    length(Sets, N),
+    sort(Sets, Unique),
+    assertion(length(Unique, N)),
+    assertion(N > 20),
+    % met again: nothing new
+    aleph_refine:sb_children(SB, [], 0, 4, Again),
+    assertion(Again == []),
+    % a clause at the length bound has no refinements
+    Clauses = [L1-A1|_],
+    aleph_refine:sb_forget_seen(SB),
+    aleph_refine:sb_children(SB, L1, A1, 2, Short),
+    assertion(Short == []).
+
+keys_are_variants(_, SB, Cache) :-
+    clauses_to_2(SB, Clauses),
+    foldl(check_key(SB, Cache), Clauses, []-0, Seen-_),
+    length(Seen, Distinct),
+    length(Clauses, All),
+    assertion(Distinct < All).          % some clauses recur up to renaming
+
+%   Each clause is a hit exactly when a clause before it is a variant of
+%   it, and then gets that clause's entry; else its slot takes a new one.
+check_key(SB, Cache, Lits-_, Seen0-K0, Seen-K) :-
+    aleph_refine:sb_candidate(SB, Lits, [], H, Gs),
+    copy_term(H-Gs, Term),
+    aleph_refine:sb_cover_lookup(SB, Cache, Lits, Found),
+    (   member(T-E, Seen0), T =@= Term
+    ->  assertion(Found == hit(E)),
+        Seen = Seen0, K = K0
+    ;   assertion(Found = miss(_)),
+        Found = miss(Slot),
+        aleph_cover_cache:cover_store(Cache, Slot, entry(K0)),
+        Seen = [Term-entry(K0)|Seen0], K is K0 + 1
+    ).
+
+keep_sb(SB, _, SB, _).
+
+bad_mask(_, SB, _) :-
+    aleph_refine:sb_children(SB, [], 999999, 4, _).
+
+:- begin_tests(aleph_search_index).
+
+test(children_as_refinements) :-
+    with_east1_bottom(children_agree).
+
+test(seen_sets_once) :-
+    with_east1_bottom(seen_once).
+
+test(cover_keys_are_variants) :-
+    with_east1_bottom(keys_are_variants).
+
+test(freed_index_raises, [error(existence_error(aleph_search_index, _))]) :-
+    with_east1_bottom(keep_sb(SB0)),
+    aleph_refine:sb_children(SB0, [], 0, 4, _).
+
+test(unknown_mask_raises, [error(domain_error(_, _))]) :-
+    with_east1_bottom(bad_mask).
+
+:- end_tests(aleph_search_index).
