@@ -10,6 +10,7 @@
             covers/4,               % +Type, +Ids, +Max, -Cover
             covers/5,               % +Type, +Ids, +Max, +Table, -Cover
             covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
+            set_head_tests/1,       % +Head
             limit_hits/1,           % -N
             with_comp_cache/1,      % :Goal
             prefix_table/2,         % +Clause, -Table
@@ -251,7 +252,8 @@ covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     clause_head_terms(H, HTs),
     comp_records(Comps, M, HTs, XC, Recs),
     new_record(Recs, New, NewRecs),
-    Ex = ex(Arr, XIds),
+    head_test(H, Type, HT),
+    Ex = ex(Arr, XIds, HT),
     (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
     ->  split_(Ids, K1, H, Recs, NewRecs, Ex, L, Max1, 0, Cov, Count, Rest),
         count_hits(Cov, Hits)
@@ -259,34 +261,60 @@ covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     ),
     store_records(Recs, XC).
 
-split_(Ids, K, H, Recs, New, ex(Arr, XIds), L, Max, N0, Cov, N, Rest) :-
+split_(Ids, K, H, Recs, New, ex(Arr, XIds, HT), L, Max, N0, Cov, N, Rest) :-
     (   K > 0
-    ->  parent_split(New, Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
-    ;   other_split(Ids, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ->  parent_split(New, Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ;   other_split(Ids, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ).
+
+%!  set_head_tests(+Head) is det.
+%
+%   For each example set, whether Head unifies with every example in it
+%   (most problems: class(ball, A) and examples class(ball, Set)): then
+%   covers_split/6 leaves out its per-example head test. Set when a
+%   search starts, for its bottom's head, and kept with that term
+%   (b_setval/2: no copy, so == tells the same head; covers_split/6 is
+%   only called within a search).
+set_head_tests(H) :-
+    findall(T-HT, ( member(T, [pos, neg, rand]),
+                    examples_array(T, Arr),
+                    (   \+ ( compound(Arr), arg(_, Arr, E), H \= E )   % no examples: e
+                    ->  HT = any
+                    ;   HT = test
+                    ) ),
+            Tests),
+    b_setval('$aleph_head_test', H-Tests).
+
+%   any: the head H unifies with every example of Type; else H.
+head_test(H, Type, HT) :-
+    (   nb_current('$aleph_head_test', H0-Tests), H0 == H,
+        memberchk(Type-any, Tests)
+    ->  HT = any
+    ;   HT = H
     ).
 
 %   The first K of Ids, covered by the parent (so its head matches them):
 %   only the new literal's group is proved on them (none: all covered).
 %   Testing stops once the count exceeds Max.
-parent_split([], Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
-    parent_all(Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
-parent_split([rec(Gs, _, B)], Ids, K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
-    parent_new(Ids, K, B, Gs, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
+parent_split([], Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+    parent_all(Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
+parent_split([rec(Gs, _, B)], Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+    parent_new(Ids, K, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
 
-parent_all([], _, _, _, _, _, _, _, N, [], N, []).
-parent_all([I|Is], K, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+parent_all([], _, _, _, _, _, _, _, _, N, [], N, []).
+parent_all([I|Is], K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
     (   K > 0
     ->  Cov = [I|Cov1], N1 is N0 + 1,
         (   N1 > Max
         ->  Cov1 = [], N = N1, Rest = Is
         ;   K1 is K - 1,
-            parent_all(Is, K1, H, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
+            parent_all(Is, K1, H, HT, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
         )
-    ;   other_split([I|Is], H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ;   other_split([I|Is], H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
     ).
 
-parent_new([], _, _, _, _, _, _, _, _, _, N, [], N, []).
-parent_new([I|Is], K, B, Gs, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+parent_new([], _, _, _, _, _, _, _, _, _, _, N, [], N, []).
+parent_new([I|Is], K, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
     (   K > 0
     ->  K1 is K - 1,
         arg(I, XIds, XI),
@@ -299,28 +327,29 @@ parent_new([I|Is], K, B, Gs, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
         ->  Cov = [I|Cov1], N1 is N0 + 1,
             (   N1 > Max
             ->  Cov1 = [], N = N1, Rest = Is
-            ;   parent_new(Is, K1, B, Gs, H, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
+            ;   parent_new(Is, K1, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
             )
-        ;   parent_new(Is, K1, B, Gs, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+        ;   parent_new(Is, K1, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
         )
-    ;   other_split([I|Is], H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ;   other_split([I|Is], H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
     ).
 
 %   The examples the parent is not known to cover: the head's constants
-%   must match (the groups see only its variable places), then every
-%   group must prove the example.
-other_split([], _, _, _, _, _, _, N, [], N, []).
-other_split([I|Is], H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
+%   must match (the groups see only its variable places; HT is `any` when
+%   the head matches every example of the set), then every group must
+%   prove the example.
+other_split([], _, _, _, _, _, _, _, N, [], N, []).
+other_split([I|Is], H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
     arg(I, Arr, E),
-    (   \+ H \= E,
+    (   ( HT == any -> true ; \+ H \= E ),
         arg(I, XIds, XI),
         recs_prove(Recs, XI, E, L, H)
     ->  Cov = [I|Cov1], N1 is N0 + 1,
         (   N1 > Max
         ->  Cov1 = [], N = N1, Rest = Is
-        ;   other_split(Is, H, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
+        ;   other_split(Is, H, HT, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
         )
-    ;   other_split(Is, H, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+    ;   other_split(Is, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
     ).
 
 %   Each group proves example E (id XI in the group cache): known from its
