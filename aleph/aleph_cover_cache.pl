@@ -3,7 +3,9 @@
             cover_cache_destroy/1,  % +Cache
             literal_keys/4,         % +Cache, +Bottom, -HeadKey, -LitKeys
             cover_lookup/4,         % +Cache, +Index, +Lits, -Found
-            cover_store/3           % +Cache, +Slot, +Entry
+            cover_found/3,          % +Cache, +Found0, -Found
+            cover_store/3,          % +Cache, +Slot, +Entry
+            cover_native/2          % +Cache, -Native
           ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(aleph_native).
@@ -74,6 +76,22 @@ shape(Shapes, T, S) :-
 %   entry, else miss(Slot): cover_store/3 of Slot gives it one.
 cover_lookup(cover(Native, _), Index, Lits, Found) :-
     cover_cache_find(Native, Index, Lits, Found).
+
+%!  cover_found(+Cache, +Found0, -Found) is det.
+%
+%   Found0 as aleph_native's search_index_children/5 gives it for a
+%   child: wait(Slot), the entry an earlier child of the same expansion
+%   stores in Slot when evaluated (else miss(Slot)), or Found itself.
+cover_found(cover(Native, _), Found0, Found) :-
+    (   Found0 = wait(Slot)
+    ->  cover_cache_slot(Native, Slot, Found)
+    ;   Found = Found0
+    ).
+
+%!  cover_native(+Cache, -Native) is det.
+%
+%   The foreign part of Cache, for search_index_children/5.
+cover_native(cover(Native, _), Native).
 
 %!  cover_store(+Cache, +Slot, +Entry) is det.
 cover_store(cover(Native, _), Slot, Entry) :-

@@ -1,11 +1,12 @@
 :- module(aleph_native,
           [ search_index_new/3,         % +Head, +Literals, -Index
             search_index_free/1,        % +Index
-            search_index_children/4,    % +Index, +Lits, +Mask, -Children
+            search_index_children/5,    % +Index, +Cache, +Lits, +Mask, -Children
             search_index_forget_seen/1, % +Index
             cover_cache_new/1,          % -Cache
             cover_cache_free/1,         % +Cache
             cover_cache_find/4,         % +Cache, +Index, +Lits, -Result
+            cover_cache_slot/3,         % +Cache, +Slot, -Found
             cover_cache_put/3,          % +Cache, +Slot, +Entry
             cover_cache_size/2,         % +Cache, -Entries
             aleph_native_objects/2      % -Indexes, -Caches

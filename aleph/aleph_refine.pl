@@ -7,7 +7,7 @@
             insert_literal/4,       % +Bottom, +Lits, +Id, -Lits1
             available_vars/3,       % +Bottom, +Lits, -Avail
             search_bottom/4,        % +Bottom, +Module, +Cache, -SB
-            sb_children/5,          % +SB, +Lits, +Avail, +CL, -Children
+            sb_children/6,          % +SB, +Cache, +Lits, +Avail, +CL, -Children
             sb_forget_seen/1,       % +SB
             sb_cover_lookup/4,      % +SB, +Cache, +Lits, -Found
             sb_candidate/5,         % +SB, +Lits, +LazyConsts, -Head, -Goals
@@ -19,8 +19,8 @@
 :- use_module(library(ordsets)).
 :- use_module(library(apply), [maplist/3, maplist/4, foldl/4]).
 :- use_module(aleph_settings).
-:- use_module(aleph_native, [search_index_new/3, search_index_free/1, search_index_children/4, search_index_forget_seen/1]).
-:- use_module(aleph_cover_cache, [literal_keys/4, cover_lookup/4]).
+:- use_module(aleph_native, [search_index_new/3, search_index_free/1, search_index_children/5, search_index_forget_seen/1]).
+:- use_module(aleph_cover_cache, [literal_keys/4, cover_lookup/4, cover_native/2]).
 
 /** <module> Refinement: clauses that subsume the bottom clause
 
@@ -88,19 +88,22 @@ var_mask(Vs, Mask) :- var_mask(Vs, 0, Mask).
 var_mask([], M, M).
 var_mask([V|Vs], M0, M) :- M1 is M0 \/ (1 << V), var_mask(Vs, M1, M).
 
-%!  sb_children(+SB, +Lits, +Avail, +CL, -Children) is det.
+%!  sb_children(+SB, +Cache, +Lits, +Avail, +CL, -Children) is det.
 %
 %   The refinements of the clause Lits within the clause length CL that
 %   the search has not met yet (they are met now), as in refinements/4:
-%   Children is a list of c(Id, Avail1, Lits1), Lits1 the clause with
-%   literal Id inserted in proof order (insert_literal/4), in bottom
-%   order. Avail and Avail1 are the search index's mask ids of the
-%   variables bound (the root's, the head's inputs, is 0).
-sb_children(sb(_, _, _, Index, _), Lits, Avail, CL, Children) :-
+%   Children is a list of c(Id, Avail1, Lits1, Found), Lits1 the clause
+%   with literal Id inserted in proof order (insert_literal/4), in bottom
+%   order; Found what the cover cache Cache has for Lits1
+%   (aleph_cover_cache:cover_found/3), or none when Cache is none. Avail
+%   and Avail1 are the search index's mask ids of the variables bound
+%   (the root's, the head's inputs, is 0).
+sb_children(sb(_, _, _, Index, _), Cache, Lits, Avail, CL, Children) :-
     length(Lits, N),
     (   N + 2 > CL
     ->  Children = []
-    ;   search_index_children(Index, Lits, Avail, Children)
+    ;   (   Cache == none -> Native = none ; cover_native(Cache, Native) ),
+        search_index_children(Index, Native, Lits, Avail, Children)
     ).
 
 %!  sb_forget_seen(+SB) is det.

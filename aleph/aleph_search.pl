@@ -13,7 +13,7 @@
 :- use_module(aleph_coverage).
 :- use_module(aleph_evaluate).
 :- use_module(aleph_lazy).
-:- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_store/3]).
+:- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_found/3, cover_store/3]).
 :- use_module(aleph_output, [report_good/2, report_best_so_far/2, report_node/2]).
 
 /** <module> Search of the lattice between the empty clause and the bottom
@@ -258,12 +258,13 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
 %
 %   The evaluated refinements of Node, when refining can improve on the
 %   best clause so far; a refinement whose literal set the search has
-%   met already is left out (sb_children/5).
+%   met already is left out (sb_children/6).
 expand(Node, Ctx, State, Children) :-
     Node = node(Lits, LC, Avail, Label, _, PC, NB0, Ver),
-    Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, _, _, _, CL, _, _), _),
+    Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, Rec, _, _, CL, _, _), Cache),
     (   worth_refining(Label, Ev, State)
-    ->  sb_children(SB, Lits, Avail, CL, Cands),
+    ->  (   Rec == true -> C = none ; C = Cache ),     % recursion: no cover cache
+        sb_children(SB, C, Lits, Avail, CL, Cands),
         (   Cands == []
         ->  Children = []
         ;   negative_bound(NB0, NB),
@@ -288,7 +289,7 @@ worth_refining(Label, Ev, State) :-
     ).
 
 children([], _, _, _, _, _, _, _, []).
-children([c(Id, Avail1, Lits1)|Cands], Lits, LC, PC, NB-Ver, Table, Ctx, State, Children) :-
+children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, PC, NB-Ver, Table, Ctx, State, Children) :-
     (   budget_left(Ctx, State)
     ->  Ctx = ctx(Bottom, _, _, M, _, _, fast(_, _, _, Keep, _, _, _), _),
         (   lazy_consts(Bottom, M, Lits, Id, LC, PC, NB, LC1),
@@ -297,7 +298,7 @@ children([c(Id, Avail1, Lits1)|Cands], Lits, LC, PC, NB-Ver, Table, Ctx, State, 
             ;   child_extension(Bottom, Lits, Id, LC1, Vars, Last),
                 Tab = tab(Table, Vars, Last)
             ),
-            evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver), Child0),
+            evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver, Found), Child0),
             keep_child(Keep, Child0, Ctx, State)
         ->  Children = [Child0|Rest]
         ;   Children = Rest
@@ -346,9 +347,11 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
         with_candidate(C1, eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)),
         Ver = ver(0, false)
     ;   arg(8, Ctx, Cache),
-        (   LC == []
-        ->  sb_cover_lookup(SB, Cache, Lits, Found)
-        ;   Found = uncached        % lazily evaluated constants: not in the key
+        (   LC \== []
+        ->  Found = uncached        % lazily evaluated constants: not in the key
+        ;   Parent = par(_, _, Found0)
+        ->  cover_found(Cache, Found0, Found)    % looked up with the refinements
+        ;   sb_cover_lookup(SB, Cache, Lits, Found)
         ),
         (   Found = hit(Entry)
         ->  nb_getval('$aleph_cache_hits', Hits0),
@@ -358,7 +361,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
         ;   sb_candidate(SB, Lits, LC, H, Gs),
             set_candidate(H, Gs),
             (   Rec == split
-            ->  (   Parent = par(NewId, ver(NK, PV)) -> true
+            ->  (   Parent = par(NewId, ver(NK, PV), _) -> true
                 ;   NewId = none, NK = 0, PV = false
                 ),
                 sb_components(SB, Lits, Gs, NewId, Comps),

@@ -34,27 +34,27 @@ with_east1_bottom(Goal) :-
 %   Clauses of up to two literals, breadth first from the empty clause,
 %   each as Lits-Mask, every literal set once (the index's seen set).
 clauses_to_2(SB, Clauses) :-
-    aleph_refine:sb_children(SB, [], 0, 4, Cs1),
-    findall(L1-A1, member(c(_, A1, L1), Cs1), Level1),
+    aleph_refine:sb_children(SB, none, [], 0, 4, Cs1),
+    findall(L1-A1, member(c(_, A1, L1, none), Cs1), Level1),
     findall(L2-A2, ( member(L1-A1, Level1),
-                     aleph_refine:sb_children(SB, L1, A1, 4, Cs2),
-                     member(c(_, A2, L2), Cs2) ),
+                     aleph_refine:sb_children(SB, none, L1, A1, 4, Cs2),
+                     member(c(_, A2, L2, none), Cs2) ),
             Level2),
     append(Level1, Level2, Clauses).
 
 children_agree(Bottom, SB, _) :-
-    aleph_refine:sb_children(SB, [], 0, 4, Roots),
+    aleph_refine:sb_children(SB, none, [], 0, 4, Roots),
     Roots \== [],
-    forall(member(c(_, A, Lits), [c(none, 0, [])|Roots]),
+    forall(member(c(_, A, Lits, _), [c(none, 0, [], none)|Roots]),
            ( aleph_refine:sb_forget_seen(SB),      % every refinement comes back
-             aleph_refine:sb_children(SB, Lits, A, 4, Cs),
+             aleph_refine:sb_children(SB, none, Lits, A, 4, Cs),
              aleph_refine:available_vars(Bottom, Lits, Avail),
              aleph_refine:refinements(Bottom, Lits, Avail, Refs0),
              exclude([Id-_]>>memberchk(Id, Lits), Refs0, Refs),
              findall(Id-L1, ( member(Id-_, Refs),
                               aleph_refine:insert_literal(Bottom, Lits, Id, L1) ),
                      Expected),
-             findall(Id-L1, member(c(Id, _, L1), Cs), Got),
+             findall(Id-L1, member(c(Id, _, L1, _), Cs), Got),
              assertion(Got == Expected) )).
 
 seen_once(_, SB, _) :-
@@ -65,12 +65,12 @@ seen_once(_, SB, _) :-
     assertion(length(Unique, N)),
     assertion(N > 20),
     % met again: nothing new
-    aleph_refine:sb_children(SB, [], 0, 4, Again),
+    aleph_refine:sb_children(SB, none, [], 0, 4, Again),
     assertion(Again == []),
     % a clause at the length bound has no refinements
     Clauses = [L1-A1|_],
     aleph_refine:sb_forget_seen(SB),
-    aleph_refine:sb_children(SB, L1, A1, 2, Short),
+    aleph_refine:sb_children(SB, none, L1, A1, 2, Short),
     assertion(Short == []).
 
 keys_are_variants(_, SB, Cache) :-
@@ -98,7 +98,39 @@ check_key(SB, Cache, Lits-_, Seen0-K0, Seen-K) :-
 keep_sb(SB, _, SB, _).
 
 bad_mask(_, SB, _) :-
-    aleph_refine:sb_children(SB, [], 999999, 4, _).
+    aleph_refine:sb_children(SB, none, [], 999999, 4, _).
+
+%   The children of has_car(A, B) (A the train) with the cover cache:
+%   has_car(A, B), has_car(A, C) for each other car literal are the same
+%   clause up to renaming, so the first is a miss and the later ones wait
+%   for its slot; once an entry is stored there, they are hits. Children
+%   of one expansion that are not renamings of each other get slots of
+%   their own.
+batch_lookups(_, SB, Cache) :-
+    aleph_refine:sb_children(SB, none, [], 0, 4, [c(_, A1, L1, none)|_]),
+    aleph_refine:sb_forget_seen(SB),
+    aleph_refine:sb_children(SB, Cache, L1, A1, 4, Cs),
+    findall(F, member(c(_, _, _, F), Cs), Fs),
+    include([F]>>(F = wait(_)), Fs, Waits),
+    assertion(Waits \== []),
+    forall(member(wait(S), Waits),
+           ( once(( nth1(I, Fs, miss(S)), nth1(J, Fs, wait(S)), I < J )) )),
+    findall(S, member(miss(S), Fs), Misses),
+    sort(Misses, UniqueMisses),
+    length(Misses, NM), length(UniqueMisses, NU),
+    assertion(NM == NU),
+    Waits = [wait(W)|_],
+    aleph_cover_cache:cover_found(Cache, wait(W), Before),
+    assertion(Before == miss(W)),
+    aleph_cover_cache:cover_store(Cache, W, stored),
+    aleph_cover_cache:cover_found(Cache, wait(W), After),
+    assertion(After == hit(stored)),
+    % the same children met again in a new beam: hits for the stored slot
+    aleph_refine:sb_forget_seen(SB),
+    aleph_refine:sb_children(SB, Cache, L1, A1, 4, Cs2),
+    findall(F, member(c(_, _, _, F), Cs2), Fs2),
+    assertion(memberchk(hit(stored), Fs2)),
+    assertion(\+ memberchk(wait(W), Fs2)).
 
 :- begin_tests(aleph_search_index).
 
@@ -111,9 +143,12 @@ test(seen_sets_once) :-
 test(cover_keys_are_variants) :-
     with_east1_bottom(keys_are_variants).
 
+test(lookups_with_the_children) :-
+    with_east1_bottom(batch_lookups).
+
 test(freed_index_raises, [error(existence_error(aleph_search_index, _))]) :-
     with_east1_bottom(keep_sb(SB0)),
-    aleph_refine:sb_children(SB0, [], 0, 4, _).
+    aleph_refine:sb_children(SB0, none, [], 0, 4, _).
 
 test(unknown_mask_raises, [error(domain_error(_, _))]) :-
     with_east1_bottom(bad_mask).

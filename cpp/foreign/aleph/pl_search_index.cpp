@@ -144,7 +144,7 @@ SearchIndex::Literal get_literal(term_t t) {
   return lit;
 }
 
-thread_local std::vector<int> lits_scratch, child_scratch;
+thread_local std::vector<int> lits_scratch;
 
 }  // namespace
 
@@ -172,17 +172,58 @@ PREDICATE(search_index_free, 1) {
   return true;
 }
 
-// search_index_children(+Index, +Lits, +Mask, -Children): the refinements
-// of the clause Lits (whose variables Mask binds) by a literal it does not
-// have, whose literal set the index has not seen (they are seen now), in
-// ascending literal id: c(Id, Mask1, Lits1), Lits1 the clause with Id
-// inserted in proof order.
-PREDICATE(search_index_children, 4) {
+namespace {
+
+// The cover cache's answer for the clause whose key is cache.key: hit
+// (its entry), or the slot to fill (made now when the key is new).
+std::size_t key_slot(CoverCache& cache) {
+  auto found = cache.slots.find(cache.key);
+  if (found != cache.slots.end()) return found->second;
+  const std::size_t slot = cache.entries.size();
+  cache.slots.emplace(cache.key, slot);
+  cache.entries.push_back(nullptr);
+  return slot;
+}
+
+// t = hit(Entry) when the slot has an entry, else Miss(Slot).
+void put_found(term_t t, const CoverCache& cache, std::size_t slot, functor_t miss) {
+  static const functor_t hit1 = PL_new_functor(PL_new_atom("hit"), 1);
+  term_t arg = PL_new_term_ref();
+  if (record_t r = cache.entries[slot]) {
+    PlCheck(PL_recorded(r, arg));
+    PlCheck(PL_cons_functor(t, hit1, arg));
+  } else {
+    PlCheck(PL_put_int64(arg, std::int64_t(slot)));
+    PlCheck(PL_cons_functor(t, miss, arg));
+  }
+}
+
+functor_t miss_functor() {
+  static const functor_t f = PL_new_functor(PL_new_atom("miss"), 1);
+  return f;
+}
+
+}  // namespace
+
+// search_index_children(+Index, +Cache, +Lits, +Mask, -Children): the
+// refinements of the clause Lits (whose variables Mask binds) by a
+// literal it does not have, whose literal set the index has not seen
+// (they are seen now), in ascending literal id: c(Id, Mask1, Lits1,
+// Found), Lits1 the clause with Id inserted in proof order. Found is the
+// cover cache's answer for Lits1 as cover_cache_find/4 gives it, or,
+// for a clause after the first of these children with the same key and
+// no entry yet, wait(Slot): the entry the earlier child's evaluation
+// stores (cover_cache_slot/3); `none` when Cache is none.
+PREDICATE(search_index_children, 5) {
   SearchIndex& index = index_of(PL_A1.C_);
+  CoverCache* cache = nullptr;
+  if (!PL_A2.is_atom() || PL_A2.as_atom() != PlAtom("none")) cache = &cache_of(PL_A2.C_);
   std::vector<int>& lits = lits_scratch;
-  get_ints(PL_A2.C_, lits);
-  const int mask = get_int(PL_A3.C_);
-  static const functor_t c3 = PL_new_functor(PL_new_atom("c"), 3);
+  get_ints(PL_A3.C_, lits);
+  const int mask = get_int(PL_A4.C_);
+  static const functor_t c4 = PL_new_functor(PL_new_atom("c"), 4);
+  static const functor_t wait1 = PL_new_functor(PL_new_atom("wait"), 1);
+  static const atom_t none = PL_new_atom("none");
   std::vector<SearchIndex::Refinement> fresh;
   try {
     for (const SearchIndex::Refinement& r : index.refinements(mask)) {
@@ -193,20 +234,36 @@ PREDICATE(search_index_children, 4) {
     for (int l : lits)
       if (l < 1 || l > index.literal_count()) throw std::out_of_range("not a literal id of the index");
   } catch (const std::out_of_range&) {
-    throw PlDomainError("aleph_search_index_literal_or_mask", PL_A2);
+    throw PlDomainError("aleph_search_index_literal_or_mask", PL_A3);
+  }
+  // Slots in child order first (a later child waits for an earlier one's
+  // slot), the list built from the last child back.
+  std::vector<std::size_t> slots(fresh.size());
+  std::vector<char> waits(fresh.size(), 0);
+  std::vector<std::vector<int>> clauses(fresh.size());
+  for (std::size_t k = 0; k < fresh.size(); ++k) {
+    index.insert_literal(lits, fresh[k].id, mask, clauses[k]);
+    if (!cache) continue;
+    cache->key.clear();
+    index.clause_key(clauses[k], cache->key);
+    slots[k] = key_slot(*cache);
+    for (std::size_t j = 0; j < k && !waits[k]; ++j) waits[k] = slots[j] == slots[k] && !cache->entries[slots[k]];
   }
   term_t list = PL_new_term_ref(), child = PL_new_term_ref(), id = PL_new_term_ref(), mask1 = PL_new_term_ref(),
-         lits1 = PL_new_term_ref();
+         lits1 = PL_new_term_ref(), found = PL_new_term_ref();
   PlCheck(PL_put_nil(list));
-  for (auto it = fresh.rbegin(); it != fresh.rend(); ++it) {
-    index.insert_literal(lits, it->id, mask, child_scratch);
-    PlCheck(PL_put_integer(id, it->id));
-    PlCheck(PL_put_integer(mask1, it->mask));
-    put_ints(lits1, child_scratch);
-    PlCheck(PL_cons_functor(child, c3, id, mask1, lits1));
+  for (std::size_t k = fresh.size(); k-- > 0;) {
+    PlCheck(PL_put_integer(id, fresh[k].id));
+    PlCheck(PL_put_integer(mask1, fresh[k].mask));
+    put_ints(lits1, clauses[k]);
+    if (!cache)
+      PlCheck(PL_put_atom(found, none));
+    else
+      put_found(found, *cache, slots[k], waits[k] ? wait1 : miss_functor());
+    PlCheck(PL_cons_functor(child, c4, id, mask1, lits1, found));
     PlCheck(PL_cons_list(list, child, list));
   }
-  return PL_unify(PL_A4.C_, list);
+  return PL_unify(PL_A5.C_, list);
 }
 
 // search_index_forget_seen(+Index): no literal set is seen any more (a
@@ -240,26 +297,20 @@ PREDICATE(cover_cache_find, 4) {
   } catch (const std::out_of_range&) {
     throw PlDomainError("aleph_search_index_literals", PL_A3);
   }
-  auto found = cache.slots.find(cache.key);
-  std::size_t slot;
-  if (found == cache.slots.end()) {
-    slot = cache.entries.size();
-    cache.slots.emplace(cache.key, slot);
-    cache.entries.push_back(nullptr);
-  } else {
-    slot = found->second;
-  }
-  term_t result = PL_new_term_ref(), arg = PL_new_term_ref();
-  if (record_t r = cache.entries[slot]) {
-    static const functor_t hit1 = PL_new_functor(PL_new_atom("hit"), 1);
-    PlCheck(PL_recorded(r, arg));
-    PlCheck(PL_cons_functor(result, hit1, arg));
-  } else {
-    static const functor_t miss1 = PL_new_functor(PL_new_atom("miss"), 1);
-    PlCheck(PL_put_int64(arg, std::int64_t(slot)));
-    PlCheck(PL_cons_functor(result, miss1, arg));
-  }
+  term_t result = PL_new_term_ref();
+  put_found(result, cache, key_slot(cache), miss_functor());
   return PL_unify(PL_A4.C_, result);
+}
+
+// cover_cache_slot(+Cache, +Slot, -Found): hit(Entry) when Slot has an
+// entry, else miss(Slot).
+PREDICATE(cover_cache_slot, 3) {
+  CoverCache& cache = cache_of(PL_A1.C_);
+  const int slot = get_int(PL_A2.C_);
+  if (slot < 0 || std::size_t(slot) >= cache.entries.size()) throw PlDomainError("cover_cache_slot", PL_A2);
+  term_t result = PL_new_term_ref();
+  put_found(result, cache, std::size_t(slot), miss_functor());
+  return PL_unify(PL_A3.C_, result);
 }
 
 // cover_cache_put(+Cache, +Slot, +Entry): Entry kept for Slot's clause.
