@@ -141,12 +141,45 @@ bool SearchIndex::see(const std::vector<int>& lits, int id) {
   seen_ids_.assign(lits.begin(), lits.end());
   seen_ids_.push_back(id);
   std::sort(seen_ids_.begin(), seen_ids_.end());
+  if (seen_ids_.size() <= 8 && seen_ids_.back() < 0x10000) {
+    PackedSet key{0, 0};
+    for (std::size_t k = 0; k < seen_ids_.size(); ++k) {
+      std::uint64_t& word = k < 4 ? key.low : key.high;
+      word |= std::uint64_t(seen_ids_[k]) << (16 * (k % 4));
+    }
+    return see_packed(key);
+  }
   seen_key_.clear();
   for (int i : seen_ids_) append_varint(std::uint32_t(i), seen_key_);
-  return seen_.insert(seen_key_).second;
+  return seen_long_.insert(seen_key_).second;
 }
 
-void SearchIndex::forget_seen() { seen_.clear(); }
+bool SearchIndex::see_packed(PackedSet key) {
+  if (2 * (seen_count_ + 1) > seen_table_.size()) {  // at most half full
+    std::vector<PackedSet> old(std::max<std::size_t>(1024, 2 * seen_table_.size()), PackedSet{0, 0});
+    old.swap(seen_table_);
+    seen_count_ = 0;
+    for (const PackedSet& k : old)
+      if (k.low) see_packed(k);
+  }
+  const std::size_t mask = seen_table_.size() - 1;
+  const std::uint64_t h = key.low * 0x9E3779B97F4A7C15ull ^ (key.high + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
+  for (std::size_t i = std::size_t(h >> 20) & mask;; i = (i + 1) & mask) {
+    PackedSet& slot = seen_table_[i];
+    if (!slot.low) {
+      slot = key;
+      ++seen_count_;
+      return true;
+    }
+    if (slot.low == key.low && slot.high == key.high) return false;
+  }
+}
+
+void SearchIndex::forget_seen() {
+  std::fill(seen_table_.begin(), seen_table_.end(), PackedSet{0, 0});
+  seen_count_ = 0;
+  seen_long_.clear();
+}
 
 void SearchIndex::clause_key(const std::vector<int>& lits, std::string& key) const {
   if (++pass_ == 0) {  // wrapped: no stamp may look current

@@ -93,7 +93,19 @@ class SearchIndex {
   };
   std::deque<Refinements> refinements_;   // by mask id (a deque: interning keeps them in place)
   mutable std::vector<Word> scratch_;     // a bitset, for insert_literal
-  std::unordered_set<std::string> seen_;
+  // The literal sets seen: those of at most 8 ids below 2^16 (nearly
+  // all) packed into two words, in an open-addressing table (linear
+  // probing; a word 0 is an empty slot, as ids start at 1); the others
+  // as byte strings. The table: some 5 times faster to fill and free
+  // than a node-based set (perf, uw_config5 warm run: see() 2.3 % of
+  // the run, its destruction 1 %).
+  struct PackedSet {
+    std::uint64_t low, high;
+  };
+  bool see_packed(PackedSet key);
+  std::vector<PackedSet> seen_table_;
+  std::size_t seen_count_ = 0;
+  std::unordered_set<std::string> seen_long_;
   std::string seen_key_;                  // scratch
   std::vector<int> seen_ids_;             // scratch
   int key_variables_ = 0;                 // key variables are 0..key_variables_-1

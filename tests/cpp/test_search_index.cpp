@@ -105,6 +105,23 @@ TEST_CASE("SearchIndex/SeenSetsIgnoreOrder") {
   CHECK(index.see({1, 2}, 4));
   index.forget_seen();
   CHECK(index.see({1, 2}, 3));
+  // Past the first table size (1024 slots, half full at most): it grows.
+  int fresh = 0, again = 0;
+  for (int i = 1; i <= 5000; ++i) fresh += index.see({i}, i + 5000);
+  for (int i = 1; i <= 5000; ++i) again += index.see({i + 5000}, i);
+  CHECK(fresh == 5000);
+  CHECK(again == 0);
+  // Sets that do not pack (9 ids, an id past 16 bits) are kept apart.
+  CHECK(index.see({1, 2, 3, 4, 5, 6, 7, 8}, 9));
+  CHECK_FALSE(index.see({9, 8, 7, 6, 5, 4, 3, 2}, 1));
+  CHECK(index.see({1, 2, 3, 4, 5, 6, 7}, 8));  // its first 8 ids: another set
+  CHECK(index.see({1}, 70000));
+  CHECK_FALSE(index.see({70000}, 1));
+  CHECK(index.see({1}, 70000 - 65536));        // not the same 16 low bits' set
+  index.forget_seen();
+  CHECK(index.see({9, 8, 7, 6, 5, 4, 3, 2}, 1));
+  CHECK(index.see({70000}, 1));
+  CHECK(index.see({5001}, 1));
 }
 
 TEST_CASE("SearchIndex/ClauseKeysUpToRenaming") {
