@@ -6,6 +6,7 @@
             report_node/2,          % +Clause, +Label
             report_good/2,          % +Clause, +Label
             report_best_so_far/2,   % +Clause, +Label
+            reports_clauses/0,
             with_recording/1,       % :Goal
             label_list/2            % +Label, -List
           ]).
@@ -126,6 +127,13 @@ report_good(C, Label) :-
     ->  say("[good clause] ~w~n", [LL]), pp_clause(C)
     ;   true
     ).
+
+%!  reports_clauses is semidet.
+%
+%   report_good/2 and report_best_so_far/2 write something: a good file
+%   is open, or verbose is 2 or more.
+reports_clauses :-
+    (   good_stream(_) -> true ; setting(verbose, V), V >= 2 ).
 
 %!  report_best_so_far(+Clause, +Label) is det.
 report_best_so_far(C, Label) :-

@@ -14,7 +14,7 @@
 :- use_module(aleph_evaluate).
 :- use_module(aleph_lazy).
 :- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_found/3, cover_store/3]).
-:- use_module(aleph_output, [report_good/2, report_best_so_far/2, report_node/2]).
+:- use_module(aleph_output, [report_good/2, report_best_so_far/2, report_node/2, reports_clauses/0]).
 
 /** <module> Search of the lattice between the empty clause and the bottom
 
@@ -73,9 +73,10 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(nodes, MaxNodes),
     setting(verbose, V), ( V >= 3 -> Trace = true ; Trace = false ),
     keep_leaves(Strategy, Keep),
+    (   \+ constraint_(_), \+ reports_clauses -> Quiet = true ; Quiet = false ),
     (   nb_current('$aleph_cache_hits', _) -> true ; nb_setval('$aleph_cache_hits', 0) ),
     Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
-              fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace), Cache),
+              fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace, Quiet), Cache),
     setup_call_cleanup(
         ( cover_cache(Cache, Own), search_bottom(Bottom, M, Cache, SB) ),
         (   Strategy == ibs
@@ -142,7 +143,7 @@ ibs(Ctx, Space, W, Prev, N0, Best, Nodes) :-
 ibs(Ctx, Space, W, Prev, Stall0, N0, Best, Nodes) :-
     State = st(none, 0, false),
     Space = space(P, N, R),
-    arg(7, Ctx, fast(SB, _, _, _, _, _, _)),
+    arg(7, Ctx, fast(SB, _, _, _, _, _, _, _)),
     sb_forget_seen(SB),             % each beam meets every literal set anew
     (   root_node(Ctx, State, P, N, R, Root)
     ->  bf([Root], [], Ctx, State, W)
@@ -261,7 +262,7 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
 %   met already is left out (sb_children/6).
 expand(Node, Ctx, State, Children) :-
     Node = node(Lits, LC, Avail, Label, _, PC, NB0, Ver),
-    Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, Rec, _, _, CL, _, _), Cache),
+    Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, Rec, _, _, CL, _, _, _), Cache),
     (   worth_refining(Label, Ev, State)
     ->  (   Rec == true -> C = none ; C = Cache ),     % recursion: no cover cache
         sb_children(SB, C, Lits, Avail, CL, Cands),
@@ -291,7 +292,7 @@ worth_refining(Label, Ev, State) :-
 children([], _, _, _, _, _, _, _, []).
 children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, PC, NB-Ver, Table, Ctx, State, Children) :-
     (   budget_left(Ctx, State)
-    ->  Ctx = ctx(Bottom, _, _, M, _, _, fast(_, _, _, Keep, _, _, _), _),
+    ->  Ctx = ctx(Bottom, _, _, M, _, _, fast(_, _, _, Keep, _, _, _, _), _),
         (   lazy_consts(Bottom, M, Lits, Id, LC, PC, NB, LC1),
             (   Table == none
             ->  Tab = none
@@ -321,7 +322,7 @@ negative_bound(NB, NB).
 %   hence never: the best score only grows) is dropped when Keep allows.
 keep_child(all, _, _, _) :- !.
 keep_child(expandable, node(_, _, _, Label, _, _, _, _),
-           ctx(_, Ev, _, _, _, _, fast(_, _, _, _, CL, _, _), _), State) :-
+           ctx(_, Ev, _, _, _, _, fast(_, _, _, _, CL, _, _, _), _), State) :-
     Label = l(_, _, L, _),          % L: the clause's length, head included
     L + 1 =< CL,
     worth_refining(Label, Ev, State).
@@ -336,7 +337,7 @@ root_node(Ctx, State, P, N, R, Root) :-
 %   only when needed (prune/1, tracing, an acceptable clause, recursion):
 %   covers/5 proves its goals list.
 evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node) :-
-    Ctx = ctx(Bottom, Ev, Prune, M, _, Exact, fast(SB, Rec, NMax, _, _, _, Trace), _),
+    Ctx = ctx(Bottom, Ev, Prune, M, _, Exact, fast(SB, Rec, NMax, _, _, _, Trace, _), _),
     \+ ( Prune == true,
           node_clause(Bottom, Lits, LC, C0),
           bounded_once(M:prune(C0)) ),
@@ -475,10 +476,22 @@ rand_set(0, Ev, R) :- !,
     (   evaluation_function(Ev, posonly) -> all_bits(rand, B), bits_list(B, R) ; R = [] ).
 rand_set(R, _, R).
 
+%   An acceptable clause is the best so far when it beats the best. Its
+%   clause term is made only to test the integrity constraints or to
+%   report it (good file, verbose 2 and up): Quiet when none of these is
+%   there (a copy of the clause for a quarter of the nodes otherwise).
 consider_best(Ctx, State, Node) :-
     Node = node(Lits, LC, _, Label, Score, _, _, _),
-    (   Ctx = ctx(Bottom, Ev, _, _, _, _, _, _),
-        acceptable(Label, Ev, Score),
+    Ctx = ctx(Bottom, Ev, _, _, _, _, fast(_, _, _, _, _, _, _, Quiet), _),
+    (   Quiet == true
+    ->  (   acceptable(Label, Ev, Score),
+            arg(1, State, Best),
+            node_score(Best, BS),
+            Score > BS
+        ->  nb_setarg(1, State, Node)
+        ;   true
+        )
+    ;   acceptable(Label, Ev, Score),
         node_clause(Bottom, Lits, LC, C),
         \+ violates_constraints(Ctx, C)
     ->  report_good(C, Label),
