@@ -19,7 +19,7 @@ search_index.hpp): the search index of one search (refinements by
 variable mask, proof-order insertion, the literal sets seen) and the
 cover cache (clauses up to renaming, to their entries). Found on the
 `foreign` search path, or else in the build folder of the checkout that
-holds this file (`build/lib`, made by any `./plocrl` verb).
+holds this file (`build/lib`, made by `./plocrl build`).
 */
 
 :- prolog_load_context(directory, Dir),
