@@ -10,7 +10,7 @@
             covers/4,               % +Type, +Ids, +Max, -Cover
             covers/5,               % +Type, +Ids, +Max, +Table, -Cover
             covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
-            set_head_tests/1,       % +Head
+            set_search_head/1,      % +Head
             limit_hits/1,           % -N
             with_comp_cache/1,      % :Goal
             prefix_table/2,         % +Clause, -Table
@@ -249,10 +249,9 @@ covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     problem_module(M),
     (   group_cache(XC) -> true ; throw(error(existence_error(group_cache, active), _)) ),
     example_xids(XC, Type, XIds),
-    clause_head_terms(H, HTs),
+    search_head(H, Type, HTs, HT),
     comp_records(Comps, M, HTs, XC, Recs),
     new_record(Recs, New, NewRecs),
-    head_test(H, Type, HT),
     Ex = ex(Arr, XIds, HT),
     (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
     ->  split_(Ids, K1, H, Recs, NewRecs, Ex, L, Max1, 0, Cov, Count, Rest),
@@ -267,15 +266,18 @@ split_(Ids, K, H, Recs, New, ex(Arr, XIds, HT), L, Max, N0, Cov, N, Rest) :-
     ;   other_split(Ids, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
     ).
 
-%!  set_head_tests(+Head) is det.
+%!  set_search_head(+Head) is det.
 %
-%   For each example set, whether Head unifies with every example in it
-%   (most problems: class(ball, A) and examples class(ball, Set)): then
-%   covers_split/6 leaves out its per-example head test. Set when a
-%   search starts, for its bottom's head, and kept with that term
-%   (b_setval/2: no copy, so == tells the same head; covers_split/6 is
-%   only called within a search).
-set_head_tests(H) :-
+%   What covers_split/6 needs of the head of a search's clauses, found
+%   once when the search starts: every candidate has the bottom's head
+%   term itself (sb_candidate/5), so it is kept with that term (b_setval/2:
+%   no copy, so == tells the same head). That is the head's terms at its
+%   variable places (head_terms/2, the first part of a group's key) and,
+%   for each example set, whether the head unifies with every example in
+%   it (most problems: class(ball, A) and examples class(ball, Set)):
+%   then the per-example head test is left out.
+set_search_head(H) :-
+    head_terms(H, HTs),
     findall(T-HT, ( member(T, [pos, neg, rand]),
                     examples_array(T, Arr),
                     (   \+ ( compound(Arr), arg(_, Arr, E), H \= E )   % no examples: e
@@ -283,14 +285,16 @@ set_head_tests(H) :-
                     ;   HT = test
                     ) ),
             Tests),
-    b_setval('$aleph_head_test', H-Tests).
+    b_setval('$aleph_search_head', H-head(HTs, Tests)).
 
-%   any: the head H unifies with every example of Type; else H.
-head_test(H, Type, HT) :-
-    (   nb_current('$aleph_head_test', H0-Tests), H0 == H,
-        memberchk(Type-any, Tests)
-    ->  HT = any
-    ;   HT = H
+%   The head terms HTs of H, and HT: any when H unifies with every
+%   example of Type, else H (test each).
+search_head(H, Type, HTs, HT) :-
+    (   nb_current('$aleph_search_head', H0-head(HTs0, Tests)), H0 == H
+    ->  HTs = HTs0,
+        (   memberchk(Type-any, Tests) -> HT = any ; HT = H )
+    ;   head_terms(H, HTs),
+        HT = H
     ).
 
 %   The first K of Ids, covered by the parent (so its head matches them):
@@ -473,17 +477,6 @@ comp_records([Gs|Cs], M, HTs, XC, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) 
     group_key(M, HTs, Gs, Key),
     group_bits(XC, Key, T, F),
     comp_records(Cs, M, HTs, XC, Rs).
-
-%   The terms at the head's variable places (head_terms/2) of the clause
-%   head H. Every candidate of a search has the bottom's head term itself
-%   (sb_candidate/5), so they are found once and kept, with that term,
-%   until backtracking (b_setval/2: no copy, so == tells the same head).
-clause_head_terms(H, HTs) :-
-    (   nb_current('$aleph_head_terms', H0-HTs0), H0 == H
-    ->  HTs = HTs0
-    ;   head_terms(H, HTs),
-        b_setval('$aleph_head_terms', H-HTs)
-    ).
 
 new_record(Recs, New, [R]) :-
     member(R, Recs), R = rec(Gs, _, _), Gs == New, !.

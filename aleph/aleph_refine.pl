@@ -73,7 +73,7 @@ index_literal(lit(_, _, Ins, Outs, _, _), k(S, Vs), l(Ins, Outs, S, Vs)).
 
 %!  sb_free(+SB) is det.
 %
-%   Frees what search_bottom/3 made beside the terms (its index): a
+%   Frees what search_bottom/4 made beside the terms (its index): a
 %   search calls it when it ends.
 sb_free(sb(_, _, _, Index, _)) :-
     search_index_free(Index).

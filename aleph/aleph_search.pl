@@ -67,7 +67,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     ->  Rec = split
     ;   Rec = false
     ),
-    (   Rec == split -> Bottom = bottom(_, Head, _, _, _), set_head_tests(Head) ; true ),
+    (   Rec == split -> Bottom = bottom(_, Head, _, _, _), set_search_head(Head) ; true ),
     setting(noise, Noise), NMax is floor(Noise),
     setting(clauselength, CL),
     setting(nodes, MaxNodes),
