@@ -26,11 +26,13 @@
             theory_only/1           % :Goal
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
-:- use_module(library(lists), [append/3]).
+:- use_module(library(lists), [append/3, nth0/3]).
+:- use_module(library(apply), [maplist/3]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
 :- use_module(aleph_group_cache).
 :- use_module(aleph_join, []).
+:- use_module(aleph_native, [group_split/10, group_results_set/4]).
 
 /** <module> Coverage: which examples a clause proves
 
@@ -249,21 +251,36 @@ covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
     problem_module(M),
     (   group_cache(XC) -> true ; throw(error(existence_error(group_cache, active), _)) ),
     example_xids(XC, Type, XIds),
-    search_head(H, Type, HTs, HT),
-    comp_records(Comps, M, HTs, XC, Recs),
-    new_record(Recs, New, NewRecs),
-    Ex = ex(Arr, XIds, HT),
+    search_head(H, Type, HTs, Match),
+    comp_records(Comps, M, HTs, XC, Recs, Hs),
+    new_index(Recs, New, 0, NewIx),
+    group_results(XC, R),
+    W = walk(R, Hs, NewIx, Max1, XIds, Match, Recs, Arr, L, H),
     (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
-    ->  split_(Ids, K1, H, Recs, NewRecs, Ex, L, Max1, 0, Cov, Count, Rest),
+    ->  walk(W, Ids, K1, 0, Cov, Count, Rest),
         count_hits(Cov, Hits)
-    ;   split_(Ids, K1, H, Recs, NewRecs, Ex, L, Max1, 0, Cov, Count, Rest)
+    ;   walk(W, Ids, K1, 0, Cov, Count, Rest)
     ),
-    store_records(Recs, XC).
+    release_records(Recs).
 
-split_(Ids, K, H, Recs, New, ex(Arr, XIds, HT), L, Max, N0, Cov, N, Rest) :-
-    (   K > 0
-    ->  parent_split(New, Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
-    ;   other_split(Ids, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
+%   The examples walked in C++ (aleph_native's group_split/10) over what
+%   each group is known to prove: the first K are covered by the parent,
+%   so only the new group must prove them; the others must match the head
+%   and be proved by every group. Where a group's result on an example is
+%   not known, the walk stops, the group is proved on it here (and its
+%   result kept), and the walk goes on from that example. Testing stops
+%   once the count exceeds Max.
+walk(W, Ids, K, N0, Cov, N, Rest) :-
+    W = walk(R, Hs, New, Max, XIds, Match, Recs, Arr, L, H),
+    group_split(R, Hs, New, Ids, K, Max, N0, XIds, Match, Result),
+    (   Result = done(Cov, N, Rest)
+    ->  true
+    ;   Result = unknown(G, I, XI, Cov, Tail, N1, K1, Is),
+        nth0(G, Recs, rec(Gs, Handle, B)),
+        arg(I, Arr, E),
+        (   record_proves(B, Gs, XI, E, L, H) -> P = true ; P = false ),
+        group_results_set(R, Handle, XI, P),
+        walk(W, Is, K1, N1, Tail, N, Rest)
     ).
 
 %!  set_search_head(+Head) is det.
@@ -273,129 +290,57 @@ split_(Ids, K, H, Recs, New, ex(Arr, XIds, HT), L, Max, N0, Cov, N, Rest) :-
 %   term itself (sb_candidate/5), so it is kept with that term (b_setval/2:
 %   no copy, so == tells the same head). That is the head's terms at its
 %   variable places (head_terms/2, the first part of a group's key) and,
-%   for each example set, whether the head unifies with every example in
-%   it (most problems: class(ball, A) and examples class(ball, Set)):
-%   then the per-example head test is left out.
+%   for each example set, which examples the head unifies with: `any`
+%   when it unifies with every one (most problems: class(ball, A) and
+%   examples class(ball, Set)), else m(F1, ..., Fn), Fi 1 when it
+%   unifies with example i, else 0.
 set_search_head(H) :-
     head_terms(H, HTs),
-    findall(T-HT, ( member(T, [pos, neg, rand]),
-                    examples_array(T, Arr),
-                    (   \+ ( compound(Arr), arg(_, Arr, E), H \= E )   % no examples: e
-                    ->  HT = any
-                    ;   HT = test
-                    ) ),
-            Tests),
+    findall(T-Match, ( member(T, [pos, neg, rand]), head_match(H, T, Match) ), Tests),
     b_setval('$aleph_search_head', H-head(HTs, Tests)).
 
-%   The head terms HTs of H, and HT: any when H unifies with every
-%   example of Type, else H (test each).
-search_head(H, Type, HTs, HT) :-
+head_match(H, Type, Match) :-
+    examples_array(Type, Arr),
+    (   \+ ( compound(Arr), arg(_, Arr, E), H \= E )     % no examples: e
+    ->  Match = any
+    ;   Arr =.. [_|Es],
+        maplist(unifies_flag(H), Es, Fs),
+        Match =.. [m|Fs]
+    ).
+
+unifies_flag(H, E, F) :- ( H \= E -> F = 0 ; F = 1 ).
+
+%   The head terms HTs of H, and which examples of Type it unifies with
+%   (head_match/3).
+search_head(H, Type, HTs, Match) :-
     (   nb_current('$aleph_search_head', H0-head(HTs0, Tests)), H0 == H
     ->  HTs = HTs0,
-        (   memberchk(Type-any, Tests) -> HT = any ; HT = H )
+        memberchk(Type-Match, Tests)
     ;   head_terms(H, HTs),
-        HT = H
+        head_match(H, Type, Match)
     ).
 
-%   The first K of Ids, covered by the parent (so its head matches them):
-%   only the new literal's group is proved on them (none: all covered).
-%   Testing stops once the count exceeds Max.
-parent_split([], Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
-    parent_all(Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
-parent_split([rec(Gs, _, B)], Ids, K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
-    parent_new(Ids, K, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest).
-
-parent_all([], _, _, _, _, _, _, _, _, N, [], N, []).
-parent_all([I|Is], K, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
-    (   K > 0
-    ->  Cov = [I|Cov1], N1 is N0 + 1,
-        (   N1 > Max
-        ->  Cov1 = [], N = N1, Rest = Is
-        ;   K1 is K - 1,
-            parent_all(Is, K1, H, HT, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
-        )
-    ;   other_split([I|Is], H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
-    ).
-
-parent_new([], _, _, _, _, _, _, _, _, _, _, N, [], N, []).
-parent_new([I|Is], K, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
-    (   K > 0
-    ->  K1 is K - 1,
-        arg(I, XIds, XI),
-        arg(1, B, T),
-        (   (   getbit(T, XI) =:= 1
-            ->  true
-            ;   arg(I, Arr, E),
-                rec_unknown(B, Gs, XI, E, L, H)
-            )
-        ->  Cov = [I|Cov1], N1 is N0 + 1,
-            (   N1 > Max
-            ->  Cov1 = [], N = N1, Rest = Is
-            ;   parent_new(Is, K1, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
-            )
-        ;   parent_new(Is, K1, B, Gs, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
-        )
-    ;   other_split([I|Is], H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
-    ).
-
-%   The examples the parent is not known to cover: the head's constants
-%   must match (the groups see only its variable places; HT is `any` when
-%   the head matches every example of the set), then every group must
-%   prove the example.
-other_split([], _, _, _, _, _, _, _, N, [], N, []).
-other_split([I|Is], H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest) :-
-    arg(I, Arr, E),
-    (   ( HT == any -> true ; \+ H \= E ),
-        arg(I, XIds, XI),
-        recs_prove(Recs, XI, E, L, H)
-    ->  Cov = [I|Cov1], N1 is N0 + 1,
-        (   N1 > Max
-        ->  Cov1 = [], N = N1, Rest = Is
-        ;   other_split(Is, H, HT, Recs, Arr, XIds, L, Max, N1, Cov1, N, Rest)
-        )
-    ;   other_split(Is, H, HT, Recs, Arr, XIds, L, Max, N0, Cov, N, Rest)
-    ).
-
-%   Each group proves example E (id XI in the group cache): known from its
-%   record (bits by XI), else proved and recorded. A group is proved by
+%   Group B (goals Gs) proves example E (id XI in the group cache): by
 %   the element join (aleph_join) when it fits, else (or when the join
 %   leaves the example to Prolog) by a clause compiled for it (on its
 %   first proof, retracted after covers_split/6), not by calling its
 %   goals in turn.
-recs_prove([], _, _, _, _).
-recs_prove([rec(Gs, _, B)|Rs], XI, E, L, H) :-
-    arg(1, B, T),
-    (   getbit(T, XI) =:= 1     % getbit/2: no bigint 1 << XI made per test
-    ->  true
-    ;   rec_unknown(B, Gs, XI, E, L, H)
-    ),
-    recs_prove(Rs, XI, E, L, H).
-
-%   A group whose record does not say it proves E: fails when the record
-%   says it does not, else proves it and records the result.
-rec_unknown(B, Gs, XI, E, L, H) :-
-    arg(2, B, F),
-    getbit(F, XI) =:= 0,
+record_proves(B, Gs, XI, E, L, H) :-
     group_prover(B, H, Gs, G),
-    (   prove_group(G, L, E, XI, B, H, Gs)
-    ->  arg(1, B, T),
-        T1 is T \/ (1 << XI), nb_setarg(1, B, T1), nb_setarg(3, B, changed)
-    ;   F1 is F \/ (1 << XI), nb_setarg(2, B, F1), nb_setarg(3, B, changed),
-        fail
-    ).
+    prove_group(G, L, E, XI, B, H, Gs).
 
 %   A group's prover: its element join (aleph_join) when it fits and the
 %   `element_join` setting is true, else its compiled clause.
 group_prover(B, H, Gs, P) :-
-    arg(4, B, P0),
+    arg(1, B, P0),
     (   P0 \== none
     ->  P = P0
     ;   setting(element_join, true),
         aleph_state:problem_module(M),
         group_cache(XC), arg(7, XC, Store),
         aleph_join:plan(M, H, Gs, Store, Plan)
-    ->  nb_setarg(4, B, j(Plan)),
-        arg(4, B, P)                % the stored copy, read without copying
+    ->  nb_setarg(1, B, j(Plan)),
+        arg(1, B, P)                % the stored copy, read without copying
     ;   group_goal(B, H, Gs, P)
     ).
 
@@ -413,10 +358,10 @@ prove_group(G, L, E, _, _, _, _) :-
     proves_group(L, G, E).
 
 compiled_goal(B, H, Gs, G) :-
-    arg(5, B, G0),
+    arg(2, B, G0),
     (   G0 == none
     ->  compile_group(H, Gs, G),
-        nb_setarg(5, B, G)
+        nb_setarg(2, B, G)
     ;   G = G0
     ).
 
@@ -424,11 +369,11 @@ compiled_goal(B, H, Gs, G) :-
 %   thread has its own; a temporary module cannot be referenced by a
 %   clause reference, so the clause is retracted by its Id).
 group_goal(B, H, Gs, G) :-
-    arg(4, B, G0),
+    arg(1, B, G0),
     (   G0 == none
     ->  compile_group(H, Gs, G),
-        nb_setarg(4, B, G),
-        nb_setarg(5, B, G)
+        nb_setarg(1, B, G),
+        nb_setarg(2, B, G)
     ;   G = G0
     ).
 
@@ -468,25 +413,26 @@ limit_hits(N) :- flag(aleph_limit_hits, N, N).
 with_comp_cache(G) :-
     with_group_cache(fresh, G).
 
-%   rec(Goals, Key, b(TrueBits, FalseBits, Changed, Prover, Compiled))
-%   per group: the examples (by id) it is known to prove and not to
-%   prove; Prover its join plan j(Plan) or its compiled clause g(M, Id),
-%   Compiled the compiled clause (none until made), retracted afterwards.
-comp_records([], _, _, _, []).
-comp_records([Gs|Cs], M, HTs, XC, [rec(Gs, Key, b(T, F, same, none, none))|Rs]) :-
+%   rec(Goals, Handle, b(Prover, Compiled)) per group, and the list of
+%   the Handles: Handle the group's record in the group cache's results
+%   (what it is known to prove, by example id); Prover its join plan
+%   j(Plan) or its compiled clause g(M, Id), Compiled the compiled clause
+%   (none until made), retracted afterwards.
+comp_records([], _, _, _, [], []).
+comp_records([Gs|Cs], M, HTs, XC, [rec(Gs, H, b(none, none))|Rs], [H|Hs]) :-
     group_key(M, HTs, Gs, Key),
-    group_bits(XC, Key, T, F),
-    comp_records(Cs, M, HTs, XC, Rs).
+    group_handle(XC, Key, H),
+    comp_records(Cs, M, HTs, XC, Rs, Hs).
 
-new_record(Recs, New, [R]) :-
-    member(R, Recs), R = rec(Gs, _, _), Gs == New, !.
-new_record(_, _, []).
+%   The index (0 up) of the new literal's group New in Recs, -1 if none.
+new_index([], _, _, -1).
+new_index([rec(Gs, _, _)|Rs], New, I, Ix) :-
+    (   Gs == New -> Ix = I ; I1 is I + 1, new_index(Rs, New, I1, Ix) ).
 
-store_records([], _).
-store_records([rec(_, Key, b(T, F, C, _, Ref))|Rs], XC) :-
+release_records([]).
+release_records([rec(_, _, b(_, Ref))|Rs]) :-
     (   Ref = g(M, Id) -> retractall(M:'$aleph_group'(Id, _)) ; true ),
-    (   C == changed -> group_store(XC, Key, T, F) ; true ),
-    store_records(Rs, XC).
+    release_records(Rs).
 
 count_hits([], _).
 count_hits([I|Is], Hits) :-

@@ -4,8 +4,8 @@
             group_cache/1,          % -XC
             group_key/4,            % +Module, +HeadTerms, +Goals, -Key
             example_xids/3,         % +XC, +Type, -XIds
-            group_bits/4,           % +XC, +Key, -True, -False
-            group_store/4,          % +XC, +Key, +True, +False
+            group_handle/3,         % +XC, +Key, -Handle
+            group_results/2,        % +XC, -Results
             head_terms/2,           % +Example, -Terms
             unqualify_all/3,        % +Goals, +Module, -Unqualified
             background_tag/1,       % -Tag
@@ -17,6 +17,8 @@
 :- use_module(aleph_state).
 :- use_module(aleph_modes, [mode_instance/3]).
 :- use_module(aleph_join, [join_store_new/1, join_store_destroy/1, join_store_size/2]).
+:- use_module(aleph_native, [group_results_new/1, group_results_free/1, group_results_add/2,
+                             group_results_used/2]).
 
 /** <module> The group cache: what each goal group proves, across problems
 
@@ -36,7 +38,7 @@ The cache also holds the element join's truth tables (aleph_join), by
 the same example ids. It is dropped when the background file (path,
 modification time or size) or the proof_inferences or element_join
 setting differs from the one it was made for, and when it holds more
-than 300000 groups or 200000 join tables. A problem not read
+than 300000 groups with a result or 200000 join tables. A problem not read
 from a file (no note_background/1) gets a fresh cache per induce.
 Clauses added to a problem module by hand after read_all are not seen by
 the cache's key: read the problem again.
@@ -98,21 +100,26 @@ current_tag(Tag) :-
     ;   Tag = none
     ).
 
-%   xc(Tag, Groups, Ids, NextId, Count, XIds, Join): Groups maps a group
-%   key to v(True, False) bitsets over example ids, Ids an example's head
-%   terms to its id; XIds the ids of the current problem's examples by
-%   type; Join the element join's tables (aleph_join), by example id.
-new_xc(Tag, xc(Tag, G, I, 0, 0, xa(none, none, none), J)) :-
+%   xc(Tag, Groups, Ids, NextId, Results, XIds, Join): Groups maps a
+%   group key to its record's handle in Results (aleph_native: per record
+%   what the group is known to prove and not to prove, by example id),
+%   Ids an example's head terms to its id; XIds the ids of the current
+%   problem's examples by type; Join the element join's tables
+%   (aleph_join), by example id.
+new_xc(Tag, xc(Tag, G, I, 0, R, xa(none, none, none), J)) :-
     trie_new(G), trie_new(I),
+    group_results_new(R),
     join_store_new(J).
 
-destroy_xc(xc(_, G, I, _, _, _, J)) :-
+destroy_xc(xc(_, G, I, _, R, _, J)) :-
     trie_destroy(G), trie_destroy(I),
+    group_results_free(R),
     join_store_destroy(J).
 
 shared_cache(Tag) :-
-    (   nb_current('$aleph_xcache', XC0), XC0 = xc(Tag0, _, _, _, Count, _, J)
-    ->  (   Tag0 == Tag, max_groups(Max), Count =< Max,
+    (   nb_current('$aleph_xcache', XC0), XC0 = xc(Tag0, _, _, _, R, _, J)
+    ->  group_results_used(R, Count),
+        (   Tag0 == Tag, max_groups(Max), Count =< Max,
             join_store_size(J, NT), max_tables(MaxT), NT =< MaxT
         ->  true
         ;   destroy_xc(XC0),
@@ -218,16 +225,22 @@ ids_of([E|Es], XC, [Id|Ids]) :-
     ),
     ids_of(Es, XC, Ids).
 
-%!  group_bits(+XC, +Key, -True, -False) is det.
-group_bits(XC, Key, T, F) :-
+%!  group_handle(+XC, +Key, -Handle) is det.
+%
+%   The handle of the group Key's record in the results of XC (made now,
+%   knowing nothing, when the group is new).
+group_handle(XC, Key, H) :-
     arg(2, XC, GT),
-    (   trie_lookup(GT, Key, v(T0, F0)) -> T = T0, F = F0 ; T = 0, F = 0 ).
-
-%!  group_store(+XC, +Key, +True, +False) is det.
-group_store(XC, Key, T, F) :-
-    arg(2, XC, GT),
-    (   trie_lookup(GT, Key, _)
-    ->  trie_update(GT, Key, v(T, F))
-    ;   trie_insert(GT, Key, v(T, F)),
-        arg(5, XC, C0), C is C0 + 1, nb_setarg(5, XC, C)
+    (   trie_lookup(GT, Key, H0)
+    ->  H = H0
+    ;   arg(5, XC, R),
+        group_results_add(R, H),
+        trie_insert(GT, Key, H)
     ).
+
+%!  group_results(+XC, -Results) is det.
+%
+%   What the groups of XC are known to prove (aleph_native's
+%   group_results_*/N and group_split/10).
+group_results(XC, R) :-
+    arg(5, XC, R).

@@ -9,15 +9,24 @@
             cover_cache_slot/3,         % +Cache, +Slot, -Found
             cover_cache_put/3,          % +Cache, +Slot, +Entry
             cover_cache_size/2,         % +Cache, -Entries
+            group_results_new/1,        % -Results
+            group_results_free/1,       % +Results
+            group_results_add/2,        % +Results, -Handle
+            group_results_set/4,        % +Results, +Handle, +XId, +Proves
+            group_results_ids/4,        % +Results, +Handle, +Proves, -XIds
+            group_results_used/2,       % +Results, -N
+            group_split/10,             % +Results, +Handles, +New, +Ids, +K, +Max, +N0, +XIds, +Match, -Result
             aleph_native_objects/2      % -Indexes, -Caches
           ]).
 
 /** <module> The engine's foreign library, as loaded
 
-aleph4pl (cpp/foreign/aleph/pl_search_index.cpp, on cpp/core's
-search_index.hpp): the search index of one search (refinements by
-variable mask, proof-order insertion, the literal sets seen) and the
-cover cache (clauses up to renaming, to their entries). Found on the
+aleph4pl (cpp/foreign/aleph/pl_search_index.cpp and pl_group_results.cpp,
+on cpp/core's search_index.hpp and group_results.hpp): the search index
+of one search (refinements by variable mask, proof-order insertion, the
+literal sets seen), the cover cache (clauses up to renaming, to their
+entries), and the group cache's results (what each goal group is known
+to prove, and the walk of a clause's examples over them). Found on the
 `foreign` search path, or else in the build folder of the checkout that
 holds this file (`build/lib`, made by `./plocrl build`).
 */

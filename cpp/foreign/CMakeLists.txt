@@ -11,11 +11,12 @@ if(PLOCRL_FOREIGN_SOURCES)
   target_compile_definitions(plocrl_foreign PRIVATE PL_SAFE_ARG_MACROS)
 endif()
 
-# The foreign library of aleph/ (aleph4pl): the search index and cover
-# cache of the ILP engine. Apart from plocrl4pl, so that aleph/ loads
-# without the geometry; search_index.cpp is compiled in, not linked from
-# plocrl_core (which would bring OpenCV and PCL along).
-add_library(aleph_foreign MODULE aleph/pl_search_index.cpp ${PROJECT_SOURCE_DIR}/cpp/core/search_index.cpp)
+# The foreign library of aleph/ (aleph4pl): the search index, cover cache
+# and group results of the ILP engine. Apart from plocrl4pl, so that
+# aleph/ loads without the geometry; its core files are compiled in, not
+# linked from plocrl_core (which would bring OpenCV and PCL along).
+add_library(aleph_foreign MODULE aleph/pl_search_index.cpp aleph/pl_group_results.cpp
+            ${PROJECT_SOURCE_DIR}/cpp/core/search_index.cpp ${PROJECT_SOURCE_DIR}/cpp/core/group_results.cpp)
 plocrl_target_defaults(aleph_foreign)
 set_target_properties(aleph_foreign PROPERTIES
   PREFIX "" OUTPUT_NAME aleph4pl

@@ -12,6 +12,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(aleph)).
 :- use_module(library(lists)).
+:- use_module(library(yall)).
 :- use_module(library(filesex), [directory_file_path/3, delete_directory_and_contents/1]).
 
 :- prolog_load_context(directory, D),
@@ -86,5 +87,79 @@ test(cache_across_problems) :-
 test(no_limit_hits) :-
     aleph_coverage:limit_hits(H),
     assertion(H =:= 0).
+
+% The walk of a clause's examples (aleph_native's group_split/10) on
+% hand-made records: examples 1..4 with ids 10..13, two groups.
+with_results(Goal) :-
+    setup_call_cleanup(aleph_native:group_results_new(R),
+                       call(Goal, R),
+                       aleph_native:group_results_free(R)).
+
+walk_all(R, Hs, New, Ids, K, Max, Match, Asked, Cov, N, Rest) :-
+    aleph_native:group_split(R, Hs, New, Ids, K, Max, 0, x(10, 11, 12, 13), Match, Res),
+    walk_on(Res, R, Hs, New, Max, Match, Asked, Cov, N, Rest).
+
+%   Each unknown answered by the table proves/2 (group index, example).
+walk_on(done(Cov, N, Rest), _, _, _, _, _, [], Cov, N, Rest).
+walk_on(unknown(G, I, XI, Cov, Tail, N0, K, Is), R, Hs, New, Max, Match, [G-I|Asked], Cov, N, Rest) :-
+    nth0(G, Hs, H),
+    (   proves(G, I) -> P = true ; P = false ),
+    aleph_native:group_results_set(R, H, XI, P),
+    aleph_native:group_split(R, Hs, New, Is, K, Max, N0, x(10, 11, 12, 13), Match, Res),
+    walk_on(Res, R, Hs, New, Max, Match, Asked, Tail, N, Rest).
+
+proves(0, I) :- I =\= 2.        % group 0 proves all but example 2
+proves(1, I) :- I =\= 4.        % group 1 all but example 4
+
+test(walk_asks_each_unknown_once, [true(Got == [[0-1, 1-1, 0-2, 0-3, 1-3, 0-4, 1-4], [1, 3], 2, []])]) :-
+    with_results([R]>>( aleph_native:group_results_add(R, A),
+                        aleph_native:group_results_add(R, B),
+                        walk_all(R, [A, B], -1, [1, 2, 3, 4], 0, 100, any, Asked, Cov, N, Rest),
+                        % known now: the same walk asks nothing
+                        walk_all(R, [A, B], -1, [1, 2, 3, 4], 0, 100, any, Asked2, Cov2, N2, Rest2),
+                        assertion(Asked2-Cov2-N2-Rest2 == []-Cov-N-Rest),
+                        aleph_native:group_results_ids(R, A, false, FA),
+                        assertion(FA == [11]),
+                        nb_setval(walk_got, [Asked, Cov, N, Rest]) )),
+    nb_getval(walk_got, Got).
+
+test(walk_stops_past_max, [true(Cov-N-Rest == [1, 3]-2-[4])]) :-
+    with_results([R]>>( aleph_native:group_results_add(R, A),
+                        walk_all(R, [A], -1, [1, 2, 3, 4], 0, 1, any, _, Cov0, N0, Rest0),
+                        nb_setval(walk_got, Cov0-N0-Rest0) )),
+    nb_getval(walk_got, Cov-N-Rest).
+
+% The parent covers the first two: only the new group (index 1) is
+% asked there; with no new group they are covered unasked.
+test(walk_parent_examples, [true(Got == [[1-1, 1-2, 0-3, 1-3]-[1, 2, 3], []-[1, 2]])]) :-
+    with_results([R]>>( aleph_native:group_results_add(R, A),
+                        aleph_native:group_results_add(R, B),
+                        walk_all(R, [A, B], 1, [1, 2, 3], 2, 100, any, As1, C1, _, _),
+                        aleph_native:group_results_add(R, C),
+                        walk_all(R, [C], -1, [1, 2], 2, 100, any, As2, C2, _, _),
+                        nb_setval(walk_got, [As1-C1, As2-C2]) )),
+    nb_getval(walk_got, Got).
+
+% Examples the head does not match are not covered, and not asked.
+test(walk_head_match, [true(Got == [0-1, 0-4]-[1, 4])]) :-
+    with_results([R]>>( aleph_native:group_results_add(R, A),
+                        walk_all(R, [A], -1, [1, 2, 3, 4], 0, 100, m(1, 0, 0, 1), As, Cov, _, _),
+                        nb_setval(walk_got, As-Cov) )),
+    nb_getval(walk_got, Got).
+
+test(walk_bad_input) :-
+    with_results([R]>>( aleph_native:group_results_add(R, A),
+                        catch(aleph_native:group_split(R, [A], -1, [9], 0, 5, 0, x(1), any, _), E1, true),
+                        assertion(subsumes_term(error(domain_error(aleph_example_xids, _), _), E1)),
+                        catch(aleph_native:group_split(R, [7], -1, [1], 0, 5, 0, x(1), any, _), E2, true),
+                        assertion(subsumes_term(error(domain_error(_, _), _), E2)),
+                        catch(aleph_native:group_split(R, [A], -1, foo, 0, 5, 0, x(1), any, _), E3, true),
+                        assertion(subsumes_term(error(type_error(list, _), _), E3)),
+                        catch(aleph_native:group_split(R, [A], 3, [1], 0, 5, 0, x(1), any, _), E4, true),
+                        assertion(subsumes_term(error(domain_error(aleph_new_group_index, _), _), E4)) )),
+    aleph_native:group_results_new(F),
+    aleph_native:group_results_free(F),
+    catch(aleph_native:group_results_add(F, _), E5, true),
+    assertion(subsumes_term(error(existence_error(aleph_group_results, _), _), E5)).
 
 :- end_tests(aleph_split).

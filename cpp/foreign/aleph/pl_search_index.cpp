@@ -5,10 +5,12 @@
 // at once (the search's cleanup), atom garbage collection the blob itself.
 //
 // Hot paths use the plain C interface (no PlTerm per list cell): they run
-// once or more per clause the search constructs.
+// once or more per clause the search constructs. The group results are in
+// pl_group_results.cpp.
 
 #define PROLOG_MODULE "aleph_native"
 
+#include "native_blob.hpp"
 #include "search_index.hpp"
 
 #include <SWI-Stream.h>
@@ -22,36 +24,9 @@
 #include <vector>
 
 using plocrl::SearchIndex;
+using namespace aleph_native;
 
 namespace {
-
-// Objects made and not yet freed, by kind (aleph_native_objects/2: a
-// search that forgot to free its index shows there).
-std::atomic<long> live_indexes{0}, live_caches{0};
-template <class T>
-std::atomic<long>& live_count();
-template <>
-std::atomic<long>& live_count<SearchIndex>() { return live_indexes; }
-struct CoverCache;
-template <>
-std::atomic<long>& live_count<CoverCache>() { return live_caches; }
-
-// A blob's data: the object, or null once freed.
-template <class T>
-struct Holder {
-  std::unique_ptr<T> object;
-  void reset() {
-    if (object) --live_count<T>();
-    object.reset();
-  }
-  ~Holder() { reset(); }
-};
-
-template <class T>
-int release_holder(atom_t a) {
-  delete static_cast<Holder<T>*>(PL_blob_data(a, nullptr, nullptr));
-  return TRUE;
-}
 
 int write_index(IOSTREAM* s, atom_t, int) { return Sfprintf(s, "<aleph_search_index>") >= 0; }
 int write_cache(IOSTREAM* s, atom_t, int) { return Sfprintf(s, "<aleph_cover_cache>") >= 0; }
@@ -74,40 +49,8 @@ struct CoverCache {
 PL_blob_t cache_blob = {PL_BLOB_MAGIC, PL_BLOB_NOCOPY, "aleph_cover_cache", release_holder<CoverCache>,
                         nullptr, write_cache, nullptr, nullptr, nullptr, 0, {}, 0, 0, nullptr, 0};
 
-template <class T>
-bool put_holder(const PlTerm& t, PL_blob_t* type, std::unique_ptr<T> object) {
-  PlTerm_var blob;
-  auto holder = std::make_unique<Holder<T>>();
-  holder->object = std::move(object);
-  ++live_count<T>();
-  PlCheck(PL_put_blob(blob.C_, holder.get(), sizeof(Holder<T>), type));
-  holder.release();  // the blob owns it now
-  return PL_unify(t.C_, blob.C_);
-}
-
-template <class T>
-Holder<T>& get_holder(term_t t, PL_blob_t* type, const char* name) {
-  void* data = nullptr;
-  PL_blob_t* found = nullptr;
-  if (!PL_get_blob(t, &data, nullptr, &found) || found != type) throw PlTypeError(name, PlTerm_term_t(t));
-  return *static_cast<Holder<T>*>(data);
-}
-
-template <class T>
-T& get_object(term_t t, PL_blob_t* type, const char* name) {
-  Holder<T>& h = get_holder<T>(t, type, name);
-  if (!h.object) throw PlExistenceError(name, PlTerm_term_t(t));
-  return *h.object;
-}
-
 SearchIndex& index_of(term_t t) { return get_object<SearchIndex>(t, &index_blob, "aleph_search_index"); }
 CoverCache& cache_of(term_t t) { return get_object<CoverCache>(t, &cache_blob, "aleph_cover_cache"); }
-
-int get_int(term_t t) {
-  int v;
-  if (!PL_get_integer(t, &v)) throw PlTypeError("integer", PlTerm_term_t(t));
-  return v;
-}
 
 // A proper list of integers into out.
 void get_ints(term_t list, std::vector<int>& out) {
@@ -335,5 +278,5 @@ PREDICATE(cover_cache_size, 2) {
 // aleph_native_objects(-Indexes, -Caches): the search indexes and cover
 // caches made and not yet freed.
 PREDICATE(aleph_native_objects, 2) {
-  return PL_A1.unify_integer(live_indexes.load()) && PL_A2.unify_integer(live_caches.load());
+  return PL_A1.unify_integer(live_count<SearchIndex>().load()) && PL_A2.unify_integer(live_count<CoverCache>().load());
 }

@@ -1,0 +1,56 @@
+#pragma once
+// What each goal group of the ILP engine's group cache (aleph/
+// aleph_group_cache.pl) is known to prove: per group record, two bitsets
+// over example ids (proved, not proved), and the walk over a clause's
+// examples that covers_split/6 makes with them. Pure C++, no Prolog: the
+// Prolog layer is cpp/foreign/aleph/pl_group_results.cpp.
+//
+// Ours, not a library's: the walk runs for every clause the search proves,
+// over every example its parent covered, testing a bit of each group per
+// example (10^7 tests in a learning run); in Prolog, with the bitsets as
+// big integers, it was about a tenth of a warm search's time.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace plocrl {
+
+class GroupResults {
+ public:
+  enum Known : int { unknown = -1, disproved = 0, proved = 1 };
+
+  // A new record, with nothing known; its handle (0 up).
+  int add();
+  int size() const { return int(records_.size()); }
+  // Records with at least one result (the group cache's size bound).
+  int used() const { return used_; }
+
+  // What record h knows of example xid. Throws std::out_of_range for an
+  // unknown handle or a negative xid.
+  Known known(int h, int xid) const;
+  // Records that h proves (or does not prove) example xid; once set, a
+  // result is not changed (the proofs are deterministic).
+  void set(int h, int xid, bool proves);
+  // The xids h is known to prove, or not to prove, ascending.
+  std::vector<int> ids(int h, bool proves) const;
+
+ private:
+  struct Record {
+    std::vector<std::uint64_t> proved, disproved;
+  };
+  const Record& record(int h) const;
+  std::vector<Record> records_;
+  int used_ = 0;
+};
+
+// Whether the clause whose groups have the records handles[0..n) covers
+// example xid, by covers_split/6's rules: when the parent clause covers it
+// (in_parent), only the new group handles[new_group] must prove it (it is
+// covered when new_group < 0); else every group must, tested in handle
+// order, the first that does not ending the test. unknown: *missing is
+// the index of the first group whose result is needed and not known.
+GroupResults::Known clause_covers(const GroupResults& results, const int* handles, int n, int new_group,
+                                  bool in_parent, int xid, int* missing);
+
+}  // namespace plocrl

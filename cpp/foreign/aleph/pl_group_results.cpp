@@ -1,0 +1,199 @@
+// aleph4pl's group results (group_results.hpp) as a blob, and the walk of
+// a clause's examples over them, for aleph/aleph_coverage.pl's
+// covers_split/6. Registered in module aleph_native; a results blob
+// belongs to the thread whose group cache made it.
+
+#define PROLOG_MODULE "aleph_native"
+
+#include "group_results.hpp"
+#include "native_blob.hpp"
+
+#include <SWI-Stream.h>
+#include <SWI-cpp2.h>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+using plocrl::GroupResults;
+using namespace aleph_native;
+
+namespace {
+
+int write_results(IOSTREAM* s, atom_t, int) { return Sfprintf(s, "<aleph_group_results>") >= 0; }
+
+PL_blob_t results_blob = {PL_BLOB_MAGIC, PL_BLOB_NOCOPY, "aleph_group_results", release_holder<GroupResults>,
+                          nullptr, write_results, nullptr, nullptr, nullptr, 0, {}, 0, 0, nullptr, 0};
+
+GroupResults& results_of(term_t t) { return get_object<GroupResults>(t, &results_blob, "aleph_group_results"); }
+
+std::int64_t get_int64(term_t t) {
+  std::int64_t v;
+  if (!PL_get_int64(t, &v)) throw PlTypeError("integer", PlTerm_term_t(t));
+  return v;
+}
+
+// Argument i of the term t (1 up) as an integer; what names the term in
+// the error.
+int int_arg(term_t t, int i, term_t scratch, const char* what) {
+  if (!PL_get_arg(i, t, scratch)) throw PlDomainError(what, PlTerm_term_t(t));
+  return get_int(scratch);
+}
+
+bool get_bool(term_t t) {
+  static const atom_t true_atom = PL_new_atom("true"), false_atom = PL_new_atom("false");
+  atom_t a;
+  if (PL_get_atom(t, &a)) {
+    if (a == true_atom) return true;
+    if (a == false_atom) return false;
+  }
+  throw PlTypeError("bool", PlTerm_term_t(t));
+}
+
+// t = the list of ids, ending in tail (nil or a variable).
+void put_list(term_t t, const std::vector<int>& ids, term_t tail) {
+  term_t item = PL_new_term_ref();
+  PlCheck(PL_put_term(t, tail));
+  for (auto it = ids.rbegin(); it != ids.rend(); ++it) {
+    PlCheck(PL_put_integer(item, *it));
+    PlCheck(PL_cons_list(t, item, t));
+  }
+}
+
+thread_local std::vector<int> handles_scratch, covered_scratch;
+
+}  // namespace
+
+// group_results_new(-Results), group_results_free(+Results): its memory
+// released at once; later use raises an existence error.
+PREDICATE(group_results_new, 1) { return put_holder(PL_A1, &results_blob, std::make_unique<GroupResults>()); }
+
+PREDICATE(group_results_free, 1) {
+  get_holder<GroupResults>(PL_A1.C_, &results_blob, "aleph_group_results").reset();
+  return true;
+}
+
+// group_results_add(+Results, -Handle): a new record, nothing known.
+PREDICATE(group_results_add, 2) { return PL_A2.unify_integer(results_of(PL_A1.C_).add()); }
+
+// group_results_set(+Results, +Handle, +XId, +Proves): Proves true or
+// false, the group's result on example XId.
+PREDICATE(group_results_set, 4) {
+  GroupResults& results = results_of(PL_A1.C_);
+  const int h = get_int(PL_A2.C_), xid = get_int(PL_A3.C_);
+  const bool proves = get_bool(PL_A4.C_);
+  try {
+    results.set(h, xid, proves);
+  } catch (const std::out_of_range& e) {
+    throw PlDomainError("aleph_group_record_and_example_id", PL_A2);
+  }
+  return true;
+}
+
+// group_results_ids(+Results, +Handle, +Proves, -XIds): the examples the
+// record knows the group proves (Proves true) or does not, ascending.
+PREDICATE(group_results_ids, 4) {
+  const GroupResults& results = results_of(PL_A1.C_);
+  std::vector<int> ids;
+  try {
+    ids = results.ids(get_int(PL_A2.C_), get_bool(PL_A3.C_));
+  } catch (const std::out_of_range&) {
+    throw PlDomainError("aleph_group_record", PL_A2);
+  }
+  term_t list = PL_new_term_ref(), nil = PL_new_term_ref();
+  PlCheck(PL_put_nil(nil));
+  put_list(list, ids, nil);
+  return PL_unify(PL_A4.C_, list);
+}
+
+// group_results_used(+Results, -N): the records that know a result.
+PREDICATE(group_results_used, 2) { return PL_A2.unify_integer(results_of(PL_A1.C_).used()); }
+
+// group_split(+Results, +Handles, +New, +Ids, +K, +Max, +N0, +XIds, +Match,
+// -Result): the examples Ids (a list of example numbers) of a clause
+// whose groups have the records Handles, walked in order by
+// clause_covers(): the first K are covered by the parent, so only
+// Handles' element New (0 up; -1: none) must prove them; the others must
+// match the head (Match `any`, or m(F1, ..., Fn) with Fi 1 where the head
+// unifies with example i) and be proved by every group. XIds =
+// x(XId1, ...) gives each example's id in the records. N0 examples were
+// covered before. Result is
+// - done(Covered, N, Rest): walked to the end, or stopped after the count
+//   N passed Max, Rest the examples not walked;
+// - unknown(G, I, XId, Covered, Tail, N, K1, Is): stopped at example I
+//   (id XId), whose result of the group Handles' element G is needed and
+//   not known; Covered so far ends in the variable Tail, N and K1 the
+//   count and parent examples left at I, Is the list from I on.
+PREDICATE(group_split, 10) {
+  const GroupResults& results = results_of(PL_A1.C_);
+  std::vector<int>& handles = handles_scratch;
+  handles.clear();
+  {
+    term_t head = PL_new_term_ref(), tail = PL_copy_term_ref(PL_A2.C_);
+    while (PL_get_list(tail, head, tail)) handles.push_back(get_int(head));
+    if (!PL_get_nil(tail)) throw PlTypeError("list", PL_A2);
+  }
+  const int new_group = get_int(PL_A3.C_);
+  if (new_group >= int(handles.size()) || new_group < -1) throw PlDomainError("aleph_new_group_index", PL_A3);
+  std::int64_t k = get_int64(PL_A5.C_), n = get_int64(PL_A7.C_);
+  const std::int64_t max = get_int64(PL_A6.C_);
+  const term_t xids = PL_A8.C_, match = PL_A9.C_;
+  bool any = false;
+  static const atom_t any_atom = PL_new_atom("any");
+  if (atom_t a; PL_get_atom(match, &a)) {
+    if (a != any_atom) throw PlDomainError("aleph_head_match", PL_A9);
+    any = true;
+  }
+  std::vector<int>& covered = covered_scratch;
+  covered.clear();
+  term_t rest = PL_copy_term_ref(PL_A4.C_), item = PL_new_term_ref(), next = PL_new_term_ref(),
+         scratch = PL_new_term_ref();
+  static const functor_t done3 = PL_new_functor(PL_new_atom("done"), 3);
+  static const functor_t unknown8 = PL_new_functor(PL_new_atom("unknown"), 8);
+  term_t result = PL_new_term_ref(), list = PL_new_term_ref(), tail = PL_new_term_ref(), count = PL_new_term_ref();
+  for (;;) {
+    if (!PL_get_list(rest, item, next)) {
+      if (!PL_get_nil(rest)) throw PlTypeError("list", PL_A4);
+      break;
+    }
+    const int i = get_int(item);
+    const int xid = int_arg(xids, i, scratch, "aleph_example_xids");
+    const bool in_parent = k > 0;
+    int missing = -1;
+    GroupResults::Known known;
+    if (!in_parent && !any && int_arg(match, i, scratch, "aleph_head_match") == 0) {
+      known = GroupResults::disproved;
+    } else {
+      try {
+        known = plocrl::clause_covers(results, handles.data(), int(handles.size()), new_group, in_parent, xid, &missing);
+      } catch (const std::out_of_range&) {
+        throw PlDomainError("aleph_group_record_and_example_id", PL_A2);
+      }
+    }
+    if (known == GroupResults::unknown) {
+      term_t a = PL_new_term_refs(8);
+      PlCheck(PL_put_integer(a, missing));
+      PlCheck(PL_put_integer(a + 1, i));
+      PlCheck(PL_put_integer(a + 2, xid));
+      PL_put_variable(a + 4);
+      put_list(a + 3, covered, a + 4);
+      PlCheck(PL_put_int64(a + 5, n));
+      PlCheck(PL_put_int64(a + 6, k));
+      PlCheck(PL_put_term(a + 7, rest));
+      PlCheck(PL_cons_functor_v(result, unknown8, a));
+      return PL_unify(PL_A10.C_, result);
+    }
+    if (in_parent) --k;
+    PlCheck(PL_put_term(rest, next));
+    if (known == GroupResults::proved) {
+      covered.push_back(i);
+      if (++n > max) break;  // rest: the examples after i
+    }
+  }
+  PlCheck(PL_put_nil(tail));
+  put_list(list, covered, tail);
+  PlCheck(PL_put_int64(count, n));
+  PlCheck(PL_cons_functor(result, done3, list, count, rest));
+  return PL_unify(PL_A10.C_, result);
+}
