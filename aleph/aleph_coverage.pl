@@ -10,6 +10,9 @@
             covers/4,               % +Type, +Ids, +Max, -Cover
             covers/5,               % +Type, +Ids, +Max, +Table, -Cover
             covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
+            split_groups/2,         % +Components, -Groups
+            covers_groups/6,        % +Type, +Ids, +K, +Max, +Groups, -Cover
+            release_groups/1,       % +Groups
             set_search_head/1,      % +Head
             limit_hits/1,           % -N
             with_comp_cache/1,      % :Goal
@@ -242,25 +245,48 @@ covers(Type, Ids, Max, Table, cover(Cov, Count, Rest)) :-
 %   bound has the result the whole body's proof would have had; the two
 %   can differ only where the whole body's proof ran out of inferences
 %   (limit_hits/1 counts those of the groups).
-covers_split(Type, Ids, K, Max, comps(Comps, New), cover(Cov, Count, Rest)) :-
+covers_split(Type, Ids, K, Max, Components, Cover) :-
+    split_groups(Components, Groups),
+    covers_groups(Type, Ids, K, Max, Groups, Cover),
+    release_groups(Groups).
+
+%!  split_groups(+Components, -Groups) is det.
+%
+%   The groups of the candidate's goals split into Components (as for
+%   covers_split/6) with their records in the group cache, for
+%   covers_groups/6 on each example set; release_groups/1 afterwards.
+split_groups(comps(Comps, New), groups(Recs, Hs, NewIx)) :-
+    b_getval('$aleph_candidate', cand(H, _)),
+    problem_module(M),
+    (   group_cache(XC) -> true ; throw(error(existence_error(group_cache, active), _)) ),
+    search_head_terms(H, HTs),
+    comp_records(Comps, M, HTs, XC, Recs, Hs),
+    new_index(Recs, New, 0, NewIx).
+
+%!  covers_groups(+Type, +Ids, +K, +Max, +Groups, -Cover) is det.
+%
+%   covers_split/6 with the groups of split_groups/2.
+covers_groups(Type, Ids, K, Max, groups(Recs, Hs, NewIx), cover(Cov, Count, Rest)) :-
     examples_array(Type, Arr),
     setting(proof_inferences, L),
     (   Max == inf -> Max1 = 0x7fffffffffff ; Max1 = Max ),
     (   K == all -> K1 = 0x7fffffffffff ; K1 = K ),
     b_getval('$aleph_candidate', cand(H, _)),
-    problem_module(M),
-    (   group_cache(XC) -> true ; throw(error(existence_error(group_cache, active), _)) ),
+    group_cache(XC),
     example_xids(XC, Type, XIds),
-    search_head(H, Type, HTs, Match),
-    comp_records(Comps, M, HTs, XC, Recs, Hs),
-    new_index(Recs, New, 0, NewIx),
+    search_head_match(H, Type, Match),
     group_results(XC, R),
     W = walk(R, Hs, NewIx, Max1, XIds, Match, Recs, Arr, L, H),
     (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
     ->  walk(W, Ids, K1, 0, Cov, Count, Rest),
         count_hits(Cov, Hits)
     ;   walk(W, Ids, K1, 0, Cov, Count, Rest)
-    ),
+    ).
+
+%!  release_groups(+Groups) is det.
+%
+%   The clauses compiled for the groups of split_groups/2 retracted.
+release_groups(groups(Recs, _, _)) :-
     release_records(Recs).
 
 %   The examples walked in C++ (aleph_native's group_split/10) over what
@@ -310,14 +336,18 @@ head_match(H, Type, Match) :-
 
 unifies_flag(H, E, F) :- ( H \= E -> F = 0 ; F = 1 ).
 
-%   The head terms HTs of H, and which examples of Type it unifies with
-%   (head_match/3).
-search_head(H, Type, HTs, Match) :-
-    (   nb_current('$aleph_search_head', H0-head(HTs0, Tests)), H0 == H
-    ->  HTs = HTs0,
-        memberchk(Type-Match, Tests)
-    ;   head_terms(H, HTs),
-        head_match(H, Type, Match)
+%   The head terms of H, and which examples of Type it unifies with
+%   (head_match/3): kept by set_search_head/1 for the search's head.
+search_head_terms(H, HTs) :-
+    (   nb_current('$aleph_search_head', H0-head(HTs0, _)), H0 == H
+    ->  HTs = HTs0
+    ;   head_terms(H, HTs)
+    ).
+
+search_head_match(H, Type, Match) :-
+    (   nb_current('$aleph_search_head', H0-head(_, Tests)), H0 == H
+    ->  memberchk(Type-Match, Tests)
+    ;   head_match(H, Type, Match)
     ).
 
 %   Group B (goals Gs) proves example E (id XI in the group cache): by

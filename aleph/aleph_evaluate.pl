@@ -95,15 +95,16 @@ prior(totals(TP, TN, _), Pr) :-
 %
 %   The best score any refinement of the clause could reach: refinements
 %   cover a subset of its examples and have one literal more at least.
+%   Coverage and compression lose by a literal more, so their bound is
+%   the score of (P, 0) at length L + 1; the others' at length L.
 optimistic(l(P, _, L, _), ev(F, T, _, _, _, _), B) :-
-    (   F == posonly
-    ->  B = inf
-    ;   L1 is L + 1,
-        score(F, l(P, 0, L1, 0), T, B0),
-        (   memberchk(F, [coverage, compression]) -> B = B0
-        ;   score(F, l(P, 0, L, 0), T, B)
-        )
-    ).
+    optimistic(F, P, L, T, B).
+
+optimistic(coverage, P, _, _, B) :- !, B = P.
+optimistic(compression, P, L, _, B) :- !, B is P - L.
+optimistic(posonly, _, _, _, B) :- !, B = inf.
+optimistic(F, P, L, T, B) :-
+    score(F, l(P, 0, L, 0), T, B).
 
 %!  acceptable(+Label, +Ev, +Score) is semidet.
 %

@@ -74,7 +74,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(verbose, V), ( V >= 3 -> Trace = true ; Trace = false ),
     keep_leaves(Strategy, Keep),
     (   \+ constraint_(_), \+ reports_clauses -> Quiet = true ; Quiet = false ),
-    (   nb_current('$aleph_cache_hits', _) -> true ; nb_setval('$aleph_cache_hits', 0) ),
+    (   nb_current('$aleph_cache_hits', hits(_)) -> true ; nb_setval('$aleph_cache_hits', hits(0)) ),
     Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
               fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace, Quiet), Cache),
     setup_call_cleanup(
@@ -94,7 +94,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
 %   The clauses evaluated from the cover cache since the last induce,
 %   induce_max or reduce began (they count as constructed all the same).
 cover_cache_hits(N) :-
-    (   nb_current('$aleph_cache_hits', N0) -> N = N0 ; N = 0 ).
+    (   nb_current('$aleph_cache_hits', hits(N0)) -> N = N0 ; N = 0 ).
 
 %   The cover cache of this search: the induce's when `caching` is on
 %   (aleph_cover_loop keeps one per induce), else a fresh one of its own
@@ -274,7 +274,8 @@ expand(Node, Ctx, State, Children) :-
                 prefix_table(Parent, Table)
             ;   Table = none
             ),
-            children(Cands, Lits, LC, PC, NB-Ver, Table, Ctx, State, Children)
+            Label = l(PN, _, L, _), L1 is L + 1,
+            children(Cands, Lits, LC, p(PC, NB, Ver, PN, L1), Table, Ctx, State, Children)
         )
     ;   Children = []
     ).
@@ -289,8 +290,11 @@ worth_refining(Label, Ev, State) :-
         Bound > BS
     ).
 
-children([], _, _, _, _, _, _, _, []).
-children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, PC, NB-Ver, Table, Ctx, State, Children) :-
+%   P = p(PC, NB, Ver, PN, L1): the parent's covered positives, negative
+%   bound, Ver and positive count, and the children's clause length.
+children([], _, _, _, _, _, _, []).
+children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, P, Table, Ctx, State, Children) :-
+    P = p(PC, NB, Ver, PN, L1),
     (   budget_left(Ctx, State)
     ->  Ctx = ctx(Bottom, _, _, M, _, _, fast(_, _, _, Keep, _, _, _, _), _),
         (   lazy_consts(Bottom, M, Lits, Id, LC, PC, NB, LC1),
@@ -299,12 +303,12 @@ children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, PC, NB-Ver, Table, Ctx, 
             ;   child_extension(Bottom, Lits, Id, LC1, Vars, Last),
                 Tab = tab(Table, Vars, Last)
             ),
-            evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver, Found), Child0),
+            evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver, Found, PN, L1), Child0),
             keep_child(Keep, Child0, Ctx, State)
         ->  Children = [Child0|Rest]
         ;   Children = Rest
         ),
-        children(Cands, Lits, LC, PC, NB-Ver, Table, Ctx, State, Rest)
+        children(Cands, Lits, LC, P, Table, Ctx, State, Rest)
     ;   Children = []
     ).
 
@@ -335,39 +339,46 @@ root_node(Ctx, State, P, N, R, Root) :-
 %   Scores one clause on the examples its parent covered; fails when the
 %   clause is pruned by a prune/1 declaration. The clause itself is built
 %   only when needed (prune/1, tracing, an acceptable clause, recursion):
-%   covers/5 proves its goals list.
+%   covers/5 proves its goals list. Parent is none for the root, else
+%   par(NewId, Ver, Found, PN, L): the literal added, the parent's Ver,
+%   the cover cache's answer, the length of PosSet (the parent's
+%   positive count) and the clause's length, head included.
 evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node) :-
     Ctx = ctx(Bottom, Ev, Prune, M, _, Exact, fast(SB, Rec, NMax, _, _, _, Trace, _), _),
     \+ ( Prune == true,
           node_clause(Bottom, Lits, LC, C0),
           bounded_once(M:prune(C0)) ),
     arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count),
+    (   Parent = par(_, _, _, PSetN, L)     % PSet's length: the parent's count
+    ->  true
+    ;   length(PSet, PSetN), length(Lits, L0), L is L0 + 1
+    ),
     rand_set(RSet0, Ev, RSet),
     (   Rec == true
     ->  node_clause(Bottom, Lits, LC, C1),
-        with_candidate(C1, eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)),
+        with_candidate(C1, eval_cover(NSet, NMax, Exact, PSet-PSetN, RSet, Tab, NC, NN, NRest, PC, PN, RN)),
         Ver = ver(0, false)
     ;   arg(8, Ctx, Cache),
         (   LC \== []
         ->  Found = uncached        % lazily evaluated constants: not in the key
-        ;   Parent = par(_, _, Found0)
+        ;   Parent = par(_, _, Found0, _, _)
         ->  cover_found(Cache, Found0, Found)    % looked up with the refinements
         ;   sb_cover_lookup(SB, Cache, Lits, Found)
         ),
         (   Found = hit(Entry)
-        ->  nb_getval('$aleph_cache_hits', Hits0),
-            Hits is Hits0 + 1,
-            nb_setval('$aleph_cache_hits', Hits),
-            cached_cover(Entry, NSet, NMax, Exact, PSet, NC, NN, NRest, PC, PN, RN)
+        ->  nb_getval('$aleph_cache_hits', HC),      % hits(N), counted in place
+            arg(1, HC, Hits0), Hits is Hits0 + 1,
+            nb_setarg(1, HC, Hits),
+            cached_cover(Entry, NSet, NMax, Exact, PSet-PSetN, NC, NN, NRest, PC, PN, RN)
         ;   sb_candidate(SB, Lits, LC, H, Gs),
             set_candidate(H, Gs),
             (   Rec == split
-            ->  (   Parent = par(NewId, ver(NK, PV), _) -> true
+            ->  (   Parent = par(NewId, ver(NK, PV), _, _, _) -> true
                 ;   NewId = none, NK = 0, PV = false
                 ),
                 sb_components(SB, Lits, Gs, NewId, Comps),
-                split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet, RSet, NC, NN, NRest, PC, PN, RN)
-            ;   eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN)
+                split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN)
+            ;   eval_cover(NSet, NMax, Exact, PSet-PSetN, RSet, Tab, NC, NN, NRest, PC, PN, RN)
             ),
             (   Found = miss(Slot)
             ->  cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, Entry),
@@ -382,7 +393,6 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
         ;   Ver = ver(0, false)
         )
     ),
-    length(Lits, L0), L is L0 + 1,
     Label = l(PN, NN, L, RN),
     score(Label, Ev, Score),
     (   NRest == [] -> NB = NC
@@ -400,21 +410,24 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
 %   As eval_cover/12 with the clause's goals split into independent
 %   groups; NK and PV say which of the parent's examples are proved
 %   covered by the parent (node/8's Ver).
-split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet, RSet, NC, NN, NRest, PC, PN, RN) :-
-    covers_split(neg, NSet, NK, NMax, Comps, cover(NC, NN, NRest)),
+%   The groups' records are found once for the three sets.
+split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN) :-
+    split_groups(Comps, Gr),
+    covers_groups(neg, NSet, NK, NMax, Gr, cover(NC, NN, NRest)),
     (   ( NN =< NMax ; Exact == true )
     ->  ( PV == true -> K = all ; K = 0 ),
-        covers_split(pos, PSet, K, inf, Comps, cover(PC, PN, _))
-    ;   PC = PSet, length(PSet, PN)
+        covers_groups(pos, PSet, K, inf, Gr, cover(PC, PN, _))
+    ;   PC = PSet, PN = PSetN
     ),
-    (   RSet == [] -> RN = 0 ; covers_split(rand, RSet, 0, inf, Comps, cover(_, RN, _)) ).
+    (   RSet == [] -> RN = 0 ; covers_groups(rand, RSet, 0, inf, Gr, cover(_, RN, _)) ),
+    release_groups(Gr).
 
-eval_cover(NSet, NMax, Exact, PSet, RSet, Tab, NC, NN, NRest, PC, PN, RN) :-
+eval_cover(NSet, NMax, Exact, PSet-PSetN, RSet, Tab, NC, NN, NRest, PC, PN, RN) :-
     covers(neg, NSet, NMax, Tab, cover(NC, NN, NRest)),
     (   ( NN =< NMax ; Exact == true )
     ->  covers(pos, PSet, inf, Tab, cover(PC, PN, _))
     ;   % not acceptable: its positives are only needed as a bound
-        PC = PSet, length(PSet, PN)
+        PC = PSet, PN = PSetN
     ),
     (   RSet == [] -> RN = 0 ; covers(rand, RSet, inf, Tab, cover(_, RN, _)) ).
 
@@ -440,7 +453,7 @@ cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, e(NC, NN, Stopped, PB, RN)) :-
     ;   PB = none
     ).
 
-cached_cover(e(NC, NN, Stopped, PB, RN), NSet, NMax, Exact, PSet, NC, NN, NRest, PC, PN, RN) :-
+cached_cover(e(NC, NN, Stopped, PB, RN), NSet, NMax, Exact, PSet-PSetN, NC, NN, NRest, PC, PN, RN) :-
     (   Stopped == false
     ->  NRest = []
     ;   Stopped = stopped(NB),
@@ -449,7 +462,7 @@ cached_cover(e(NC, NN, Stopped, PB, RN), NSet, NMax, Exact, PSet, NC, NN, NRest,
     (   ( NN =< NMax ; Exact == true )
     ->  in_bits(PSet, PB, PC),
         length(PC, PN)
-    ;   PC = PSet, length(PSet, PN)
+    ;   PC = PSet, PN = PSetN
     ).
 
 ids_bits([], B, B).
