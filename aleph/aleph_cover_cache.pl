@@ -5,6 +5,7 @@
             cover_lookup/4,         % +Cache, +Index, +Lits, -Found
             cover_found/3,          % +Cache, +Found0, -Found
             cover_store/3,          % +Cache, +Slot, +Entry
+            cover_entry/3,          % +Cache, +Slot, -Entry
             cover_native/2          % +Cache, -Native
           ]).
 :- use_module(library(apply), [maplist/3]).
@@ -72,8 +73,10 @@ shape(Shapes, T, S) :-
 
 %!  cover_lookup(+Cache, +Index, +Lits, -Found) is det.
 %
-%   Found is hit(Entry) when the clause Lits of Index's search has an
-%   entry, else miss(Slot): cover_store/3 of Slot gives it one.
+%   Found is hit(Slot, NN, RN) when the clause Lits of Index's search has
+%   an entry (NN and RN its counts of negatives and random examples;
+%   cover_entry/3 gives the entry itself), else miss(Slot): cover_store/3
+%   of Slot gives it one.
 cover_lookup(cover(Native, _), Index, Lits, Found) :-
     cover_cache_find(Native, Index, Lits, Found).
 
@@ -94,5 +97,14 @@ cover_found(cover(Native, _), Found0, Found) :-
 cover_native(cover(Native, _), Native).
 
 %!  cover_store(+Cache, +Slot, +Entry) is det.
+%
+%   Entry is e(NC, NN, Stopped, PB, RN) (aleph_search), NN and RN
+%   integers.
 cover_store(cover(Native, _), Slot, Entry) :-
     cover_cache_put(Native, Slot, Entry).
+
+%!  cover_entry(+Cache, +Slot, -Entry) is det.
+%
+%   The entry stored for Slot (a copy).
+cover_entry(cover(Native, _), Slot, Entry) :-
+    cover_cache_entry(Native, Slot, Entry).

@@ -13,7 +13,8 @@
 :- use_module(aleph_coverage).
 :- use_module(aleph_evaluate).
 :- use_module(aleph_lazy).
-:- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_found/3, cover_store/3]).
+:- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_found/3, cover_store/3,
+                                   cover_entry/3]).
 :- use_module(aleph_output, [report_good/2, report_best_so_far/2, report_node/2, reports_clauses/0]).
 
 /** <module> Search of the lattice between the empty clause and the bottom
@@ -313,9 +314,18 @@ children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, P, Table, Ctx, State, Ch
     ).
 
 %   A node's negative bound (node/8): its covered negatives, then the
-%   untested ones. Served from the cover cache after an early stop, the
-%   untested ones are the set it was scored on minus the covered ones,
-%   found only when the node is expanded (most nodes never are).
+%   untested ones. Served from the cover cache, it is entry(Cache, Slot,
+%   Set) until the node is expanded (most nodes never are): the covered
+%   negatives are the entry's and, after an early stop, the untested ones
+%   the set it was scored on minus them. A node evaluated after an early
+%   stop has NC-untested(Set, Bits) so too.
+negative_bound(entry(Cache, Slot, Set), NB) :- !,
+    cover_entry(Cache, Slot, e(NC, _, Stopped, _, _)),
+    (   Stopped == false
+    ->  NB = NC
+    ;   Stopped = stopped(Bits),
+        negative_bound(NC-untested(Set, Bits), NB)
+    ).
 negative_bound(NC-untested(Set, Bits), NB) :- !,
     length(NC, K),
     exclude_bits(K, Set, Bits, Rest),
@@ -365,11 +375,11 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
         ->  cover_found(Cache, Found0, Found)    % looked up with the refinements
         ;   sb_cover_lookup(SB, Cache, Lits, Found)
         ),
-        (   Found = hit(Entry)
+        (   Found = hit(Slot, NN, RN)
         ->  nb_getval('$aleph_cache_hits', HC),      % hits(N), counted in place
             arg(1, HC, Hits0), Hits is Hits0 + 1,
             nb_setarg(1, HC, Hits),
-            cached_cover(Entry, NSet, NMax, Exact, PSet-PSetN, NC, NN, NRest, PC, PN, RN)
+            cached_cover(Cache, Slot, NN, NSet, NMax, Exact, PSet-PSetN, NRest, PC, PN), NC = []
         ;   sb_candidate(SB, Lits, LC, H, Gs),
             set_candidate(H, Gs),
             (   Rec == split
@@ -397,6 +407,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     score(Label, Ev, Score),
     (   NRest == [] -> NB = NC
     ;   NRest = untested(_, _) -> NB = NC-NRest     % made when expanded
+    ;   NRest = entry(_, _, _) -> NB = NRest        % from the cover cache, when expanded
     ;   append(NC, NRest, NB)
     ),
     Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
@@ -453,14 +464,13 @@ cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, e(NC, NN, Stopped, PB, RN)) :-
     ;   PB = none
     ).
 
-cached_cover(e(NC, NN, Stopped, PB, RN), NSet, NMax, Exact, PSet-PSetN, NC, NN, NRest, PC, PN, RN) :-
-    (   Stopped == false
-    ->  NRest = []
-    ;   Stopped = stopped(NB),
-        NRest = untested(NSet, NB)      % NSet minus NC, when needed
-    ),
+%   A hit of Slot with NN negatives: its negatives are found when the
+%   node is expanded (negative_bound/2), its positives, when they are
+%   needed (an acceptable clause), from the entry now.
+cached_cover(Cache, Slot, NN, NSet, NMax, Exact, PSet-PSetN, entry(Cache, Slot, NSet), PC, PN) :-
     (   ( NN =< NMax ; Exact == true )
-    ->  in_bits(PSet, PB, PC),
+    ->  cover_entry(Cache, Slot, e(_, _, _, PB, _)),
+        in_bits(PSet, PB, PC),
         length(PC, PN)
     ;   PC = PSet, PN = PSetN
     ).

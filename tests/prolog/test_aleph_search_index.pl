@@ -81,18 +81,24 @@ keys_are_variants(_, SB, Cache) :-
     assertion(Distinct < All).          % some clauses recur up to renaming
 
 %   Each clause is a hit exactly when a clause before it is a variant of
-%   it, and then gets that clause's entry; else its slot takes a new one.
+%   it, and then gets that clause's entry (its counts in the hit); else
+%   its slot takes a new one.
 check_key(SB, Cache, Lits-_, Seen0-K0, Seen-K) :-
     aleph_refine:sb_candidate(SB, Lits, [], H, Gs),
     copy_term(H-Gs, Term),
     aleph_refine:sb_cover_lookup(SB, Cache, Lits, Found),
     (   member(T-E, Seen0), T =@= Term
-    ->  assertion(Found == hit(E)),
+    ->  E = e(_, NN, _, _, RN),
+        assertion(Found = hit(_, NN, RN)),
+        Found = hit(Slot, _, _),
+        aleph_cover_cache:cover_entry(Cache, Slot, E1),
+        assertion(E1 == E),
         Seen = Seen0, K = K0
     ;   assertion(Found = miss(_)),
         Found = miss(Slot),
-        aleph_cover_cache:cover_store(Cache, Slot, entry(K0)),
-        Seen = [Term-entry(K0)|Seen0], K is K0 + 1
+        E = e([K0], K0, false, none, 1),
+        aleph_cover_cache:cover_store(Cache, Slot, E),
+        Seen = [Term-E|Seen0], K is K0 + 1
     ).
 
 keep_sb(SB, _, SB, _).
@@ -122,14 +128,20 @@ batch_lookups(_, SB, Cache) :-
     Waits = [wait(W)|_],
     aleph_cover_cache:cover_found(Cache, wait(W), Before),
     assertion(Before == miss(W)),
-    aleph_cover_cache:cover_store(Cache, W, stored),
+    catch(aleph_cover_cache:cover_store(Cache, W, stored), Error, true),
+    assertion(subsumes_term(error(type_error(aleph_cover_entry, _), _), Error)),
+    aleph_cover_cache:cover_found(Cache, wait(W), Still),
+    assertion(Still == miss(W)),
+    aleph_cover_cache:cover_store(Cache, W, e([2], 1, stopped(4), none, 0)),
     aleph_cover_cache:cover_found(Cache, wait(W), After),
-    assertion(After == hit(stored)),
+    assertion(After == hit(W, 1, 0)),
+    aleph_cover_cache:cover_entry(Cache, W, Stored),
+    assertion(Stored == e([2], 1, stopped(4), none, 0)),
     % the same children met again in a new beam: hits for the stored slot
     aleph_refine:sb_forget_seen(SB),
     aleph_refine:sb_children(SB, Cache, L1, A1, 4, Cs2),
     findall(F, member(c(_, _, _, F), Cs2), Fs2),
-    assertion(memberchk(hit(stored), Fs2)),
+    assertion(memberchk(hit(W, 1, 0), Fs2)),
     assertion(\+ memberchk(wait(W), Fs2)).
 
 :- begin_tests(aleph_search_index).

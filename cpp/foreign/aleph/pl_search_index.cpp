@@ -17,6 +17,7 @@
 #include <SWI-cpp2.h>
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,10 +36,12 @@ PL_blob_t index_blob = {PL_BLOB_MAGIC, PL_BLOB_NOCOPY, "aleph_search_index", rel
                         nullptr, write_index, nullptr, nullptr, nullptr, 0, {}, 0, 0, nullptr, 0};
 
 // The cover cache: clause keys (SearchIndex::clause_key) to slots, and
-// each slot's entry as a record (none until cover_cache_put/3).
+// each slot's entry as a record (none until cover_cache_put/3), with the
+// entry's two counts, which a hit gives without copying the entry.
 struct CoverCache {
   std::unordered_map<std::string, std::size_t> slots;
   std::vector<record_t> entries;
+  std::vector<std::int64_t> negatives, randoms;  // per slot: NN and RN of e/5
   std::string key;  // scratch
   ~CoverCache() {
     for (record_t r : entries)
@@ -125,19 +128,23 @@ std::size_t key_slot(CoverCache& cache) {
   const std::size_t slot = cache.entries.size();
   cache.slots.emplace(cache.key, slot);
   cache.entries.push_back(nullptr);
+  cache.negatives.push_back(0);
+  cache.randoms.push_back(0);
   return slot;
 }
 
-// t = hit(Entry) when the slot has an entry, else Miss(Slot).
+// t = hit(Slot, NN, RN) when the slot has an entry (cover_cache_entry/3
+// gives the entry), else Miss(Slot).
 void put_found(term_t t, const CoverCache& cache, std::size_t slot, functor_t miss) {
-  static const functor_t hit1 = PL_new_functor(PL_new_atom("hit"), 1);
-  term_t arg = PL_new_term_ref();
-  if (record_t r = cache.entries[slot]) {
-    PlCheck(PL_recorded(r, arg));
-    PlCheck(PL_cons_functor(t, hit1, arg));
+  static const functor_t hit3 = PL_new_functor(PL_new_atom("hit"), 3);
+  term_t a = PL_new_term_refs(3);
+  PlCheck(PL_put_int64(a, std::int64_t(slot)));
+  if (cache.entries[slot]) {
+    PlCheck(PL_put_int64(a + 1, cache.negatives[slot]));
+    PlCheck(PL_put_int64(a + 2, cache.randoms[slot]));
+    PlCheck(PL_cons_functor_v(t, hit3, a));
   } else {
-    PlCheck(PL_put_int64(arg, std::int64_t(slot)));
-    PlCheck(PL_cons_functor(t, miss, arg));
+    PlCheck(PL_cons_functor(t, miss, a));
   }
 }
 
@@ -224,9 +231,10 @@ PREDICATE(cover_cache_free, 1) {
   return true;
 }
 
-// cover_cache_find(+Cache, +Index, +Lits, -Result): Result is hit(Entry)
-// when the clause Lits of Index's search, up to the renaming of its
-// variables, has an entry, else miss(Slot), the slot cover_cache_put/3
+// cover_cache_find(+Cache, +Index, +Lits, -Result): Result is hit(Slot,
+// NN, RN) when the clause Lits of Index's search, up to the renaming of
+// its variables, has an entry (NN and RN its counts, the entry itself
+// from cover_cache_entry/3), else miss(Slot), the slot cover_cache_put/3
 // fills. The shapes of every index used with one cache must come from
 // one numbering.
 PREDICATE(cover_cache_find, 4) {
@@ -245,8 +253,8 @@ PREDICATE(cover_cache_find, 4) {
   return PL_unify(PL_A4.C_, result);
 }
 
-// cover_cache_slot(+Cache, +Slot, -Found): hit(Entry) when Slot has an
-// entry, else miss(Slot).
+// cover_cache_slot(+Cache, +Slot, -Found): hit(Slot, NN, RN) when Slot
+// has an entry, else miss(Slot).
 PREDICATE(cover_cache_slot, 3) {
   CoverCache& cache = cache_of(PL_A1.C_);
   const int slot = get_int(PL_A2.C_);
@@ -256,15 +264,35 @@ PREDICATE(cover_cache_slot, 3) {
   return PL_unify(PL_A3.C_, result);
 }
 
-// cover_cache_put(+Cache, +Slot, +Entry): Entry kept for Slot's clause.
+// cover_cache_put(+Cache, +Slot, +Entry): Entry, e(NC, NN, Stopped, PB,
+// RN) with NN and RN integers, kept for Slot's clause.
 PREDICATE(cover_cache_put, 3) {
   CoverCache& cache = cache_of(PL_A1.C_);
   const int slot = get_int(PL_A2.C_);
   if (slot < 0 || std::size_t(slot) >= cache.entries.size()) throw PlDomainError("cover_cache_slot", PL_A2);
+  static const functor_t e5 = PL_new_functor(PL_new_atom("e"), 5);
+  term_t a = PL_new_term_ref();
+  std::int64_t nn, rn;
+  if (!PL_is_functor(PL_A3.C_, e5) || !PL_get_arg(2, PL_A3.C_, a) || !PL_get_int64(a, &nn) ||
+      !PL_get_arg(5, PL_A3.C_, a) || !PL_get_int64(a, &rn))
+    throw PlTypeError("aleph_cover_entry", PL_A3);
   record_t& r = cache.entries[std::size_t(slot)];
   if (r) PL_erase(r);
   r = PL_record(PL_A3.C_);
+  cache.negatives[std::size_t(slot)] = nn;
+  cache.randoms[std::size_t(slot)] = rn;
   return true;
+}
+
+// cover_cache_entry(+Cache, +Slot, -Entry): the entry kept for Slot.
+PREDICATE(cover_cache_entry, 3) {
+  CoverCache& cache = cache_of(PL_A1.C_);
+  const int slot = get_int(PL_A2.C_);
+  if (slot < 0 || std::size_t(slot) >= cache.entries.size() || !cache.entries[std::size_t(slot)])
+    throw PlDomainError("cover_cache_slot_with_entry", PL_A2);
+  term_t entry = PL_new_term_ref();
+  PlCheck(PL_recorded(cache.entries[std::size_t(slot)], entry));
+  return PL_unify(PL_A3.C_, entry);
 }
 
 // cover_cache_size(+Cache, -Entries): the entries kept.
