@@ -287,7 +287,8 @@ covers_groups(Type, Ids, K, Max, groups(Recs, Hs, NewIx), cover(Cov, Count, Rest
 %
 %   The clauses compiled for the groups of split_groups/2 retracted.
 release_groups(groups(Recs, _, _)) :-
-    release_records(Recs).
+    forall(( member(rec(_, _, b(_, Ref)), Recs), Ref = g(M, Id) ),
+           retractall(M:'$aleph_group'(Id, _))).
 
 %   The examples walked in C++ (aleph_native's group_split/10) over what
 %   each group is known to prove: the first K are covered by the parent,
@@ -353,7 +354,7 @@ search_head_match(H, Type, Match) :-
 %   Group B (goals Gs) proves example E (id XI in the group cache): by
 %   the element join (aleph_join) when it fits, else (or when the join
 %   leaves the example to Prolog) by a clause compiled for it (on its
-%   first proof, retracted after covers_split/6), not by calling its
+%   first proof, retracted by release_groups/1), not by calling its
 %   goals in turn.
 record_proves(B, Gs, XI, E, L, H) :-
     group_prover(B, H, Gs, G),
@@ -447,7 +448,7 @@ with_comp_cache(G) :-
 %   the Handles: Handle the group's record in the group cache's results
 %   (what it is known to prove, by example id); Prover its join plan
 %   j(Plan) or its compiled clause g(M, Id), Compiled the compiled clause
-%   (none until made), retracted afterwards.
+%   (none until made), retracted by release_groups/1.
 comp_records([], _, _, _, [], []).
 comp_records([Gs|Cs], M, HTs, XC, [rec(Gs, H, b(none, none))|Rs], [H|Hs]) :-
     group_key(M, HTs, Gs, Key),
@@ -458,11 +459,6 @@ comp_records([Gs|Cs], M, HTs, XC, [rec(Gs, H, b(none, none))|Rs], [H|Hs]) :-
 new_index([], _, _, -1).
 new_index([rec(Gs, _, _)|Rs], New, I, Ix) :-
     (   Gs == New -> Ix = I ; I1 is I + 1, new_index(Rs, New, I1, Ix) ).
-
-release_records([]).
-release_records([rec(_, _, b(_, Ref))|Rs]) :-
-    (   Ref = g(M, Id) -> retractall(M:'$aleph_group'(Id, _)) ; true ),
-    release_records(Rs).
 
 count_hits([], _).
 count_hits([I|Is], Hits) :-

@@ -27,8 +27,8 @@ passed, then the positives its parent covered. A node is
 node(Lits, LazyConsts, Avail, Label, Score, PosCover, NegBound, Ver); NegBound
 contains the negatives it covers (and, after an early stop, the untested
 ones), a superset of what any refinement can cover (for a clause served
-from the cover cache after an early stop, NC-untested(Set, Bits) until
-the node is expanded: negative_bound/2). Ver = ver(NK, PV):
+from the cover cache, entry(Cache, Slot, Set) until the node is
+expanded: negative_bound/2). Ver = ver(NK, PV):
 the first NK of NegBound are proved covered, and PosCover is proved
 (PV true) or only a bound (PV false, its positives were not tested), so
 a refinement proves only its new literal's group of goals there
@@ -317,19 +317,16 @@ children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, P, Table, Ctx, State, Ch
 %   untested ones. Served from the cover cache, it is entry(Cache, Slot,
 %   Set) until the node is expanded (most nodes never are): the covered
 %   negatives are the entry's and, after an early stop, the untested ones
-%   the set it was scored on minus them. A node evaluated after an early
-%   stop has NC-untested(Set, Bits) so too.
+%   the set it was scored on minus them.
 negative_bound(entry(Cache, Slot, Set), NB) :- !,
     cover_entry(Cache, Slot, e(NC, _, Stopped, _, _)),
     (   Stopped == false
     ->  NB = NC
     ;   Stopped = stopped(Bits),
-        negative_bound(NC-untested(Set, Bits), NB)
+        length(NC, K),
+        exclude_bits(K, Set, Bits, Rest),
+        append(NC, Rest, NB)
     ).
-negative_bound(NC-untested(Set, Bits), NB) :- !,
-    length(NC, K),
-    exclude_bits(K, Set, Bits, Rest),
-    append(NC, Rest, NB).
 negative_bound(NB, NB).
 
 %   A child refinement cannot expand (too long, or not worth refining now,
@@ -367,6 +364,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     (   Rec == true
     ->  node_clause(Bottom, Lits, LC, C1),
         with_candidate(C1, eval_cover(NSet, NMax, Exact, PSet-PSetN, RSet, Tab, NC, NN, NRest, PC, PN, RN)),
+        negatives_then(NC, NRest, NB),
         Ver = ver(0, false)
     ;   arg(8, Ctx, Cache),
         (   LC \== []
@@ -379,7 +377,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
         ->  nb_getval('$aleph_cache_hits', HC),      % hits(N), counted in place
             arg(1, HC, Hits0), Hits is Hits0 + 1,
             nb_setarg(1, HC, Hits),
-            cached_cover(Cache, Slot, NN, NSet, NMax, Exact, PSet-PSetN, NRest, PC, PN), NC = []
+            cached_cover(Cache, Slot, NN, NSet, NMax, Exact, PSet-PSetN, NB, PC, PN)
         ;   sb_candidate(SB, Lits, LC, H, Gs),
             set_candidate(H, Gs),
             (   Rec == split
@@ -394,7 +392,8 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
             ->  cache_entry(NC, NN, NRest, NMax, Exact, PC, RN, Entry),
                 cover_store(Cache, Slot, Entry)
             ;   true
-            )
+            ),
+            negatives_then(NC, NRest, NB)
         ),
         (   Rec == split, ( NN =< NMax ; Exact == true )
         ->  Ver = ver(NN, true)
@@ -405,11 +404,6 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     ),
     Label = l(PN, NN, L, RN),
     score(Label, Ev, Score),
-    (   NRest == [] -> NB = NC
-    ;   NRest = untested(_, _) -> NB = NC-NRest     % made when expanded
-    ;   NRest = entry(_, _, _) -> NB = NRest        % from the cover cache, when expanded
-    ;   append(NC, NRest, NB)
-    ),
     Node = node(Lits, LC, Avail, Label, Score, PC, NB, Ver),
     (   Trace == true
     ->  node_clause(Bottom, Lits, LC, C2),
@@ -417,6 +411,11 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     ;   true
     ),
     consider_best(Ctx, State, Node).
+
+%   The negative bound of a node proved here: the negatives it covers,
+%   then those left untested.
+negatives_then(NC, NRest, NB) :-
+    (   NRest == [] -> NB = NC ; append(NC, NRest, NB) ).
 
 %   As eval_cover/12 with the clause's goals split into independent
 %   groups; NK and PV say which of the parent's examples are proved

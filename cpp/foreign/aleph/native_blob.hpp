@@ -1,12 +1,14 @@
 #pragma once
 // A C++ object of aleph4pl held by a Prolog blob: the blob owns it, *_free
 // predicates release its memory at once (a search's or a cache's cleanup),
-// atom garbage collection the blob itself. Shared by the library's files.
+// atom garbage collection the blob itself. And the integers and integer
+// lists the library's predicates read and make. Shared by its files.
 
 #include <SWI-cpp2.h>
 
 #include <atomic>
 #include <memory>
+#include <vector>
 
 namespace aleph_native {
 
@@ -65,6 +67,32 @@ inline int get_int(term_t t) {
   int v;
   if (!PL_get_integer(t, &v)) throw PlTypeError("integer", PlTerm_term_t(t));
   return v;
+}
+
+// A proper list of integers into out.
+inline void get_ints(term_t list, std::vector<int>& out) {
+  out.clear();
+  term_t head = PL_new_term_ref(), tail = PL_copy_term_ref(list);
+  while (PL_get_list(tail, head, tail)) out.push_back(get_int(head));
+  if (!PL_get_nil(tail)) throw PlTypeError("list", PlTerm_term_t(list));
+}
+
+// t = the list of the ints v, ending in tail (a variable: a list to be
+// continued).
+inline void put_ints(term_t t, const std::vector<int>& v, term_t tail) {
+  term_t item = PL_new_term_ref();
+  PlCheck(PL_put_term(t, tail));
+  for (auto it = v.rbegin(); it != v.rend(); ++it) {
+    PlCheck(PL_put_integer(item, *it));
+    PlCheck(PL_cons_list(t, item, t));
+  }
+}
+
+// t = the list of the ints v.
+inline void put_ints(term_t t, const std::vector<int>& v) {
+  term_t nil = PL_new_term_ref();
+  PlCheck(PL_put_nil(nil));
+  put_ints(t, v, nil);
 }
 
 }  // namespace aleph_native

@@ -51,16 +51,6 @@ bool get_bool(term_t t) {
   throw PlTypeError("bool", PlTerm_term_t(t));
 }
 
-// t = the list of ids, ending in tail (nil or a variable).
-void put_list(term_t t, const std::vector<int>& ids, term_t tail) {
-  term_t item = PL_new_term_ref();
-  PlCheck(PL_put_term(t, tail));
-  for (auto it = ids.rbegin(); it != ids.rend(); ++it) {
-    PlCheck(PL_put_integer(item, *it));
-    PlCheck(PL_cons_list(t, item, t));
-  }
-}
-
 thread_local std::vector<int> handles_scratch, covered_scratch;
 
 }  // namespace
@@ -85,7 +75,7 @@ PREDICATE(group_results_set, 4) {
   const bool proves = get_bool(PL_A4.C_);
   try {
     results.set(h, xid, proves);
-  } catch (const std::out_of_range& e) {
+  } catch (const std::out_of_range&) {
     throw PlDomainError("aleph_group_record_and_example_id", PL_A2);
   }
   return true;
@@ -101,9 +91,8 @@ PREDICATE(group_results_ids, 4) {
   } catch (const std::out_of_range&) {
     throw PlDomainError("aleph_group_record", PL_A2);
   }
-  term_t list = PL_new_term_ref(), nil = PL_new_term_ref();
-  PlCheck(PL_put_nil(nil));
-  put_list(list, ids, nil);
+  term_t list = PL_new_term_ref();
+  put_ints(list, ids);
   return PL_unify(PL_A4.C_, list);
 }
 
@@ -128,12 +117,7 @@ PREDICATE(group_results_used, 2) { return PL_A2.unify_integer(results_of(PL_A1.C
 PREDICATE(group_split, 10) {
   const GroupResults& results = results_of(PL_A1.C_);
   std::vector<int>& handles = handles_scratch;
-  handles.clear();
-  {
-    term_t head = PL_new_term_ref(), tail = PL_copy_term_ref(PL_A2.C_);
-    while (PL_get_list(tail, head, tail)) handles.push_back(get_int(head));
-    if (!PL_get_nil(tail)) throw PlTypeError("list", PL_A2);
-  }
+  get_ints(PL_A2.C_, handles);
   const int new_group = get_int(PL_A3.C_);
   if (new_group >= int(handles.size()) || new_group < -1) throw PlDomainError("aleph_new_group_index", PL_A3);
   std::int64_t k = get_int64(PL_A5.C_), n = get_int64(PL_A7.C_);
@@ -151,7 +135,7 @@ PREDICATE(group_split, 10) {
          scratch = PL_new_term_ref();
   static const functor_t done3 = PL_new_functor(PL_new_atom("done"), 3);
   static const functor_t unknown8 = PL_new_functor(PL_new_atom("unknown"), 8);
-  term_t result = PL_new_term_ref(), list = PL_new_term_ref(), tail = PL_new_term_ref(), count = PL_new_term_ref();
+  term_t result = PL_new_term_ref(), list = PL_new_term_ref(), count = PL_new_term_ref();
   for (;;) {
     if (!PL_get_list(rest, item, next)) {
       if (!PL_get_nil(rest)) throw PlTypeError("list", PL_A4);
@@ -177,7 +161,7 @@ PREDICATE(group_split, 10) {
       PlCheck(PL_put_integer(a + 1, i));
       PlCheck(PL_put_integer(a + 2, xid));
       PL_put_variable(a + 4);
-      put_list(a + 3, covered, a + 4);
+      put_ints(a + 3, covered, a + 4);
       PlCheck(PL_put_int64(a + 5, n));
       PlCheck(PL_put_int64(a + 6, k));
       PlCheck(PL_put_term(a + 7, rest));
@@ -191,8 +175,7 @@ PREDICATE(group_split, 10) {
       if (++n > max) break;  // rest: the examples after i
     }
   }
-  PlCheck(PL_put_nil(tail));
-  put_list(list, covered, tail);
+  put_ints(list, covered);
   PlCheck(PL_put_int64(count, n));
   PlCheck(PL_cons_functor(result, done3, list, count, rest));
   return PL_unify(PL_A10.C_, result);

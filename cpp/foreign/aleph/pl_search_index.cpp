@@ -16,7 +16,6 @@
 #include <SWI-Stream.h>
 #include <SWI-cpp2.h>
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -54,24 +53,6 @@ PL_blob_t cache_blob = {PL_BLOB_MAGIC, PL_BLOB_NOCOPY, "aleph_cover_cache", rele
 
 SearchIndex& index_of(term_t t) { return get_object<SearchIndex>(t, &index_blob, "aleph_search_index"); }
 CoverCache& cache_of(term_t t) { return get_object<CoverCache>(t, &cache_blob, "aleph_cover_cache"); }
-
-// A proper list of integers into out.
-void get_ints(term_t list, std::vector<int>& out) {
-  out.clear();
-  term_t head = PL_new_term_ref(), tail = PL_copy_term_ref(list);
-  while (PL_get_list(tail, head, tail)) out.push_back(get_int(head));
-  if (!PL_get_nil(tail)) throw PlTypeError("list", PlTerm_term_t(list));
-}
-
-// t = the list of ints (t a fresh term ref).
-void put_ints(term_t t, const std::vector<int>& v) {
-  term_t item = PL_new_term_ref();
-  PlCheck(PL_put_nil(t));
-  for (auto it = v.rbegin(); it != v.rend(); ++it) {
-    PlCheck(PL_put_integer(item, *it));
-    PlCheck(PL_cons_list(t, item, t));
-  }
-}
 
 // l(Inputs, Outputs, Shape, Variables).
 SearchIndex::Literal get_literal(term_t t) {
