@@ -35,7 +35,7 @@
 :- use_module(aleph_state).
 :- use_module(aleph_group_cache).
 :- use_module(aleph_join, []).
-:- use_module(aleph_native, [group_split/10, group_results_set/4]).
+:- use_module(aleph_native, [group_split/10, group_results_set/4, group_results_unary/3]).
 
 /** <module> Coverage: which examples a clause proves
 
@@ -305,7 +305,7 @@ walk(W, Ids, K, N0, Cov, N, Rest) :-
     ;   Result = unknown(G, I, XI, Cov, Tail, N1, K1, Is),
         nth0(G, Recs, rec(Gs, Handle, B)),
         arg(I, Arr, E),
-        (   record_proves(B, Gs, XI, E, L, H) -> P = true ; P = false ),
+        (   record_proves(B, Handle, Gs, XI, E, L, H) -> P = true ; P = false ),
         group_results_set(R, Handle, XI, P),
         walk(W, Is, K1, N1, Tail, N, Rest)
     ).
@@ -356,13 +356,15 @@ search_head_match(H, Type, Match) :-
 %   leaves the example to Prolog) by a clause compiled for it (on its
 %   first proof, retracted by release_groups/1), not by calling its
 %   goals in turn.
-record_proves(B, Gs, XI, E, L, H) :-
-    group_prover(B, H, Gs, G),
+record_proves(B, Handle, Gs, XI, E, L, H) :-
+    group_prover(B, Handle, H, Gs, G),
     prove_group(G, L, E, XI, B, H, Gs).
 
 %   A group's prover: its element join (aleph_join) when it fits and the
-%   `element_join` setting is true, else its compiled clause.
-group_prover(B, H, Gs, P) :-
+%   `element_join` setting is true, else its compiled clause. The join of
+%   one variable with unary tests only is noted in the group's record
+%   (Handle), whose walk then decides the group from its tables.
+group_prover(B, Handle, H, Gs, P) :-
     arg(1, B, P0),
     (   P0 \== none
     ->  P = P0
@@ -371,7 +373,13 @@ group_prover(B, H, Gs, P) :-
         group_cache(XC), arg(7, XC, Store),
         aleph_join:plan(M, H, Gs, Store, Plan)
     ->  nb_setarg(1, B, j(Plan)),
-        arg(1, B, P)                % the stored copy, read without copying
+        arg(1, B, P),               % the stored copy, read without copying
+        (   Plan = unary(_, _, Us)
+        ->  findall(Id, member(u(Id, _, _, _), Us), Ids),
+            group_results(XC, R),
+            group_results_unary(R, Handle, Ids)
+        ;   true
+        )
     ;   group_goal(B, H, Gs, P)
     ).
 

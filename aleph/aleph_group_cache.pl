@@ -16,7 +16,7 @@
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
 :- use_module(aleph_modes, [mode_instance/3]).
-:- use_module(aleph_join, [join_store_new/1, join_store_destroy/1, join_store_size/2]).
+:- use_module(aleph_join, [join_store_new/2, join_store_destroy/1, join_store_size/2]).
 :- use_module(aleph_native, [group_results_new/1, group_results_free/1, group_results_add/2,
                              group_results_used/2]).
 
@@ -109,7 +109,7 @@ current_tag(Tag) :-
 new_xc(Tag, xc(Tag, G, I, 0, R, xa(none, none, none), J)) :-
     trie_new(G), trie_new(I),
     group_results_new(R),
-    join_store_new(J).
+    join_store_new(R, J).
 
 destroy_xc(xc(_, G, I, _, R, _, J)) :-
     trie_destroy(G), trie_destroy(I),

@@ -2,7 +2,7 @@
           [ join_plan/5,            % +Module, +Head, +Goals, +Store, -Plan
             plan/5,                 % +Module, +Head, +Goals, +Store, -Plan
             join_proves/5,          % +Plan, +Limit, +Example, +XId, -Result
-            join_store_new/1,       % -Store
+            join_store_new/2,       % +Results, -Store
             join_store_destroy/1,   % +Store
             join_store_size/2,      % +Store, -Tables
             join_stats/1            % -Stats
@@ -11,6 +11,7 @@
 :- use_module(library(lists), [member/2, reverse/2]).
 :- use_module(library(terms), [mapsubterms/3]).
 :- use_module(aleph_settings, [setting/2]).
+:- use_module(aleph_native, [group_results_table/4, group_walk_decided/1]).
 
 %!  test_line(+Test, +Var, -Line) is semidet.
 %
@@ -83,34 +84,41 @@ first (the Prolog proof fails; the join, choosing the smallest domain
 first, may never call the test there).
 */
 
-%   Store: js(Tests, Tables, Counts, Ground, Plans): Tests maps an abstracted
+%   Store: js(Tests, Tables, Counts, Ground, Plans, Results): Tests maps an abstracted
 %   test to its id, Tables t(TestId, XId) to a table (an integer bitset
 %   for a unary test, tab(Rows, Cols) for a binary one, -1 where a row or
 %   a column is not made yet); Counts c(NextTestId, Tables); Ground
 %   g(Flags), Flags by XId + 1: 1 for a ground example, 2 for one that is
 %   not, unbound when not checked yet; Plans the plans made (plan/5), by
-%   head and goals with the problem module left out.
+%   head and goals with the problem module left out; Results the group
+%   results (aleph_native) that hold a copy of each unary table.
 
-%!  join_store_new(-Store) is det.
-join_store_new(js(T, B, c(0, 0), g(F), P)) :-
+%!  join_store_new(+Results, -Store) is det.
+%
+%   A store whose unary tables are also set in Results, the group cache's
+%   results (aleph_native's group_results_table/4).
+join_store_new(R, js(T, B, c(0, 0), g(F), P, R)) :-
     trie_new(T), trie_new(B), trie_new(P),
     functor(F, f, 1024).
 
 %!  join_store_destroy(+Store) is det.
-join_store_destroy(js(T, B, _, _, P)) :-
+join_store_destroy(js(T, B, _, _, P, _)) :-
     trie_destroy(T), trie_destroy(B), trie_destroy(P).
 
 %!  join_store_size(+Store, -Tables) is det.
-join_store_size(js(_, _, c(_, N), _, _), N).
+join_store_size(js(_, _, c(_, N), _, _, _), N).
 
 %!  join_stats(-Stats) is det.
 %
 %   Stats = join(Proofs, Fallbacks, Tables, Rows): group proofs by the
-%   join, those left to the Prolog proof, and the tables and binary rows
-%   and columns made, so far in this thread.
+%   join (those of unary joins that the group cache's walk decided from
+%   the tables included), those left to the Prolog proof, and the tables
+%   and binary rows and columns made, so far in this thread.
 join_stats(join(P, F, T, R)) :-
     stats(S),
-    S = s(P, F, T, R).
+    S = s(P0, F, T, R),
+    group_walk_decided(W),
+    P is P0 + W.
 
 %   The counts in a per-thread global variable (flag/3 takes a mutex:
 %   5 % of a job at a count per group proof).
@@ -167,7 +175,7 @@ var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
 %   group that does not fit is kept as `none`. At most max_plans/1 are
 %   kept, then they start afresh.
 plan(M, H, Gs, Store, Plan) :-
-    Store = js(_, _, _, _, Plans),
+    Store = js(_, _, _, _, Plans, _),
     aleph_group_cache:unqualify_all(Gs, M, UGs),
     Key = k(H, UGs),
     (   trie_lookup(Plans, Key, Kept)
@@ -316,7 +324,7 @@ nth_slot_([s(Id0, _, _)|Ss], Id, N, Slot) :-
     ;   N1 is N - 1, nth_slot_(Ss, Id, N1, Slot)
     ).
 
-test_id(js(T, _, C, _, _), Key, Id) :-
+test_id(js(T, _, C, _, _, _), Key, Id) :-
     (   trie_lookup(T, Key, Id0)
     ->  Id = Id0
     ;   arg(1, C, Id),
@@ -381,7 +389,7 @@ join_goal(plan(H, Lists, Vars, Slots), E, XI, Store) :-
 unary_only([], _, _, _, _, _, D) :-
     D =\= 0.
 unary_only([u(Id, X, Line, _)|Us], H, L, E, XI, Store, D0) :-
-    Store = js(_, B, _, _, _),
+    Store = js(_, B, _, _, _, _),
     (   trie_lookup(B, t(Id, XI), Bits)
     ->  true
     ;   \+ \+ ( H = E,
@@ -396,7 +404,7 @@ unary_only([u(Id, X, Line, _)|Us], H, L, E, XI, Store, D0) :-
 %   The example's terms at the head's variable places are ground
 %   (checked once per example id), else the Prolog proof decides: tests
 %   on elements with variables could bind them for the tests after.
-ground_example(js(_, _, _, G, _), XI, E) :-
+ground_example(js(_, _, _, G, _, _), XI, E) :-
     arg(1, G, F0),
     I is XI + 1,
     functor(F0, _, N),
@@ -454,12 +462,31 @@ unary_and([u(Id, X, Line, L)|Us], Arr, XI, Store, D0, D) :-
     ;   unary_and(Us, Arr, XI, Store, D1, D)
     ).
 
-unary_table(js(_, B, C, _, _), Id, XI, X, Line, L, Bits) :-
+unary_table(js(_, B, C, _, _, R), Id, XI, X, Line, L, Bits) :-
     (   trie_lookup(B, t(Id, XI), Bits0)
     ->  Bits = Bits0
     ;   make_line(Line, L, X, Bits),
         trie_insert(B, t(Id, XI), Bits),
+        mirror_table(R, Id, XI, Bits),
         new_table(C)
+    ).
+
+%   A unary table also in the group results, whose walk decides a unary
+%   join from its tables (group_results_unary/3): as 32-bit chunks, lowest
+%   first.
+mirror_table(R, Id, XI, Bits) :-
+    (   Bits >= 0
+    ->  chunks(Bits, Cs),
+        group_results_table(R, Id, XI, Cs)
+    ;   true                    % not a line: the Prolog proof decides
+    ).
+
+chunks(B, Cs) :-
+    (   B =< 0xffffffff
+    ->  Cs = [B]
+    ;   C is B /\ 0xffffffff, B1 is B >> 32,
+        Cs = [C|Cs1],
+        chunks(B1, Cs1)
     ).
 
 %   One more table in the store's count (the cache's size bound) and in
@@ -474,7 +501,7 @@ fetch_tabs(I, N, Slots, Tabs, XI, Store) :-
     (   I > N
     ->  true
     ;   arg(I, Slots, s(Id, ArrX, ArrY)),
-        Store = js(_, B, _, _, _),
+        Store = js(_, B, _, _, _, _),
         (   trie_lookup(B, t(Id, XI), tab(Rs, Cs))
         ->  T = tab(Rs, Cs, same)
         ;   functor(ArrX, _, NX), functor(ArrY, _, NY),
@@ -498,7 +525,7 @@ store_tabs(I, N, Slots, Tabs, XI, Store) :-
     ->  true
     ;   arg(I, Slots, s(Id, _, _)),
         arg(I, Tabs, tab(Rs, Cs, Ch)),
-        Store = js(_, B, C, _, _),
+        Store = js(_, B, C, _, _, _),
         (   Ch == same
         ->  true
         ;   Ch == new

@@ -16,6 +16,9 @@
             group_results_set/4,        % +Results, +Handle, +XId, +Proves
             group_results_ids/4,        % +Results, +Handle, +Proves, -XIds
             group_results_used/2,       % +Results, -N
+            group_results_table/4,      % +Results, +Test, +XId, +Chunks
+            group_results_unary/3,      % +Results, +Handle, +Tests
+            group_walk_decided/1,       % -N
             group_split/10,             % +Results, +Handles, +New, +Ids, +K, +Max, +N0, +XIds, +Match, -Result
             aleph_native_objects/2      % -Indexes, -Caches
           ]).

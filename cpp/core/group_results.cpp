@@ -52,16 +52,57 @@ std::vector<int> GroupResults::ids(int h, bool proves) const {
   return out;
 }
 
-GroupResults::Known clause_covers(const GroupResults& results, const int* handles, int n, int new_group,
+void GroupResults::set_table(int test, int xid, std::vector<std::uint64_t> bits) {
+  if (test < 0 || xid < 0) throw std::out_of_range("negative test or example id");
+  const auto inserted = tables_.emplace(table_key(test, xid), Table{std::uint32_t(pool_.size()), std::uint32_t(bits.size())});
+  if (inserted.second) pool_.insert(pool_.end(), bits.begin(), bits.end());
+}
+
+void GroupResults::set_unary(int h, std::vector<int> tests) {
+  record(h);  // checks h
+  if (tests.empty()) throw std::invalid_argument("a unary join without tests");
+  records_[std::size_t(h)].unary = std::move(tests);
+}
+
+GroupResults::Known GroupResults::decide(int h, int xid) {
+  const Known k = known(h, xid);  // checks h and xid
+  const std::vector<int>& tests = records_[std::size_t(h)].unary;
+  if (k != unknown || tests.empty()) return k;
+  bool first = true;
+  for (const int test : tests) {
+    const auto t = tables_.find(table_key(test, xid));
+    if (t == tables_.end()) return unknown;
+    const std::uint64_t* bits = pool_.data() + t->second.offset;
+    if (first) {
+      and_.assign(bits, bits + t->second.words);
+      first = false;
+    } else {
+      if (and_.size() > t->second.words) and_.resize(t->second.words);  // the words past a table's end are 0
+      for (std::size_t w = 0; w < and_.size(); ++w) and_[w] &= bits[w];
+    }
+    bool any = false;
+    for (const std::uint64_t w : and_) any = any || w != 0;
+    if (!any) {
+      set(h, xid, false);
+      ++decided_;
+      return disproved;
+    }
+  }
+  set(h, xid, true);
+  ++decided_;
+  return proved;
+}
+
+GroupResults::Known clause_covers(GroupResults& results, const int* handles, int n, int new_group,
                                   bool in_parent, int xid, int* missing) {
   if (in_parent) {
     if (new_group < 0) return GroupResults::proved;
-    const GroupResults::Known k = results.known(handles[new_group], xid);
+    const GroupResults::Known k = results.decide(handles[new_group], xid);
     if (k == GroupResults::unknown) *missing = new_group;
     return k;
   }
   for (int g = 0; g < n; ++g) {
-    const GroupResults::Known k = results.known(handles[g], xid);
+    const GroupResults::Known k = results.decide(handles[g], xid);
     if (k == GroupResults::proved) continue;
     if (k == GroupResults::unknown) *missing = g;
     return k;

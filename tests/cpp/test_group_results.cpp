@@ -80,3 +80,44 @@ TEST_CASE("GroupResults/an example the parent covers needs only the new group") 
   // No new group (the parent's own groups): covered.
   CHECK(plocrl::clause_covers(r, hs, 2, -1, true, 9, &missing) == GroupResults::proved);
 }
+
+TEST_CASE("GroupResults/a unary join is decided from its tables, in test order") {
+  GroupResults r;
+  const int g = r.add(), plain = r.add();
+  r.set_unary(g, {7, 8, 9});
+  // No table yet: not decided.
+  CHECK(r.decide(g, 4) == GroupResults::unknown);
+  r.set_table(7, 4, {0b0110});
+  CHECK(r.decide(g, 4) == GroupResults::unknown);  // test 8's table is needed
+  // Test 8 leaves no position: disproved without test 9's table.
+  r.set_table(8, 4, {0b1001});
+  CHECK(r.decide(g, 4) == GroupResults::disproved);
+  CHECK(r.known(g, 4) == GroupResults::disproved);
+  CHECK(r.decided() == 1);
+  // A position in every table, past the first word: proved.
+  r.set_table(7, 5, {0, 1u << 3});
+  r.set_table(8, 5, {1, (1u << 3) | 1u});
+  r.set_table(9, 5, {0, 1u << 3});
+  CHECK(r.decide(g, 5) == GroupResults::proved);
+  CHECK(r.ids(g, true) == std::vector<int>{5});
+  // A shorter table ends the AND: the words past it are 0.
+  r.set_table(7, 6, {0, 1});
+  r.set_table(8, 6, {1});
+  CHECK(r.decide(g, 6) == GroupResults::disproved);
+  // A table, once set, stays; a record without unary tests is not decided.
+  r.set_table(7, 6, {1});
+  r.set_table(7, 7, {1});
+  r.set_table(8, 7, {1});
+  r.set_table(9, 7, {1});
+  CHECK(r.decide(plain, 7) == GroupResults::unknown);
+  CHECK(r.decided() == 3);
+  // The walk's rule decides the group where it needs it.
+  const int hs[2] = {plain, g};
+  int missing = -7;
+  r.set(plain, 7, true);
+  CHECK(plocrl::clause_covers(r, hs, 2, 1, false, 7, &missing) == GroupResults::proved);
+  CHECK(r.known(g, 7) == GroupResults::proved);
+  CHECK_THROWS_AS(r.set_unary(g, {}), std::invalid_argument);
+  CHECK_THROWS_AS(r.set_unary(5, {1}), std::out_of_range);
+  CHECK_THROWS_AS(r.set_table(-1, 0, {1}), std::out_of_range);
+}

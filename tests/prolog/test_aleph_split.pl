@@ -147,6 +147,41 @@ test(walk_head_match, [true(Got == [0-1, 0-4]-[1, 4])]) :-
                         nb_setval(walk_got, As-Cov) )),
     nb_getval(walk_got, Got).
 
+% A unary join is decided by the walk where its tables are set (the
+% join's mirror of them, 32 bits a chunk): only the examples without
+% them are asked.
+test(walk_decides_unary_joins, [true(Got == [[0-3, 0-4], [1, 3, 4], 3, 2])]) :-
+    aleph_native:group_walk_decided(D0),
+    with_results([R]>>( aleph_native:group_results_add(R, A),
+                        aleph_native:group_results_unary(R, A, [3, 5]),
+                        Big is 1 << 70,
+                        aleph_join:mirror_table(R, 3, 10, Big),
+                        Big1 is Big \/ 1,
+                        aleph_join:mirror_table(R, 5, 10, Big1),
+                        aleph_join:mirror_table(R, 3, 11, 1),
+                        aleph_join:mirror_table(R, 5, 11, 2),
+                        aleph_join:mirror_table(R, 3, 12, 1),
+                        walk_all(R, [A], -1, [1, 2, 3, 4], 0, 100, any, As, Cov, N, _),
+                        nb_setval(walk_got, [As, Cov, N]) )),
+    aleph_native:group_walk_decided(D1),
+    D is D1 - D0,
+    nb_getval(walk_got, Got0),
+    append(Got0, [D], Got).
+
+test(walk_bad_tables) :-
+    with_results([R]>>( aleph_native:group_results_add(R, A),
+                        catch(aleph_native:group_results_unary(R, A, []), E1, true),
+                        assertion(subsumes_term(error(domain_error(aleph_unary_tests, _), _), E1)),
+                        catch(aleph_native:group_results_unary(R, 9, [1]), E2, true),
+                        assertion(subsumes_term(error(domain_error(aleph_group_record, _), _), E2)),
+                        Big is 1 << 32,
+                        catch(aleph_native:group_results_table(R, 1, 0, [Big]), E3, true),
+                        assertion(subsumes_term(error(domain_error(aleph_bit_chunk, _), _), E3)),
+                        catch(aleph_native:group_results_table(R, -1, 0, [1]), E4, true),
+                        assertion(subsumes_term(error(domain_error(aleph_test_and_example_id, _), _), E4)),
+                        catch(aleph_native:group_results_table(R, 1, 0, foo), E5, true),
+                        assertion(subsumes_term(error(type_error(list, _), _), E5)) )).
+
 test(walk_bad_input) :-
     with_results([R]>>( aleph_native:group_results_add(R, A),
                         catch(aleph_native:group_split(R, [A], -1, [9], 0, 5, 0, x(1), any, _), E1, true),

@@ -52,6 +52,8 @@ bool get_bool(term_t t) {
 }
 
 thread_local std::vector<int> handles_scratch, covered_scratch;
+// The results this thread's walks decided from the join's tables.
+thread_local std::int64_t walk_decided = 0;
 
 }  // namespace
 
@@ -99,6 +101,53 @@ PREDICATE(group_results_ids, 4) {
 // group_results_used(+Results, -N): the records that know a result.
 PREDICATE(group_results_used, 2) { return PL_A2.unify_integer(results_of(PL_A1.C_).used()); }
 
+// group_results_table(+Results, +Test, +XId, +Chunks): the element join's
+// unary table of test Test on example XId; Chunks its bits, 32 at a time,
+// lowest first (each an integer in 0..2^32-1).
+PREDICATE(group_results_table, 4) {
+  GroupResults& results = results_of(PL_A1.C_);
+  const int test = get_int(PL_A2.C_), xid = get_int(PL_A3.C_);
+  std::vector<std::int64_t> chunks;
+  term_t rest = PL_copy_term_ref(PL_A4.C_), item = PL_new_term_ref();
+  while (PL_get_list(rest, item, rest)) {
+    const std::int64_t c = get_int64(item);
+    if (c < 0 || c > 0xffffffffLL) throw PlDomainError("aleph_bit_chunk", PlTerm_term_t(item));
+    chunks.push_back(c);
+  }
+  if (!PL_get_nil(rest)) throw PlTypeError("list", PL_A4);
+  std::vector<std::uint64_t> bits((chunks.size() + 1) / 2, 0);
+  for (std::size_t i = 0; i < chunks.size(); ++i) bits[i / 2] |= std::uint64_t(chunks[i]) << (32 * (i % 2));
+  try {
+    results.set_table(test, xid, std::move(bits));
+  } catch (const std::out_of_range&) {
+    throw PlDomainError("aleph_test_and_example_id", PL_A2);
+  }
+  return true;
+}
+
+// group_results_unary(+Results, +Handle, +Tests): record Handle's group
+// is a unary join of the tests Tests (ids as in group_results_table/4,
+// in the order they are ANDed): the walk decides it where their tables
+// are set.
+PREDICATE(group_results_unary, 3) {
+  GroupResults& results = results_of(PL_A1.C_);
+  const int h = get_int(PL_A2.C_);
+  std::vector<int> tests;
+  get_ints(PL_A3.C_, tests);
+  try {
+    results.set_unary(h, std::move(tests));
+  } catch (const std::out_of_range&) {
+    throw PlDomainError("aleph_group_record", PL_A2);
+  } catch (const std::invalid_argument&) {
+    throw PlDomainError("aleph_unary_tests", PL_A3);
+  }
+  return true;
+}
+
+// group_walk_decided(-N): the group results that this thread's walks
+// (group_split/10) decided from the join's unary tables.
+PREDICATE(group_walk_decided, 1) { return PL_unify_int64(PL_A1.C_, walk_decided); }
+
 // group_split(+Results, +Handles, +New, +Ids, +K, +Max, +N0, +XIds, +Match,
 // -Result): the examples Ids (a list of example numbers) of a clause
 // whose groups have the records Handles, walked in order by
@@ -107,7 +156,9 @@ PREDICATE(group_results_used, 2) { return PL_A2.unify_integer(results_of(PL_A1.C
 // match the head (Match `any`, or m(F1, ..., Fn) with Fi 1 where the head
 // unifies with example i) and be proved by every group. XIds =
 // x(XId1, ...) gives each example's id in the records. N0 examples were
-// covered before. Result is
+// covered before.
+// A group's result not known is decided here where it is a unary join
+// whose tables are set (GroupResults::decide). Result is
 // - done(Covered, N, Rest): walked to the end, or stopped after the count
 //   N passed Max, Rest the examples not walked;
 // - unknown(G, I, XId, Covered, Tail, N, K1, Is): stopped at example I
@@ -115,7 +166,12 @@ PREDICATE(group_results_used, 2) { return PL_A2.unify_integer(results_of(PL_A1.C
 //   not known; Covered so far ends in the variable Tail, N and K1 the
 //   count and parent examples left at I, Is the list from I on.
 PREDICATE(group_split, 10) {
-  const GroupResults& results = results_of(PL_A1.C_);
+  GroupResults& results = results_of(PL_A1.C_);
+  struct CountDecided {  // on every exit, also by an exception
+    const GroupResults& results;
+    const std::int64_t before;
+    ~CountDecided() { walk_decided += results.decided() - before; }
+  } count_decided{results, results.decided()};
   std::vector<int>& handles = handles_scratch;
   get_ints(PL_A2.C_, handles);
   const int new_group = get_int(PL_A3.C_);
