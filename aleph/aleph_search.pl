@@ -276,7 +276,8 @@ expand(Node, Ctx, State, Children) :-
             ;   Table = none
             ),
             Label = l(PN, _, L, _), L1 is L + 1,
-            children(Cands, Lits, LC, p(PC, NB, Ver, PN, L1), Table, Ctx, State, Children)
+            (   hits_fast(Ctx) -> Fast = true ; Fast = false ),
+            children(Cands, Lits, LC, p(PC, NB, Ver, PN, L1, Fast), Table, Ctx, State, Children)
         )
     ;   Children = []
     ).
@@ -291,20 +292,17 @@ worth_refining(Label, Ev, State) :-
         Bound > BS
     ).
 
-%   P = p(PC, NB, Ver, PN, L1): the parent's covered positives, negative
-%   bound, Ver and positive count, and the children's clause length.
+%   P = p(PC, NB, Ver, PN, L1, Fast): the parent's covered positives,
+%   negative bound, Ver and positive count, the children's clause length,
+%   and whether hits_fast/1 holds.
 children([], _, _, _, _, _, _, []).
-children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, P, Table, Ctx, State, Children) :-
-    P = p(PC, NB, Ver, PN, L1),
+children([C|Cands], Lits, LC, P, Table, Ctx, State, Children) :-
     (   budget_left(Ctx, State)
-    ->  Ctx = ctx(Bottom, _, _, M, _, _, fast(_, _, _, Keep, _, _, _, _), _),
-        (   lazy_consts(Bottom, M, Lits, Id, LC, PC, NB, LC1),
-            (   Table == none
-            ->  Tab = none
-            ;   child_extension(Bottom, Lits, Id, LC1, Vars, Last),
-                Tab = tab(Table, Vars, Last)
+    ->  arg(7, Ctx, fast(_, _, _, Keep, _, _, _, _)),
+        (   (   fast_hit(C, LC, P, Ctx)
+            ->  hit_node(C, P, Ctx, State, Child0)
+            ;   child_node(C, Lits, LC, P, Table, Ctx, State, Child0)
             ),
-            evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver, Found, PN, L1), Child0),
             keep_child(Keep, Child0, Ctx, State)
         ->  Children = [Child0|Rest]
         ;   Children = Rest
@@ -312,6 +310,46 @@ children([c(Id, Avail1, Lits1, Found)|Cands], Lits, LC, P, Table, Ctx, State, Ch
         children(Cands, Lits, LC, P, Table, Ctx, State, Rest)
     ;   Children = []
     ).
+
+%   A refinement evaluated by evaluate_node/11 (fails when it is pruned,
+%   or a lazy literal finds no constant).
+child_node(c(Id, Avail1, Lits1, Found), Lits, LC, p(PC, NB, Ver, PN, L1, _), Table, Ctx, State, Child) :-
+    Ctx = ctx(Bottom, _, _, M, _, _, _, _),
+    lazy_consts(Bottom, M, Lits, Id, LC, PC, NB, LC1),
+    (   Table == none
+    ->  Tab = none
+    ;   child_extension(Bottom, Lits, Id, LC1, Vars, Last),
+        Tab = tab(Table, Vars, Last)
+    ),
+    evaluate_node(Ctx, State, Lits1, LC1, Avail1, PC, NB, 0, Tab, par(Id, Ver, Found, PN, L1), Child).
+
+%   Most of a search's nodes are cover-cache hits that cover too many
+%   negatives to be acceptable: such a node is made here with what
+%   evaluate_node/11 does for it and nothing else (no prune/1, no trace,
+%   no clause to report, not recursive, not exact; no lazy constant).
+hits_fast(ctx(_, _, Prune, _, _, false, fast(_, Rec, _, _, _, _, false, true), _)) :-
+    Prune \== true,
+    Rec \== true.
+
+fast_hit(c(Id, _, _, hit(_, NN, _)), [], p(_, _, _, _, _, true),
+         ctx(bottom(_, _, _, _, Arr), _, _, _, _, _, fast(_, _, NMax, _, _, _, _, _), _)) :-
+    NN > NMax,
+    arg(Id, Arr, lit(_, _, _, _, _, [])).
+
+%   As evaluate_node/11 on a hit of Slot with NN > NMax negatives, not
+%   Exact: the positives are the parent's, the negatives the entry's
+%   (negative_bound/2).
+hit_node(c(_, Avail1, Lits1, hit(Slot, NN, RN)), p(PC, NB, _, PN, L1, _), Ctx, State, Node) :-
+    Ctx = ctx(_, Ev, _, _, _, _, fast(_, Rec, _, _, _, _, _, _), Cache),
+    arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count),
+    nb_getval('$aleph_cache_hits', HC),
+    arg(1, HC, Hits0), Hits is Hits0 + 1,
+    nb_setarg(1, HC, Hits),
+    (   Rec == split -> Ver = ver(NN, false) ; Ver = ver(0, false) ),
+    Label = l(PN, NN, L1, RN),
+    score(Label, Ev, Score),
+    Node = node(Lits1, [], Avail1, Label, Score, PC, entry(Cache, Slot, NB), Ver),
+    consider_best(Ctx, State, Node).
 
 %   A node's negative bound (node/8): its covered negatives, then the
 %   untested ones. Served from the cover cache, it is entry(Cache, Slot,
