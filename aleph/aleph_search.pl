@@ -338,7 +338,8 @@ fast_hit(c(Id, _, _, hit(_, NN, _)), [], p(_, _, _, _, _, true),
 
 %   As evaluate_node/11 on a hit of Slot with NN > NMax negatives, not
 %   Exact: the positives are the parent's, the negatives the entry's
-%   (negative_bound/2).
+%   (negative_bound/2). Not acceptable (NN > floor(noise) is more than
+%   noise), so it cannot be the best: consider_best/3 would do nothing.
 hit_node(c(_, Avail1, Lits1, hit(Slot, NN, RN)), p(PC, NB, _, PN, L1, _), Ctx, State, Node) :-
     Ctx = ctx(_, Ev, _, _, _, _, fast(_, Rec, _, _, _, _, _, _), Cache),
     arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count),
@@ -348,8 +349,7 @@ hit_node(c(_, Avail1, Lits1, hit(Slot, NN, RN)), p(PC, NB, _, PN, L1, _), Ctx, S
     (   Rec == split -> Ver = ver(NN, false) ; Ver = ver(0, false) ),
     Label = l(PN, NN, L1, RN),
     score(Label, Ev, Score),
-    Node = node(Lits1, [], Avail1, Label, Score, PC, entry(Cache, Slot, NB), Ver),
-    consider_best(Ctx, State, Node).
+    Node = node(Lits1, [], Avail1, Label, Score, PC, entry(Cache, Slot, NB), Ver).
 
 %   A node's negative bound (node/8): its covered negatives, then the
 %   untested ones. Served from the cover cache, it is entry(Cache, Slot,
