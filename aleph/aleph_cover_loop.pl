@@ -255,24 +255,46 @@ theory_list(Theory) :-
 %
 %   How many of all the positives and negatives Clause covers.
 rule_cover(C, P, N) :-
-    all_bits(pos, PB), all_bits(neg, NB),
-    bits_list(PB, PL), bits_list(NB, NL),
-    with_candidate(C, ( covers(pos, PL, inf, cover(_, P, _)),
-                        covers(neg, NL, inf, cover(_, N, _)) )).
+    rule_cover_bits(C, PB, NB),
+    bits_count(PB, P), bits_count(NB, N).
+
+%   The positives and negatives Clause covers, as bitsets (proved as the
+%   search proves clauses: clause_cover/3).
+rule_cover_bits(C, PB, NB) :-
+    all_bits(pos, PA), all_bits(neg, NA),
+    bits_list(PA, PL), bits_list(NA, NL),
+    with_candidate(C, ( clause_cover(pos, PL, PC), clause_cover(neg, NL, NC) )),
+    list_bits(PC, PB), list_bits(NC, NB).
 
 %!  print_theory is det.
 %
 %   Prints `[theory]` and each rule with its cover of all the examples.
 print_theory :-
-    say("~n[theory]~n~n", []),
-    forall(theory_clause(I, C, _),
-           ( rule_cover(C, P, N),
-             say("[Rule ~w] [Pos cover = ~w Neg cover = ~w]~n", [I, P, N]),
-             pp_clause(C), say("~n", []) )).
+    print_theory(_, _).
 
+%   PB and NB: the examples some rule covers.
+print_theory(PB, NB) :-
+    say("~n[theory]~n~n", []),
+    findall(I-C, theory_clause(I, C, _), Rules),
+    foldl(print_rule, Rules, 0-0, PB-NB).
+
+print_rule(I-C, PB0-NB0, PB-NB) :-
+    rule_cover_bits(C, RP, RN),
+    bits_count(RP, P), bits_count(RN, N),
+    say("[Rule ~w] [Pos cover = ~w Neg cover = ~w]~n", [I, P, N]),
+    pp_clause(C), say("~n", []),
+    PB is PB0 \/ RP, NB is NB0 \/ RN.
+
+%   The training set's confusion matrix: the examples the theory covers
+%   are those some rule covers when the rules are proved by their goal
+%   groups (the group cache then knows most of them from the search), else
+%   the installed theory is proved on each example.
 print_summary(T) :-
-    print_theory,
-    theory_bits(pos, PB), theory_bits(neg, NB),
+    print_theory(RPB, RNB),
+    (   split_proving
+    ->  PB = RPB, NB = RNB
+    ;   theory_bits(pos, PB), theory_bits(neg, NB)
+    ),
     bits_count(PB, TP), bits_count(NB, FP),
     example_count(pos, NP), example_count(neg, NN),
     FN is NP - TP, TN is NN - FP,

@@ -10,6 +10,9 @@
             covers/4,               % +Type, +Ids, +Max, -Cover
             covers/5,               % +Type, +Ids, +Max, +Table, -Cover
             covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
+            goal_components/3,      % +Head, +Goals, -Components
+            clause_cover/3,         % +Type, +Ids, -Covered
+            split_proving/0,
             split_groups/2,         % +Components, -Groups
             covers_groups/6,        % +Type, +Ids, +K, +Max, +Groups, -Cover
             release_groups/1,       % +Groups
@@ -249,6 +252,77 @@ covers_split(Type, Ids, K, Max, Components, Cover) :-
     split_groups(Components, Groups),
     covers_groups(Type, Ids, K, Max, Groups, Cover),
     release_groups(Groups).
+
+%!  goal_components(+Head, +Goals, -Components) is det.
+%
+%   Components = comps(Comps, []) as aleph_refine:sb_components/5 gives
+%   them for a clause the search made, for any clause (a theory's rule):
+%   Goals split into the groups that share no variable but Head's, each
+%   group in clause order, the groups in the order of their first goal;
+%   a goal with no variable of its own is a group alone.
+goal_components(H, Gs, comps(Comps, [])) :-
+    term_variables(H, HVs),
+    foldl(add_goal(HVs), Gs, 0-[], _-Groups0),
+    msort(Groups0, Groups),         % g(First, _, _): by first goal
+    maplist(group_goals, Groups, Comps).
+
+%   Groups g(First, Vars, IGoals), latest first: the groups Goal shares a
+%   variable with are merged with it.
+add_goal(HVs, G, I0-Gr0, I-Gr) :-
+    I is I0 + 1,
+    term_variables(G, Vs0),
+    exclude_vars(Vs0, HVs, Vs),
+    (   Vs == []
+    ->  Gr = [g(I, [], [I-G])|Gr0]
+    ;   merge_groups(Gr0, Vs, g(I, Vs, [I-G]), Merged, Rest),
+        Gr = [Merged|Rest]
+    ).
+
+merge_groups([], _, M, M, []).
+merge_groups([g(F, GVs, IGs)|Gr], Vs, M0, M, Rest) :-
+    (   member(V, Vs), var_in(V, GVs)
+    ->  M0 = g(F0, Vs0, IGs0),
+        F1 is min(F, F0),
+        append(GVs, Vs0, Vs1),
+        append(IGs, IGs0, IGs1),
+        merge_groups(Gr, Vs, g(F1, Vs1, IGs1), M, Rest)
+    ;   Rest = [g(F, GVs, IGs)|Rest1],
+        merge_groups(Gr, Vs, M0, M, Rest1)
+    ).
+
+exclude_vars([], _, []).
+exclude_vars([V|Vs], HVs, Out) :-
+    (   var_in(V, HVs) -> Out = Out1 ; Out = [V|Out1] ),
+    exclude_vars(Vs, HVs, Out1).
+
+var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
+
+group_goals(g(_, _, IGs), Gs) :-
+    keysort(IGs, Sorted),
+    pairs_values(Sorted, Gs).
+
+%!  clause_cover(+Type, +Ids, -Covered) is det.
+%
+%   The examples of Ids (sorted) the candidate covers, each one tested:
+%   by its goal groups (covers_split/6, on the group cache's results)
+%   where the search proves clauses so (split_proofs, no prefix_reuse,
+%   a target that is not recursive, ground examples, a group cache),
+%   else by the whole body (covers/4).
+clause_cover(Type, Ids, Cov) :-
+    (   split_proving
+    ->  b_getval('$aleph_candidate', cand(H, Gs)),
+        goal_components(H, Gs, Comps),
+        covers_split(Type, Ids, 0, inf, Comps, cover(Cov, _, _))
+    ;   covers(Type, Ids, inf, cover(Cov, _, _))
+    ).
+
+split_proving :-
+    setting(split_proofs, true),
+    setting(prefix_reuse, false),
+    \+ ( target(T), determination_(T, T) ),
+    group_cache(_),
+    forall(member(Ty, [pos, neg, rand]),
+           ( examples_array(Ty, A), ground(A) )).
 
 %!  split_groups(+Components, -Groups) is det.
 %

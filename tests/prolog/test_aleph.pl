@@ -263,14 +263,16 @@ test(commutative_drops_mirror) :-
     assertion(\+ ( member(A-B, Pairs), member(B1-A1, Pairs), A1 == A, B1 == B )).
 
 % A feature module loaded by the .b file: its predicate is called in the
-% saturation and the search, and its calls stay few.
+% saturation and the search, and its calls stay few. (The second learn
+% has another proof bound, so it finds nothing in the caches the first
+% left: the problem's bottom clauses and group results.)
 test(feature_module_calls) :-
     learn(features, [], _),                 % loads feature_counter
     feature_counter:fc_reset,
-    learn(features, [], _),
+    learn(features, [proof_inferences=150000], _),
     feature_counter:fc_calls(N),
     assertion(N > 0),
-    assertion(N =< 200).               % 158; 349 before commutative pairs were called once, 266 before proof order
+    assertion(N =< 200).               % 62; 158 when the summary proved each rule whole
 
 % An integrity constraint forbids short/1: another rule is learned.
 test(constraint, [setup(constraint_problem(Stem)), cleanup(delete_problem(Stem))]) :-

@@ -83,6 +83,36 @@ test(cache_across_problems) :-
     assertion(same(T0-N0, T1-N1)),
     assertion(same(T0-N0, T2-N2)).
 
+% The theory's summary (each rule's cover of all the examples, the
+% training set's confusion matrix) is the same whether the rules are
+% proved by their goal groups and the theory's cover is the union of
+% theirs, or each rule and the installed theory are proved whole.
+test(summary_same_both_ways, [forall(problem(P, S))]) :-
+    stem(P, Stem),
+    summary_lines(Stem, [split_proofs=false|S], L0),
+    summary_lines(Stem, [split_proofs=true|S], L1),
+    assertion(memberchk("[Training set summary]"-_, L1)),
+    assertion(L0 == L1).
+
+summary_lines(Stem, Settings, Lines) :-
+    with_output_to(string(Out),
+                   ( read_all(Stem),
+                     aleph_induce([verbose=1|Settings], _) )),
+    split_string(Out, "\n", "", All),
+    findall(K-L, ( member(L, All),
+                   member(K, ["[Rule", "[Training set summary]"]),
+                   sub_string(L, 0, _, _, K) ), Lines).
+
+test(goal_components, [true(Comps == [[m:member(A, S), m:member(B, S), m:angle(B, A, x)],
+                                      [m:member(C, S), m:size(C, big)],
+                                      [m:flat(S)],
+                                      [m:p(D), m:q(E), m:r(D, E)]])]) :-
+    aleph_coverage:goal_components(
+        class(c, S),
+        [m:member(A, S), m:member(B, S), m:member(C, S), m:flat(S), m:angle(B, A, x),
+         m:size(C, big), m:p(D), m:q(E), m:r(D, E)],
+        comps(Comps, [])).
+
 % The proofs of the jobs above stopped at no bound.
 test(no_limit_hits) :-
     aleph_coverage:limit_hits(H),
