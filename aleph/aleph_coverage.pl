@@ -12,7 +12,7 @@
             covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
             goal_components/3,      % +Head, +Goals, -Components
             clause_cover/3,         % +Type, +Ids, -Covered
-            split_proving/0,
+            split_proving/0,        % the search proves clauses by goal groups
             split_groups/2,         % +Components, -Groups
             covers_groups/6,        % +Type, +Ids, +K, +Max, +Groups, -Cover
             release_groups/1,       % +Groups
@@ -305,9 +305,7 @@ group_goals(g(_, _, IGs), Gs) :-
 %
 %   The examples of Ids (sorted) the candidate covers, each one tested:
 %   by its goal groups (covers_split/6, on the group cache's results)
-%   where the search proves clauses so (split_proofs, no prefix_reuse,
-%   a target that is not recursive, ground examples, a group cache),
-%   else by the whole body (covers/4).
+%   when split_proving/0, else by the whole body (covers/4).
 clause_cover(Type, Ids, Cov) :-
     (   split_proving
     ->  b_getval('$aleph_candidate', cand(H, Gs)),
@@ -316,6 +314,11 @@ clause_cover(Type, Ids, Cov) :-
     ;   covers(Type, Ids, inf, cover(Cov, _, _))
     ).
 
+%!  split_proving is semidet.
+%
+%   The current problem's clauses are proved by their goal groups, as a
+%   search proves them (aleph_search: split_proofs, no prefix_reuse, a
+%   target that is not recursive, ground examples), with a group cache.
 split_proving :-
     setting(split_proofs, true),
     setting(prefix_reuse, false),

@@ -478,7 +478,7 @@ mirror_table(R, Id, XI, Bits) :-
     (   Bits >= 0
     ->  chunks(Bits, Cs),
         group_results_table(R, Id, XI, Cs)
-    ;   true                    % not a line: the Prolog proof decides
+    ;   true                    % not a bitset of positions: left to the join here
     ).
 
 chunks(B, Cs) :-
