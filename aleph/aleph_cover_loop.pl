@@ -18,7 +18,7 @@
 :- use_module(aleph_search).
 :- use_module(aleph_coverage).
 :- use_module(aleph_output).
-:- use_module(aleph_group_cache, [with_group_cache/2]).
+:- use_module(aleph_group_cache, [with_group_cache/2, group_cache/1]).
 :- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1]).
 
 /** <module> The cover loop: induce/0 and induce_max/0
@@ -259,11 +259,11 @@ rule_cover(C, P, N) :-
     bits_count(PB, P), bits_count(NB, N).
 
 %   The positives and negatives Clause covers, as bitsets (proved as the
-%   search proves clauses: clause_cover/3).
+%   search proves clauses: candidate_covers/4).
 rule_cover_bits(C, PB, NB) :-
     all_bits(pos, PA), all_bits(neg, NA),
     bits_list(PA, PL), bits_list(NA, NL),
-    with_candidate(C, ( clause_cover(pos, PL, PC), clause_cover(neg, NL, NC) )),
+    with_candidate(C, candidate_covers(PL, NL, PC, NC)),
     list_bits(PC, PB), list_bits(NC, NB).
 
 %!  print_theory is det.
@@ -291,7 +291,7 @@ print_rule(I-C, PB0-NB0, PB-NB) :-
 %   the installed theory is proved on each example.
 print_summary(T) :-
     print_theory(RPB, RNB),
-    (   split_proving
+    (   split_proving, group_cache(_)
     ->  PB = RPB, NB = RNB
     ;   theory_bits(pos, PB), theory_bits(neg, NB)
     ),

@@ -11,8 +11,8 @@
             covers/5,               % +Type, +Ids, +Max, +Table, -Cover
             covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
             goal_components/3,      % +Head, +Goals, -Components
-            clause_cover/3,         % +Type, +Ids, -Covered
-            split_proving/0,        % the search proves clauses by goal groups
+            candidate_covers/4,     % +PosIds, +NegIds, -PosCovered, -NegCovered
+            split_proving/0,        % clauses are proved by goal groups
             split_groups/2,         % +Components, -Groups
             covers_groups/6,        % +Type, +Ids, +K, +Max, +Groups, -Cover
             release_groups/1,       % +Groups
@@ -301,29 +301,36 @@ group_goals(g(_, _, IGs), Gs) :-
     keysort(IGs, Sorted),
     pairs_values(Sorted, Gs).
 
-%!  clause_cover(+Type, +Ids, -Covered) is det.
+%!  candidate_covers(+PosIds, +NegIds, -PosCovered, -NegCovered) is det.
 %
-%   The examples of Ids (sorted) the candidate covers, each one tested:
-%   by its goal groups (covers_split/6, on the group cache's results)
-%   when split_proving/0, else by the whole body (covers/4).
-clause_cover(Type, Ids, Cov) :-
-    (   split_proving
+%   The examples of PosIds and of NegIds (sorted) the candidate covers,
+%   each one tested: by its goal groups (covers_groups/6, on the group
+%   cache's results, the records found once for both sets) when
+%   split_proving/0 and a group cache is active, else by the whole body
+%   (covers/4).
+candidate_covers(PL, NL, PC, NC) :-
+    (   split_proving,
+        group_cache(_)
     ->  b_getval('$aleph_candidate', cand(H, Gs)),
         goal_components(H, Gs, Comps),
-        covers_split(Type, Ids, 0, inf, Comps, cover(Cov, _, _))
-    ;   covers(Type, Ids, inf, cover(Cov, _, _))
+        split_groups(Comps, Gr),
+        covers_groups(pos, PL, 0, inf, Gr, cover(PC, _, _)),
+        covers_groups(neg, NL, 0, inf, Gr, cover(NC, _, _)),
+        release_groups(Gr)
+    ;   covers(pos, PL, inf, cover(PC, _, _)),
+        covers(neg, NL, inf, cover(NC, _, _))
     ).
 
 %!  split_proving is semidet.
 %
-%   The current problem's clauses are proved by their goal groups, as a
-%   search proves them (aleph_search: split_proofs, no prefix_reuse, a
-%   target that is not recursive, ground examples), with a group cache.
+%   The current problem's clauses are proved by their goal groups (the
+%   search's way, covers_split/6): split_proofs and no prefix_reuse, a
+%   target that is not recursive, and the head bound to ground terms by
+%   every example.
 split_proving :-
     setting(split_proofs, true),
     setting(prefix_reuse, false),
     \+ ( target(T), determination_(T, T) ),
-    group_cache(_),
     forall(member(Ty, [pos, neg, rand]),
            ( examples_array(Ty, A), ground(A) )).
 

@@ -63,8 +63,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     (   nb_current('$aleph_induce_deadline', ID) -> true ; ID = inf ),
     min_limit(Deadline0, ID, Deadline),
     (   target(Tg), determination_(Tg, Tg) -> Rec = true
-    ;   setting(prefix_reuse, false), setting(split_proofs, true),
-        ground_examples
+    ;   split_proving
     ->  Rec = split
     ;   Rec = false
     ),
@@ -160,11 +159,6 @@ ibs(Ctx, Space, W, Prev, Stall0, N0, Best, Nodes) :-
     ->  best_result(Ctx, Better, Best), Nodes = N2
     ;   ibs(Ctx, Space, W1, Better, Stall, N2, Best, Nodes)
     ).
-
-%   Split proofs need the head bound to ground terms by every example.
-ground_examples :-
-    forall(member(T, [pos, neg, rand]),
-           ( examples_array(T, A), ground(A) )).
 
 node_score(none, -inf) :- !.
 node_score(node(_, _, _, _, S, _, _, _), S).
@@ -342,10 +336,8 @@ fast_hit(c(Id, _, _, hit(_, NN, _)), [], p(_, _, _, _, _, true),
 %   noise), so it cannot be the best: consider_best/3 would do nothing.
 hit_node(c(_, Avail1, Lits1, hit(Slot, NN, RN)), p(PC, NB, _, PN, L1, _), Ctx, State, Node) :-
     Ctx = ctx(_, Ev, _, _, _, _, fast(_, Rec, _, _, _, _, _, _), Cache),
-    arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count),
-    nb_getval('$aleph_cache_hits', HC),
-    arg(1, HC, Hits0), Hits is Hits0 + 1,
-    nb_setarg(1, HC, Hits),
+    count_node(State),
+    count_cache_hit,
     (   Rec == split -> Ver = ver(NN, false) ; Ver = ver(0, false) ),
     Label = l(PN, NN, L1, RN),
     score(Label, Ev, Score),
@@ -393,7 +385,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     \+ ( Prune == true,
           node_clause(Bottom, Lits, LC, C0),
           bounded_once(M:prune(C0)) ),
-    arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count),
+    count_node(State),
     (   Parent = par(_, _, _, PSetN, L)     % PSet's length: the parent's count
     ->  true
     ;   length(PSet, PSetN), length(Lits, L0), L is L0 + 1
@@ -412,9 +404,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
         ;   sb_cover_lookup(SB, Cache, Lits, Found)
         ),
         (   Found = hit(Slot, NN, RN)
-        ->  nb_getval('$aleph_cache_hits', HC),      % hits(N), counted in place
-            arg(1, HC, Hits0), Hits is Hits0 + 1,
-            nb_setarg(1, HC, Hits),
+        ->  count_cache_hit,
             cached_cover(Cache, Slot, NN, NSet, NMax, Exact, PSet-PSetN, NB, PC, PN)
         ;   sb_candidate(SB, Lits, LC, H, Gs),
             set_candidate(H, Gs),
@@ -449,6 +439,17 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     ;   true
     ),
     consider_best(Ctx, State, Node).
+
+%   One more clause evaluated by this search (st/3's count), one more
+%   from the cover cache since the induce began (hits(N), counted in
+%   place).
+count_node(State) :-
+    arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count).
+
+count_cache_hit :-
+    nb_getval('$aleph_cache_hits', HC),
+    arg(1, HC, Hits0), Hits is Hits0 + 1,
+    nb_setarg(1, HC, Hits).
 
 %   The negative bound of a node proved here: the negatives it covers,
 %   then those left untested.
