@@ -1,7 +1,7 @@
 :- module(aleph_native,
           [ search_index_new/3,         % +Head, +Literals, -Index
             search_index_free/1,        % +Index
-            search_index_children/5,    % +Index, +Cache, +Lits, +Mask, -Children
+            search_index_children/6,    % +Index, +Cache, +Lits, +Mask, +Fast, -Children
             search_index_forget_seen/1, % +Index
             cover_cache_new/1,          % -Cache
             cover_cache_free/1,         % +Cache

@@ -8,6 +8,7 @@
             available_vars/3,       % +Bottom, +Lits, -Avail
             search_bottom/4,        % +Bottom, +Module, +Cache, -SB
             sb_children/6,          % +SB, +Cache, +Lits, +Avail, +CL, -Children
+            sb_children/7,          % +SB, +Cache, +Lits, +Avail, +CL, +Fast, -Children
             sb_forget_seen/1,       % +SB
             sb_cover_lookup/4,      % +SB, +Cache, +Lits, -Found
             sb_candidate/5,         % +SB, +Lits, +LazyConsts, -Head, -Goals
@@ -19,7 +20,7 @@
 :- use_module(library(ordsets)).
 :- use_module(library(apply), [maplist/3, maplist/4, foldl/4]).
 :- use_module(aleph_settings).
-:- use_module(aleph_native, [search_index_new/3, search_index_free/1, search_index_children/5, search_index_forget_seen/1]).
+:- use_module(aleph_native, [search_index_new/3, search_index_free/1, search_index_children/6, search_index_forget_seen/1]).
 :- use_module(aleph_cover_cache, [literal_keys/4, cover_lookup/4, cover_native/2]).
 
 /** <module> Refinement: clauses that subsume the bottom clause
@@ -69,7 +70,8 @@ search_bottom(Bottom, M, Cache, sb(Bottom, HeadMask, Masks, Index, Goals)) :-
     maplist(index_literal, BLits, LitKeys, ILits),
     search_index_new(l(HeadIn, [], HS, HVs), ILits, Index).
 
-index_literal(lit(_, _, Ins, Outs, _, _), k(S, Vs), l(Ins, Outs, S, Vs)).
+index_literal(lit(_, _, Ins, Outs, _, LC), k(S, Vs), l(Ins, Outs, S, Vs, Lazy)) :-
+    (   LC == [] -> Lazy = false ; Lazy = true ).
 
 %!  sb_free(+SB) is det.
 %
@@ -98,12 +100,23 @@ var_mask([V|Vs], M0, M) :- M1 is M0 \/ (1 << V), var_mask(Vs, M1, M).
 %   (aleph_cover_cache:cover_found/3), or none when Cache is none. Avail
 %   and Avail1 are the search index's mask ids of the variables bound
 %   (the root's, the head's inputs, is 0).
-sb_children(sb(_, _, _, Index, _), Cache, Lits, Avail, CL, Children) :-
+sb_children(SB, Cache, Lits, Avail, CL, Children) :-
+    sb_children(SB, Cache, Lits, Avail, CL, none, Children).
+
+%!  sb_children(+SB, +Cache, +Lits, +Avail, +CL, +Fast, -Children) is det.
+%
+%   As sb_children/6; with Fast = fast(NMax, EvalFn, Split, PN, L1, PC,
+%   NB, Cache), each run of children that are cover cache hits of more
+%   than max(NMax, 0) negatives, by a literal without lazy constants, is
+%   one item hits(K, Nodes, Tail): their K nodes made as
+%   aleph_search:hit_node/5 makes them, a list ending in Tail
+%   (aleph_native's search_index_children/6).
+sb_children(sb(_, _, _, Index, _), Cache, Lits, Avail, CL, Fast, Children) :-
     length(Lits, N),
     (   N + 2 > CL
     ->  Children = []
     ;   (   Cache == none -> Native = none ; cover_native(Cache, Native) ),
-        search_index_children(Index, Native, Lits, Avail, Children)
+        search_index_children(Index, Native, Lits, Avail, Fast, Children)
     ).
 
 %!  sb_forget_seen(+SB) is det.

@@ -254,27 +254,40 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
 %
 %   The evaluated refinements of Node, when refining can improve on the
 %   best clause so far; a refinement whose literal set the search has
-%   met already is left out (sb_children/6).
+%   met already is left out (sb_children/7).
 expand(Node, Ctx, State, Children) :-
     Node = node(Lits, LC, Avail, Label, _, PC, NB0, Ver),
     Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, Rec, _, _, CL, _, _, _), Cache),
     (   worth_refining(Label, Ev, State)
     ->  (   Rec == true -> C = none ; C = Cache ),     % recursion: no cover cache
-        sb_children(SB, C, Lits, Avail, CL, Cands),
+        Label = l(PN, _, L, _), L1 is L + 1,
+        (   hits_fast(Ctx) -> Fast = true ; Fast = false ),
+        hits_spec(Fast, LC, Ctx, PN, L1, PC, NB, Spec),
+        sb_children(SB, C, Lits, Avail, CL, Spec, Cands),
         (   Cands == []
         ->  Children = []
-        ;   negative_bound(NB0, NB),
+        ;   negative_bound(NB0, NB),        % also in the nodes of Spec's hits
             (   setting(prefix_reuse, true)
             ->  node_clause(Bottom, Lits, LC, Parent),
                 prefix_table(Parent, Table)
             ;   Table = none
             ),
-            Label = l(PN, _, L, _), L1 is L + 1,
-            (   hits_fast(Ctx) -> Fast = true ; Fast = false ),
             children(Cands, Lits, LC, p(PC, NB, Ver, PN, L1, Fast), Table, Ctx, State, Children)
         )
     ;   Children = []
     ).
+
+%   The fast hits (fast_hit/4) the search index makes into nodes itself
+%   (sb_children/7), where hit_node/5 would make them: the parent has no
+%   lazy constant, the score is one the index computes (coverage,
+%   compression), and no deadline is checked child by child. NB, the
+%   parent's negative bound, is bound once the children are there.
+hits_spec(true, [], ctx(_, Ev, _, _, inf, _, fast(_, Rec, NMax, _, _, _, _, _), Cache),
+          PN, L1, PC, NB, fast(NMax, F, Split, PN, L1, PC, NB, Cache)) :-
+    evaluation_function(Ev, F),
+    ( F == coverage ; F == compression ), !,
+    (   Rec == split -> Split = true ; Split = false ).
+hits_spec(_, _, _, _, _, _, _, none).
 
 worth_refining(Label, Ev, State) :-
     improvable(Label, Ev),
@@ -290,6 +303,29 @@ worth_refining(Label, Ev, State) :-
 %   negative bound, Ver and positive count, the children's clause length,
 %   and whether hits_fast/1 holds.
 children([], _, _, _, _, _, _, []).
+children([hits(K, Nodes, Tail)|Cands], Lits, LC, P, Table, Ctx, State, Children) :- !,
+    %   K fast hits made by the search index: counted as hit_node/5
+    %   counts each, up to the node budget; kept or dropped together
+    %   (they differ only in their negatives, more than noise each).
+    (   budget_left(Ctx, State)
+    ->  arg(7, Ctx, fast(_, _, _, Keep, _, Max, _, _)),
+        arg(2, State, Count),
+        (   Max == inf -> B = K ; B is min(K, Max - Count) ),
+        count_nodes(State, B),
+        count_cache_hits(B),
+        Nodes = [First|_],
+        (   B < K                           % the budget ends within the run
+        ->  (   keep_child(Keep, First, Ctx, State)
+            ->  length(Children, B), append(Children, _, Nodes)
+            ;   Children = []
+            )
+        ;   keep_child(Keep, First, Ctx, State)
+        ->  Children = Nodes, Tail = Rest,
+            children(Cands, Lits, LC, P, Table, Ctx, State, Rest)
+        ;   children(Cands, Lits, LC, P, Table, Ctx, State, Children)
+        )
+    ;   Children = []
+    ).
 children([C|Cands], Lits, LC, P, Table, Ctx, State, Children) :-
     (   budget_left(Ctx, State)
     ->  arg(7, Ctx, fast(_, _, _, Keep, _, _, _, _)),
@@ -440,15 +476,21 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Tab, Parent, Node)
     ),
     consider_best(Ctx, State, Node).
 
-%   One more clause evaluated by this search (st/3's count), one more
-%   from the cover cache since the induce began (hits(N), counted in
-%   place).
+%   One more clause (or N) evaluated by this search (st/3's count), one
+%   more (or N) from the cover cache since the induce began (hits(N),
+%   counted in place).
 count_node(State) :-
-    arg(2, State, Count0), Count is Count0 + 1, nb_setarg(2, State, Count).
+    count_nodes(State, 1).
+
+count_nodes(State, N) :-
+    arg(2, State, Count0), Count is Count0 + N, nb_setarg(2, State, Count).
 
 count_cache_hit :-
+    count_cache_hits(1).
+
+count_cache_hits(N) :-
     nb_getval('$aleph_cache_hits', HC),
-    arg(1, HC, Hits0), Hits is Hits0 + 1,
+    arg(1, HC, Hits0), Hits is Hits0 + N,
     nb_setarg(1, HC, Hits).
 
 %   The negative bound of a node proved here: the negatives it covers,

@@ -34,6 +34,7 @@ class SearchIndex {
     std::vector<int> inputs, outputs;  // mode variables (>= 1)
     int shape = 0;                     // the literal up to renaming (>= 0)
     std::vector<int> variables;        // key variables, first-occurrence order (>= 0)
+    bool lazy = false;                 // has lazily evaluated constants (chosen by the search)
   };
   // A refinement: literal id, and the mask id of the variables bound after it.
   struct Refinement {
@@ -47,6 +48,8 @@ class SearchIndex {
   SearchIndex(const Literal& head, std::vector<Literal> literals);
 
   int literal_count() const { return int(literals_.size()); }
+  // Literal id (1 up, within literal_count()).
+  const Literal& literal(int id) const { return literals_[std::size_t(id - 1)]; }
 
   // The literals whose inputs the variables of mask bind, in ascending id,
   // each with the mask after adding it; made once per mask id, and valid

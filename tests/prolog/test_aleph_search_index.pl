@@ -103,6 +103,9 @@ check_key(SB, Cache, Lits-_, Seen0-K0, Seen-K) :-
 
 keep_sb(SB, _, SB, _).
 
+bad_spec(_, SB, Cache) :-
+    aleph_refine:sb_children(SB, Cache, [], 0, 4, fast(0, laplace, true, 3, 2, [], [], Cache), _).
+
 bad_mask(_, SB, _) :-
     aleph_refine:sb_children(SB, none, [], 999999, 4, _).
 
@@ -144,6 +147,65 @@ batch_lookups(_, SB, Cache) :-
     assertion(memberchk(hit(W, 1, 0), Fs2)),
     assertion(\+ memberchk(wait(W), Fs2)).
 
+%   With a fast spec (aleph_search's hits_spec/8), the index makes each
+%   child that is a cover cache hit of more than max(NMax, 0) negatives
+%   into the node aleph_search:hit_node/5 makes for it; each run of such
+%   consecutive children is one hits(K, Nodes, Tail) item, the other
+%   children are as without the spec, in the same order.
+fast_hits_as_hit_node(Bottom, SB, Cache) :-
+    aleph_refine:sb_children(SB, none, [], 0, 4, [c(_, A1, L1, none)|_]),
+    % entries for every child of has_car(A, B), negatives 0 to 3 in turn
+    aleph_refine:sb_forget_seen(SB),
+    aleph_refine:sb_children(SB, Cache, L1, A1, 4, Cs0),
+    forall(( nth0(I, Cs0, c(_, _, _, F)), F = miss(S) ),
+           ( NN is I mod 4, RN is I mod 3,
+             aleph_cover_cache:cover_store(Cache, S, e([], NN, false, none, RN)) )),
+    aleph_state:problem_module(M),
+    forall(member(Fn-NMax, [coverage-1, compression-0, coverage-2]),
+           ( aleph:set(evalfn, Fn),
+             aleph_evaluate:evaluation(totals(5, 5, 0), Ev),
+             Ctx = ctx(Bottom, Ev, false, M, inf, false,
+                       fast(SB, split, NMax, all, 4, inf, false, true), Cache),
+             PC = [1, 2, 3], P = p(PC, NB, ver(0, true), 3, 3, true),
+             nb_setval('$aleph_cache_hits', hits(0)),
+             aleph_refine:sb_forget_seen(SB),
+             aleph_refine:sb_children(SB, Cache, L1, A1, 4, Cs),
+             aleph_refine:sb_forget_seen(SB),
+             aleph_refine:sb_children(SB, Cache, L1, A1, 4,
+                                      fast(NMax, Fn, true, 3, 3, PC, NB, Cache), Items),
+             NB = [7, 8],
+             findall(X, ( member(C, Cs),
+                          (   C = c(_, _, _, hit(_, NN, _)), NN > max(NMax, 0)
+                          ->  aleph_search:hit_node(C, P, Ctx, st(none, 0, false), X)
+                          ;   X = C
+                          ) ),
+                     Expected),
+             items_flat(Items, Got),
+             assertion(Got =@= Expected),
+             assertion(\+ append(_, [hits(_, _, _), hits(_, _, _)|_], Items)),
+             assertion(memberchk(hits(_, _, _), Items)),
+             assertion(memberchk(c(_, _, _, hit(_, _, _)), Items)) )),
+    aleph:set(evalfn, coverage).
+
+items_flat([], []).
+items_flat([hits(K, Nodes, Tail)|Is], Flat) :- !,
+    Tail = Rest,
+    length(Run, K), append(Run, Rest, Nodes),
+    append(Run, Flat1, Flat),
+    items_flat(Is, Flat1).
+items_flat([C|Is], [C|Flat]) :-
+    items_flat(Is, Flat).
+
+%   A search makes the same clauses, counts the same nodes and finds the
+%   same best clause whether the fast hits are made by the index or, as
+%   when it traces (verbose 3), one by one by evaluate_node/11: the node
+%   budget ending at each node of the first few hundred, within a run of
+%   hits or not.
+induced(Stem, Os, T-N) :-
+    with_output_to(string(_), read_all(Stem)),
+    with_output_to(string(_), aleph_induce(Os, T)),
+    aleph_state:clauses_constructed(N).
+
 :- begin_tests(aleph_search_index).
 
 test(children_as_refinements) :-
@@ -164,5 +226,17 @@ test(freed_index_raises, [error(existence_error(aleph_search_index, _))]) :-
 
 test(unknown_mask_raises, [error(domain_error(_, _))]) :-
     with_east1_bottom(bad_mask).
+
+test(fast_hits_made_by_the_index) :-
+    with_east1_bottom(fast_hits_as_hit_node).
+
+test(fast_hits_same_search, [forall(member(Nodes, [3, 5, 8, 13, 21, 34, 55, 89, 144, 233, 377]))]) :-
+    trains_stem(S),
+    induced(S, [verbose=0, nodes=Nodes, noise=1], Fast),
+    induced(S, [verbose=3, nodes=Nodes, noise=1], Traced),
+    assertion(Fast =@= Traced).
+
+test(bad_fast_spec, [error(domain_error(coverage_or_compression, laplace))]) :-
+    with_east1_bottom(bad_spec).
 
 :- end_tests(aleph_search_index).

@@ -16,6 +16,7 @@
 #include <SWI-Stream.h>
 #include <SWI-cpp2.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -54,10 +55,14 @@ PL_blob_t cache_blob = {PL_BLOB_MAGIC, PL_BLOB_NOCOPY, "aleph_cover_cache", rele
 SearchIndex& index_of(term_t t) { return get_object<SearchIndex>(t, &index_blob, "aleph_search_index"); }
 CoverCache& cache_of(term_t t) { return get_object<CoverCache>(t, &cache_blob, "aleph_cover_cache"); }
 
-// l(Inputs, Outputs, Shape, Variables).
+// l(Inputs, Outputs, Shape, Variables), or l(Inputs, Outputs, Shape,
+// Variables, Lazy) with Lazy true for a literal with lazily evaluated
+// constants.
 SearchIndex::Literal get_literal(term_t t) {
   static const functor_t l4 = PL_new_functor(PL_new_atom("l"), 4);
-  if (!PL_is_functor(t, l4)) throw PlTypeError("l(Inputs, Outputs, Shape, Variables)", PlTerm_term_t(t));
+  static const functor_t l5 = PL_new_functor(PL_new_atom("l"), 5);
+  const bool five = PL_is_functor(t, l5);
+  if (!five && !PL_is_functor(t, l4)) throw PlTypeError("l(Inputs, Outputs, Shape, Variables[, Lazy])", PlTerm_term_t(t));
   term_t a = PL_new_term_ref();
   SearchIndex::Literal lit;
   PlCheck(PL_get_arg(1, t, a));
@@ -68,6 +73,12 @@ SearchIndex::Literal get_literal(term_t t) {
   lit.shape = get_int(a);
   PlCheck(PL_get_arg(4, t, a));
   get_ints(a, lit.variables);
+  if (five) {
+    int lazy = 0;
+    PlCheck(PL_get_arg(5, t, a));
+    if (!PL_get_bool(a, &lazy)) throw PlTypeError("bool", PlTerm_term_t(a));
+    lit.lazy = lazy;
+  }
   return lit;
 }
 
@@ -136,8 +147,91 @@ functor_t miss_functor() {
 
 }  // namespace
 
-// search_index_children(+Index, +Cache, +Lits, +Mask, -Children): the
-// refinements of the clause Lits (whose variables Mask binds) by a
+namespace {
+
+// What search_index_children/6 needs to make a fast hit's node itself:
+// fast(NMax, EvalFn, Split, PN, L1, PC, NB, Cache) (aleph_search's
+// hit_node/5).
+struct FastHits {
+  bool on = false;
+  std::int64_t nmax = 0, pn = 0, l1 = 0;
+  bool compression = false;  // else coverage
+  bool split = false;
+  term_t pc = 0, nb = 0, cache = 0;
+};
+
+FastHits get_fast(term_t t) {
+  FastHits f;
+  static const functor_t fast8 = PL_new_functor(PL_new_atom("fast"), 8);
+  if (PL_is_atom(t)) {
+    atom_t a;
+    if (PL_get_atom(t, &a) && a == PL_new_atom("none")) return f;
+  }
+  if (!PL_is_functor(t, fast8)) throw PlTypeError("fast(NMax, EvalFn, Split, PN, L1, PC, NB, Cache) or none", PlTerm_term_t(t));
+  term_t a = PL_new_term_ref();
+  auto int_arg = [&](int i) {
+    std::int64_t v;
+    PlCheck(PL_get_arg(i, t, a));
+    if (!PL_get_int64(a, &v)) throw PlTypeError("integer", PlTerm_term_t(a));
+    return v;
+  };
+  f.nmax = int_arg(1);
+  PlCheck(PL_get_arg(2, t, a));
+  atom_t fn;
+  if (!PL_get_atom(a, &fn)) throw PlTypeError("atom", PlTerm_term_t(a));
+  if (fn == PL_new_atom("compression")) f.compression = true;
+  else if (fn != PL_new_atom("coverage")) throw PlDomainError("coverage_or_compression", PlTerm_term_t(a));
+  int split = 0;
+  PlCheck(PL_get_arg(3, t, a));
+  if (!PL_get_bool(a, &split)) throw PlTypeError("bool", PlTerm_term_t(a));
+  f.split = split;
+  f.pn = int_arg(4);
+  f.l1 = int_arg(5);
+  f.pc = PL_new_term_refs(3);
+  f.nb = f.pc + 1;
+  f.cache = f.pc + 2;
+  PlCheck(PL_get_arg(6, t, f.pc));
+  PlCheck(PL_get_arg(7, t, f.nb));
+  PlCheck(PL_get_arg(8, t, f.cache));
+  f.on = true;
+  return f;
+}
+
+// node(Lits1, [], Mask1, l(PN, NN, L1, RN), Score, PC, entry(Cache, Slot,
+// NB), ver(NK, false)) for a hit of slot with NN negatives and RN random
+// examples: as hit_node/5 makes it (Score: coverage P - N, compression
+// P - N - L + 1; NK: NN when proofs are split, else 0).
+void put_hit_node(term_t t, const FastHits& f, int mask1, const std::vector<int>& lits1, std::size_t slot,
+                  std::int64_t nn, std::int64_t rn) {
+  static const functor_t node8 = PL_new_functor(PL_new_atom("node"), 8);
+  static const functor_t l4 = PL_new_functor(PL_new_atom("l"), 4);
+  static const functor_t entry3 = PL_new_functor(PL_new_atom("entry"), 3);
+  static const functor_t ver2 = PL_new_functor(PL_new_atom("ver"), 2);
+  static const atom_t false_atom = PL_new_atom("false");
+  term_t a = PL_new_term_refs(8), b = PL_new_term_refs(4);
+  put_ints(a, lits1);
+  PlCheck(PL_put_nil(a + 1));
+  PlCheck(PL_put_integer(a + 2, mask1));
+  PlCheck(PL_put_int64(b, f.pn));
+  PlCheck(PL_put_int64(b + 1, nn));
+  PlCheck(PL_put_int64(b + 2, f.l1));
+  PlCheck(PL_put_int64(b + 3, rn));
+  PlCheck(PL_cons_functor_v(a + 3, l4, b));
+  PlCheck(PL_put_int64(a + 4, f.compression ? f.pn - nn - f.l1 + 1 : f.pn - nn));
+  PlCheck(PL_put_term(a + 5, f.pc));
+  PlCheck(PL_put_int64(b, std::int64_t(slot)));
+  PlCheck(PL_cons_functor(a + 6, entry3, f.cache, b, f.nb));
+  PlCheck(PL_put_int64(b, f.split ? nn : 0));
+  PlCheck(PL_put_atom(b + 1, false_atom));
+  PlCheck(PL_cons_functor(a + 7, ver2, b, b + 1));
+  PlCheck(PL_cons_functor_v(t, node8, a));
+  PL_reset_term_refs(a);
+}
+
+}  // namespace
+
+// search_index_children(+Index, +Cache, +Lits, +Mask, +Fast, -Children):
+// the refinements of the clause Lits (whose variables Mask binds) by a
 // literal it does not have, whose literal set the index has not seen
 // (they are seen now), in ascending literal id: c(Id, Mask1, Lits1,
 // Found), Lits1 the clause with Id inserted in proof order. Found is the
@@ -145,15 +239,25 @@ functor_t miss_functor() {
 // for a clause after the first of these children with the same key and
 // no entry yet, wait(Slot): the entry the earlier child's evaluation
 // stores (cover_cache_slot/3); `none` when Cache is none.
-PREDICATE(search_index_children, 5) {
+//
+// With Fast = fast(NMax, EvalFn, Split, PN, L1, PC, NB, CacheTerm), a hit
+// with NN > max(NMax, 0) negatives by a literal without lazy constants
+// is made into its node here (put_hit_node, as aleph_search's
+// hit_node/5), and each run of such consecutive children is one item
+// hits(K, Nodes, Tail): its K nodes, in order, as a list ending in the
+// free variable Tail. Every node of a run is kept or dropped alike (same
+// positives and length, some negatives), and none can be the best.
+PREDICATE(search_index_children, 6) {
   SearchIndex& index = index_of(PL_A1.C_);
   CoverCache* cache = nullptr;
   if (!PL_A2.is_atom() || PL_A2.as_atom() != PlAtom("none")) cache = &cache_of(PL_A2.C_);
   std::vector<int>& lits = lits_scratch;
   get_ints(PL_A3.C_, lits);
   const int mask = get_int(PL_A4.C_);
+  const FastHits fast = get_fast(PL_A5.C_);
   static const functor_t c4 = PL_new_functor(PL_new_atom("c"), 4);
   static const functor_t wait1 = PL_new_functor(PL_new_atom("wait"), 1);
+  static const functor_t hits3 = PL_new_functor(PL_new_atom("hits"), 3);
   static const atom_t none = PL_new_atom("none");
   std::vector<SearchIndex::Refinement> fresh;
   try {
@@ -180,10 +284,33 @@ PREDICATE(search_index_children, 5) {
     slots[k] = key_slot(*cache);
     for (std::size_t j = 0; j < k && !waits[k]; ++j) waits[k] = slots[j] == slots[k] && !cache->entries[slots[k]];
   }
+  const std::int64_t nmin = std::max<std::int64_t>(fast.nmax, 0);
+  auto fast_hit = [&](std::size_t k) {
+    return fast.on && cache && !waits[k] && cache->entries[slots[k]] && cache->negatives[slots[k]] > nmin &&
+           !index.literal(fresh[k].id).lazy;
+  };
   term_t list = PL_new_term_ref(), child = PL_new_term_ref(), id = PL_new_term_ref(), mask1 = PL_new_term_ref(),
-         lits1 = PL_new_term_ref(), found = PL_new_term_ref();
+         lits1 = PL_new_term_ref(), found = PL_new_term_ref(), run = PL_new_term_ref(), tail = PL_new_term_ref(),
+         count = PL_new_term_ref();
   PlCheck(PL_put_nil(list));
+  std::int64_t in_run = 0;  // nodes of the run being built (from its end)
   for (std::size_t k = fresh.size(); k-- > 0;) {
+    if (fast_hit(k)) {
+      if (in_run == 0) {
+        PlCheck(PL_put_variable(tail));
+        PlCheck(PL_put_term(run, tail));
+      }
+      put_hit_node(child, fast, fresh[k].mask, clauses[k], slots[k], cache->negatives[slots[k]],
+                   cache->randoms[slots[k]]);
+      PlCheck(PL_cons_list(run, child, run));
+      ++in_run;
+      if (k > 0 && fast_hit(k - 1)) continue;
+      PlCheck(PL_put_int64(count, in_run));
+      PlCheck(PL_cons_functor(child, hits3, count, run, tail));
+      PlCheck(PL_cons_list(list, child, list));
+      in_run = 0;
+      continue;
+    }
     PlCheck(PL_put_integer(id, fresh[k].id));
     PlCheck(PL_put_integer(mask1, fresh[k].mask));
     put_ints(lits1, clauses[k]);
@@ -194,7 +321,7 @@ PREDICATE(search_index_children, 5) {
     PlCheck(PL_cons_functor(child, c4, id, mask1, lits1, found));
     PlCheck(PL_cons_list(list, child, list));
   }
-  return PL_unify(PL_A5.C_, list);
+  return PL_unify(PL_A6.C_, list);
 }
 
 // search_index_forget_seen(+Index): no literal set is seen any more (a
