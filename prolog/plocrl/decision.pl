@@ -20,9 +20,9 @@
 :- autoload(library(option), [option/2, option/3]).
 :- autoload(library(pairs), [pairs_keys_values/3]).
 :- autoload(library(thread), [concurrent_maplist/3]).
-:- autoload(library(time), [call_with_time_limit/2]).
 :- use_module(library(plocrl), [load_scene_manifest/1]).
 :- use_module(library(plocrl/results), [results_load/2, result_file/4]).
+:- use_module(library(plocrl/proof_timer), [with_proof_timer/2, timed_proof/2]).
 :- use_module(library(plocrl/metrics),
               [ decision_tables_of/4, write_table/4 ]).
 
@@ -142,24 +142,43 @@ clause_prefix(M, Clause0, Set, Limit, Held, Bindings) :-
         copy_term(Clause0, Bindings)
     ).
 
+%   Held as clause_prefix/6 gives it, without the bindings (a decision
+%   needs only Held: no copy of the clause at each deeper prefix).
+clause_held(M, Clause0, Set, Limit, Held) :-
+    copy_term(Clause0, Clause),
+    clause_parts(Clause, _, Set0, Body),
+    body_literals(Body, Ls),
+    (   Set0 = Set
+    ->  clause_prefix_(Clause0, Clause, Ls, M, Limit, Held, nokeep)
+    ;   Held = -1
+    ).
+
+%   Bindings nokeep: none are kept.
 clause_prefix_(Clause0, Clause, Ls, M, Limit, Held, Bindings) :-
-    State = best(-1, none),
-    (   catch(call_with_time_limit(Limit, prefix_proof(Ls, M, 0, State, Clause)),
+    (   Bindings == nokeep -> State = best(-1, nokeep) ; State = best(-1, none) ),
+    (   catch(timed_proof(Limit, prefix_proof(Ls, M, 0, State, Clause)),
               time_limit_exceeded, fail)
     ->  length(Ls, Held),
-        Bindings = Clause
+        (   Bindings == nokeep -> true ; Bindings = Clause )
     ;   arg(1, State, Held0),
         Held is max(0, Held0),
         arg(2, State, Bindings0),
-        (   Bindings0 == none -> copy_term(Clause0, Bindings) ; Bindings = Bindings0 )
+        (   Bindings0 == nokeep -> true
+        ;   Bindings0 == none -> copy_term(Clause0, Bindings)
+        ;   Bindings = Bindings0
+        )
     ).
 
 % Literal I + 1 is about to be proved: the first I hold. The deepest
-% reach and a copy of the clause's bindings there are kept across
-% backtracking (nb_setarg copies).
+% reach and (unless State's second argument is nokeep) a copy of the
+% clause's bindings there are kept across backtracking (nb_setarg copies).
 prefix_proof(Ls, M, I, State, Clause) :-
     arg(1, State, Best),
-    (   I > Best -> nb_setarg(1, State, I), nb_setarg(2, State, Clause) ; true ),
+    (   I > Best
+    ->  nb_setarg(1, State, I),
+        (   arg(2, State, nokeep) -> true ; nb_setarg(2, State, Clause) )
+    ;   true
+    ),
     prefix_proof_(Ls, M, I, State, Clause).
 
 prefix_proof_([], _, _, _, _).
@@ -286,16 +305,20 @@ trial_decisions(Dir, Results, Limit, Threads, Context, T, trial(T, Classes, Exam
     foldl([tc(C, I, Cl, Q), tc(C, I, Cl, Q, Pos), Pos, Pos1]>>(Pos1 is Pos + 1),
           Clauses0, Clauses, 1, _),
     trial_test_examples(Dir, T, Classes, SetClasses),
-    Job = decide_example(M, Clauses, Limit, Context),
+    maplist(clause_key(M, Limit, Context), Clauses, Keys),
+    Job = decide_example(M, Clauses, Keys, Limit),
     (   Threads > 1
     ->  concurrent_maplist(Job, SetClasses, Examples)
     ;   maplist(Job, SetClasses, Examples)
     ).
 
-decide_example(M, Clauses, Limit, Context, Set-True,
+%   One alarm for the example's clause proofs (plocrl/proof_timer), each
+%   of them limited to Limit all the same.
+decide_example(M, Clauses, Keys, Limit, Set-True,
                example(Set, True, Fired, ByNearest, ByUnknown)) :-
     variant_sha1(Set, SetKey),
-    maplist(candidate(M, Limit, Context, Set-SetKey), Clauses, Cands),
+    with_proof_timer(Limit,
+                     maplist(candidate(M, Limit, Set-SetKey), Clauses, Keys, Cands)),
     findall(C, ( member(cand(C, _, H, L, _), Cands), H =:= L ), Fired0),
     sort(Fired0, Fired),
     decision_choose(Cands, nearest, CN),
@@ -303,8 +326,8 @@ decide_example(M, Clauses, Limit, Context, Set-True,
     choice_decided(CN, Clauses, ByNearest),
     choice_decided(CU, Clauses, ByUnknown).
 
-candidate(M, Limit, Context, Set, tc(C, _, Clause, Q, Pos), cand(C, Pos, Held, Len, Q)) :-
-    cached_prefix(M, Clause, Set, Limit, Context, Held, Len).
+candidate(M, Limit, Set, tc(C, _, Clause, Q, Pos), Key-Len, cand(C, Pos, Held, Len, Q)) :-
+    keyed_prefix(Key, Len, M, Clause, Set, Limit, Held).
 
 choice_decided(fired(cand(C, Pos, _, _, _)), Clauses, decided(C, fired(Ref))) :-
     clause_ref(Pos, Clauses, Ref).
@@ -319,12 +342,19 @@ clause_ref(Pos, Clauses, clause(C, I, Q)) :-
 %   process;
 %   the example is keyed by its hash (a region set of a full frame is
 %   long, and there is an entry per clause).
-cached_prefix(M, Clause, Set-SetKey, Limit, Context, Held, Len) :-
+cached_prefix(M, Clause, Set, Limit, Context, Held, Len) :-
+    clause_key(M, Limit, Context, tc(_, _, Clause, _, _), Key-Len),
+    keyed_prefix(Key, Len, M, Clause, Set, Limit, Held).
+
+%   The cache key of a clause and its length, found once per trial.
+clause_key(M, Limit, Context, tc(_, _, Clause, _, _), Key-Len) :-
     variant_sha1(M-Context-Limit-Clause, Key),
-    (   prefix_cache_(Key, SetKey, Held0, Len0)
-    ->  Held = Held0, Len = Len0
-    ;   clause_body_length(Clause, Len),
-        clause_prefix(M, Clause, Set, Limit, Held, _),
+    clause_body_length(Clause, Len).
+
+keyed_prefix(Key, Len, M, Clause, Set-SetKey, Limit, Held) :-
+    (   prefix_cache_(Key, SetKey, Held0, _)
+    ->  Held = Held0
+    ;   clause_held(M, Clause, Set, Limit, Held),
         assertz(prefix_cache_(Key, SetKey, Held, Len))
     ).
 
