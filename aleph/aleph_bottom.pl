@@ -96,7 +96,14 @@ mode_layer(L, M, E, Tg, Terms, MaxB, mode(Recall, Tmpl, NA), S0, S) :-
     findall(Vals, input_combination(InTypes, Terms, Prev, Vals), Combos0),
     commutative_combos(NA, Combos0, Combos),
     (   lazy_(NA) -> Lazy = true ; Lazy = false ),
-    foldl(call_mode(M, E, Tg, Inst, NA, Recall, Lazy, L, MaxB), Combos, S0, S).
+    call_modes(Combos, M, E, Tg, Inst, NA, Recall, Lazy, L, MaxB, S0, S).
+
+%   call_mode/12 on each combination (a loop, not foldl/4: no goal of
+%   twelve arguments built per combination).
+call_modes([], _, _, _, _, _, _, _, _, _, S, S).
+call_modes([InVals|Combos], M, E, Tg, Inst, NA, Recall, Lazy, L, MaxB, S0, S) :-
+    call_mode(M, E, Tg, Inst, NA, Recall, Lazy, L, MaxB, InVals, S0, S1),
+    call_modes(Combos, M, E, Tg, Inst, NA, Recall, Lazy, L, MaxB, S1, S).
 
 %   A commutative predicate is called once per unordered pair of inputs:
 %   the features it stands for (angle/3) may be expensive to compute.
@@ -144,9 +151,18 @@ call_mode(M, E, Tg, Inst, NA, Recall, Lazy, L, _, InVals, S0, S) :-
     bind_inputs(Places, InVals),
     (   Lazy == true
     ->  Answers = [G]
+    ;   Recall == 1, NA \== Tg
+    ->  %   one answer at most: G proved in place, no findall/3 and no
+        %   copy of it (most of a bottom's literals are recall 1)
+        (   bounded_once(M:G) -> Answers = [G] ; Answers = [] )
     ;   answers(M, E, Tg, NA, Recall, G, Answers)
     ),
-    foldl(add_literal(M, Inst, Places, G, NA, Lazy, L), Answers, S0, S).
+    add_literals(Answers, M, Inst, Places, G, NA, Lazy, L, S0, S).
+
+add_literals([], _, _, _, _, _, _, _, S, S).
+add_literals([A|As], M, Inst, Places, G, NA, Lazy, L, S0, S) :-
+    add_literal(M, Inst, Places, G, NA, Lazy, L, A, S0, S1),
+    add_literals(As, M, Inst, Places, G, NA, Lazy, L, S1, S).
 
 bind_inputs([], []).
 bind_inputs([place(V, in, _)|Ps], [V|Vs]) :- !, bind_inputs(Ps, Vs).
@@ -166,17 +182,20 @@ exclude_head(Tg, Tg, E, As0, As) :- !,
 exclude_head(_, _, _, As, As).
 
 add_literal(M, Inst, Places, G, NA, Lazy, L, Answer, s(T0, Seen0, R0, N0), S) :-
-    copy_term(G-Places, Answer-Ps),
+    (   Lazy == false, Answer == G      % proved in place: Places are its own
+    ->  Ps = Places
+    ;   copy_term(G-Places, Answer-Ps)
+    ),
     (   literal_values(Ps, Lazy, M, Values),
         \+ seen(Seen0, Answer),
         \+ mirrored_seen(NA, Ps, Answer, Seen0)
-    ->  foldl(output_term(M, L), Ps, T0, T1),
+    ->  output_terms(Ps, M, L, T0, T1),
         see(Seen0, Answer), Seen1 = Seen0,
         N1 is N0 + 1,
         S = s(T1, Seen1, [raw(Inst, Values, NA, Lazy)|R0], N1)
     ;   Lazy == false, literal_values(Ps, Lazy, M, _)
     ->  % a duplicate still gives its output terms their types
-        foldl(output_term(M, L), Ps, T0, T1),
+        output_terms(Ps, M, L, T0, T1),
         S = s(T1, Seen0, R0, N0)
     ;   S = s(T0, Seen0, R0, N0)
     ).
@@ -190,13 +209,18 @@ literal_values([place(V, Role, Type)|Ps], Lazy, M, [V|Vs]) :-
     ),
     literal_values(Ps, Lazy, M, Vs).
 
-output_term(M, L, place(V, out, Type), T0, T) :- !,
+output_terms([], _, _, T, T).
+output_terms([P|Ps], M, L, T0, T) :-
+    output_term(P, M, L, T0, T1),
+    output_terms(Ps, M, L, T1, T).
+
+output_term(place(V, out, Type), M, L, T0, T) :- !,
     add_term(M, V, Type, L, T0, T).
 output_term(_, _, _, T, T).
 
 mirrored_seen(NA, Ps, Answer, Seen) :-
     commutative_(NA),
-    findall(V, member(place(V, in, _), Ps), [A, B|_]),
+    two_inputs(Ps, A, B),
     A \== B,
     Answer =.. [F|Args],
     swap_first(Args, A, B, Args1),
@@ -213,6 +237,13 @@ seen(Seen, Lit) :-
 
 see(Seen, Lit) :-
     (   ground(Lit) -> ignore(trie_insert(Seen, Lit)) ; true ).
+
+%   The values of the first two input places.
+two_inputs([place(V, Role, _)|Ps], A, B) :-
+    (   Role == in -> A = V, one_input(Ps, B) ; two_inputs(Ps, A, B) ).
+
+one_input([place(V, Role, _)|Ps], B) :-
+    (   Role == in -> B = V ; one_input(Ps, B) ).
 
 swap_first(Args, A, B, Args1) :-
     append(Pre, [A|Rest], Args),
