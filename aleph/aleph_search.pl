@@ -175,8 +175,7 @@ bf([], Next, Ctx, State, Beam) :- !,
     bf(Level, [], Ctx, State, Beam).
 bf([Node|Level], Next, Ctx, State, Beam) :-
     (   budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Children),
-        append(Children, Next, Next1),
+    ->  expand(Node, Ctx, State, Next1, Next),     % the children before Next
         bf(Level, Next1, Ctx, State, Beam)
     ;   true
     ).
@@ -184,7 +183,7 @@ bf([Node|Level], Next, Ctx, State, Beam) :-
 df([], _, _) :- !.
 df([Node|Stack], Ctx, State) :-
     (   budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Children),
+    ->  expand(Node, Ctx, State, Children, []),
         order_nodes(Children, Sorted),
         append(Sorted, Stack, Stack1),
         df(Stack1, Ctx, State)
@@ -201,7 +200,7 @@ heuristic(Root, Ctx, State) :-
 
 heap_loop(H0, Seq, Ctx, State) :-
     (   get_from_heap(H0, _, Node, H1), budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Children),
+    ->  expand(Node, Ctx, State, Children, []),
         foldl(push_node, Children, H1-Seq, H2-Seq1),
         heap_loop(H2, Seq1, Ctx, State)
     ;   true
@@ -218,7 +217,7 @@ node_key(node(Lits, _, _, _, Score, _, _, _), Seq, k(NS, Len, Seq)) :-
 list_loop([], _, _, _) :- !.
 list_loop([Node|Open], OL, Ctx, State) :-
     (   budget_left(Ctx, State)
-    ->  expand(Node, Ctx, State, Children),
+    ->  expand(Node, Ctx, State, Children, []),
         append(Open, Children, Open1),
         order_nodes(Open1, Sorted),
         truncate(Sorted, OL, Open2),
@@ -250,12 +249,12 @@ budget_left(ctx(_, _, _, _, Deadline, _, F, _), State) :-
     ( Max == inf -> true ; Count < Max ),
     (   Deadline == inf -> true ; get_time(T), T < Deadline ).
 
-%!  expand(+Node, +Ctx, +State, -Children) is det.
+%!  expand(+Node, +Ctx, +State, -Children, ?Tail) is det.
 %
 %   The evaluated refinements of Node, when refining can improve on the
 %   best clause so far; a refinement whose literal set the search has
-%   met already is left out (sb_children/7).
-expand(Node, Ctx, State, Children) :-
+%   met already is left out (sb_children/7). Children ends in Tail.
+expand(Node, Ctx, State, Children, Tail) :-
     Node = node(Lits, LC, Avail, Label, _, PC, NB0, Ver),
     Ctx = ctx(Bottom, Ev, _, _, _, _, fast(SB, Rec, _, _, CL, _, _, _), Cache),
     (   worth_refining(Label, Ev, State)
@@ -265,16 +264,16 @@ expand(Node, Ctx, State, Children) :-
         hits_spec(Fast, LC, Ctx, PN, L1, PC, NB, Spec),
         sb_children(SB, C, Lits, Avail, CL, Spec, Cands),
         (   Cands == []
-        ->  Children = []
+        ->  Children = Tail
         ;   negative_bound(NB0, NB),        % also in the nodes of Spec's hits
             (   setting(prefix_reuse, true)
             ->  node_clause(Bottom, Lits, LC, Parent),
                 prefix_table(Parent, Table)
             ;   Table = none
             ),
-            children(Cands, Lits, LC, p(PC, NB, Ver, PN, L1, Fast), Table, Ctx, State, Children)
+            children(Cands, Lits, LC, p(PC, NB, Ver, PN, L1, Fast), Table, Ctx, State, Children, Tail)
         )
-    ;   Children = []
+    ;   Children = Tail
     ).
 
 %   The fast hits (fast_hit/4) the search index makes into nodes itself
@@ -302,8 +301,8 @@ worth_refining(Label, Ev, State) :-
 %   P = p(PC, NB, Ver, PN, L1, Fast): the parent's covered positives,
 %   negative bound, Ver and positive count, the children's clause length,
 %   and whether hits_fast/1 holds.
-children([], _, _, _, _, _, _, []).
-children([hits(K, Nodes, Tail)|Cands], Lits, LC, P, Table, Ctx, State, Children) :- !,
+children([], _, _, _, _, _, _, T, T).
+children([hits(K, Nodes, RunTail)|Cands], Lits, LC, P, Table, Ctx, State, Children, T) :- !,
     %   K fast hits made by the search index: counted as hit_node/5
     %   counts each, up to the node budget; kept or dropped together
     %   (they differ only in their negatives, more than noise each).
@@ -316,17 +315,17 @@ children([hits(K, Nodes, Tail)|Cands], Lits, LC, P, Table, Ctx, State, Children)
         Nodes = [First|_],
         (   B < K                           % the budget ends within the run
         ->  (   keep_child(Keep, First, Ctx, State)
-            ->  length(Children, B), append(Children, _, Nodes)
-            ;   Children = []
+            ->  length(Kept, B), append(Kept, _, Nodes), append(Kept, T, Children)
+            ;   Children = T
             )
         ;   keep_child(Keep, First, Ctx, State)
-        ->  Children = Nodes, Tail = Rest,
-            children(Cands, Lits, LC, P, Table, Ctx, State, Rest)
-        ;   children(Cands, Lits, LC, P, Table, Ctx, State, Children)
+        ->  Children = Nodes, RunTail = Rest,
+            children(Cands, Lits, LC, P, Table, Ctx, State, Rest, T)
+        ;   children(Cands, Lits, LC, P, Table, Ctx, State, Children, T)
         )
-    ;   Children = []
+    ;   Children = T
     ).
-children([C|Cands], Lits, LC, P, Table, Ctx, State, Children) :-
+children([C|Cands], Lits, LC, P, Table, Ctx, State, Children, T) :-
     (   budget_left(Ctx, State)
     ->  arg(7, Ctx, fast(_, _, _, Keep, _, _, _, _)),
         (   (   fast_hit(C, LC, P, Ctx)
@@ -337,8 +336,8 @@ children([C|Cands], Lits, LC, P, Table, Ctx, State, Children) :-
         ->  Children = [Child0|Rest]
         ;   Children = Rest
         ),
-        children(Cands, Lits, LC, P, Table, Ctx, State, Rest)
-    ;   Children = []
+        children(Cands, Lits, LC, P, Table, Ctx, State, Rest, T)
+    ;   Children = T
     ).
 
 %   A refinement evaluated by evaluate_node/11 (fails when it is pruned,
