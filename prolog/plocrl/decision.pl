@@ -70,10 +70,12 @@ and the theories of one trial:
 The longest prefix comes from the same search as the firing test (one
 depth-first proof of the body, literal by literal, remembering the
 deepest literal reached), so it costs nothing more. The result of every
-(clause, example) proof is cached in this process, keyed by the clause
-with its trial's theory and by the experiment's scene manifest, so the
-report, the tables and the training-set fallback never prove a clause on
-an example twice; decision_flush_cache/0 empties it.
+(clause, example) proof is cached in this process, keyed by the trial's
+theories, the experiment's scene manifest and the time limit: a test
+example's proofs of all the trial's clauses as one entry, the
+training-set fallback's clause by clause. So the report, the tables and
+the fallback never prove a clause on an example twice;
+decision_flush_cache/0 empties the cache.
 
 What is read from an experiment folder Dir (nothing else is needed, so
 any past run can be decided again): Dir/scenes.pl (the scene manifest,
@@ -86,6 +88,7 @@ that have a result in it.
 */
 
 :- dynamic prefix_cache_/4.            % ClauseKey, SetKey, Held, Length
+:- dynamic example_cache_/3.           % TrialKey, SetKey, Helds (one per clause of the trial)
 
 %!  decision_rule(?Rule) is nondet.
 %
@@ -102,7 +105,8 @@ decision_default_rule(nearest).
 %
 %   Forgets every cached clause proof.
 decision_flush_cache :-
-    retractall(prefix_cache_(_, _, _, _)).
+    retractall(prefix_cache_(_, _, _, _)),
+    retractall(example_cache_(_, _, _)).
 
                  /*******************************
                  *         ONE CLAUSE           *
@@ -293,7 +297,13 @@ results_decisions(Dir, Results, Options, Decisions) :-
     ),
     findall(T, member(result(T, _, _), Results), Ts0),
     sort(Ts0, Ts),
-    maplist(trial_decisions(Dir, Results, Limit, Threads, Context), Ts, Decisions).
+    length(Ts, NT),
+    (   Threads > 1, NT >= Threads
+    ->  %   whole trials on each thread: a trial's own preparation (its
+        %   module, clauses and test files) runs in parallel too
+        concurrent_maplist(trial_decisions(Dir, Results, Limit, 1, Context), Ts, Decisions)
+    ;   maplist(trial_decisions(Dir, Results, Limit, Threads, Context), Ts, Decisions)
+    ).
 
 trial_decisions(Dir, Results, Limit, Threads, Context, T, trial(T, Classes, Examples)) :-
     findall(C-Ps, member(result(T, C, Ps), Results), CPs0),
@@ -305,20 +315,27 @@ trial_decisions(Dir, Results, Limit, Threads, Context, T, trial(T, Classes, Exam
     foldl([tc(C, I, Cl, Q), tc(C, I, Cl, Q, Pos), Pos, Pos1]>>(Pos1 is Pos + 1),
           Clauses0, Clauses, 1, _),
     trial_test_examples(Dir, T, Classes, SetClasses),
-    maplist(clause_key(M, Limit, Context), Clauses, Keys),
-    Job = decide_example(M, Clauses, Keys, Limit),
+    maplist([tc(_, _, Cl, _, _), Len]>>clause_body_length(Cl, Len), Clauses, Lens),
+    variant_sha1(M-Context-Limit, TrialKey),
+    Job = decide_example(M, Clauses, Lens, TrialKey, Limit),
     (   Threads > 1
     ->  concurrent_maplist(Job, SetClasses, Examples)
     ;   maplist(Job, SetClasses, Examples)
     ).
 
-%   One alarm for the example's clause proofs (plocrl/proof_timer), each
-%   of them limited to Limit all the same.
-decide_example(M, Clauses, Keys, Limit, Set-True,
+%   The example's proofs of the trial's clauses are kept as one cache
+%   entry (an entry per clause and example cost a third of a decision),
+%   made with one alarm (plocrl/proof_timer), each proof limited to Limit
+%   all the same.
+decide_example(M, Clauses, Lens, TrialKey, Limit, Set-True,
                example(Set, True, Fired, ByNearest, ByUnknown)) :-
     variant_sha1(Set, SetKey),
-    with_proof_timer(Limit,
-                     maplist(candidate(M, Limit, Set-SetKey), Clauses, Keys, Cands)),
+    (   example_cache_(TrialKey, SetKey, Helds)
+    ->  true
+    ;   with_proof_timer(Limit, maplist(clause_held_(M, Limit, Set), Clauses, Helds)),
+        assertz(example_cache_(TrialKey, SetKey, Helds))
+    ),
+    maplist(candidate, Clauses, Lens, Helds, Cands),
     findall(C, ( member(cand(C, _, H, L, _), Cands), H =:= L ), Fired0),
     sort(Fired0, Fired),
     decision_choose(Cands, nearest, CN),
@@ -326,8 +343,10 @@ decide_example(M, Clauses, Keys, Limit, Set-True,
     choice_decided(CN, Clauses, ByNearest),
     choice_decided(CU, Clauses, ByUnknown).
 
-candidate(M, Limit, Set, tc(C, _, Clause, Q, Pos), Key-Len, cand(C, Pos, Held, Len, Q)) :-
-    keyed_prefix(Key, Len, M, Clause, Set, Limit, Held).
+clause_held_(M, Limit, Set, tc(_, _, Clause, _, _), Held) :-
+    clause_held(M, Clause, Set, Limit, Held).
+
+candidate(tc(C, _, _, Q, Pos), Len, Held, cand(C, Pos, Held, Len, Q)).
 
 choice_decided(fired(cand(C, Pos, _, _, _)), Clauses, decided(C, fired(Ref))) :-
     clause_ref(Pos, Clauses, Ref).
@@ -346,7 +365,7 @@ cached_prefix(M, Clause, Set, Limit, Context, Held, Len) :-
     clause_key(M, Limit, Context, tc(_, _, Clause, _, _), Key-Len),
     keyed_prefix(Key, Len, M, Clause, Set, Limit, Held).
 
-%   The cache key of a clause and its length, found once per trial.
+%   The cache key of a clause and its length.
 clause_key(M, Limit, Context, tc(_, _, Clause, _, _), Key-Len) :-
     variant_sha1(M-Context-Limit-Clause, Key),
     clause_body_length(Clause, Len).

@@ -97,6 +97,24 @@ test(hand_made_decisions) :-
     decision_of(Es, coffee_mug_1_1_5, unknown, U5),
     assertion(U5 == decided(unknown, none)).
 
+% Each test example's proofs are one cache entry: a second decision of
+% the same folder proves nothing again and decides alike; a flushed cache
+% is filled anew.
+test(examples_cached_once) :-
+    exp_dir(D),
+    decision_flush_cache,
+    experiment_decisions(D, [], Ds1),
+    aggregate_all(count, plocrl_decision:example_cache_(_, _, _), N1),
+    experiment_decisions(D, [], Ds2),
+    aggregate_all(count, plocrl_decision:example_cache_(_, _, _), N2),
+    assertion(N1 == 4),
+    assertion(N2 == 4),
+    assertion(Ds1 =@= Ds2),
+    decision_flush_cache,
+    assertion(\+ plocrl_decision:example_cache_(_, _, _)),
+    experiment_decisions(D, [threads(2)], Ds3),
+    assertion(Ds3 =@= Ds1).
+
 % The same crops with the training covers swapped: coffee_mug's
 % n_of_parts(A, 4) is now the better clause and decides the cereal box.
 test(better_training_laplace_decides) :-
