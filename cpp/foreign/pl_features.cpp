@@ -604,6 +604,31 @@ PREDICATE(set_bin_native, 3) {
   });
 }
 
+// region_set_warm_native(+Set, +Regions, +Pairs): the features of the
+// regions of Set (Regions true) and of each pair of them (Pairs true)
+// computed now, kept as a later query would keep them; false for regions
+// of different scenes. One call per region set instead of one Prolog call
+// per region or pair and predicate: the learning runner's precomputation
+// (307 000 pairs of uw-objects) spent 0.8 s of its 1.4 s CPU in those calls.
+PREDICATE(region_set_warm_native, 3) {
+  return translate_errors([&] {
+    int regions = 0, pairs = 0;
+    if (!PL_get_bool_ex(PL_A2.C_, &regions) || !PL_get_bool_ex(PL_A3.C_, &pairs)) return false;
+    SetRef ref;
+    if (!parse_region_set(PL_A1, ref)) return false;
+    if (ref.numbers.empty()) return true;
+    auto scene = scene_of(ref.scene);
+    const std::vector<std::size_t> indices = set_indices(ref, *scene, PL_A1);
+    if (regions)
+      for (std::size_t i : indices) scene->region(i);
+    if (pairs)
+      for (std::size_t x = 0; x < indices.size(); ++x)
+        for (std::size_t y = x + 1; y < indices.size(); ++y)
+          if (indices[x] != indices[y]) scene->pair(indices[x], indices[y]);
+    return true;
+  });
+}
+
 // set_value_native(+Set, +Feature, -Value)
 PREDICATE(set_value_native, 3) {
   return translate_errors([&] {

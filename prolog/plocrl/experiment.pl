@@ -25,6 +25,7 @@
 % at compile time and share their free variables with the clause
 :- use_module(library(yall)).
 :- use_module(library(plocrl)).
+:- use_module(library(plocrl/features), [table_feature/2, warm_region_set/2]).
 :- use_module(library(aleph), [read_all/3, aleph_induce/2, test/4]).
 :- use_module(library(plocrl/dataset)).
 :- use_module(library(plocrl/labelling)).
@@ -488,7 +489,19 @@ spec_body_predicates(Spec, Preds) :-
     sort(Ps0, Preds).
 
 scene_features(Preds, Rs) :-
-    forall(member(P/A, Preds), feature_calls(P, A, Rs)).
+    findall(T, ( member(P/A, Preds), table_feature(P, T), table_arity(T, A) ), Ts0),
+    sort(Ts0, Ts),
+    (   Ts \== [], Rs \== [], warm_region_set(Rs, Ts)   % one foreign call
+    ->  exclude(table_predicate(Ts), Preds, Rest)
+    ;   Rest = Preds
+    ),
+    forall(member(P/A, Rest), feature_calls(P, A, Rs)).
+
+table_arity(region, 2).
+table_arity(pair, 3).
+
+table_predicate(Ts, P/A) :-
+    table_feature(P, T), table_arity(T, A), memberchk(T, Ts).
 
 feature_calls(P, 2, Rs) :-
     (   P == n_of_parts ; sub_atom(P, 0, _, _, rs_) ), !,

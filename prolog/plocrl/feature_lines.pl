@@ -1,5 +1,6 @@
 :- module(plocrl_feature_lines, []).
 :- use_module(native, [region_line_native/4, pair_line_native/6]).
+:- use_module(features, [table_feature/2]).
 
 /** <module> Feature lines: the binned feature tests over a whole list at once
 
@@ -38,30 +39,12 @@ line(3, F, G, V, plocrl_feature_lines:pair_line(F, Fixed, Side, Bin)) :-
 
 % The predicates of library(plocrl/features) that are one
 % region_feature_bin_native/3, resp. pair_feature_bin_native/4, call.
-region_line_feature(normal_spherical_theta).
-region_line_feature(normal_spherical_phi).
-region_line_feature(ch_ratio).
-region_line_feature(ratio_xy).
-region_line_feature(ratio_yz).
-region_line_feature(ratio_xz).
-region_line_feature(distributed_along).
-region_line_feature(obb_ratio12).
-region_line_feature(obb_ratio13).
-region_line_feature(obb_ratio23).
+region_line_feature(F) :-
+    table_feature(F, region).
 
-pair_line_feature(angle).
-pair_line_feature(dr_xy).
-pair_line_feature(dr_xz).
-pair_line_feature(rel_dif_nv_alpha).
-pair_line_feature(rel_dif_nv_phi).
-pair_line_feature(rel_dif_nv_theta).
+pair_line_feature(F) :-
+    (   table_feature(F, pair) ; table_feature(F, directional) ), !.
 
-%!  region_line(+Feature, +Bin, +List, -Bits) is det.
-%!  pair_line(+Feature, +Fixed, +Side, +Bin, +List, -Bits) is det.
-%
-%   Bits: bit I set when Feature's predicate holds with the I-th element
-%   of List (pair_line: as the second region when Side is 1, the first
-%   when it is 2, Fixed the other).
 region_line(F, Bin, L, Bits) :-
     region_line_native(F, L, Bin, B),
     line_integer(B, Bits).

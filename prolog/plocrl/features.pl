@@ -33,7 +33,9 @@
             ratio_bin/1,                % ?Bin
             axis/1,                     % ?Axis
             direction/1,                % ?Direction
-            region_set/1                % ?RegionSet
+            region_set/1,               % ?RegionSet
+            table_feature/2,            % ?Name, ?Table
+            warm_region_set/2           % +RegionSet, +Tables
           ]).
 :- autoload(library(error),
             [must_be/2, domain_error/2, type_error/2]).
@@ -42,7 +44,7 @@
 :- use_module(native,
               [ region_feature_bin_native/3, region_value_native/4,
                 pair_feature_bin_native/4, pair_value_native/5,
-                set_bin_native/3, set_value_native/3,
+                set_bin_native/3, set_value_native/3, region_set_warm_native/3,
                 angle_bin_names_native/1, ratio_bin_names_native/1
               ]).
 
@@ -181,6 +183,41 @@ dr_xz(R1, R2, D) :- pair_feature_bin_native(dr_xz, R1, R2, D).
 rel_dif_nv_alpha(R1, R2, Bin) :- pair_feature_bin_native(rel_dif_nv_alpha, R1, R2, Bin).
 rel_dif_nv_phi(R1, R2, Bin)   :- pair_feature_bin_native(rel_dif_nv_phi, R1, R2, Bin).
 rel_dif_nv_theta(R1, R2, Bin) :- pair_feature_bin_native(rel_dif_nv_theta, R1, R2, Bin).
+
+%!  table_feature(?Name, ?Table) is nondet.
+%
+%   Name is a binned predicate answered from a scene's table: of region
+%   features (Table `region`, Name/2), of pair features (`pair`, Name/3),
+%   or of directional relations (`directional`, Name/3).
+
+table_feature(normal_spherical_theta, region).
+table_feature(normal_spherical_phi, region).
+table_feature(ch_ratio, region).
+table_feature(ratio_xy, region).
+table_feature(ratio_yz, region).
+table_feature(ratio_xz, region).
+table_feature(distributed_along, region).
+table_feature(obb_ratio12, region).
+table_feature(obb_ratio13, region).
+table_feature(obb_ratio23, region).
+table_feature(angle, pair).
+table_feature(rel_dif_nv_alpha, pair).
+table_feature(rel_dif_nv_phi, pair).
+table_feature(rel_dif_nv_theta, pair).
+table_feature(dr_xy, directional).
+table_feature(dr_xz, directional).
+
+%!  warm_region_set(+RegionSet, +Tables) is semidet.
+%
+%   The region features of RegionSet's regions (when Tables holds
+%   `region`) and the pair features of each two of them (`pair`) computed
+%   now, in one foreign call, as the table_feature/2 predicates would
+%   compute them when first asked. Fails for regions of several scenes.
+
+warm_region_set(Set, Tables) :-
+    (   memberchk(region, Tables) -> R = true ; R = false ),
+    (   memberchk(pair, Tables) -> P = true ; P = false ),
+    region_set_warm_native(Set, R, P).
 
 % As the single-region predicates; the foreign call also fails for
 % regions of two scenes, a region with itself and a dropped relation (a

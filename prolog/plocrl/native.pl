@@ -20,6 +20,7 @@
             pair_value_native/5,        % +Id, +N1, +N2, +Feature, -Value
             set_bin_native/3,           % +Set, +Feature, -Bin
             set_value_native/3,         % +Set, +Feature, -Value
+            region_set_warm_native/3,   % +Set, +Regions, +Pairs
             cache_set_size_native/1,    % +Scenes
             cache_flush_native/0,
             cache_statistics_native/1,  % -Stats

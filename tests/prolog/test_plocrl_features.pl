@@ -3,6 +3,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(plocrl)).
 :- use_module(plocrl/support).
+:- use_module(library(plocrl/features), [warm_region_set/2]).
 
 test_plocrl_features :-
     run_tests([plocrl_modes, plocrl_errors, plocrl_lazy]).
@@ -285,6 +286,50 @@ test(set_features_once_per_set) :-
     stat(sets_computed, 1),
     rs_obb_ratio12([r(Id, 2), r(Id, 1)], _),
     stat(sets_computed, 2).
+
+% warm_region_set/2 computes, in one call, what the queries of the
+% tables' predicates would: each region and each pair once, then the
+% queries compute nothing more and answer alike.
+test(warm_region_set_as_the_queries) :-
+    open_table(60, Id),
+    segment(Id, Rs0),
+    length(Rs, 5), append(Rs, _, Rs0),
+    warm_region_set(Rs, [region, pair]),
+    stat(regions_computed, 5),
+    stat(pairs_computed, 10),
+    stat(directional_computed, 0),
+    findall(B, ( member(R, Rs), obb_ratio13(R, B) ), Bs),
+    findall(A, ( member(R1, Rs), member(R2, Rs), R1 \== R2, rel_dif_nv_theta(R1, R2, A) ), As),
+    stat(regions_computed, 5),
+    stat(pairs_computed, 10),
+    fresh,
+    findall(B, ( member(R, Rs), obb_ratio13(R, B) ), Bs1),
+    findall(A, ( member(R1, Rs), member(R2, Rs), R1 \== R2, rel_dif_nv_theta(R1, R2, A) ), As1),
+    assertion(Bs1 == Bs),
+    assertion(As1 == As).
+
+test(warm_region_set_tables) :-
+    open_table(60, Id),
+    warm_region_set([r(Id, 1), r(Id, 2), r(Id, 3)], [region]),
+    stat(regions_computed, 3),
+    stat(pairs_computed, 0),
+    warm_region_set([r(Id, 1), r(Id, 2), r(Id, 3)], [pair]),
+    stat(regions_computed, 3),
+    stat(pairs_computed, 3),
+    warm_region_set([], [region, pair]).
+
+test(warm_region_set_across_scenes, [fail]) :-
+    open_table(60, A),
+    open_table(120, B),
+    warm_region_set([r(A, 1), r(B, 1)], [region, pair]).
+
+test(warm_region_set_bad_set, [error(type_error(list, _))]) :-
+    open_table(60, Id),
+    warm_region_set(r(Id, 1), [region]).
+
+test(warm_region_set_unknown_region, [error(_)]) :-
+    open_table(60, Id),
+    warm_region_set([r(Id, 1), r(Id, 9999)], [region]).
 
 % Each thread remembers the scene of its last query; a flush or a new
 % registration of the id must still be seen by the next query.
