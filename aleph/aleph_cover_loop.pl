@@ -5,11 +5,12 @@
             reduce/1,               % -Clause
             theory_list/1,          % -Theory
             print_theory/0,
-            rule_cover/3            % +Clause, -P, -N
+            rule_cover/3,           % +Clause, -P, -N
+            summary_rule_covers/1   % -Covers
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2, nth1/3]).
-:- use_module(library(apply), [maplist/3, foldl/4]).
+:- use_module(library(apply), [maplist/3, foldl/4, foldl/5]).
 :- use_module(library(random)).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
@@ -54,6 +55,7 @@ run_induce_(Kind, Theory) :-
     install_theory,
     retractall(aleph_state:constructed_(_)),
     nb_setval('$aleph_cache_hits', hits(0)),
+    nb_setval('$aleph_rule_covers', []),
     reset_negative_hits,
     statistics(cputime, T0),
     nb_setval('$aleph_induce_start', T0),
@@ -272,18 +274,29 @@ rule_cover_bits(C, PB, NB) :-
 print_theory :-
     print_theory(_, _).
 
-%   PB and NB: the examples some rule covers.
+%   PB and NB: the examples some rule covers. Each rule's counts are
+%   kept for summary_rule_covers/1.
 print_theory(PB, NB) :-
     say("~n[theory]~n~n", []),
     findall(I-C, theory_clause(I, C, _), Rules),
-    foldl(print_rule, Rules, 0-0, PB-NB).
+    foldl(print_rule, Rules, Covers, 0-0, PB-NB),
+    nb_setval('$aleph_rule_covers', Covers).
 
-print_rule(I-C, PB0-NB0, PB-NB) :-
+print_rule(I-C, C-cover(P, N), PB0-NB0, PB-NB) :-
     rule_cover_bits(C, RP, RN),
     bits_count(RP, P), bits_count(RN, N),
     say("[Rule ~w] [Pos cover = ~w Neg cover = ~w]~n", [I, P, N]),
     pp_clause(C), say("~n", []),
     PB is PB0 \/ RP, NB is NB0 \/ RN.
+
+%!  summary_rule_covers(-Covers) is det.
+%
+%   Clause-cover(P, N) for each rule of the theory as this thread last
+%   printed it (the summary of an induce or induce_max, print_theory/0),
+%   in theory order: what rule_cover/3 gave then, without proving the
+%   rules again. [] before the first induce, and while one runs.
+summary_rule_covers(Covers) :-
+    (   nb_current('$aleph_rule_covers', Covers0) -> Covers = Covers0 ; Covers = [] ).
 
 %   The training set's confusion matrix: the examples the theory covers
 %   are those some rule covers when the rules are proved by their goal

@@ -716,16 +716,24 @@ engine_job_(Spec, FF, NF, TF, TNF, Settings, engine(Theory, Stats, TP, NP, FP, N
     statistics(cputime, C0), get_time(T0),
     aleph_induce([verbose=0|Settings], Theory),
     get_time(T1), statistics(cputime, C1),
-    maplist(clause_stat, Theory, Stats),
+    aleph_cover_loop:summary_rule_covers(Covers),
+    (   maplist(summary_stat, Theory, Covers, Stats) -> true
+    ;   maplist(clause_stat, Theory, Stats)
+    ),
     test(TF, noshow, TP, NP),
     test(TNF, noshow, FP, NN),
     get_time(T2),
     LT is T1 - T0, CT is C1 - C0, TT is T2 - T1.
 
 %   The clause's cover of all training examples (the engine's own
-%   counting) and its length, for the compression average.
+%   counting) and its length, for the compression average: from the
+%   induce's summary, which proved them (summary_stat/3), else proved.
 clause_stat(C, clause(P, N, L)) :-
     aleph_cover_loop:rule_cover(C, P, N),
+    clause_length(C, L).
+
+summary_stat(C, C0-cover(P, N), clause(P, N, L)) :-
+    C =@= C0,
     clause_length(C, L).
 
 %!  engine_thread_safe is semidet.

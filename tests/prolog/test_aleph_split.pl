@@ -103,6 +103,20 @@ summary_lines(Stem, Settings, Lines) :-
                    member(K, ["[Rule", "[Training set summary]"]),
                    sub_string(L, 0, _, _, K) ), Lines).
 
+% The summary keeps each rule's cover of all the examples: the counts
+% rule_cover/3 proves again, for every rule of the theory, in order; none
+% in a thread that has not induced yet.
+test(summary_rule_covers, [forall(problem(P, S))]) :-
+    stem(P, Stem),
+    with_output_to(string(_), ( read_all(Stem), aleph_induce([verbose=0|S], T) )),
+    aleph_cover_loop:summary_rule_covers(Covers),
+    assertion(T \== []),
+    findall(C-cover(P1, N1), ( member(C, T), aleph_cover_loop:rule_cover(C, P1, N1) ), Proved),
+    assertion(Covers =@= Proved),
+    thread_create(( aleph_cover_loop:summary_rule_covers(Fresh), Fresh == [] ), Id, []),
+    thread_join(Id, Status),
+    assertion(Status == true).
+
 test(goal_components, [true(Comps == [[m:member(A, S), m:member(B, S), m:angle(B, A, x)],
                                       [m:member(C, S), m:size(C, big)],
                                       [m:flat(S)],
