@@ -361,19 +361,12 @@ clause_ref(Pos, Clauses, clause(C, I, Q)) :-
 %   process;
 %   the example is keyed by its hash (a region set of a full frame is
 %   long, and there is an entry per clause).
-cached_prefix(M, Clause, Set, Limit, Context, Held, Len) :-
-    clause_key(M, Limit, Context, tc(_, _, Clause, _, _), Key-Len),
-    keyed_prefix(Key, Len, M, Clause, Set, Limit, Held).
-
-%   The cache key of a clause and its length.
-clause_key(M, Limit, Context, tc(_, _, Clause, _, _), Key-Len) :-
+cached_prefix(M, Clause, Set-SetKey, Limit, Context, Held, Len) :-
     variant_sha1(M-Context-Limit-Clause, Key),
-    clause_body_length(Clause, Len).
-
-keyed_prefix(Key, Len, M, Clause, Set-SetKey, Limit, Held) :-
-    (   prefix_cache_(Key, SetKey, Held0, _)
-    ->  Held = Held0
-    ;   clause_held(M, Clause, Set, Limit, Held),
+    (   prefix_cache_(Key, SetKey, Held0, Len0)
+    ->  Held = Held0, Len = Len0
+    ;   clause_body_length(Clause, Len),
+        clause_held(M, Clause, Set, Limit, Held),
         assertz(prefix_cache_(Key, SetKey, Held, Len))
     ).
 
