@@ -163,10 +163,10 @@ struct FastHits {
 FastHits get_fast(term_t t) {
   FastHits f;
   static const functor_t fast8 = PL_new_functor(PL_new_atom("fast"), 8);
-  if (PL_is_atom(t)) {
-    atom_t a;
-    if (PL_get_atom(t, &a) && a == PL_new_atom("none")) return f;
-  }
+  static const atom_t none = PL_new_atom("none"), coverage = PL_new_atom("coverage"),
+                      compression = PL_new_atom("compression");
+  atom_t name;
+  if (PL_get_atom(t, &name) && name == none) return f;
   if (!PL_is_functor(t, fast8)) throw PlTypeError("fast(NMax, EvalFn, Split, PN, L1, PC, NB, Cache) or none", PlTerm_term_t(t));
   term_t a = PL_new_term_ref();
   auto int_arg = [&](int i) {
@@ -179,8 +179,8 @@ FastHits get_fast(term_t t) {
   PlCheck(PL_get_arg(2, t, a));
   atom_t fn;
   if (!PL_get_atom(a, &fn)) throw PlTypeError("atom", PlTerm_term_t(a));
-  if (fn == PL_new_atom("compression")) f.compression = true;
-  else if (fn != PL_new_atom("coverage")) throw PlDomainError("coverage_or_compression", PlTerm_term_t(a));
+  if (fn == compression) f.compression = true;
+  else if (fn != coverage) throw PlDomainError("coverage_or_compression", PlTerm_term_t(a));
   int split = 0;
   PlCheck(PL_get_arg(3, t, a));
   if (!PL_get_bool(a, &split)) throw PlTypeError("bool", PlTerm_term_t(a));
