@@ -136,40 +136,37 @@ clause_body_length(Clause, Length) :-
 %
 %   @error domain_error(theory_clause, Clause) for a head that is not a
 %   class's.
-clause_prefix(M, Clause0, Set, Limit, Held, Bindings) :-
-    copy_term(Clause0, Clause),
-    clause_parts(Clause, _, Set0, Body),
-    body_literals(Body, Ls),
-    (   Set0 = Set
-    ->  clause_prefix_(Clause0, Clause, Ls, M, Limit, Held, Bindings)
-    ;   Held = -1,                          % a fact of another example
-        copy_term(Clause0, Bindings)
-    ).
+clause_prefix(M, Clause, Set, Limit, Held, Bindings) :-
+    clause_prefix(M, Clause, Set, Limit, keep, Held, Bindings).
 
 %   Held as clause_prefix/6 gives it, without the bindings (a decision
 %   needs only Held: no copy of the clause at each deeper prefix).
-clause_held(M, Clause0, Set, Limit, Held) :-
+clause_held(M, Clause, Set, Limit, Held) :-
+    clause_prefix(M, Clause, Set, Limit, nokeep, Held, _).
+
+%   Keep: keep (Bindings as clause_prefix/6) or nokeep (none made).
+clause_prefix(M, Clause0, Set, Limit, Keep, Held, Bindings) :-
     copy_term(Clause0, Clause),
     clause_parts(Clause, _, Set0, Body),
     body_literals(Body, Ls),
     (   Set0 = Set
-    ->  clause_prefix_(Clause0, Clause, Ls, M, Limit, Held, nokeep)
-    ;   Held = -1
+    ->  clause_prefix_(Clause0, Clause, Ls, M, Limit, Keep, Held, Bindings)
+    ;   Held = -1,                          % a fact of another example
+        (   Keep == keep -> copy_term(Clause0, Bindings) ; true )
     ).
 
-%   Bindings nokeep: none are kept.
-clause_prefix_(Clause0, Clause, Ls, M, Limit, Held, Bindings) :-
-    (   Bindings == nokeep -> State = best(-1, nokeep) ; State = best(-1, none) ),
+clause_prefix_(Clause0, Clause, Ls, M, Limit, Keep, Held, Bindings) :-
+    (   Keep == keep -> State = best(-1, none) ; State = best(-1, nokeep) ),
     (   catch(timed_proof(Limit, prefix_proof(Ls, M, 0, State, Clause)),
               time_limit_exceeded, fail)
     ->  length(Ls, Held),
-        (   Bindings == nokeep -> true ; Bindings = Clause )
+        (   Keep == keep -> Bindings = Clause ; true )
     ;   arg(1, State, Held0),
         Held is max(0, Held0),
-        arg(2, State, Bindings0),
-        (   Bindings0 == nokeep -> true
-        ;   Bindings0 == none -> copy_term(Clause0, Bindings)
-        ;   Bindings = Bindings0
+        (   Keep == keep
+        ->  arg(2, State, Bindings0),
+            (   Bindings0 == none -> copy_term(Clause0, Bindings) ; Bindings = Bindings0 )
+        ;   true
         )
     ).
 

@@ -38,13 +38,20 @@ line(3, F, G, V, plocrl_feature_lines:pair_line(F, Fixed, Side, Bin)) :-
     ).
 
 % The predicates of library(plocrl/features) that are one
-% region_feature_bin_native/3, resp. pair_feature_bin_native/4, call.
+% region_feature_bin_native/3, resp. pair_feature_bin_native/4, call:
+% those answered from a scene's tables.
 region_line_feature(F) :-
     table_feature(F, region).
 
 pair_line_feature(F) :-
     (   table_feature(F, pair) ; table_feature(F, directional) ), !.
 
+%!  region_line(+Feature, +Bin, +List, -Bits) is det.
+%!  pair_line(+Feature, +Fixed, +Side, +Bin, +List, -Bits) is det.
+%
+%   Bits: bit I set when Feature's predicate holds with the I-th element
+%   of List (pair_line: as the second region when Side is 1, the first
+%   when it is 2, Fixed the other).
 region_line(F, Bin, L, Bits) :-
     region_line_native(F, L, Bin, B),
     line_integer(B, Bits).

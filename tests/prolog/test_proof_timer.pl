@@ -6,6 +6,8 @@
 :- module(test_proof_timer, []).
 :- use_module(library(plunit)).
 :- use_module(library(plocrl/proof_timer)).
+:- use_module(library(time), [current_alarm/4]).
+:- use_module(library(aggregate), [aggregate_all/3]).
 
 %   Busy for Seconds of wall time (no sleep: the alarm must interrupt
 %   running Prolog code).
@@ -46,7 +48,13 @@ test(time_between_proofs_does_not_count) :-
     assertion([O1, O2, O3] == [ok, ok, timeout]).
 
 test(many_proofs_one_alarm) :-
-    with_proof_timer(10, forall(between(1, 20000, _), timed_proof(10, true))).
+    aggregate_all(count, current_alarm(_, _:_, _, _), Before),
+    with_proof_timer(10,
+                     ( forall(between(1, 20000, _), timed_proof(10, true)),
+                       timed_proof(10, aggregate_all(count, current_alarm(_, _:_, _, _), During)) )),
+    aggregate_all(count, current_alarm(_, _:_, _, _), After),
+    assertion(During =:= Before + 1),       % the batch's alarm, none of the proof's own
+    assertion(After =:= Before).
 
 test(outside_a_batch) :-
     outcome(0.2, busy(0.4), O1),

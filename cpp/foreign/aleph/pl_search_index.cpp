@@ -285,17 +285,18 @@ PREDICATE(search_index_children, 6) {
     for (std::size_t j = 0; j < k && !waits[k]; ++j) waits[k] = slots[j] == slots[k] && !cache->entries[slots[k]];
   }
   const std::int64_t nmin = std::max<std::int64_t>(fast.nmax, 0);
-  auto fast_hit = [&](std::size_t k) {
-    return fast.on && cache && !waits[k] && cache->entries[slots[k]] && cache->negatives[slots[k]] > nmin &&
-           !index.literal(fresh[k].id).lazy;
-  };
+  std::vector<char> fast_hit(fresh.size(), 0);
+  if (fast.on && cache)
+    for (std::size_t k = 0; k < fresh.size(); ++k)
+      fast_hit[k] = !waits[k] && cache->entries[slots[k]] && cache->negatives[slots[k]] > nmin &&
+                    !index.literal(fresh[k].id).lazy;
   term_t list = PL_new_term_ref(), child = PL_new_term_ref(), id = PL_new_term_ref(), mask1 = PL_new_term_ref(),
          lits1 = PL_new_term_ref(), found = PL_new_term_ref(), run = PL_new_term_ref(), tail = PL_new_term_ref(),
          count = PL_new_term_ref();
   PlCheck(PL_put_nil(list));
   std::int64_t in_run = 0;  // nodes of the run being built (from its end)
   for (std::size_t k = fresh.size(); k-- > 0;) {
-    if (fast_hit(k)) {
+    if (fast_hit[k]) {
       if (in_run == 0) {
         PlCheck(PL_put_variable(tail));
         PlCheck(PL_put_term(run, tail));
@@ -304,7 +305,7 @@ PREDICATE(search_index_children, 6) {
                    cache->randoms[slots[k]]);
       PlCheck(PL_cons_list(run, child, run));
       ++in_run;
-      if (k > 0 && fast_hit(k - 1)) continue;
+      if (k > 0 && fast_hit[k - 1]) continue;
       PlCheck(PL_put_int64(count, in_run));
       PlCheck(PL_cons_functor(child, hits3, count, run, tail));
       PlCheck(PL_cons_list(list, child, list));
