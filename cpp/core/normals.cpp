@@ -70,9 +70,11 @@ namespace baseline {
 constexpr int kLanes = 4;
 #if defined(__SSE2__)
 #define PLOCRL_KERNEL_SQRT __builtin_ia32_sqrtps
+#define PLOCRL_KERNEL_SQRT_D __builtin_ia32_sqrtpd
 #endif
 #include "normals_kernel.hpp"
 #undef PLOCRL_KERNEL_SQRT
+#undef PLOCRL_KERNEL_SQRT_D
 }  // namespace baseline
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(__AVX2__)
@@ -82,8 +84,10 @@ constexpr int kLanes = 4;
 namespace avx2 {
 constexpr int kLanes = 8;
 #define PLOCRL_KERNEL_SQRT __builtin_ia32_sqrtps256
+#define PLOCRL_KERNEL_SQRT_D __builtin_ia32_sqrtpd256
 #include "normals_kernel.hpp"
 #undef PLOCRL_KERNEL_SQRT
+#undef PLOCRL_KERNEL_SQRT_D
 }  // namespace avx2
 #pragma GCC pop_options
 #endif
@@ -110,7 +114,9 @@ std::vector<Point> estimate_normals_with(const OrganizedCloud& cloud, const Norm
   if (!(options.depth_change_factor > 0)) throw std::invalid_argument("depth_change_factor must be > 0");
   if (kernel == NormalsKernel::avx2 && !cpu_has_avx2()) throw std::invalid_argument("the AVX2 normals kernel needs an AVX2 CPU");
   const double factor = options.depth_change_factor;
-  std::vector<Point> normals(cloud.size(), invalid_point());
+  // Not filled here: the kernel writes every point's normal, row by row
+  // (a 3.7 MB NaN fill of a 640x480 frame first cost about 1 % of the time).
+  std::vector<Point> normals(cloud.size());
   if (cloud.width == 0 || cloud.height == 0) return normals;
   Workspace& ws = workspace();
   const bool use_avx2 = kernel == NormalsKernel::avx2 || (kernel == NormalsKernel::automatic && cpu_has_avx2());

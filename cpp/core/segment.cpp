@@ -31,18 +31,6 @@ constexpr int kOpposite[8] = {7, 6, 5, 4, 3, 2, 1, 0};
 // Bit of the forward neighbours in the 8-neighbour order.
 constexpr int kForwardBit[4] = {4, 5, 6, 7};
 
-// The mask (bit k: neighbour k, in the kDc/kDr order) of the 8 neighbours
-// of the point whose state is *s that have a nonzero state (visited or a
-// candidate), for a grid of width w. Byte loads: 4-byte loads over bytes
-// just stored one by one stall on store forwarding (measured: the growing
-// loop about 10 % slower in CPU time with three word loads, fewer
-// instructions notwithstanding).
-inline unsigned busy_neighbours(const std::uint8_t* s, int w) {
-  const std::ptrdiff_t W = w;
-  return unsigned(s[-W - 1] != 0) | unsigned(s[-W] != 0) << 1 | unsigned(s[-W + 1] != 0) << 2 | unsigned(s[-1] != 0) << 3 |
-         unsigned(s[1] != 0) << 4 | unsigned(s[W - 1] != 0) << 5 | unsigned(s[W] != 0) << 6 | unsigned(s[W + 1] != 0) << 7;
-}
-
 void check_params(const SegmentParams& p) {
   if (p.min_neighbour_num < 0 || p.min_neighbour_num > 8) throw std::invalid_argument("min_neighbour_num must be in 0..8");
   if (p.base_update_step < 1) throw std::invalid_argument("base_update_step must be > 0");
@@ -69,13 +57,16 @@ namespace {
 
 // Scratch buffers, kept per thread between calls: fresh buffers per frame
 // cost more in page faults than the work done in them. Everything per point
-// is a byte (the neighbour mask, the state) so that the growing loop's
-// random reads stay in the L2 cache; the distance passes need only rows.
+// is a byte (the neighbour mask) or a bit (usable, busy) so that the
+// growing loop's random reads stay in the L2 cache; the distance passes
+// need only rows.
 struct Workspace {
   std::vector<float> xyz[2][3];  // this row and the next, as x, y, z arrays
   std::vector<float> d2[4];      // this row's squared forward distances
   std::vector<float> d2_frame[4];  // or the whole frame's, kept for the mask pass
-  std::vector<std::uint8_t> usable, near, state;
+  std::vector<std::uint8_t> usable, near;
+  std::vector<std::uint64_t> busy, usable_bits;  // one bit per point (grow_regions_with)
+  std::vector<std::int32_t> push_table;          // per neighbour mask, its neighbours' offsets
   std::vector<int> candidates, members;
 };
 
@@ -465,44 +456,90 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
   // the thousands of small regions skip them.
   const std::size_t keep_size = min_size >= double(n) ? n + 1 : std::size_t(std::floor(min_size)) + 1;
 
-  // One byte per point: kVisited once accepted by a region (kept or not);
-  // kCandidate while it is among the current region's candidates (cleared
-  // when the region ends), so that it enters them at most once.
-  constexpr std::uint8_t kVisited = 1, kCandidate = 2;
-  // Padded by a row and a cell on each side (never set), so that the 8
-  // neighbours' states of any point can be read without bounds checks.
-  std::vector<std::uint8_t>& state = ws.state;
-  const std::size_t pad = std::size_t(w) + 1;
-  state.assign(n + 2 * pad, 0);
-  // Each point enters the candidates and the members at most once per
-  // region, so n slots each suffice: plain arrays with counters, no
-  // capacity checks in the inner loop.
-  ws.candidates.resize(n + 1);
+  // One bit per point, "busy": set once the point is a candidate of the
+  // current region (or its seed), kept when it is accepted (visited),
+  // cleared at the region's end when it was rejected; between regions the
+  // busy points are the visited ones. Point q is bit q + pad of one string
+  // of bits, padded by whole words of a row and more on each side (never
+  // set), so the three bits of a neighbour row are read and set at once,
+  // without bounds checks, and a new candidate costs no branch.
+  std::vector<std::uint64_t>& busy_words = ws.busy;
+  const std::size_t pad = (std::size_t(w) + 1 + 63) / 64 * 64;  // whole words: usable packs in place
+  const std::size_t n_words = (n + 2 * pad + 63) / 64 + 1;
+  busy_words.assign(n_words, 0);
+  std::uint64_t* const busy = busy_words.data();
+  std::vector<std::uint64_t>& usable_words = ws.usable_bits;
+  usable_words.assign(n_words, 0);
+  {
+    // 8 usable bytes (0 or 1) to 8 bits: the multiply moves byte k's bit
+    // to bit 56 + k, with no carries between the partial products.
+    std::uint64_t* out = usable_words.data() + pad / 64;
+    const std::uint8_t* in = usable.data();
+    std::size_t i = 0;
+    for (; i + 64 <= n; i += 64) {
+      std::uint64_t word = 0;
+      for (int k = 0; k < 8; ++k) {
+        std::uint64_t x;
+        std::memcpy(&x, in + i + 8 * std::size_t(k), 8);
+        word |= ((x * 0x0102040810204080ull) >> 56) << (8 * k);
+      }
+      out[i / 64] = word;
+    }
+    for (; i < n; ++i) out[i / 64] |= std::uint64_t(in[i]) << (i & 63);
+  }
+  const std::uint64_t* const usable_bits = usable_words.data();
+  // The 3 bits from bit b on, and setting them: one word, or two when they
+  // straddle a word boundary (3 times in 64; with both words always read
+  // and written, branch-free, the growing loop was 6 % slower).
+  auto bits3 = [busy](std::size_t b) {
+    const std::size_t i = b >> 6, s = b & 63;
+    return unsigned(((busy[i] >> s) | (s > 61 ? busy[i + 1] << (64 - s) : 0)) & 7);
+  };
+  auto set3 = [busy](std::size_t b, unsigned m) {
+    const std::size_t i = b >> 6, s = b & 63;
+    busy[i] |= std::uint64_t(m) << s;
+    if (s > 61) busy[i + 1] |= std::uint64_t(m) >> (64 - s);
+  };
+  const std::size_t W = std::size_t(w);
+  // The 8-neighbour mask (kDc/kDr order) of busy neighbours of point q.
+  auto busy8 = [&](std::size_t q) {
+    const std::size_t b = q + pad;
+    const unsigned above = bits3(b - W - 1), mid = bits3(b - 1), below = bits3(b + W - 1);
+    return above | (mid & 1) << 3 | (mid & 4) << 2 | below << 5;
+  };
+  // Per 8-neighbour mask: the offsets of its set bits in ascending bit order.
+  std::vector<std::int32_t>& push_table = ws.push_table;
+  push_table.resize(256 * 8);
+  std::uint8_t pop_count[256];
+  for (unsigned m = 0; m < 256; ++m) {
+    int k = 0;
+    for (int bit = 0; bit < 8; ++bit)
+      if (m >> bit & 1) push_table[m * 8 + unsigned(k++)] = offset[bit];
+    for (; k < 8; ++k) push_table[m * 8 + unsigned(k)] = 0;
+    pop_count[m] = std::uint8_t(__builtin_popcount(m));
+  }
+  const std::int32_t* const pushes = push_table.data();
+  ws.candidates.resize(n + 8);
   ws.members.resize(n);
   int* const candidates = ws.candidates.data();
   int* const members_begin = ws.members.data();
-  std::uint8_t* const st = state.data() + pad;
   const std::uint8_t* const nb = near.data();
 
-  const std::uint8_t* const usable_begin = usable.data();
   const std::uintptr_t normal_addr = reinterpret_cast<std::uintptr_t>(normals.data());
   const std::uintptr_t prefetch_ahead = 2 * std::uintptr_t(w);
   const std::uintptr_t point_addr = reinterpret_cast<std::uintptr_t>(cloud.points.data());
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    // Between regions every state is 0 or kVisited, so 8 points at a time
-    // can be skipped when none is usable and unvisited.
-    if ((seed & 7) == 0 && seed + 8 <= n) {
-      std::uint64_t u, v;
-      std::memcpy(&u, usable_begin + seed, 8);
-      std::memcpy(&v, st + seed, 8);
-      if ((u & ~v) == 0) {
-        seed += 7;
-        continue;
-      }
+  std::size_t seed = 0;
+  for (;; ++seed) {
+    // The next usable point that is not busy (between regions: not visited).
+    {
+      std::size_t b = seed + pad, i = b >> 6;
+      std::uint64_t free = usable_bits[i] & ~busy[i] & (~std::uint64_t(0) << (b & 63));
+      while (free == 0 && ++i < n_words) free = usable_bits[i] & ~busy[i];
+      if (free == 0) break;
+      seed = i * 64 + std::size_t(__builtin_ctzll(free)) - pad;
+      if (seed >= n) break;
     }
-    if ((st[seed] & kVisited) || !usable_begin[seed]) continue;
-    // Nonzero states are the visited ones here (no candidates between regions).
-    const int free_neighbours = __builtin_popcount(nb[seed] & ~busy_neighbours(st + seed, w));
+    const int free_neighbours = pop_count[nb[seed] & ~busy8(seed)];
     if (free_neighbours < params.min_neighbour_num) continue;
 
     std::size_t n_candidates = 0, size = 0, n_rejected = 0;
@@ -515,7 +552,9 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     // makes the region large enough to keep (keep_size); the 6000 or so
     // small regions of a frame never take them.
     Eigen::Vector3d nsum = Eigen::Vector3d::Zero(), psum = Eigen::Vector3d::Zero();
-    auto accept = [&](int q) {
+    // always_inline: GCC made accept an out-of-line call, every capture a
+    // load or store through the closure (the growing loop 14 % slower).
+    auto accept = [&](int q) __attribute__((always_inline)) {
       // The normals two rows below q, which the region reaches soon (it
       // grows mostly downward from its seed, the first free point in grid
       // order): the candidates' normal loads missed the L2 cache, and each
@@ -525,33 +564,29 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
       // regions' sums (1-3 % less; only in regions past keep_size: 1 %).
       __builtin_prefetch(reinterpret_cast<const void*>(normal_addr + (std::uintptr_t(q) + prefetch_ahead) * sizeof(Point)));
       __builtin_prefetch(reinterpret_cast<const void*>(point_addr + (std::uintptr_t(q) + prefetch_ahead) * sizeof(Point)));
-      st[q] = kVisited;
       members_begin[size++] = q;
       normal_sum += normals[std::size_t(q)];
       if (size > keep_size) {
         nsum += normals[std::size_t(q)].cast<double>();
         psum += cloud.points[std::size_t(q)].cast<double>();
       } else if (size == keep_size) {
-        // The region is now kept: catch up on its members so far, in
-        // acceptance order (the same sums as taking each as accepted).
         for (std::size_t k = 0; k < size; ++k) {
           const std::size_t m = std::size_t(members_begin[k]);
           nsum += normals[m].cast<double>();
           psum += cloud.points[m].cast<double>();
         }
       }
-      // The near usable neighbours that are neither visited nor already
-      // candidates (state 0), as a mask built branch-free from the 8
-      // states, then pushed in ascending bit order (a fixed neighbour
-      // order): only the new candidates are looped over.
-      unsigned fresh = nb[q] & ~busy_neighbours(st + q, w);
-      while (fresh) {
-        const int k = __builtin_ctz(fresh);
-        fresh &= fresh - 1;
-        const int j = q + offset[k];
-        st[j] = kCandidate;
-        candidates[n_candidates++] = j;
-      }
+      // The near usable neighbours that are not busy become candidates,
+      // branch-free: their bits set, their indices written from a table.
+      const std::size_t qq = std::size_t(q);
+      const unsigned fresh = nb[qq] & ~busy8(qq);
+      const std::size_t b = qq + pad;
+      set3(b - W - 1, fresh & 7);
+      set3(b - 1, (fresh >> 3 & 1) | 2 | (fresh >> 4 & 1) << 2);
+      set3(b + W - 1, fresh >> 5);
+      const std::int32_t* row = pushes + fresh * 8;
+      for (int k = 0; k < 8; ++k) candidates[n_candidates + std::size_t(k)] = q + row[k];
+      n_candidates += pop_count[fresh];
     };
     accept(int(seed));
     Point base = normals[seed];
@@ -562,7 +597,7 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     // the region is small or at a multiple of base_update_step; the same
     // base as refreshing before a candidate's test, but its square root
     // and divisions start while the accept's new candidates are pushed.
-    auto update_base = [&] {
+    auto update_base = [&]() __attribute__((always_inline)) {
       const bool on_step = size == next_refresh;
       if (on_step) next_refresh += step;
       if (size < initial || on_step) base = normal_sum.normalized();
@@ -578,9 +613,12 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
         candidates[n_rejected++] = q;  // a slot already read (n_rejected <= head)
       }
     }
-    // Rejected candidates may seed or join later regions: their state goes
-    // back to 0 (the accepted ones' kVisited overwrote kCandidate).
-    for (std::size_t k = 0; k < n_rejected; ++k) st[candidates[k]] = 0;
+    // Rejected candidates may seed or join later regions: no longer busy
+    // (the accepted ones stay busy: visited).
+    for (std::size_t k = 0; k < n_rejected; ++k) {
+      const std::size_t b = std::size_t(candidates[k]) + pad;
+      busy[b >> 6] &= ~(std::uint64_t(1) << (b & 63));
+    }
     const int* members = members_begin;
     if (double(size) > min_size) {
       Region region;
