@@ -551,7 +551,21 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     // cost about as much again in scattered loads), from the accept that
     // makes the region large enough to keep (keep_size); the 6000 or so
     // small regions of a frame never take them.
-    Eigen::Vector3d nsum = Eigen::Vector3d::Zero(), psum = Eigen::Vector3d::Zero();
+    // Each as x, y in one 2-lane vector and z (Eigen's Vector3d sums took
+    // three conversions and three adds each).
+    typedef double Double2 __attribute__((vector_size(16)));
+    typedef float Float2 __attribute__((vector_size(8)));
+    Double2 nsum_xy = {0, 0}, psum_xy = {0, 0};
+    double nsum_z = 0, psum_z = 0;
+    auto add_sums = [&](std::size_t m) __attribute__((always_inline)) {
+      Float2 nxy, pxy;
+      std::memcpy(&nxy, normals[m].data(), sizeof nxy);
+      std::memcpy(&pxy, cloud.points[m].data(), sizeof pxy);
+      nsum_xy += __builtin_convertvector(nxy, Double2);
+      psum_xy += __builtin_convertvector(pxy, Double2);
+      nsum_z += double(normals[m].z());
+      psum_z += double(cloud.points[m].z());
+    };
     // always_inline: GCC made accept an out-of-line call, every capture a
     // load or store through the closure (the growing loop 14 % slower).
     auto accept = [&](int q) __attribute__((always_inline)) {
@@ -567,13 +581,11 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
       members_begin[size++] = q;
       normal_sum += normals[std::size_t(q)];
       if (size > keep_size) {
-        nsum += normals[std::size_t(q)].cast<double>();
-        psum += cloud.points[std::size_t(q)].cast<double>();
+        add_sums(std::size_t(q));
       } else if (size == keep_size) {
         for (std::size_t k = 0; k < size; ++k) {
           const std::size_t m = std::size_t(members_begin[k]);
-          nsum += normals[m].cast<double>();
-          psum += cloud.points[m].cast<double>();
+          add_sums(m);
         }
       }
       // The near usable neighbours that are not busy become candidates,
@@ -584,8 +596,14 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
       set3(b - W - 1, fresh & 7);
       set3(b - 1, (fresh >> 3 & 1) | 2 | (fresh >> 4 & 1) << 2);
       set3(b + W - 1, fresh >> 5);
-      const std::int32_t* row = pushes + fresh * 8;
-      for (int k = 0; k < 8; ++k) candidates[n_candidates + std::size_t(k)] = q + row[k];
+      // Two 4-lane adds and stores (a loop of 8 stayed scalar).
+      typedef std::int32_t Int4 __attribute__((vector_size(16)));
+      Int4 lo, hi;
+      std::memcpy(&lo, pushes + fresh * 8, sizeof lo);
+      std::memcpy(&hi, pushes + fresh * 8 + 4, sizeof hi);
+      lo += q, hi += q;
+      std::memcpy(candidates + n_candidates, &lo, sizeof lo);
+      std::memcpy(candidates + n_candidates + 4, &hi, sizeof hi);
       n_candidates += pop_count[fresh];
     };
     accept(int(seed));
@@ -623,6 +641,7 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     if (double(size) > min_size) {
       Region region;
       region.indices.assign(members, members + size);
+      const Eigen::Vector3d nsum(nsum_xy[0], nsum_xy[1], nsum_z), psum(psum_xy[0], psum_xy[1], psum_z);
       region.mass = (psum / double(size)).cast<float>();
       region.normal = nsum.normalized().cast<float>();
       regions.push_back(std::move(region));
