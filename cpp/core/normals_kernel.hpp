@@ -556,12 +556,28 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
   CreaseLanes lanes;  // the crease path's queued pixels
   int crease_cols[kLanes];
   for (int r = 0; r < h; ++r) {
+    // The valid and jump channels hold 0 or 1, so their column sums are
+    // small integers, exact in any order: they slide (the row leaving the
+    // window out before its slot is refilled, the new row in after), two
+    // passes instead of 2R + 1 terms; the x, y, z sums, whose rounding
+    // depends on the order, are summed afresh.
+    if (r > 0)
+      for (int ch : {int(N), int(J)}) {
+        float* __restrict v = vert[ch].data();
+        const float* __restrict leaving = grid_row(ch, r - 1);
+        for (int c = 0; c < W; ++c) v[c] -= leaving[c];
+      }
     fill_row(r + 2 * R);  // the window's last padded row; rows r .. r + 2R are now in the ring
     int gated_group = -1;  // first column of the kLanes-pixel group in `gated`
     for (int ch = 0; ch < 4; ++ch)
       for (int k = 0; k <= 2 * R; ++k) window_rows[ch][k] = grid_row(ch, r + k), window_horz[ch][k] = horz_row(ch, r + k);
     for (int ch = 0; ch < kChannels; ++ch) {
       float* __restrict out = vert[ch].data();
+      if (r > 0 && (ch == N || ch == J)) {
+        const float* __restrict entering = grid_row(ch, r + 2 * R);
+        for (int c = 0; c < W; ++c) out[c] += entering[c];
+        continue;
+      }
       const float* rows[2 * kMaxRadius + 1];
       for (int k = 0; k <= 2 * R; ++k) rows[k] = grid_row(ch, r + k);
       sum_rows(rows, 2 * R + 1, out, W);
