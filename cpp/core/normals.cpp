@@ -90,6 +90,27 @@ constexpr int kLanes = 8;
 #undef PLOCRL_KERNEL_SQRT_D
 }  // namespace avx2
 #pragma GCC pop_options
+
+// A third copy for AVX-512 (16 floats a vector). AVX-512F brings fused
+// multiply-adds, so contraction is switched off: every operation rounds as
+// in the other two copies, the same normals bit for bit (tests compare). On
+// this project's AMD EPYC (Zen 5, full-width 512-bit units) the normals
+// took 0.88 of the AVX2 copy's time (in-process A/B, table_1_60); a Zen 4,
+// which splits 512-bit operations, had gained 1 %.
+#define PLOCRL_NORMALS_AVX512 1
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512bw,avx512vl")
+#pragma GCC optimize("fp-contract=off")
+namespace avx512 {
+constexpr int kLanes = 16;
+// All lanes (mask -1), the current rounding mode (4: _MM_FROUND_CUR_DIRECTION).
+#define PLOCRL_KERNEL_SQRT(x) __builtin_ia32_sqrtps512_mask((x), (x), (unsigned short)-1, 4)
+#define PLOCRL_KERNEL_SQRT_D(x) __builtin_ia32_sqrtpd512_mask((x), (x), (unsigned char)-1, 4)
+#include "normals_kernel.hpp"
+#undef PLOCRL_KERNEL_SQRT
+#undef PLOCRL_KERNEL_SQRT_D
+}  // namespace avx512
+#pragma GCC pop_options
 #endif
 
 bool cpu_has_avx2() {
@@ -101,11 +122,22 @@ bool cpu_has_avx2() {
 #endif
 }
 
+bool cpu_has_avx512() {
+#ifdef PLOCRL_NORMALS_AVX512
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+  return has;
+#else
+  return false;
+#endif
+}
+
 }  // namespace
 
 namespace detail {
 
 bool normals_avx2_available() { return cpu_has_avx2(); }
+bool normals_avx512_available() { return cpu_has_avx512(); }
 
 std::vector<Point> estimate_normals_with(const OrganizedCloud& cloud, const NormalOptions& options, NormalsKernel kernel) {
   if (options.radius < 1 || options.radius > kMaxRadius)
@@ -113,19 +145,24 @@ std::vector<Point> estimate_normals_with(const OrganizedCloud& cloud, const Norm
   if (options.min_valid_neighbours < 2) throw std::invalid_argument("min_valid_neighbours must be >= 2");
   if (!(options.depth_change_factor > 0)) throw std::invalid_argument("depth_change_factor must be > 0");
   if (kernel == NormalsKernel::avx2 && !cpu_has_avx2()) throw std::invalid_argument("the AVX2 normals kernel needs an AVX2 CPU");
+  if (kernel == NormalsKernel::avx512 && !cpu_has_avx512())
+    throw std::invalid_argument("the AVX-512 normals kernel needs a CPU with AVX-512 F, DQ, BW and VL");
   const double factor = options.depth_change_factor;
   // Not filled here: the kernel writes every point's normal, row by row
   // (a 3.7 MB NaN fill of a 640x480 frame first cost about 1 % of the time).
   std::vector<Point> normals(cloud.size());
   if (cloud.width == 0 || cloud.height == 0) return normals;
   Workspace& ws = workspace();
-  const bool use_avx2 = kernel == NormalsKernel::avx2 || (kernel == NormalsKernel::automatic && cpu_has_avx2());
+  if (kernel == NormalsKernel::automatic)
+    kernel = cpu_has_avx512() ? NormalsKernel::avx512 : cpu_has_avx2() ? NormalsKernel::avx2 : NormalsKernel::baseline;
 #ifdef PLOCRL_NORMALS_AVX2
-  if (use_avx2)
+  if (kernel == NormalsKernel::avx512)
+    avx512::compute(cloud, options, ws, normals);
+  else if (kernel == NormalsKernel::avx2)
     avx2::compute(cloud, options, ws, normals);
   else
 #endif
-    (void)use_avx2, baseline::compute(cloud, options, ws, normals);
+    baseline::compute(cloud, options, ws, normals);
   if (options.smoothing) smooth_normals(cloud, normals, factor);
   return normals;
 }

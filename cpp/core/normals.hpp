@@ -110,11 +110,13 @@ struct NormalOptions {
 std::vector<Point> estimate_normals(const OrganizedCloud& cloud, const NormalOptions& options = NormalOptions());
 
 namespace detail {
-// The kernel builds (normals_kernel.hpp): estimate_normals picks AVX2 when
-// the CPU has it; both give the same normals bit for bit (tests compare).
-enum class NormalsKernel { automatic, baseline, avx2 };
+// The kernel builds (normals_kernel.hpp): estimate_normals picks AVX-512
+// (F, DQ, BW, VL), else AVX2, when the CPU has it; all give the same
+// normals bit for bit (tests compare).
+enum class NormalsKernel { automatic, baseline, avx2, avx512 };
 bool normals_avx2_available();
-// Throws std::invalid_argument for avx2 on a CPU without it.
+bool normals_avx512_available();
+// Throws std::invalid_argument for avx2 or avx512 on a CPU without it.
 std::vector<Point> estimate_normals_with(const OrganizedCloud& cloud, const NormalOptions& options, NormalsKernel kernel);
 }  // namespace detail
 

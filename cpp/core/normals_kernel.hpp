@@ -291,9 +291,13 @@ inline void gated_normals(const GatedSums& g, int R, const FloatV (&point)[3], f
     const DoubleV und = half_to_double(un, h), dnd = half_to_double(dn, h);
     auto mean = [](const D3& s, DoubleV n) { return D3{s.x / n, s.y / n, s.z / n}; };
     const LongV has_l = ln != 0, has_r = rn != 0, has_u = und != 0, has_d = dnd != 0;
-    const D3 mc = mean(centre_col, cn), mr = mean(centre_row, crn);
-    const D3 tu = select_d(has_r, mean(right, rn), mc) - select_d(has_l, mean(left, ln), mc);
-    const D3 tv = select_d(has_d, mean(down, dnd), mr) - select_d(has_u, mean(up, und), mr);
+    // The sums picked before dividing (an empty half: the centre line's),
+    // four means instead of six.
+    auto picked_mean = [&](LongV has, const D3& half, DoubleV half_n, const D3& line, DoubleV line_n) {
+      return mean(select_d(has, half, line), has ? half_n : line_n);
+    };
+    const D3 tu = picked_mean(has_r, right, rn, centre_col, cn) - picked_mean(has_l, left, ln, centre_col, cn);
+    const D3 tv = picked_mean(has_d, down, dnd, centre_row, crn) - picked_mean(has_u, up, und, centre_row, crn);
     D3 n{tu.y * tv.z - tu.z * tv.y, tu.z * tv.x - tu.x * tv.z, tu.x * tv.y - tu.y * tv.x};
     const DoubleV len = sqrt_d(dot_d(n, n));
     const LongV ok = ~((~has_l & ~has_r) | (~has_u & ~has_d)) & (len > 1e-6 * sqrt_d(dot_d(tu, tu)) * sqrt_d(dot_d(tv, tv))) &

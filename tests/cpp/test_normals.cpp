@@ -113,14 +113,21 @@ TEST_CASE("Normals/SmoothingKeepsPlanesAndReducesNoise") {
 }
 
 TEST_CASE("Normals/KernelBuildsAgreeBitForBit") {
-  // The baseline and AVX2 builds of the kernel must give the same floats:
-  // on a real frame, a real crop and a noisy synthetic scene, for the
-  // default radius (unrolled) and others (generic loops), with smoothing.
+  // The baseline, AVX2 and AVX-512 builds of the kernel must give the same
+  // floats: on a real frame, a real crop and a noisy synthetic scene, for
+  // the default radius (unrolled) and others (generic loops), with
+  // smoothing. A build the CPU lacks must be refused, not run.
   using detail::NormalsKernel;
-  if (!detail::normals_avx2_available()) {
-    MESSAGE("no AVX2 on this CPU: only the baseline kernel runs");
-    OrganizedCloud cloud(3, 3);
-    CHECK_THROWS_AS(detail::estimate_normals_with(cloud, NormalOptions(), NormalsKernel::avx2), std::invalid_argument);
+  std::vector<NormalsKernel> builds;
+  if (detail::normals_avx2_available()) builds.push_back(NormalsKernel::avx2);
+  if (detail::normals_avx512_available()) builds.push_back(NormalsKernel::avx512);
+  OrganizedCloud tiny(3, 3);
+  if (!detail::normals_avx2_available())
+    CHECK_THROWS_AS(detail::estimate_normals_with(tiny, NormalOptions(), NormalsKernel::avx2), std::invalid_argument);
+  if (!detail::normals_avx512_available())
+    CHECK_THROWS_AS(detail::estimate_normals_with(tiny, NormalOptions(), NormalsKernel::avx512), std::invalid_argument);
+  if (builds.empty()) {
+    MESSAGE("neither AVX2 nor AVX-512 on this CPU: only the baseline kernel runs");
     return;
   }
   const std::string data = PLOCRL_SHARED_DATA;
@@ -137,12 +144,14 @@ TEST_CASE("Normals/KernelBuildsAgreeBitForBit") {
       options.smoothing = smoothing;
       for (const OrganizedCloud& cloud : clouds) {
         const std::vector<Point> a = detail::estimate_normals_with(cloud, options, NormalsKernel::baseline);
-        const std::vector<Point> b = detail::estimate_normals_with(cloud, options, NormalsKernel::avx2);
-        REQUIRE(a.size() == b.size());
         std::size_t valid = 0;
         for (const Point& n : a) valid += is_valid(n);
         CHECK(valid > cloud.size() / 4);  // a real comparison, not of NaNs
-        CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(Point)) == 0);
+        for (NormalsKernel build : builds) {
+          const std::vector<Point> b = detail::estimate_normals_with(cloud, options, build);
+          REQUIRE(a.size() == b.size());
+          CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(Point)) == 0);
+        }
       }
     }
   }
