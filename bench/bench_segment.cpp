@@ -73,6 +73,15 @@
 // 16.32, 17.16 -> 15.37, 16.64 against PCL's 41.7-47.1. Not measured on a
 // quiet machine (the 16:43 UTC quiet figure before: 13.2-14.0 ms). The 10
 // ms target is still missed.
+// Round seg6 (same normals and regions bit for bit on all 2207 frames of
+// ../shared/data; see normals.hpp and segment.hpp), on this project's
+// 2-core AMD EPYC (Zen 5) with this bench pinned to one core (taskset -c
+// 1): the growing loop's accept inlined and its state in bits, the gated
+// normals in double vectors, an AVX-512 build of the normals kernel.
+// normals 5.09 -> 4.11-4.30 ms, planes (distance threshold on) 6.84 ->
+// 5.24-5.50, normals + planes 11.93 -> 9.37-9.80 ms against PCL's 52-55
+// (ratio 0.22 -> 0.17-0.18); the crop 1.29 -> 1.17-1.22 ms. The 10 ms
+// target is met.
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"

@@ -34,10 +34,10 @@
 // Cost: only the window's 2R+1 padded rows (channels and row sums) are
 // kept, in a ring of about 160 KB for 640 columns, so the sums run in the
 // L2 cache; the cloud is read once and the normals written once. The
-// kernel (normals_kernel.hpp) is compiled twice, for the baseline (SSE2)
-// and for AVX2 (8-float row loops; "avx2" only, not "fma", so every
-// operation rounds as in the baseline), and picked at run time: the same
-// normals bit for bit. The crease path (about 36 000 pixels of table_1_60,
+// kernel (normals_kernel.hpp) is compiled three times, for the baseline
+// (SSE2), for AVX2 (8-float row loops; "avx2" only, not "fma", so every
+// operation rounds as in the baseline) and for AVX-512 (16 floats,
+// contraction off), and picked at run time: the same normals bit for bit. The crease path (about 36 000 pixels of table_1_60,
 // one to three per group of 8) runs kLanes queued pixels at once, one per
 // vector lane, its branches as selects; one pixel at a time it was about
 // 300 cycles a pixel, mostly its 57 divisions. table_1_60 (640x480),
@@ -73,6 +73,23 @@
 // (its stride-3 point loads: 1.0 M cycles, 3.3 a pixel): now kLanes points
 // at a time from three loads and two shuffles per channel, paired ratio
 // 0.965-0.968 against a16bb52.
+// Round seg6 (table_1_60; in-process A/B of 400 alternating runs on one
+// core of this 2-core AMD EPYC, Zen 5; same normals bit for bit on all 2207
+// frames of ../shared/data at radius 1, 3, 5 and 7 and with smoothing, in
+// every build): the gated path's normals for a whole group at once in
+// double vectors (gated_normals; one pixel at a time its 15 double
+// divisions and 3 square roots were about a tenth of the time: 0.93), the
+// valid and jump channels' column sums sliding (whole numbers, exact in any
+// order: 0.985), no NaN fill of the output before the kernel writes it
+// (0.985), and a third build for AVX-512 (16 lanes; contraction off, as
+// AVX-512F has fused multiply-adds: 0.88 on these full-width 512-bit
+// units). bench_segment normals 5.09 -> 4.13 ms. Tried and dropped: the
+// row loop's six reciprocals from a table of 1/n by lane permutes (1.04:
+// the row loop is not bound by its divisions), the special pixels' loop
+// split by kind (1.00), skipping the bends of a direction straight in all
+// crease lanes (1.01), the output interleaved 8 points at a time (1.01:
+// its cost is the output's cache misses), the left/right counts as one
+// shifted sum (1.06).
 //
 // Measured defaults (tests/cpp/test_segment.cpp staircase at 0.5 mm z^2
 // noise, and table_1 frames 10, 30, 60, 90, 120 with SegmentParams()):

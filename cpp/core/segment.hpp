@@ -25,18 +25,20 @@
 // Deterministic: same cloud, normals and parameters give the same regions in
 // the same order, each with its indices in acceptance order.
 //
-// Cost: one byte per point precomputed once (usable flag, the bit mask of
-// its near usable neighbours) and one byte of state (visited, candidate of
-// the current region), so the growing loop's scattered reads stay in the
-// L2 cache; s and the masks come from one distance pass over the cloud
-// (the spacing pass keeps the frame's squared forward distances, 4 floats
-// a point, for the mask pass; without a computed delta the mask pass
-// computes them itself); no allocation per point; scratch buffers are kept
-// per thread between calls. An accepted point's new candidates come from
-// one branch-free mask of its 8 neighbours' states (byte loads: word loads
-// stalled on store forwarding); a kept region's double sums (normal, mass)
-// are taken as its members are accepted, in the same order as a pass
-// afterwards. The passes are compiled for the baseline and for AVX2
+// Cost: one byte per point precomputed once (the bit mask of its near
+// usable neighbours) and one bit of state ("busy": a candidate of the
+// current region, or visited), so the growing loop's scattered reads stay
+// in the L2 cache; s and the masks come from one distance pass over the
+// cloud (the spacing pass keeps the frame's squared forward distances, 4
+// floats a point, for the mask pass; without a computed delta the mask
+// pass computes them itself); no allocation per point; scratch buffers are
+// kept per thread between calls. An accepted point's new candidates are
+// its near neighbours that are not busy, a mask from three 3-bit reads of
+// the busy bits; their bits are set in three writes and their indices
+// written from a table per mask, without a branch; a kept region's double
+// sums (normal, mass) are taken as its members are accepted, in the same
+// order as a pass afterwards (history below: up to round seg5 the state
+// was a byte per point and the new candidates a loop over the mask). The passes are compiled for the baseline and for AVX2
 // ("avx2" only, not "fma": the same roundings), picked at run time: the
 // same regions bit for bit. table_1_60 (640x480), callgrind instructions
 // per frame: 105 M before the two builds, 65.0 M AVX2 before the one
@@ -86,6 +88,22 @@
 // (the Eigen vectors live on the stack: no measurable change), an inline
 // popcount for the seed test (this baseline build calls libgcc's: no
 // measurable change). Still serial: the growing loop is most of the 8.5 ms.
+// Round seg6 (same regions bit for bit on all 2207 frames of ../shared/data
+// with the defaults, without delta, at normal radius 1, 5 and 7, with the
+// kinect_far preset, and in both builds; in-process A/B of 400 alternating
+// runs on one core of this 2-core AMD EPYC, Zen 5): the state as bits
+// (above), the next seed found by a word scan of usable & ~busy instead of
+// a test per point (0.955), accept() forced inline (GCC had made it an
+// out-of-line call, every capture a load or store through the closure:
+// 0.86), the 8 candidate indices written by two 4-lane stores (0.956), the
+// kept sums as an x, y vector and z (0.987). bench_segment "planes
+// (distance threshold on)" 6.84 -> 5.24 ms. Tried and dropped: both words
+// of a straddling 3-bit read always read and written (1.065), the spacing
+// pass's minima in one gather-form loop and the masks each byte at once
+// (0.99), its four distances in one loop (1.10), the usable flags 4 points
+// at a time (1.016), AVX-512 builds of the passes (1.01), the loop built
+// for AVX2 with BMI (1.00 once accept was inline), the catch-up of the
+// kept sums out of line (1.04), no prefetch of the points (1.00).
 
 #include "cloud.hpp"
 #include "region.hpp"
