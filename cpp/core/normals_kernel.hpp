@@ -1,8 +1,8 @@
 // The normals kernel of normals.cpp, included there once per instruction
 // set (inside a namespace of its own, after the standard headers, the
-// Workspace and jump()), so that one source gives a baseline (SSE2) and an
-// AVX2 build with the same operations in the same order: the same normals
-// bit for bit, chosen at run time. No include guard on purpose.
+// Workspace and jump()), so that one source gives a baseline (SSE2), an
+// AVX2 and an AVX-512 build with the same operations in the same order: the
+// same normals bit for bit, chosen at run time. No include guard on purpose.
 
 // The mean of one half window's sums (x, y, z, count) at output column c.
 inline Point half_mean(const std::vector<float> (&side)[4], int c) {
@@ -233,13 +233,13 @@ inline void gated_window(const GatedWindow& g, int radius, GatedSums& out) {
 // tangents are (nearly) parallel (a degenerate hole pattern, or a surface
 // seen exactly edge-on: |tu x tv| <= 1e-6 |tu| |tv|), or when fewer than
 // min_valid neighbours pass the gate (the centre point always passes its
-// own, so the centre lines are never empty). Every lane does the operations of a
-// one-pixel loop in its order (Eigen's Vector3d: a sum of three is (x + y)
-// + z), its branches as selects, kLanes / 2 doubles a vector. One pixel at
-// a time, with Eigen's Vector3d, its 15 double divisions and 3 square
-// roots were about a tenth of the normals' time (table_1_60: 25 000 gated
-// pixels in 4570 groups); the same normals bit for bit on all 2207 frames
-// of ../shared/data at radius 1, 3, 5 and 7.
+// own, so the centre lines are never empty). Every lane does the
+// operations of a one-pixel loop in its order (Eigen's Vector3d: a sum of
+// three is (x + y) + z), its branches as selects, kLanes / 2 doubles a
+// vector. One pixel at a time, with Eigen's Vector3d, its 15 double
+// divisions and 3 square roots were about a tenth of the normals' time
+// (table_1_60: 25 000 gated pixels, 4570 groups of 8); the same normals
+// bit for bit on all 2207 frames of ../shared/data at radius 1, 3, 5 and 7.
 typedef double DoubleV __attribute__((vector_size(4 * kLanes)));  // kLanes / 2 doubles
 typedef std::int64_t LongV __attribute__((vector_size(4 * kLanes)));
 typedef float HalfV __attribute__((vector_size(2 * kLanes)));  // kLanes / 2 floats
@@ -314,7 +314,8 @@ inline void gated_normals(const GatedSums& g, int R, const FloatV (&point)[3], f
   }
 }
 
-// The normals of `cloud` into `normals` (all NaN on entry), before smoothing.
+// The normals of `cloud` into `normals` (every point written: NaN where it
+// has none), before smoothing.
 // The crease path (straight_chord, bend, normalized3, cross3 above) for
 // kLanes pixels at once whose four half windows are all non-empty, one
 // pixel per vector lane: each lane does the one-pixel code's operations in

@@ -57,9 +57,9 @@ namespace {
 
 // Scratch buffers, kept per thread between calls: fresh buffers per frame
 // cost more in page faults than the work done in them. Everything per point
-// is a byte (the neighbour mask) or a bit (usable, busy) so that the
-// growing loop's random reads stay in the L2 cache; the distance passes
-// need only rows.
+// is a byte (usable, the neighbour mask) or a bit (usable again, busy) so
+// that the growing loop's random reads stay in the L2 cache; the distance
+// passes need only rows.
 struct Workspace {
   std::vector<float> xyz[2][3];  // this row and the next, as x, y, z arrays
   std::vector<float> d2[4];      // this row's squared forward distances
@@ -519,6 +519,10 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     pop_count[m] = std::uint8_t(__builtin_popcount(m));
   }
   const std::int32_t* const pushes = push_table.data();
+  // Each point enters the candidates and the members at most once per
+  // region, so n slots each suffice, plus 8 for an accept's table write
+  // past the last candidate: plain arrays with counters, no capacity
+  // checks in the inner loop.
   ws.candidates.resize(n + 8);
   ws.members.resize(n);
   int* const candidates = ws.candidates.data();
@@ -583,6 +587,8 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
       if (size > keep_size) {
         add_sums(std::size_t(q));
       } else if (size == keep_size) {
+        // The region is now kept: catch up on its members so far, in
+        // acceptance order (the same sums as taking each as accepted).
         for (std::size_t k = 0; k < size; ++k) {
           const std::size_t m = std::size_t(members_begin[k]);
           add_sums(m);
