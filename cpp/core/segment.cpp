@@ -31,6 +31,18 @@ constexpr int kOpposite[8] = {7, 6, 5, 4, 3, 2, 1, 0};
 // Bit of the forward neighbours in the 8-neighbour order.
 constexpr int kForwardBit[4] = {4, 5, 6, 7};
 
+// v.normalized() with its three divisions as one 4-lane division: the same
+// quotients (each lane is divided as v / |v| is, correctly rounded), a
+// third of the divider's work, on the growing loop's path once per accept
+// while a region is small.
+inline Point normalized_one_division(const Point& v) {
+  const float z = v.squaredNorm();
+  if (!(z > 0)) return v;
+  typedef float Float4 __attribute__((vector_size(16)));
+  const Float4 q = Float4{v.x(), v.y(), v.z(), 0.0f} / std::sqrt(z);
+  return Point(q[0], q[1], q[2]);
+}
+
 void check_params(const SegmentParams& p) {
   if (p.min_neighbour_num < 0 || p.min_neighbour_num > 8) throw std::invalid_argument("min_neighbour_num must be in 0..8");
   if (p.base_update_step < 1) throw std::invalid_argument("base_update_step must be > 0");
@@ -624,7 +636,7 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
     auto update_base = [&]() __attribute__((always_inline)) {
       const bool on_step = size == next_refresh;
       if (on_step) next_refresh += step;
-      if (size < initial || on_step) base = normal_sum.normalized();
+      if (size < initial || on_step) base = normalized_one_division(normal_sum);
       threshold = size < initial ? cos_initial : cos_later;
     };
     update_base();

@@ -96,7 +96,9 @@
 // a test per point (0.955), accept() forced inline (GCC had made it an
 // out-of-line call, every capture a load or store through the closure:
 // 0.86), the 8 candidate indices written by two 4-lane stores (0.956), the
-// kept sums as an x, y vector and z (0.987). bench_segment "planes
+// kept sums as an x, y vector and z (0.987), the base normal's three
+// divisions as one 4-lane division (0.975; dropped in an earlier round,
+// when the loop was slower elsewhere). bench_segment "planes
 // (distance threshold on)" 6.84 -> 5.24 ms. Tried and dropped: both words
 // of a straddling 3-bit read always read and written (1.065), the spacing
 // pass's minima in one gather-form loop and the masks each byte at once
