@@ -78,10 +78,10 @@
 // 2-core AMD EPYC (Zen 5) with this bench pinned to one core (taskset -c
 // 1): the growing loop's accept inlined and its state in bits, the gated
 // normals in double vectors, an AVX-512 build of the normals kernel.
-// normals 5.09 -> 4.11-4.30 ms, planes (distance threshold on) 6.84 ->
-// 5.24-5.50, normals + planes 11.93 -> 9.37-9.80 ms against PCL's 52-55
-// (ratio 0.22 -> 0.17-0.18); the crop 1.29 -> 1.17-1.22 ms. The 10 ms
-// target is met.
+// normals 5.09 -> 4.31-4.33 ms, planes (distance threshold on) 6.84 ->
+// 5.22-5.26, normals + planes 11.93 -> 9.53-9.58 ms against PCL's
+// 53.6-54.1 (ratio 0.22 -> 0.18); the crop 1.29 -> 1.16-1.25 ms. The 10 ms
+// target is met (without AVX-512, with the AVX2 build, it was 10.03-10.05).
 #include "frame.hpp"
 #include "normals.hpp"
 #include "pipeline.hpp"
