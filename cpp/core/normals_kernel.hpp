@@ -792,16 +792,15 @@ void compute(const OrganizedCloud& cloud, const NormalOptions& options, Workspac
         const int lane = c & (kLanes - 1);
         if (gated_group != c - lane) {
           gated_group = c - lane;
-          FloatV zp, tol, pts[3];
+          FloatV tol, pts[3];  // pts[2]: the depths
           for (int l = 0; l < kLanes; ++l) {
             const int cl = std::min(gated_group + l, w - 1);  // lanes past the grid: discarded
             const Point& q = cloud.points[std::size_t(r) * w + std::size_t(cl)];
             pts[0][l] = q.x(), pts[1][l] = q.y(), pts[2][l] = q.z();
-            zp[l] = q.z();
-            tol[l] = float(factor) * zp[l];
+            tol[l] = float(factor) * q.z();
           }
           const GatedWindow win{{window_rows[0], window_rows[1], window_rows[2], window_rows[3]}, gate_steps.data(),
-                                std::size_t(gated_group + R), zp, tol};
+                                std::size_t(gated_group + R), pts[2], tol};
           if (R == 3)  // the default, with loops the compiler unrolls
             gated_window<3>(win, 3, gated);
           else

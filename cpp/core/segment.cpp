@@ -543,7 +543,6 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
 
   const std::uintptr_t normal_addr = reinterpret_cast<std::uintptr_t>(normals.data());
   const std::uintptr_t prefetch_ahead = 2 * std::uintptr_t(w);
-  const std::uintptr_t point_addr = reinterpret_cast<std::uintptr_t>(cloud.points.data());
   std::size_t seed = 0;
   for (;; ++seed) {
     // The next usable point that is not busy (between regions: not visited).
@@ -590,10 +589,9 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
       // order): the candidates' normal loads missed the L2 cache, and each
       // miss held up the test that a mispredicted accept waits for. By
       // address arithmetic in integers: past the last row it is only a
-      // hint (a prefetch never faults). The points too, for the kept
-      // regions' sums (1-3 % less; only in regions past keep_size: 1 %).
+      // hint (a prefetch never faults). (The points' prefetch, once 1-3 %
+      // faster, no longer made a difference with the busy bits: dropped.)
       __builtin_prefetch(reinterpret_cast<const void*>(normal_addr + (std::uintptr_t(q) + prefetch_ahead) * sizeof(Point)));
-      __builtin_prefetch(reinterpret_cast<const void*>(point_addr + (std::uintptr_t(q) + prefetch_ahead) * sizeof(Point)));
       members_begin[size++] = q;
       normal_sum += normals[std::size_t(q)];
       if (size > keep_size) {

@@ -4,7 +4,7 @@
           ]).
 :- autoload(library(time), [alarm/4, install_alarm/2, uninstall_alarm/1, remove_alarm/1,
                             call_with_time_limit/2]).
-:- autoload(library(error), [must_be/2, domain_error/2]).
+:- autoload(library(error), [must_be/2, domain_error/2, permission_error/3]).
 
 /** <module> Many proofs, each limited in time, with one alarm
 
