@@ -5,6 +5,13 @@
             induce/1,               % -Theory
             induce_max/0,
             induce_max/1,           % -Theory
+            induce_tree/0,
+            induce_tree/1,          % -Tree
+            tree_rules/2,           % +Tree, -Clauses
+            tree_predict/3,         % +Tree, +Example, -Class
+            print_tree/1,           % +Tree
+            tree_depth/2,           % +Tree, -Depth
+            tree_leaves/2,          % +Tree, -Count
             aleph_induce/2,         % +Options, -Theory
             sat/1,                  % +N
             reduce/0,
@@ -38,6 +45,8 @@
                            sat/1 as cover_sat, reduce/1 as cover_reduce,
                            theory_list/1, print_theory/0, rule_cover/3]).
 :- use_module(aleph_output).
+:- use_module(aleph_tree, [induce_tree/1 as tree_induce, tree_rules/2, tree_predict/3,
+                           print_tree/1, tree_depth/2, tree_leaves/2]).
 
 /** <module> ALEPH's commands, on our own ILP engine
 
@@ -70,10 +79,33 @@ induce_max :- cover_induce_max(_).
 %!  induce_max(-Theory) is det.
 induce_max(Theory) :- cover_induce_max(Theory).
 
+%!  induce_tree is det.
+%!  induce_tree(-Tree) is det.
+%
+%   Learns one multi-class decision tree from the positive examples (the
+%   class is the head's `dependent` place; library aleph_tree). The tree's
+%   rules, one per leaf, become the theory (show(theory), write_rules/1,
+%   test/4); induce_tree/0 prints the tree and its rules.
+induce_tree :-
+    induce_tree(Tree),
+    (   setting(verbose, V), V > 0
+    ->  say("[tree]~n", []), print_tree(Tree),
+        say("~n[theory]~n~n", []),
+        forall(theory_clause(I, C, _), ( say("[Rule ~w]~n", [I]), pp_clause(C), say("~n", []) ))
+    ;   true
+    ),
+    !.
+induce_tree(Tree) :-
+    tree_induce(Tree),
+    tree_rules(Tree, Rules),
+    clear_theory,
+    forall(member(R, Rules), add_theory_clause(R, tree)).
+
 %!  aleph_induce(+Options, -Theory) is det.
 %
 %   Learns from the current problem with Options in force (settings as
-%   Name=Value or Name(Value); `induce(max)` selects induce_max). The
+%   Name=Value or Name(Value); `induce(max)` selects induce_max,
+%   `induce(tree)` induce_tree/1, whose Theory is the tree's rules). The
 %   settings are restored afterwards.
 %
 %   ==
@@ -84,11 +116,15 @@ aleph_induce(Options, Theory) :-
     must_be(list, Options),
     (   select_option_kind(Options, Kind, Settings) -> true ; Kind = cover, Settings = Options ),
     with_settings(Settings,
-                  (   Kind == max -> cover_induce_max(Theory) ; cover_induce(Theory) )).
+                  induce_kind(Kind, Theory)).
+
+induce_kind(max, Theory) :- !, cover_induce_max(Theory).
+induce_kind(tree, Theory) :- !, induce_tree(Tree), tree_rules(Tree, Theory).
+induce_kind(cover, Theory) :- cover_induce(Theory).
 
 select_option_kind(Options, Kind, Rest) :-
     select(induce(Kind), Options, Rest), !,
-    (   memberchk(Kind, [cover, max]) -> true ; domain_error(induce_kind, Kind) ).
+    (   memberchk(Kind, [cover, max, tree]) -> true ; domain_error(induce_kind, Kind) ).
 
 %!  reduce is det.
 %!  reduce(-Clause) is det.

@@ -46,6 +46,10 @@ default_setting(recordfile, '').
 default_setting(search, bf).
 default_setting(searchtime, inf).
 default_setting(verbose, 1).
+default_setting(prune_tree, false).
+default_setting(confidence, 0.25).
+default_setting(mingain, 0.05).
+default_setting(lookahead, 1).
 default_setting(proof_inferences, 200000).   % ours: inference bound per proof
 default_setting(threads, 1).                 % ours: coverage threads
 default_setting(maxbottom, 10000).           % ours: literal bound of a bottom clause
@@ -53,11 +57,14 @@ default_setting(inducetime, inf).            % ours: wall seconds of one induce
 default_setting(prefix_reuse, false).        % ours: memo of prefix solutions (slower on our problems)
 default_setting(split_proofs, true).         % ours: prove independent goal groups apart
 default_setting(element_join, true).         % ours: member/test groups by bitset joins
+default_setting(tree_depth, 6).              % ours: deepest test of induce_tree
+default_setting(tree_solutions, 1000).       % ours: bindings of a tree test looked at per example
 
 known_values(evalfn, [coverage, compression, accuracy, laplace, mestimate,
                       auto_m, wracc, entropy, gini, pbayes, posonly]).
 known_values(search, [bf, df, heuristic, ibs]).
 known_values(caching, [true, false]).
+known_values(prune_tree, [true, false]).
 known_values(record, [true, false]).
 known_values(explore, [true, false]).
 known_values(prefix_reuse, [true, false]).
@@ -94,16 +101,18 @@ check_value(Name, V) :-
     (   memberchk(V, Vs) -> true ; domain_error(Name, V) ).
 check_value(Name, V) :-
     memberchk(Name, [clauselength, depth, i, nodes, minpos, gsamplesize,
-                     threads, maxbottom]), !,
+                     threads, maxbottom, lookahead, tree_depth, tree_solutions, dependent]), !,
     (   integer(V), V >= 0 -> true
     ;   V == inf, Name == nodes -> true
     ;   domain_error(Name, V) ).
 check_value(Name, V) :-
-    memberchk(Name, [noise, minacc, m]), !,
+    memberchk(Name, [noise, minacc, m, mingain]), !,
     (   number(V), V >= 0 -> true ; domain_error(Name, V) ).
 check_value(Name, V) :-
     memberchk(Name, [openlist, searchtime, inducetime, proof_inferences]), !,
     (   V == inf -> true ; number(V), V > 0 -> true ; domain_error(Name, V) ).
+check_value(confidence, V) :- !,
+    (   number(V), V > 0, V < 1 -> true ; domain_error(confidence, V) ).
 check_value(_, _).
 
 %!  setting(?Name, ?Value) is nondet.

@@ -1,0 +1,13 @@
+class(a, a1).
+class(a, a2).
+class(a, a3).
+class(a, a4).
+class(a, a5).
+class(a, a6).
+class(b, b1).
+class(b, b2).
+class(b, b3).
+class(b, b4).
+class(b, b5).
+class(b, b6).
+class(b, b7).

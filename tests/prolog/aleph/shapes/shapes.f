@@ -1,0 +1,12 @@
+class(ring, r1).
+class(ring, r2).
+class(ring, r3).
+class(ring, r4).
+class(cube, c1).
+class(cube, c2).
+class(cube, c3).
+class(cube, c4).
+class(tower, t1).
+class(tower, t2).
+class(tower, t3).
+class(tower, t4).
