@@ -13,6 +13,8 @@
             tree_depth/2,           % +Tree, -Depth
             tree_leaves/2,          % +Tree, -Count
             aleph_induce/2,         % +Options, -Theory
+            aleph_induce_tree/2,    % +Options, -Tree
+            tree_rule_dists/2,      % +Tree, -ClauseDists
             sat/1,                  % +N
             reduce/0,
             reduce/1,               % -Clause
@@ -46,7 +48,7 @@
                            theory_list/1, print_theory/0, rule_cover/3]).
 :- use_module(aleph_output).
 :- use_module(aleph_tree, [induce_tree/1 as tree_induce, tree_rules/2, tree_predict/3,
-                           print_tree/1, tree_depth/2, tree_leaves/2]).
+                           print_tree/1, tree_depth/2, tree_leaves/2, tree_rule_dists/2]).
 
 /** <module> ALEPH's commands, on our own ILP engine
 
@@ -121,6 +123,14 @@ aleph_induce(Options, Theory) :-
 induce_kind(max, Theory) :- !, cover_induce_max(Theory).
 induce_kind(tree, Theory) :- !, induce_tree(Tree), tree_rules(Tree, Theory).
 induce_kind(cover, Theory) :- cover_induce(Theory).
+
+%!  aleph_induce_tree(+Options, -Tree) is det.
+%
+%   induce_tree/1 with the settings Options in force (as aleph_induce/2),
+%   restored afterwards.
+aleph_induce_tree(Options, Tree) :-
+    must_be(list, Options),
+    with_settings(Options, induce_tree(Tree)).
 
 select_option_kind(Options, Kind, Rest) :-
     select(induce(Kind), Options, Rest), !,

@@ -1,6 +1,7 @@
 :- module(aleph_tree,
           [ induce_tree/1,          % -Tree
             tree_rules/2,           % +Tree, -Clauses
+            tree_rule_dists/2,      % +Tree, -ClauseDists
             tree_predict/3,         % +Tree, +Example, -Class
             print_tree/1,           % +Tree
             tree_depth/2,           % +Tree, -Depth
@@ -507,11 +508,19 @@ walk(node(T, Y, N, _), M, HVs, Vals, Query, C) :-
 %   class, the yes tests of its path, then each no test as `\+ (Q, T)`
 %   (the query at that node with the test, its variables its own), so
 %   that every example satisfies exactly one clause.
-tree_rules(tree(Head, Dep, Ins, Root), Clauses) :-
-    maplist([in(_, V), V]>>true, Ins, HeadVars),
-    findall(Clause, leaf_rule(Root, Head-Dep, HeadVars, [], [], Clause), Clauses).
+tree_rules(Tree, Clauses) :-
+    tree_rule_dists(Tree, CDs),
+    pairs_keys(CDs, Clauses).
 
-leaf_rule(leaf(C, _), Head-Dep, HVs, Yes, Negs, Clause) :-
+%!  tree_rule_dists(+Tree, -ClauseDists) is det.
+%
+%   Clause-Dist for each leaf, as tree_rules/2, Dist the Class-Count of
+%   the training examples that reach the leaf.
+tree_rule_dists(tree(Head, Dep, Ins, Root), CDs) :-
+    maplist([in(_, V), V]>>true, Ins, HeadVars),
+    findall(CD, leaf_rule(Root, Head-Dep, HeadVars, [], [], CD), CDs).
+
+leaf_rule(leaf(C, Dist), Head-Dep, HVs, Yes, Negs, Clause-Dist) :-
     copy_term(HVs-Head, HVs-H),
     arg(Dep, H, C),
     append(Yes, Negs, Body),

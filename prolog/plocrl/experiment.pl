@@ -26,7 +26,9 @@
 :- use_module(library(yall)).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/features), [table_feature/2, warm_region_set/2]).
-:- use_module(library(aleph), [read_all/3, aleph_induce/2, test/4]).
+:- use_module(library(aleph), [read_all/3, aleph_induce/2, test/4, aleph_induce_tree/2,
+                               tree_rule_dists/2, tree_predict/3, print_tree/1,
+                               tree_depth/2]).
 :- use_module(library(plocrl/dataset)).
 :- use_module(library(plocrl/labelling)).
 :- use_module(library(plocrl/scene_labels), [region_objects/3]).
@@ -61,6 +63,13 @@ An experiment is `experiment(Name, Options)` (experiments/experiments.pl):
     training PDIS out, library(plocrl/validation); Options score(M),
     folds(N)), and the best is learned on the whole training split; the
     result records settings(Chosen) and validation(Scores).
+  - learner(cover|tree) (default cover): cover learns one binary theory
+    per class and trial by the engine's cover loop; tree learns one
+    multi-class decision tree per trial (the engine's induce_tree) from
+    the training examples of all classes, and saves, per class, the
+    tree's rules of that class and its test counts, so that the tables
+    and the decision read it as they read the binary theories. Its job
+    is job(Trial, multiclass_tree), its files in Out/trial_T/multiclass_tree/.
   - background(keep|drop) (default keep): drop replaces each scene's
     regions by library(plocrl/support)'s object_regions/3 (the supporting
     plane and far background left out) before the examples are made.
@@ -239,8 +248,16 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     check_settings(Settings),
     option(background(Background), Os, keep),
     must_be(oneof([keep, drop]), Background),
+    option(learner(Learner), Os, cover),
+    must_be(oneof([cover, tree]), Learner),
+    (   Learner == tree, \+ is_list(Settings)
+    ->  domain_error(tree_settings_list, Settings)
+    ;   true
+    ),
     % extras only when not the default, so folders made before them resume
-    (   Background == keep -> Extras = [] ; Extras = [background(Background)] ),
+    findall(X, ( member(X, [background(Background), learner(Learner)]),
+                 \+ memberchk(X, [background(keep), learner(cover)]) ),
+            Extras),
     (   Extras == []
     ->  Meaning = meaning(Dataset, Spec, Split, NT, Seed, NegP, Shuffle, Settings)
     ;   Meaning = meaning(Dataset, Spec, Split, NT, Seed, NegP, Shuffle, Settings, Extras)
@@ -289,7 +306,7 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     aggregate_all(sum(K), (member(scene(_, _, Rs), Labelled), length(Rs, K)), NR),
     P = _{name:Name, out:Out, spec:Spec, classes:Classes, examples:Examples,
           pdis_of:PdisOf, trials:Trials, seed:Seed, neg_percent:NegP,
-          shuffle:Shuffle, settings:Settings,
+          shuffle:Shuffle, settings:Settings, learner:Learner,
           timing:[scenes(NS), regions(NR), scan(Scan), segmentation(Seg),
                   features(Feat)]}.
 
@@ -523,14 +540,25 @@ feature_calls(_, _, _).
 %   then class.
 experiment_jobs(Prep, Jobs) :-
     prep(Prep, out, Out), prep(Prep, trials, Trials), prep(Prep, classes, Classes),
-    findall(job(N, C),
-            ( member(trial(N, _), Trials), member(C, Classes),
-              \+ result_done(Out, N, C) ),
-            Jobs).
+    (   prep(Prep, learner, tree)
+    ->  tree_job(Job),
+        findall(job(N, Job),
+                ( member(trial(N, _), Trials),
+                  once(( member(C, Classes), \+ result_done(Out, N, C) )) ),
+                Jobs)
+    ;   findall(job(N, C),
+                ( member(trial(N, _), Trials), member(C, Classes),
+                  \+ result_done(Out, N, C) ),
+                Jobs)
+    ).
+
+%   The name of a tree job: one per trial, for all classes at once.
+tree_job(multiclass_tree).
 
 all_job_count(Prep, N) :-
     prep(Prep, trials, Trials), prep(Prep, classes, Classes),
-    length(Trials, NT), length(Classes, NC), N is NT * NC.
+    length(Trials, NT), length(Classes, NC),
+    (   prep(Prep, learner, tree) -> N = NT ; N is NT * NC ).
 
 %   The pool: Threads workers take jobs from a queue; max_jobs(M) stops
 %   taking new ones once M have been taken by this run.
@@ -617,6 +645,12 @@ message_to_codes_(E, Codes) :-
           format(codes(Codes), '~q', [E])).
 
 job_line(Bar, result(T, C, Ps)) :-
+    memberchk(correct(K), Ps), !,
+    memberchk(test_examples(N), Ps), memberchk(rules(NR), Ps),
+    memberchk(depth(D), Ps), memberchk(learn_time(LT), Ps),
+    progress_print(Bar, 'trial ~w ~w: ~w leaves, depth ~w, in ~1f s; ~w of ~w test examples right~n',
+                   [T, C, NR, D, LT, K, N]).
+job_line(Bar, result(T, C, Ps)) :-
     memberchk(tp(TP), Ps), memberchk(fp(FP), Ps), memberchk(fn(FN), Ps), memberchk(tn(TN), Ps),
     memberchk(rules(NR), Ps), memberchk(learn_time(LT), Ps),
     progress_print(Bar, 'trial ~w ~w: ~w rules in ~1f s; TP ~w FP ~w FN ~w TN ~w~n',
@@ -625,6 +659,9 @@ job_line(Bar, result(T, C, Ps)) :-
 %!  run_job(+Prepared, +Job, -Result) is det.
 %
 %   Runs job(Trial, Class) and saves its result (replacing a saved one).
+run_job(Prep, job(N, Job), Result) :-
+    tree_job(Job), !,
+    run_tree_job(Prep, N, Result).
 run_job(Prep, job(N, Class), Result) :-
     prep(Prep, out, Out), prep(Prep, trials, Trials),
     (   memberchk(trial(N, Choice), Trials) -> true ; existence_error(trial, N) ),
@@ -661,6 +698,107 @@ run_job(Prep, job(N, Class), Result) :-
                       learn_time(LT), cpu_time(CT), test_time(TT), write_time(WT)
                     | Validation ]),
     result_save(Out, Result).
+
+%   A tree job: one tree from the training examples of every class, its
+%   rules and test counts saved per class. The summary result (correct
+%   test examples, leaves, depth, times) is returned, not saved.
+run_tree_job(Prep, N, result(N, Job, [correct(Right), test_examples(NTe), rules(NL),
+                                      depth(Depth), learn_time(LT), test_time(TT),
+                                      write_time(WT)])) :-
+    tree_job(Job),
+    prep(Prep, out, Out), prep(Prep, trials, Trials), prep(Prep, classes, Classes),
+    (   memberchk(trial(N, Choice), Trials) -> true ; existence_error(trial, N) ),
+    prep(Prep, examples, Es), prep(Prep, pdis_of, PO),
+    prep(Prep, seed, Seed), prep(Prep, neg_percent, NegP), prep(Prep, shuffle, Sh),
+    get_time(W0),
+    findall(C-sets(TrP, TeP),
+            ( member(C, Classes),
+              trial_sets(trial(N, Choice), C, Es, PO,
+                         [neg_percent(NegP), shuffle(Sh), seed(Seed)],
+                         sets(TrP, _, TeP, _)) ),
+            PerClass),
+    findall(E, ( member(_-sets(TrP, _), PerClass), member(E, TrP) ), Train),
+    findall(E, ( member(_-sets(_, TeP), PerClass), member(E, TeP) ), Test),
+    % each class's test examples where the decision reads them
+    forall(member(C-sets(_, TeP), PerClass),
+           ( job_dir(Out, N, C, CD),
+             directory_file_path(CD, 'test.f', TF),
+             write_examples(TF, TeP) )),
+    job_dir(Out, N, Job, Dir),
+    directory_file_path(Dir, 'train.f', FF),
+    directory_file_path(Dir, 'test.f', TFAll),
+    write_examples(FF, Train),
+    write_examples(TFAll, Test),
+    directory_file_path(Dir, 'none.n', NF),
+    get_time(W1),
+    prep(Prep, spec, Spec), prep(Prep, settings, Settings),
+    with_engine(tree_engine_job(Spec, FF, NF, Settings, Test, Engine, Log)),
+    directory_file_path(Dir, 'aleph.log', LogF),
+    write_file_atomically(LogF, write_text(Log)),
+    Engine = tree_engine(RuleDists, Predicted, Depth, LT, CT, TT),
+    length(RuleDists, NL), length(Test, NTe),
+    aggregate_all(count, member(class(C, _)-C, Predicted), Right),
+    WT is W1 - W0,
+    length(Classes, NC),
+    forall(member(C, Classes),
+           tree_class_result(Out, N, C, NC, Train, Predicted, RuleDists,
+                             t(LT, CT, TT, WT, Depth))).
+
+tree_engine_job(Spec, FF, NF, Settings, Test, Engine, Log) :-
+    with_output_to(string(Log),
+                   tree_engine_job_(Spec, FF, NF, Settings, Test, Engine)).
+
+tree_engine_job_(Spec, FF, NF, Settings, Test,
+                 tree_engine(RuleDists, Predicted, Depth, LT, CT, TT)) :-
+    read_all(Spec, FF, NF),
+    statistics(cputime, C0), get_time(T0),
+    aleph_induce_tree([verbose=0|Settings], Tree),
+    get_time(T1), statistics(cputime, C1),
+    print_tree(Tree),
+    tree_depth(Tree, Depth),
+    tree_rule_dists(Tree, RuleDists),
+    findall(E-P, ( member(E, Test), tree_predict(Tree, E, P) ), Predicted),
+    get_time(T2),
+    LT is T1 - T0, CT is C1 - C0, TT is T2 - T1.
+
+%   One class's result of a tree job, as a binary job's: its rules are the
+%   leaves of its class (clause_stats their training counts), its counts
+%   those of the tree's decision on the test examples, one against the
+%   rest. The job's times are shared out over the classes, so that sums
+%   over results stay the job's.
+tree_class_result(Out, N, C, NC, Train, Predicted, RuleDists, t(LT, CT, TT, WT, Depth)) :-
+    findall(R-D, ( member(R-D, RuleDists), rule_class(R, C) ), Own),
+    pairs_keys(Own, Theory),
+    maplist(leaf_stat(C), Own, Stats),
+    aggregate_all(count, member(class(C, _)-C, Predicted), TP),
+    aggregate_all(count, ( member(class(T, _)-C, Predicted), T \== C ), FP),
+    aggregate_all(count, ( member(class(C, _)-P, Predicted), P \== C ), FN),
+    aggregate_all(count, ( member(class(T, _)-P, Predicted), T \== C, P \== C ), TN),
+    aggregate_all(count, member(class(C, _), Train), NTrP),
+    length(Train, NTr), NTrN is NTr - NTrP,
+    NP is TP + FN, NN is FP + TN,
+    length(Theory, NRules),
+    compression_average(Stats, Comp),
+    Share = [LT, CT, TT, WT],
+    maplist([X, Y]>>(Y is X / NC), Share, [LTc, CTc, TTc, WTc]),
+    result_save(Out, result(N, C,
+                [ tp(TP), fp(FP), fn(FN), tn(TN), rules(NRules),
+                  compression(Comp), clause_stats(Stats), theory(Theory),
+                  train_pos(NTrP), train_neg(NTrN), test_pos(NP), test_neg(NN),
+                  learn_time(LTc), cpu_time(CTc), test_time(TTc), write_time(WTc),
+                  learner(tree), tree_depth(Depth)
+                ])).
+
+rule_class((H :- _), C) :- !, arg(1, H, C0), C0 == C.
+rule_class(H, C) :- arg(1, H, C0), C0 == C.
+
+%   A leaf's training cover: the examples of its class that reach it (P),
+%   the others (N), and its rule's length.
+leaf_stat(C, Rule-Dist, clause(P, N, L)) :-
+    (   memberchk(C-P, Dist) -> true ; P = 0 ),
+    pairs_values(Dist, Ks), sum_list(Ks, All),
+    N is All - P,
+    clause_length(Rule, L).
 
 %   The settings of a job: the experiment's, or those chosen by the inner
 %   validation on the job's training split (settings(validate(...))).
