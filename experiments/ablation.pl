@@ -46,7 +46,11 @@ ablation(uw, 'uw-objects: 6 classes, every 5th frame, folder-based split, 10 tri
            'config7 (config5 + curved)' - abl_uw_curved,
            'config5 + validated settings' - abl_uw_validated,
            'all: config8 + drop + validated' - abl_uw_all,
-           'config6 + validated settings' - abl_uw_size_validated
+           'config6 + validated settings' - abl_uw_size_validated,
+           'tree: config5 tests (tree5)' - abl_uw_tree5,
+           'tree: + sizes and counts by thresholds (tree6)' - abl_uw_tree6,
+           'tree: + curved primitives (tree7)' - abl_uw_tree7,
+           'tree: + part predicates (tree9)' - abl_uw_tree9
          ],
          baseline('out/ablation/uw/baseline', abl_uw_base)).
 
@@ -58,7 +62,11 @@ ablation(osd, 'osd: boxes against cylinders, one example per object, 5-fold over
            'config7 (config5 + curved)' - abl_osd_curved,
            'config5 + validated settings' - abl_osd_validated,
            'all: config8 + drop + validated' - abl_osd_all,
-           'config6 + validated settings' - abl_osd_size_validated
+           'config6 + validated settings' - abl_osd_size_validated,
+           'tree: config5 tests (tree5)' - abl_osd_tree5,
+           'tree: + sizes and counts by thresholds (tree6)' - abl_osd_tree6,
+           'tree: + curved primitives (tree7)' - abl_osd_tree7,
+           'tree: + part predicates (tree9)' - abl_osd_tree9
          ],
          baseline('out/ablation/osd/baseline', abl_osd_base)).
 
@@ -156,3 +164,49 @@ experiment(abl_osd_all,
                                  [noise=5, nodes=1000],
                                  [noise=20, nodes=1000, minacc=0.7] ])),
              background(drop), out('out/ablation/osd/all') ]).
+
+% The multi-class tree (learner(tree), the engine's induce_tree), one tree
+% per trial over all classes. Its settings are C4.5's and ALEPH's
+% defaults, fixed before any tree ran on a split (experiments/PROTOCOL.md):
+% a branch keeps 2 examples, pessimistic pruning at confidence 0.25,
+% mingain 0.05 bits; depth at most 6, the readability bound.
+experiment(abl_uw_tree5,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(tree5), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree5') ]).
+experiment(abl_uw_tree6,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(tree6), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree6') ]).
+experiment(abl_uw_tree7,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(tree7), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree7') ]).
+experiment(abl_uw_tree9,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(tree9), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree9') ]).
+experiment(abl_osd_tree5,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(tree5), split(kfold(5)), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/osd/tree5') ]).
+experiment(abl_osd_tree6,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(tree6), split(kfold(5)), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/osd/tree6') ]).
+experiment(abl_osd_tree7,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(tree7), split(kfold(5)), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/osd/tree7') ]).
+experiment(abl_osd_tree9,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(tree9), split(kfold(5)), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/osd/tree9') ]).

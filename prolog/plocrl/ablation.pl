@@ -2,6 +2,8 @@
           [ ablation_groups/2,          % +File, -Groups
             ablation_run/2,             % +File, +Options
             ablation_baseline/4,        % +File, +Baseline, +RunOptions, -Results
+            ablation_baseline_run/4,    % +Experiment, +Out, +RunOptions, -Results
+            ablation_true_accuracy/4,   % +Name, +Out, +Results, -Accuracy
             ablation_rows/3,            % +File, +Group, -Rows
             ablation_tables/3,          % +Title, +Rows, -Tables
             write_ablation_tables/3     % +Dir, +Groups, +GroupRows
@@ -191,7 +193,17 @@ ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
     (   exists_file(Done)
     ->  results_load(Out, Results)
     ;   experiment_definition(File, Name, Exp),
-        Exp = experiment(_, EOs),
+        ablation_baseline_run(Exp, Out, RunOs, Results)
+    ).
+
+%!  ablation_baseline_run(+Experiment, +Out, +RunOptions, -Results) is det.
+%
+%   As ablation_baseline/4 for an experiment term and an absolute folder.
+ablation_baseline_run(Exp, Out, RunOs, Results) :-
+    directory_file_path(Out, 'done.pl', Done),
+    (   exists_file(Done)
+    ->  results_load(Out, Results)
+    ;   Exp = experiment(Name, EOs),
         get_time(T0),
         experiment_prepare(Exp, [precompute(false)|RunOs], Prep),
         experiment_prepared(Prep, trials, Trials),
@@ -327,6 +339,14 @@ job_cpu(Ps, C) :-
     (   memberchk(cpu_time(C0), Ps) -> true ; C0 = 0 ),
     (   memberchk(validation_cpu(V), Ps) -> true ; V = 0 ),
     C is C0 + V.
+
+%!  ablation_true_accuracy(+Name, +Out, +Results, -Accuracy) is det.
+%
+%   The true multi-class accuracy pm(Mean, Sd) in percent of the results
+%   of folder Out (Name `baseline` for the baseline's), `-` when the
+%   decision cannot be made.
+ablation_true_accuracy(Name, Out, Rs, TA) :-
+    true_accuracy(Name, Out, Rs, TA).
 
 %   One decision per test example: the baseline's own single prediction;
 %   for the learner, library(plocrl/decision)'s default rule (best

@@ -1,0 +1,14 @@
+% The leave-classes-out development protocol (`./plocrl protocol`,
+% library(plocrl/protocol); the rule and the order of events in
+% experiments/PROTOCOL.md). The candidates are experiments of
+% experiments/ablation.pl, simplest first; each rotation runs them on its
+% development classes, chooses by the rule, and runs the chosen one on
+% its held-out classes beside the SVM baseline.
+protocol(uw, [ definitions('experiments/ablation.pl'),
+               candidates([ 'cover loop, config6 + validated settings' - abl_uw_size_validated,
+                            'tree: config5 tests (tree5)' - abl_uw_tree5,
+                            'tree: + sizes and counts by thresholds (tree6)' - abl_uw_tree6,
+                            'tree: + curved primitives (tree7)' - abl_uw_tree7,
+                            'tree: + part predicates (tree9)' - abl_uw_tree9 ]),
+               rotations(3), seed(1000), margin(1.0),
+               out('out/protocol/uw') ]).

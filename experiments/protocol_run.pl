@@ -1,0 +1,36 @@
+% ./plocrl protocol [--only NAME] [--threads N] [--tables-only]: the
+% leave-classes-out protocol (experiments/protocol.pl,
+% library(plocrl/protocol)). Every run is resumable; the tables go to
+% out/protocol/protocol.md.
+:- use_module(library(main)).
+:- use_module(library(option)).
+:- use_module(library(plocrl)).
+:- use_module(library(plocrl/protocol)).
+:- use_module(library(plocrl/dataset), [resolve_path/3]).
+
+:- initialization(main, main).
+
+opt_type(only, only, atom).
+opt_type(threads, threads, integer).
+opt_type(quiet, quiet, boolean).
+opt_type(definitions, definitions, atom).
+opt_type(table_dir, table_dir, atom).
+
+opt_help(help(usage), " [--only NAME] [--threads N] [--table-dir DIR]").
+opt_help(only, "run one protocol of the definitions only (uw)").
+opt_help(threads, "worker threads per experiment (default: the cores)").
+opt_help(quiet, "no progress bar").
+opt_help(definitions, "the protocol's definitions (default experiments/protocol.pl)").
+opt_help(table_dir, "where the tables go (default out/protocol)").
+
+main(Argv) :-
+    argv_options(Argv, Positional, Opts),
+    (   Positional == [] -> true
+    ;   format(user_error, "plocrl protocol: unexpected arguments ~w (see --help)~n", [Positional]),
+        halt(2)
+    ),
+    option(definitions(D0), Opts, project('experiments/protocol.pl')),
+    resolve_path(D0, '.', D),
+    findall(O, ( member(K, [only, threads, quiet, table_dir]),
+                 O =.. [K, _], option(O, Opts) ), ROs),
+    catch(protocol_run(D, ROs), E, ( print_message(error, E), halt(2) )).
