@@ -501,7 +501,9 @@ spec_body_predicates(Spec, Preds) :-
     ;   op(500, fy, plocrl_spec_ops:(#))
     ),
     read_file_to_terms(Spec, Terms, [module(plocrl_spec_ops)]),
+    % a lazily evaluated literal (lteq/2) compares numbers: no feature
     findall(P/A, ( member((:- determination(_, P/A)), Terms),
+                   \+ memberchk((:- lazy_evaluate(P/A)), Terms),
                    current_predicate(plocrl:P/A) ), Ps0),
     sort(Ps0, Preds).
 
