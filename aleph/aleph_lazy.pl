@@ -2,11 +2,12 @@
           [ lazy_consts/8           % +Bottom, +M, +Lits, +Id, +LC0, +Pos, +Neg, -LC
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, append/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(aleph_state).
 :- use_module(aleph_refine, [child_parts/7]).
 :- use_module(aleph_coverage, [bounded_once/1]).
+:- use_module(aleph_margin, [threshold_between/3]).
 
 /** <module> Lazy evaluation: constants computed from the examples
 
@@ -23,8 +24,12 @@ covers.
 %
 %   When literal NewId is lazily evaluated, finds its constant from the
 %   values its input takes on the examples the clause so far covers: the
-%   value seen on a positive that separates the covered positives from the
-%   covered negatives best. Fails when there is no value.
+%   threshold that separates the covered positives from the covered
+%   negatives best, among the positives' values and the midpoints between
+%   neighbouring values of all covered examples; of equal separations a
+%   midpoint wins, so that the threshold keeps a margin to the nearest
+%   example instead of sitting on one positive's own value (ALEPH takes
+%   the value). Fails when there is no value.
 lazy_consts(Bottom, _, _, Id, LC, _, _, LC) :-
     Bottom = bottom(_, _, _, _, Arr),
     arg(Id, Arr, lit(_, _, _, _, _, [])), !.
@@ -37,9 +42,22 @@ lazy_consts(Bottom, M, Lits, Id, LC0, PSet, NSet, [Id-[K]|LC0]) :-
     example_values(M, pos, PSet, H, Prefix, G, PV),
     example_values(M, neg, NSet, H, Prefix, G, NV),
     findall(V, ( member(_-Gs, PV), member(G1-_, Gs), input_value(G1, V) ), Vs0),
-    sort(Vs0, Cands),
-    Cands \== [],
+    sort(Vs0, PCands),
+    PCands \== [],
+    findall(V, ( member(_-Gs, NV), member(G1-_, Gs), input_value(G1, V) ), NVs0),
+    append(Vs0, NVs0, All0),
+    sort(All0, All),
+    midpoints(All, Mids),
+    append(Mids, PCands, Cands),
     best_threshold(M, Cands, PV, NV, K).
+
+%   The thresholds between neighbouring example values: first in the
+%   candidate list, so that of equal scores the one with a margin wins
+%   (it covers what the value beside it covers).
+midpoints([A, B|Vs], [T|Ts]) :- !,
+    threshold_between(A, B, T),
+    midpoints([B|Vs], Ts).
+midpoints(_, []).
 
 %   For each example of Set the clause so far covers: up to 20 instances
 %   G1-C of the lazy literal after proving the prefix (C its constant place).

@@ -12,11 +12,11 @@
                                nth1/3, reverse/2]).
 :- use_module(library(apply), [maplist/3, maplist/4, foldl/4, partition/4, include/3]).
 :- use_module(library(pairs), [pairs_keys/2, group_pairs_by_key/2]).
-:- use_module(library(yall)).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
 :- use_module(aleph_modes, [mode_instance/3, type_ok/3, body_modes/2]).
 :- use_module(aleph_coverage, [bounded_once/1]).
+:- use_module(aleph_margin, [threshold_between/3]).
 
 /** <module> First-order decision trees over all classes at once
 
@@ -237,7 +237,7 @@ split_of(threshold(Lazy, In, K), M, Outs, Classes, MinPos, Gain, Value, Yes) :-
     NY >= MinPos, NN >= MinPos,
     maplist([X, Y, D]>>(D is X - Y), All, YesCounts, NoCounts),
     gain(All, YesCounts, NoCounts, Gain),
-    midpoint(A, B, Value),
+    threshold_between(A, B, Value),
     pairs_keys(YesPairs, Yes).
 
 %   le: the lazy literal holds for inputs up to its constant (lteq/2);
@@ -301,27 +301,6 @@ count_example(Classes, _-C-_, K0, K) :- add_count(Classes, C, K0, K).
 count_pair(Classes, _-C, K0, K) :- add_count(Classes, C, K0, K).
 
 in_ids(Ids, Id-_-_) :- memberchk(Id, Ids).
-
-%   The midpoint of two neighbouring values, shortened to the fewest
-%   significant digits (at least 3) that keep it strictly between them.
-midpoint(A, B, Value) :-
-    Mid is (A + B) / 2,
-    Lo is min(A, B), Hi is max(A, B),
-    (   between(3, 15, D),
-        round_sig(Mid, D, R),
-        R > Lo, R < Hi
-    ->  Value = R
-    ;   Value = Mid
-    ).
-
-round_sig(X, _, R) :- X =:= 0, !, R = 0.0.
-round_sig(X, D, R) :-
-    E is floor(log10(abs(X))) - D + 1,
-    S is 10.0 ** E,
-    R0 is round(X / S) * S,
-    Digits is max(0, -E),
-    format(atom(At), '~*f', [Digits, R0]),
-    atom_number(At, R).
 
                  /*******************************
                  *          CANDIDATES          *

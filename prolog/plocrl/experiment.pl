@@ -19,7 +19,8 @@
 :- autoload(library(lists), [member/2, append/2, append/3, sum_list/2, subtract/3, nth1/3]).
 :- autoload(library(apply), [maplist/2, maplist/3, foldl/4, include/3, exclude/3]).
 :- autoload(library(option), [option/2, option/3, merge_options/3, select_option/3]).
-:- autoload(library(pairs), [pairs_keys_values/3, pairs_values/2]).
+:- autoload(library(pairs), [pairs_keys_values/3, pairs_values/2, pairs_keys/2]).
+:- autoload(library(aggregate), [aggregate_all/3]).
 :- autoload(library(thread), [concurrent/3]).
 % loaded before the clauses are compiled, so that lambdas are expanded
 % at compile time and share their free variables with the clause
@@ -687,7 +688,8 @@ run_job(Prep, job(N, Class), Result) :-
     with_engine(engine_job(Spec, FF, NF, TF, TNF, Settings, Engine, Log)),
     directory_file_path(Dir, 'aleph.log', LogF),
     write_file_atomically(LogF, write_text(Log)),
-    Engine = engine(Theory, Stats, TP, NP, FP, NN, LT, CT, TT),
+    Engine = engine(Theory0, Stats0, TP, NP, FP, NN, LT, CT, TT),
+    classifying_theory(Theory0, Stats0, Theory, Stats, NFacts),
     FN is NP - TP, TN is NN - FP,
     length(TrP, NTrP), length(TrN, NTrN),
     length(Theory, NRules),
@@ -697,9 +699,25 @@ run_job(Prep, job(N, Class), Result) :-
                     [ tp(TP), fp(FP), fn(FN), tn(TN), rules(NRules),
                       compression(Comp), clause_stats(Stats), theory(Theory),
                       train_pos(NTrP), train_neg(NTrN), test_pos(NP), test_neg(NN),
-                      learn_time(LT), cpu_time(CT), test_time(TT), write_time(WT)
+                      learn_time(LT), cpu_time(CT), test_time(TT), write_time(WT),
+                      ground_facts(NFacts)
                     | Validation ]),
     result_save(Out, Result).
+
+%   The theory that classifies: without the ground facts the cover loop
+%   keeps for training positives no clause covers (ALEPH's way). Such a
+%   fact is one training example, not a description of the class: it
+%   never fires on another frame, and a rule count or report with it
+%   would show memorised examples as rules. NFacts says how many there
+%   were.
+classifying_theory(Theory0, Stats0, Theory, Stats, NFacts) :-
+    pairs_keys_values(Pairs0, Theory0, Stats0),
+    exclude([C-_]>>ground_fact(C), Pairs0, Pairs),
+    pairs_keys_values(Pairs, Theory, Stats),
+    length(Theory0, N0), length(Theory, N),
+    NFacts is N0 - N.
+
+ground_fact(C) :- C \= (_ :- _), ground(C).
 
 %   A tree job: one tree from the training examples of every class, its
 %   rules and test counts saved per class. The summary result (correct

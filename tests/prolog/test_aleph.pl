@@ -52,7 +52,7 @@ expected(animals, [],
            (class(A, reptile) :- has_covering(A, scales), has_lungs(A)),
            (class(A, bird) :- has_covering(A, feathers)) ]).
 expected(threshold, [],
-         [ (accepted(A) :- score(A, B), gteq(B, 72)) ]).
+         [ (accepted(A) :- score(A, B), gteq(B, 71)) ]).   % the midpoint of 70 and 72
 expected(noise, [noise=0],
          [ (good(A) :- red(A), small(A)),
            (good(A) :- red(A), round(A)) ]).

@@ -41,7 +41,7 @@ test(known_tree) :-
     Tree = tree(_, 1, _, node(T1, leaf(ring, [ring-4]), node(T2, leaf(cube, [cube-4]),
                                                             leaf(tower, [tower-4]), _), _)),
     T1 = [part(_, P), colour(P1, red)], assertion(P == P1),
-    T2 = [size(_, S), lteq(S1, 6.0)], assertion(S == S1),
+    T2 = [size(_, S), lteq(S1, 6)], assertion(S == S1),
     tree_depth(Tree, D), assertion(D == 2),
     tree_leaves(Tree, L), assertion(L == 3).
 
@@ -113,7 +113,7 @@ test(theory_after_induce_tree, [setup(tmp_file(cov, Tmp)), cleanup(delete_file(T
     read_quietly(shapes),
     with_output_to(string(Out), induce_tree),
     once(sub_string(Out, _, _, _, "[tree]")),
-    once(sub_string(Out, _, _, _, "lteq(D, 6.0)")),
+    once(sub_string(Out, _, _, _, "lteq(D, 6)")),
     aleph_theory(T), length(T, 3),
     setup_call_cleanup(open(Tmp, write, S),
                        format(S, "class(cube, c1).~nclass(tower, c1).~n", []),

@@ -250,8 +250,8 @@ write_problem(Dir, Pos, Neg, Stem) :-
                                    cleanup(( nb_getval(size_dir, D), delete_directory_and_contents(D) ))]).
 
 % Every cereal box crop is wider than every mug crop: one clause with a
-% lower bound, which lazy evaluation takes from the positives' values (the
-% smallest cereal box, the best separating value).
+% lower bound, which lazy evaluation puts at the margin: the midpoint
+% between the smallest cereal box and the widest mug.
 test(learns_a_size_threshold) :-
     region_sets('cereal_box/cereal_box_1', Pos),
     region_sets('coffee_mug/coffee_mug_1', Neg),
@@ -265,7 +265,7 @@ test(learns_a_size_threshold) :-
     with_output_to(string(_), ( read_all(Stem), aleph_induce([verbose=0], Theory) )),
     assertion(Theory = [(class(cereal_box, A) :- rs_size1(A, B), gteq(B, _))]),
     Theory = [(_ :- _, gteq(_, T))],
-    assertion(T =:= MinPos),
+    assertion(abs(T - (MinPos + MaxNeg) / 2) < 0.001),
     % the rule covers every positive and no negative
     forall(member(V, PV), assertion(V >= T)),
     forall(member(V, NV), assertion(V < T)).
