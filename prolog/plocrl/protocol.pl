@@ -56,11 +56,12 @@ protocol_definitions(File, Ps) :-
 %   Rotations is a list rotation(R, Dev, Held) for R = 1..rotations(K)
 %   (default 3), Dev the first half (rounded up) of Classes shuffled with
 %   seed(S) + R (default S 1000), each sorted.
-%   @error domain_error(protocol_classes, Classes) for fewer than 2.
+%   @error domain_error(protocol_classes, Classes) for fewer than 4 (each
+%   half needs two classes for a multi-class run).
 protocol_rotations(Classes0, Os, Rotations) :-
     sort(Classes0, Classes),
     length(Classes, N),
-    (   N >= 2 -> true ; domain_error(protocol_classes, Classes) ),
+    (   N >= 4 -> true ; domain_error(protocol_classes, Classes) ),
     option(rotations(K), Os, 3),
     option(seed(S), Os, 1000),
     must_be(positive_integer, K),
@@ -166,10 +167,13 @@ run_on(Os, Defs, R, Part, Classes, Cand, RunOs, Out) :-
           E, ( print_message(error, E), format("FAILED~n") )).
 
 %   The SVM baseline on the splits of the first candidate restricted to
-%   the same classes (every candidate shares the dataset and the seed).
+%   the same classes (every candidate shares the dataset and the seed, so
+%   the split, made again in the baseline's own folder, is the same).
 run_baseline_on(Os, Defs, R, Part, Classes, [_-First|_], RunOs) :-
-    restricted(Os, Defs, R, Part, Classes, First, Exp),
+    restricted(Os, Defs, R, Part, Classes, First, experiment(N, EOs0)),
     rotation_dir(Os, R, Part, baseline, BOut),
+    select_option(out(_), EOs0, EOs1),
+    Exp = experiment(N, [out(BOut)|EOs1]),
     catch(( ablation_baseline_run(Exp, BOut, RunOs, BRs), length(BRs, N),
             format("baseline on ~w: ~w results~n", [Part, N]) ),
           E, ( print_message(error, E), format("baseline FAILED~n") )).
