@@ -15,6 +15,9 @@
 :- autoload(library(readutil), [read_term_from_atom/3]).
 :- use_module(library(plocrl), [scene_open/3, scene_id/2, segment/2]).
 :- use_module(library(plocrl/render), [scene_picture/3]).
+% autoloaded: loading the runner (and its library(yall)) at compile time
+% would change how the lambdas of a script loading this library compile
+:- autoload(library(plocrl/experiment), [spec_libraries/2]).
 :- use_module(library(plocrl/decision),
               [clause_prefix/6, clause_body_length/2, decision_choose/3,
                decision_rule/1, decision_default_rule/1]).
@@ -77,9 +80,10 @@ highlighted and their hulls and OBBs drawn (library(plocrl/render)).
 %   clause_stats), a folder (its `*.pl` and `*.result` files, sorted by
 %   name: `trial_T/` gives every class of that trial), a list of these, `clauses(List)` (items Clause or Clause-cover(P, N)),
 %   or a Theory already loaded (returned as it is). The clauses are added
-%   to a fresh module that imports library(plocrl) and library(lists), so
-%   recursive clauses prove their own calls. Directives in a file are
-%   ignored.
+%   to a fresh module that imports library(plocrl), library(lists) and,
+%   for a theory of an experiment folder, the libraries its spec loads
+%   (size, curved, ...), so that its literals prove and recursive clauses
+%   prove their own calls. Directives in a file are ignored.
 %
 %   @error existence_error(file, Source) for a missing file or folder.
 %   @error domain_error(theory_clause, Term) for a term that is not a
@@ -95,8 +99,29 @@ load_theory(Source, theory(M, Rules)) :-
     atom_concat(plocrl_theory_, K, M),
     M:use_module(library(plocrl)),
     M:use_module(library(lists), [member/2]),
+    theory_libraries(Source, Libs),
+    forall(member(L, Libs), M:use_module(L)),
     forall(member(rule(_, _, Clause, _, _), Rules),
            ( copy_term(Clause, C), assertz(M:C) )).
+
+%   The libraries a theory's literals need (rs_size1/2, sphere/1, ...):
+%   those the spec of its experiment loads, when Source is a trial folder
+%   or a result file of an experiment folder whose spec is there.
+theory_libraries(Sources, Libs) :-
+    is_list(Sources), !,
+    maplist(theory_libraries, Sources, Libss),
+    append(Libss, Libs0),
+    sort(Libs0, Libs).
+theory_libraries(Source, Libs) :-
+    (   atom(Source),
+        catch(experiment_of(Source, Exp), _, fail),
+        directory_file_path(Exp, 'experiment.pl', F),
+        exists_file(F),
+        catch(read_file_to_terms(F, [Meaning], []), _, fail),
+        compound(Meaning), arg(2, Meaning, Spec), atom(Spec), exists_file(Spec)
+    ->  spec_libraries(Spec, Libs)
+    ;   Libs = []
+    ).
 
 number_rule(item(Clause, Names, Cover), rule(I, Class, Clause, Names, Cover), I, I1) :-
     I1 is I + 1,

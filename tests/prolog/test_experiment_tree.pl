@@ -11,6 +11,8 @@
 :- use_module(library(readutil)).
 :- use_module(library(plocrl/experiment)).
 :- use_module(library(plocrl/results)).
+:- use_module(library(plocrl/classify)).
+:- use_module(library(plocrl), [scene_registered/3]).
 
 fixture(Name, Out, experiment(Name, Os)) :-
     module_property(test_experiment_tree, file(Here)),
@@ -88,6 +90,26 @@ test(decision_is_the_tree) :-
     aggregate_all(sum(TP), ( member(result(1, _, Ps), Rs), memberchk(tp(TP), Ps) ), SumTP),
     number_string(NT, NTe),
     assertion(abs(SumTP / NT * 100 - N) < 0.01).
+
+test(classify_with_the_trial_folder,
+     [setup(( tmp_file(plocrl_tree_pic, P), make_directory(P) )),
+      cleanup(delete_directory_and_contents(P))]) :-
+    % the tree's rules classify a test frame of the run as the tree did:
+    % the theory brings its spec's size library, the frame is segmented as
+    % the experiment's frames were
+    run_once(Out, Rs),
+    directory_file_path(Out, trial_1, TD),
+    load_theory(TD, Theory),
+    theory_scene_options(TD, SOs),
+    assertion(memberchk(min_region_base(10), SOs)),
+    member(result(1, C, Ps), Rs), memberchk(tp(TP), Ps), TP > 0, !,
+    format(atom(TF), '~w/trial_1/~w/test.f', [Out, C]),
+    read_file_to_terms(TF, [class(C, [r(Id, _)|_])|_], []),
+    scene_registered(Id, File, FOs),           % the run's manifest is loaded
+    append(FOs, [out(P)], Os),
+    classify_file(File, Theory, Os, classification(Decided, _, _, _, Details)),
+    memberchk(fired(Fired), Details),
+    assertion(Fired = [1-Decided]).           % one rule of one class fires
 
 test(resumed_run_does_nothing) :-
     run_once(Out, Rs0),
