@@ -173,4 +173,37 @@ test(engine_reads_specs, [ condition(engine_available),
     aleph:setting(nodes, Nodes),
     assertion(Nodes == 10000).
 
+% The tree specs nest: each keeps every mode of the one before and adds
+% its own; modes and determinations agree; a lazily evaluated comparison
+% has a `#` place for its threshold and its input type is some mode's
+% output (a size, count, area or fraction the tree can compare).
+tree_spec_chain(['tree5.b', 'tree6.b', 'tree7.b', 'tree9.b']).
+
+test(tree_specs_nest) :-
+    tree_spec_chain(Chain),
+    foldl(nests, Chain, [], _).
+
+nests(Spec, Before, Modes) :-
+    spec_terms(Spec, Ts), directives(Ts, Ds),
+    findall(T, member(modeb(_, T), Ds), Modes),
+    forall(member(T, Before), assertion(memberchk(T, Modes))),
+    assertion(Modes \== []),
+    findall(P/A, ( member(T, Modes), functor(T, P, A) ), MP0), sort(MP0, MP),
+    findall(P/A, member(determination(class/2, P/A), Ds), DP0), sort(DP0, DP),
+    assertion(MP == DP),
+    assertion(memberchk(modeh(1, class(#class_name, +region_set)), Ds)),
+    forall(member(lazy_evaluate(L/2), Ds),
+           forall(( member(T, Modes), functor(T, L, 2) ),
+                  ( arg(1, T, +(Type)), arg(2, T, #(Type)),
+                    assertion(( member(O, Modes), O =.. [_|As], memberchk(-(Type), As) )) ))).
+
+test(engine_reads_tree_specs, [ condition(engine_available),
+                                forall(( tree_spec_chain(C), member(Spec, C) )),
+                                setup(tiny_examples(D, F, N)),
+                                cleanup(delete_directory_and_contents(D)) ]) :-
+    spec_file(Spec, B),
+    aleph:read_all(B, F, N),
+    aleph_state:target(T),
+    assertion(T == class/2).
+
 :- end_tests(plocrl_specs).
