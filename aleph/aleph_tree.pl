@@ -49,7 +49,9 @@ exclude each other and every example satisfies exactly one of them: they
 classify as the tree does without any rule order.
 */
 
-%   tree(Head, Dep, Inputs, Root): Head the target, Dep its class place,
+%   tree(Head, Dep, Inputs, Root, Functional): Head the target, Dep its
+%   class place, Functional the body predicates of recall 1 (one answer
+%   for given inputs: rs_size1/2, not member/2), for simpler rules,
 %   Inputs in(Place, Var) for the head's input variables, Root a node(Test, Yes, No, Dist) or
 %   leaf(Class, Dist); Dist lists Class-Count of the training examples there.
 
@@ -57,7 +59,7 @@ classify as the tree does without any rule order.
 %
 %   Learns a tree from the current problem's positive examples.
 %   @error domain_error(tree_examples, none) without examples.
-induce_tree(tree(Head, Dep, Ins, Root)) :-
+induce_tree(tree(Head, Dep, Ins, Root, Functional)) :-
     problem_module(M),
     target(Name/Arity),
     dependent_place(Name/Arity, Dep),
@@ -71,6 +73,7 @@ induce_tree(tree(Head, Dep, Ins, Root)) :-
     (   Exs == [] -> domain_error(tree_examples, none) ; true ),
     tree_settings(Sets),
     body_modes(Name/Arity, Modes),
+    findall(NA, member(mode(1, _, NA), Modes), Functional),
     pairs_keys(InVars, HeadVars),
     grow(ctx(M, Sets, Modes, HeadVars), InVars, [], Exs, 1, Root0),
     (   setting(prune_tree, true)
@@ -466,7 +469,7 @@ z_bisect(Lo, Hi, CF, I, Z) :-
 %!  tree_predict(+Tree, +Example, -Class) is det.
 %
 %   The class of the leaf Example reaches (its class place is ignored).
-tree_predict(tree(_, _, Ins, Root), E, Class) :-
+tree_predict(tree(_, _, Ins, Root, _), E, Class) :-
     problem_module(M),
     input_values(Ins, E, Vals),
     maplist([in(_, V), V]>>true, Ins, HeadVars),
@@ -495,33 +498,57 @@ tree_rules(Tree, Clauses) :-
 %
 %   Clause-Dist for each leaf, as tree_rules/2, Dist the Class-Count of
 %   the training examples that reach the leaf.
-tree_rule_dists(tree(Head, Dep, Ins, Root), CDs) :-
+tree_rule_dists(tree(Head, Dep, Ins, Root, Functional), CDs) :-
     maplist([in(_, V), V]>>true, Ins, HeadVars),
-    findall(CD, leaf_rule(Root, Head-Dep, HeadVars, [], [], CD), CDs).
+    findall(CD, leaf_rule(Root, Head-Dep-Functional, HeadVars, [], [], CD), CDs).
 
-leaf_rule(leaf(C, Dist), Head-Dep, HVs, Yes, Negs, Clause-Dist) :-
+leaf_rule(leaf(C, Dist), Head-Dep-_, HVs, Yes, Negs, Clause-Dist) :-
     copy_term(HVs-Head, HVs-H),
     arg(Dep, H, C),
     append(Yes, Negs, Body),
     (   Body == [] -> Clause = H ; conj(Body, B), Clause = (H :- B) ).
-leaf_rule(node(T, Y, N, _), Head, HVs, Yes, Negs, Clause) :-
+leaf_rule(node(T, Y, N, _), Ctx, HVs, Yes, Negs, Clause) :-
     append(Yes, T, Yes1),
-    (   leaf_rule(Y, Head, HVs, Yes1, Negs, Clause)
-    ;   term_variables(HVs, Keep),
-        copy_term(Keep-Yes1, Keep1-Neg), Keep1 = Keep,
+    (   leaf_rule(Y, Ctx, HVs, Yes1, Negs, Clause)
+    ;   Ctx = _-_-Functional,
+        shared_prefix(Yes, Functional, HVs, Shared, Rest),
+        append(Rest, T, Negated),
+        term_variables(HVs-Shared, Keep),
+        copy_term(Keep-Negated, Keep1-Neg), Keep1 = Keep,
         conj(Neg, NegG),
         append(Negs, [\+ NegG], Negs1),
-        leaf_rule(N, Head, HVs, Yes, Negs1, Clause)
+        leaf_rule(N, Ctx, HVs, Yes, Negs1, Clause)
     ).
+
+%   The leading literals of the yes path that a no test need not repeat:
+%   each of a predicate with one answer for its inputs (recall 1, such as
+%   rs_size1/2 or a threshold), its inputs the head's or such literals'
+%   outputs. They hold in the rule's own yes part with the same values, so
+%   `\+ (rs_size1(A, D), lteq(D, 0.35), rs_size2(A, E), lteq(E, 0.13))`
+%   reads `\+ (rs_size2(A, E), lteq(E, 0.13))` after `rs_size1(A, B),
+%   lteq(B, 0.35)`, with the same meaning.
+shared_prefix([L|Ls], Functional, Known, [L|Shared], Rest) :-
+    functor(L, N, A), memberchk(N/A, Functional),
+    term_variables(Known, KVs), term_variables(L, LVs),
+    one_new_output(L, LVs, KVs), !,
+    shared_prefix(Ls, Functional, Known-L, Shared, Rest).
+shared_prefix(Ls, _, _, [], Ls).
+
+%   A recall-1 literal determines at most its outputs: it may bind new
+%   variables only when one of its places is already known (an input).
+one_new_output(_, LVs, KVs) :-
+    \+ ( member(V, LVs), \+ ( member(K, KVs), K == V ) ), !.    % a test on known values
+one_new_output(_, LVs, KVs) :-
+    member(V, LVs), member(K, KVs), K == V, !.
 
 %!  tree_depth(+Tree, -Depth) is det.
 %!  tree_leaves(+Tree, -Count) is det.
-tree_depth(tree(_, _, _, Root), D) :- node_depth(Root, D).
+tree_depth(tree(_, _, _, Root, _), D) :- node_depth(Root, D).
 node_depth(leaf(_, _), 0).
 node_depth(node(_, Y, N, _), D) :-
     node_depth(Y, DY), node_depth(N, DN), D is 1 + max(DY, DN).
 
-tree_leaves(tree(_, _, _, Root), K) :- node_leaves(Root, K).
+tree_leaves(tree(_, _, _, Root, _), K) :- node_leaves(Root, K).
 node_leaves(leaf(_, _), 1).
 node_leaves(node(_, Y, N, _), K) :-
     node_leaves(Y, KY), node_leaves(N, KN), K is KY + KN.
@@ -530,7 +557,7 @@ node_leaves(node(_, Y, N, _), K) :-
 %
 %   Prints the tree as nested tests, each leaf with its class and the
 %   training examples that reach it.
-print_tree(tree(Head, _, Ins, Root)) :-
+print_tree(tree(Head, _, Ins, Root, _)) :-
     copy_term(Head-Ins-Root, H-_-R),
     numbervars(H-R, 0, _),
     format("~W is decided by:~n", [H, [quoted(true), numbervars(true), spacing(next_argument)]]),

@@ -210,3 +210,18 @@ experiment(abl_osd_tree9,
              spec(tree9), split(kfold(5)), seed(1), learner(tree),
              settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
              out('out/ablation/osd/tree9') ]).
+
+% Every frame of each instance set instead of every 5th (the data lever):
+% the same tree and settings, five times the examples.
+experiment(abl_uw_tree7_every_frame,
+           [ dataset(uw_objects), dataset_options([file_step(1)]),
+             scene_options([min_region_base(10)]),
+             spec(tree7), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree7_every_frame') ]).
+experiment(abl_uw_tree9_every_frame,
+           [ dataset(uw_objects), dataset_options([file_step(1)]),
+             scene_options([min_region_base(10)]),
+             spec(tree9), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree9_every_frame') ]).

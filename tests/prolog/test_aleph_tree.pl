@@ -32,14 +32,14 @@ tree_of(Problem, Settings, Tree) :-
 
 %   The tree's test at the root and the tests of its yes and no children,
 %   as terms without the variables' identities.
-root_test(tree(_, _, _, node(T, _, _, _)), T).
+root_test(tree(_, _, _, node(T, _, _, _), _), T).
 
 :- begin_tests(aleph_tree).
 
 test(known_tree) :-
     tree_of(shapes, [], Tree),
     Tree = tree(_, 1, _, node(T1, leaf(ring, [ring-4]), node(T2, leaf(cube, [cube-4]),
-                                                            leaf(tower, [tower-4]), _), _)),
+                                                            leaf(tower, [tower-4]), _), _), _),
     T1 = [part(_, P), colour(P1, red)], assertion(P == P1),
     T2 = [size(_, S), lteq(S1, 6)], assertion(S == S1),
     tree_depth(Tree, D), assertion(D == 2),
@@ -49,7 +49,7 @@ test(threshold_at_the_margin) :-
     % cubes have sizes 2-4, towers 8-12: the threshold is the midpoint 6,
     % not a training object's own value (4 or 8)
     tree_of(shapes, [], Tree),
-    Tree = tree(_, _, _, node(_, _, node([_, lteq(_, K)], _, _, _), _)),
+    Tree = tree(_, _, _, node(_, _, node([_, lteq(_, K)], _, _, _), _), _),
     assertion(K =:= 6).
 
 test(predicts_the_training_examples) :-
@@ -82,10 +82,23 @@ test(no_pruning_keeps_the_noise_split) :-
     tree_depth(Tree, D), assertion(D == 2),
     tree_leaves(Tree, L), assertion(L == 3).
 
+test(no_test_repeats_a_functional_yes_part) :-
+    % size/2 has recall 1: the no test of the inner node need not prove
+    % size(A, _) again, the rule's own yes part holds it
+    tree_of(noisy, [prune_tree=false], Tree),
+    tree_rules(Tree, Rules),
+    member((class(b, A) :- Body), Rules),
+    Body = (size(A, B), lteq(B1, _), \+ colour(A1, blue)), !,
+    assertion(B == B1), assertion(A == A1),
+    aleph_state:problem_module(M),
+    forall(aleph_state:example(pos, _, class(C, O)),
+           ( findall(K, ( member(R, Rules), rule_fires(M, R, O, K) ), Ks),
+             assertion(Ks == [C]) )).
+
 test(pruning_folds_the_noise_split) :-
     tree_of(noisy, [prune_tree=true], Tree),
     tree_depth(Tree, D), assertion(D == 1),
-    Tree = tree(_, _, _, node([size(_, _), lteq(_, K)], leaf(a, YesDist), leaf(b, [b-6]), _)),
+    Tree = tree(_, _, _, node([size(_, _), lteq(_, K)], leaf(a, YesDist), leaf(b, [b-6]), _), _),
     assertion(K =:= 8),
     assertion(YesDist == [a-6, b-1]).
 
@@ -100,7 +113,7 @@ test(depth_bound) :-
 
 test(mingain_stops) :-
     tree_of(shapes, [mingain=2.0], Tree),
-    Tree = tree(_, _, _, leaf(_, Dist)),
+    Tree = tree(_, _, _, leaf(_, Dist), _),
     assertion(Dist == [cube-4, ring-4, tower-4]).
 
 test(aleph_induce_tree_gives_the_rules) :-
