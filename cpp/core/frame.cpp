@@ -31,11 +31,17 @@ OrganizedCloud depth_to_cloud(const cv::Mat& depth_mm, const CameraModel& camera
   if (crop) {
     col0 = crop->col - 1;
     row0 = crop->row - 1;
-    if (col0 + w > camera.width || row0 + h > camera.height)
+    // A crop running past the right or bottom edge is placed as its loc
+    // says: the pinhole model holds for any pixel coordinate, so every
+    // reading keeps its ray. Clipping it to the frame would drop real
+    // readings of the object (its size and shape) and would not correct a
+    // loc that is off by a few pixels. Only a crop with no pixel in the
+    // frame cannot have been cut from it: that loc belongs elsewhere.
+    if (col0 >= camera.width || row0 >= camera.height)
       throw InputError(path, "crop of " + std::to_string(w) + "x" + std::to_string(h) + " at col,row " +
                                  std::to_string(crop->col) + "," + std::to_string(crop->row) +
-                                 " falls outside the " + camera.name + " frame of " + std::to_string(camera.width) +
-                                 "x" + std::to_string(camera.height));
+                                 " lies wholly outside the " + camera.name + " frame of " +
+                                 std::to_string(camera.width) + "x" + std::to_string(camera.height));
   } else if (w != camera.width || h != camera.height) {
     throw InputError(path, "image is " + std::to_string(w) + "x" + std::to_string(h) + " but the " + camera.name +
                                " frame is " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +

@@ -25,7 +25,10 @@ struct FrameOptions {
 
 // .png / .pgm: a 16-bit depth image in millimetres (0 = no reading),
 // back-projected through options.camera; a crop needs its `_loc.txt`, and
-// without one the image must be the camera's full frame.
+// without one the image must be the camera's full frame. A crop whose loc
+// runs it past the frame's right or bottom edge is placed as the loc says
+// (the pinhole model holds there too); one whose top-left pixel lies
+// outside the frame is an InputError.
 // .pcd: an organized cloud in metres (NaN = no reading).
 // Then: mask (nonzero keeps a point), max_range (points with z > max_range
 // become no reading), sub-sampling (width = ceil(w / xstep)).

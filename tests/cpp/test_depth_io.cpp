@@ -144,6 +144,35 @@ TEST_CASE("Frame/CropUsesItsLocOffset") {
   check_input_error([&] { load_frame(path, no_companions); }, path, "no _loc.txt");
 }
 
+TEST_CASE("Frame/CropPastTheFrameEdgeIsPlacedByThePinholeModel") {
+  // A 41x30 crop whose loc puts its top-left at full-frame pixel (620, 470),
+  // 1-based: columns 640..660 and rows 480..499 lie past the 640x480 frame.
+  TempDir dir;
+  cv::Mat depth(30, 41, CV_16UC1, cv::Scalar(0));
+  depth.at<std::uint16_t>(0, 0) = 1000;    // inside the frame: pixel (620, 470)
+  depth.at<std::uint16_t>(29, 40) = 2000;  // outside: pixel (660, 499)
+  write_depth_image(dir.file("edge_1_1_1_depthcrop.png"), depth);
+  write_text(dir.file("edge_1_1_1_loc.txt"), "620,470");
+  const OrganizedCloud cloud = load_frame(dir.file("edge_1_1_1_depthcrop.png"));
+  REQUIRE(cloud.width == 41);
+  REQUIRE(cloud.height == 30);
+  CHECK(cloud.valid_count() == 2);
+  // Both readings on their rays, x = (u - 320) * z / 570.3 with u 1-based.
+  CHECK(cloud.at(0, 0).x() == doctest::Approx((620 - 320) * 1.0 / 570.3).epsilon(1e-6));
+  CHECK(cloud.at(0, 0).y() == doctest::Approx((470 - 240) * 1.0 / 570.3).epsilon(1e-6));
+  CHECK(cloud.at(40, 29).x() == doctest::Approx((660 - 320) * 2.0 / 570.3).epsilon(1e-6));
+  CHECK(cloud.at(40, 29).y() == doctest::Approx((499 - 240) * 2.0 / 570.3).epsilon(1e-6));
+  CHECK(cloud.at(40, 29).z() == doctest::Approx(2.0));
+  // The same crop one pixel further in: the same rays shifted by one pixel,
+  // so placement past the edge is the in-frame formula continued.
+  write_text(dir.file("edge_1_1_1_loc.txt"), "619,469");
+  const OrganizedCloud inner = load_frame(dir.file("edge_1_1_1_depthcrop.png"));
+  CHECK(inner.at(40, 29).x() == doctest::Approx((659 - 320) * 2.0 / 570.3).epsilon(1e-6));
+  // The frame's last pixel as top-left still places the crop.
+  write_text(dir.file("edge_1_1_1_loc.txt"), "640,480");
+  CHECK(load_frame(dir.file("edge_1_1_1_depthcrop.png")).valid_count() == 2);
+}
+
 TEST_CASE("Frame/MaskMaxRangeAndSubsampling") {
   TempDir dir;
   // A crop with its companions, in the UW layout.
@@ -233,10 +262,12 @@ TEST_CASE("Frame/BadInputNamesFileAndReason") {
     write_text(dir.file("x_loc.txt"), "left: 12 top: 40");
     check_input_error([&] { load_frame(dir.file("x_depthcrop.png")); }, "x_loc.txt", "garbage crop location");
   }
-  SUBCASE("crop outside the camera frame") {
+  SUBCASE("crop wholly outside the camera frame") {
     fs::copy_file(kBall + "_depthcrop.png", dir.file("y_depthcrop.png"));
-    write_text(dir.file("y_loc.txt"), "600, 450");
-    check_input_error([&] { load_frame(dir.file("y_depthcrop.png")); }, "y_loc.txt", "outside the kinect frame");
+    write_text(dir.file("y_loc.txt"), "641, 10");
+    check_input_error([&] { load_frame(dir.file("y_depthcrop.png")); }, "y_loc.txt", "wholly outside the kinect frame");
+    write_text(dir.file("y_loc.txt"), "10, 481");
+    check_input_error([&] { load_frame(dir.file("y_depthcrop.png")); }, "y_loc.txt", "wholly outside the kinect frame");
   }
   SUBCASE("PCD without x/y/z") {
     write_text(dir.file("noxyz.pcd"),

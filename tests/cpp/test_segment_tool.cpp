@@ -206,18 +206,31 @@ TEST_CASE("SegmentTool/GarbageLocFile") {
   CHECK(out.file_count() == 0);
 }
 
-TEST_CASE("SegmentTool/CropOutsideTheCameraFrame") {
+TEST_CASE("SegmentTool/CropWhollyOutsideTheCameraFrame") {
   TempDir in;
   const fs::path depth = in.path / "y_1_1_1_depthcrop.png";
   copy_file_to(kCrop + "_depthcrop.png", depth);
-  std::ofstream(in.path / "y_1_1_1_loc.txt") << "630,470\n";
+  std::ofstream(in.path / "y_1_1_1_loc.txt") << "650,470\n";
   TempDir out;
   const RunResult r = run_tool(quote(depth.string()) + " --out " + quote(out.path.string()));
   CAPTURE(r.output);
   CHECK(r.status != 0);
   CHECK(r.output.find("y_1_1_1") != std::string::npos);
-  CHECK(r.output.find("falls outside") != std::string::npos);
+  CHECK(r.output.find("wholly outside") != std::string::npos);
   CHECK(out.file_count() == 0);
+}
+
+TEST_CASE("SegmentTool/CropPastTheFrameEdgeIsSegmented") {
+  // The 73x56 ball crop at 630,470 runs 62 columns and 45 rows past the frame.
+  TempDir in;
+  const fs::path depth = in.path / "z_1_1_1_depthcrop.png";
+  copy_file_to(kCrop + "_depthcrop.png", depth);
+  std::ofstream(in.path / "z_1_1_1_loc.txt") << "630,470\n";
+  TempDir out;
+  const RunResult r = run_tool(quote(depth.string()) + " --out " + quote(out.path.string()));
+  CAPTURE(r.output);
+  CHECK(r.status == 0);
+  CHECK(fs::exists(out.path / "z_1_1_1.seg"));
 }
 
 TEST_CASE("SegmentTool/PcdWithoutXyz") {
