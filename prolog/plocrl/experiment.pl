@@ -1,6 +1,7 @@
 :- module(plocrl_experiment,
           [ experiment_definition/3,    % +File, +Name, -Experiment
             experiment_run/3,           % +Experiment, +RunOptions, -Report
+            experiment_run_prepared/3,  % +Prepared, +RunOptions, -Report
             experiment_prepare/3,       % +Experiment, +RunOptions, -Prepared
             experiment_dataset/2,       % +ExperimentOptions, -Dataset
             experiment_out_dir/2,       % +Experiment, -Dir
@@ -131,16 +132,26 @@ experiment_definition(File, Name, Exp) :-
 %   report(Out, Results, Done, Failed, Timing): Done the jobs finished by
 %   this run, Failed a list Job-Error, Timing a list Name(Seconds) and the
 %   cache statistics of the run.
-experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
-    statistics(process_cputime, C0),
-    get_time(T0),
-    plocrl_reset_cache_statistics,
+experiment_run(Exp, RunOs, Report) :-
     experiment_prepare(Exp, RunOs, Prep),
+    experiment_run_prepared(Prep, RunOs, Report).
+
+%!  experiment_run_prepared(+Prepared, +RunOptions, -Report) is det.
+%
+%   experiment_run/3 on what experiment_prepare/3 made, so that a caller
+%   can use the same scenes and split for more (the baseline) without
+%   preparing twice. Report as experiment_run/3; its timing counts the
+%   preparation.
+experiment_run_prepared(Prep, RunOs, report(Out, Results, Done, Failed, Timing)) :-
+    prep(Prep, started, started(_, C0)),
+    prep(Prep, prepare_time, Prepare),
     get_time(T1),
     experiment_jobs(Prep, Jobs),
     prep(Prep, out, Out),
     (   option(verbose(true), RunOs, true)
-    ->  prep(Prep, timing, [scenes(NS), regions(NR), _, segmentation(Seg), features(Feat)]),
+    ->  prep(Prep, timing, PT0),
+        memberchk(scenes(NS), PT0), memberchk(regions(NR), PT0),
+        memberchk(segmentation(Seg), PT0), memberchk(features(Feat), PT0),
         all_job_count(Prep, All), length(Jobs, NJ),
         format("~w scenes, ~w regions: segmented in ~2f s, features in ~2f s; ~w of ~w jobs to do~n",
                [NS, NR, Seg, Feat, NJ, All]),
@@ -152,7 +163,7 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
     run_jobs(Prep, Jobs, RunOs, Done, Failed, JobTimes),
     get_time(T2),
     results_load(Out, Results),
-    Exp = experiment(Name, _),
+    prep(Prep, name, Name),
     (   Results == []
     ->  true
     ;   write_experiment_tables(Out, Name, Results),
@@ -172,7 +183,7 @@ experiment_run(Exp, RunOs, report(Out, Results, Done, Failed, Timing)) :-
     prep(Prep, timing, PT),
     plocrl_cache_statistics(Cache),
     peak_memory_kb(HWM),
-    Prepare is T1 - T0, Run is T2 - T1, Tables is T3 - T2, Total is T3 - T0,
+    Run is T2 - T1, Tables is T3 - T2, Total is Prepare + T3 - T1,
     Cpu is C1 - C0,
     append([PT, [prepare(Prepare), jobs(Run), tables(Tables), total(Total),
                  process_cpu(Cpu), peak_memory_kb(HWM)], JobTimes, [cache(Cache)]], Timing),
@@ -219,11 +230,21 @@ write_file_atomically_in(Dir, Name, Goal) :-
 %   Reads the dataset, registers and segments its scenes (all threads),
 %   labels them, makes the split and (precompute(true)) computes the
 %   spec's features. Prepared is an opaque prep/1 term for
-%   experiment_jobs/2 and run_job/3.
+%   experiment_jobs/2, run_job/3 and experiment_run_prepared/3.
+%
+%   A frame that cannot be read (garbage or truncated image, unreadable
+%   file, a crop whose loc lies wholly outside its frame) is skipped: one
+%   line `plocrl: skipped frame File: Reason` on user_error, a
+%   skipped(File, Reason) fact in Out/skipped_frames.pl, and it is in
+%   neither the examples nor the split.
+%   @error domain_error(usable_frames, Dataset) when every frame is skipped.
 experiment_prepare(Exp, RunOs, prep(P)) :-
     (   Exp = experiment(Name, Os), atom(Name), is_list(Os) -> true
     ;   type_error(experiment, Exp)
     ),
+    statistics(process_cputime, Cpu0),
+    get_time(Wall0),
+    plocrl_reset_cache_statistics,
     threads(RunOs, Threads),
     experiment_dataset(Os, Dataset),
     spec_file(Os, Spec),
@@ -257,21 +278,23 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     ;   true
     ),
     get_time(T0),
-    dataset_scenes(Dataset, Scenes),
-    (   Scenes == [] -> domain_error(non_empty_dataset, Dataset) ; true ),
+    dataset_scenes(Dataset, Listed),
+    (   Listed == [] -> domain_error(non_empty_dataset, Dataset) ; true ),
     % every scene stays in memory during the run: with an LRU smaller than
     % the dataset the search evicts scenes and recomputes their features
     % over and over (407 scenes in 256 slots: 5 million region features)
-    length(Scenes, NS0),
+    length(Listed, NS0),
     plocrl_cache_statistic(capacity, Cap),
     (   NS0 > Cap -> plocrl_set_cache_size(NS0) ; true ),
     directory_file_path(Out, 'scenes.pl', Manifest),
-    write_scene_manifest(Scenes, Manifest),
+    write_scene_manifest(Listed, Manifest),
     load_scene_manifest(Manifest),
     get_time(T1),
-    findall(segment_scene(Id, C, _), member(scene(Id, _, C, _, _), Scenes), SegGoals),
+    findall(segment_scene(S, _), member(S, Listed), SegGoals),
     concurrent(Threads, SegGoals, []),
-    findall(scene(Id, C, Rs), member(segment_scene(Id, C, scene(Id, C, Rs)), SegGoals), Segmented),
+    findall(R, member(segment_scene(_, R), SegGoals), Segmentations),
+    usable_scenes(Listed, Segmentations, Out, Manifest, Scenes, Segmented, Skipped),
+    (   Scenes == [] -> domain_error(usable_frames, Dataset) ; true ),
     background_regions(Background, Segmented, Threads, Labelled),
     scene_examples(Action, Dataset, Labelled, Examples),
     get_time(T2),
@@ -284,14 +307,16 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     ;   true
     ),
     get_time(T3),
-    Scan is T1 - T0, Seg is T2 - T1, Feat is T3 - T2,
+    Scan is T1 - T0, Seg is T2 - T1, Feat is T3 - T2, PrepareTime is T3 - Wall0,
     length(Scenes, NS),
     aggregate_all(sum(K), (member(scene(_, _, Rs), Labelled), length(Rs, K)), NR),
+    length(Skipped, NSkipped),
     P = _{name:Name, out:Out, spec:Spec, classes:Classes, examples:Examples,
           pdis_of:PdisOf, trials:Trials, seed:Seed, neg_percent:NegP,
-          shuffle:Shuffle, settings:Settings,
-          timing:[scenes(NS), regions(NR), scan(Scan), segmentation(Seg),
-                  features(Feat)]}.
+          shuffle:Shuffle, settings:Settings, scenes:Scenes, skipped:Skipped,
+          dataset:Dataset, started:started(Wall0, Cpu0), prepare_time:PrepareTime,
+          timing:[scenes(NS), frames_skipped(NSkipped), regions(NR), scan(Scan),
+                  segmentation(Seg), features(Feat)]}.
 
 prep(prep(P), Key, V) :- get_dict(Key, P, V).
 
@@ -300,11 +325,60 @@ prep(prep(P), Key, V) :- get_dict(Key, P, V).
 %   What experiment_prepare/3 made: out, spec, classes, examples
 %   (example(SceneId, Class, Regions) terms), pdis_of (SceneId-Pdis, or
 %   the k-fold fold), trials (trial(N, [Class-TestPdis, ...])), seed,
-%   neg_percent, shuffle, settings, timing.
+%   neg_percent, shuffle, settings, timing, dataset (the dataset term),
+%   scenes (the scene/5 terms of the frames used), skipped
+%   (skipped(File, Reason) of the frames left out).
 experiment_prepared(prep(P), Key, V) :- get_dict(Key, P, V).
 
-segment_scene(Id, C, scene(Id, C, Rs)) :-
-    segment(Id, Rs).
+%   A frame that cannot be read as it is (a garbage or truncated image, a
+%   crop wholly outside its frame, a missing or unreadable file) is skipped
+%   with its reason, so that one bad file of a large dataset does not end
+%   the run; any other error (bad parameters, resources) still does.
+segment_scene(scene(Id, File, C, _, _), Segmentation) :-
+    catch(( segment(Id, Rs), Segmentation = scene(Id, C, Rs) ),
+          E,
+          (   unusable_frame_error(E)
+          ->  error_reason(E, Reason0),
+              % the line names the frame already
+              (   atom_concat(File, ': ', Prefix), atom_concat(Prefix, Reason, Reason0)
+              ->  true
+              ;   Reason = Reason0
+              ),
+              Segmentation = skipped(File, Reason)
+          ;   throw(E)
+          )).
+
+%   The core's "FILE: reason" text where the error carries it.
+error_reason(error(_, context(_, Message)), Reason) :-
+    atomic(Message), Message \== '', !,
+    atom_string(Reason, Message).
+error_reason(E, Reason) :-
+    message_to_codes_(E, Codes),
+    atom_codes(Reason, Codes).
+
+unusable_frame_error(error(domain_error(scene_file, _), _)).
+unusable_frame_error(error(existence_error(file, _), _)).
+unusable_frame_error(error(permission_error(open, source_sink, _), _)).
+
+%   The scenes that segmented; each skipped frame is one line on
+%   user_error and a skipped(File, Reason) fact of Out/skipped_frames.pl,
+%   and the manifest is rewritten without them (the report and the
+%   decision read it).
+usable_scenes(Listed, Segmentations, Out, Manifest, Scenes, Segmented, Skipped) :-
+    pairs_keys_values(Pairs, Listed, Segmentations),
+    include([_-G]>>( G = scene(_, _, _) ), Pairs, Used),
+    pairs_keys_values(Used, Scenes, Segmented),
+    findall(skipped(F, R), member(skipped(F, R), Segmentations), Skipped),
+    forall(member(skipped(F, R), Skipped),
+           format(user_error, "plocrl: skipped frame ~w: ~w~n", [F, R])),
+    directory_file_path(Out, 'skipped_frames.pl', SF),
+    (   Skipped == []
+    ->  (   exists_file(SF) -> delete_file(SF) ; true )
+    ;   length(Listed, NL), length(Skipped, NSk),
+        format(user_error, "plocrl: ~w of ~w frames skipped (listed in ~w)~n", [NSk, NL, SF]),
+        write_file_atomically(SF, write_terms(Skipped)),
+        write_scene_manifest(Scenes, Manifest)
+    ).
 
 %   background(drop): each scene's regions without its support and far
 %   background (library(plocrl/support), loaded only when asked for).
@@ -670,6 +744,15 @@ job_settings(Settings, _, _, _, _, Settings, []) :-
     is_list(Settings), !.
 job_settings(validate(Cs), Prep, Trial, Class, Dir, S, V) :- !,
     job_settings(validate(Cs, []), Prep, Trial, Class, Dir, S, V).
+%   With a class of a single training PDIS there is nothing to hold out:
+%   the first candidate (the preferred one, which wins ties) is taken
+%   unvalidated, and the result says why.
+job_settings(validate([First|_], _), Prep, Trial, _, _, First,
+             [settings(First), validation([]), validation_skipped(single_training_pdis(C)),
+              validation_time(0), validation_cpu(0)]) :-
+    prep(Prep, examples, Es), prep(Prep, pdis_of, PO),
+    training_examples(Trial, Es, PO, TrainEs),
+    single_group_class(TrainEs, PO, C), !.
 job_settings(validate(Cs, VOs), Prep, Trial, Class, Dir, Best,
              [settings(Best), validation(Scores), validation_time(VT), validation_cpu(VC)]) :-
     statistics(cputime, C0), get_time(T0),

@@ -1,6 +1,7 @@
 :- module(plocrl_validation,
           [ training_examples/4,        % +Trial, +Examples, +PdisOf, -TrainExamples
             inner_folds/5,              % +TrainExamples, +PdisOf, +Options, -InnerPdisOf, -InnerTrials
+            single_group_class/3,       % +TrainExamples, +PdisOf, -Class
             choose_settings/5,          % +Candidates, +Folds, :Evaluate, +Options, -Choice
             validation_score/3,         % +Measure, +Confusion, -Score
             check_candidates/1          % +Candidates
@@ -92,6 +93,22 @@ inner_folds(Train, PdisOf, Options, InnerPdisOf, InnerTrials) :-
 
 pdis(A, Id, P) :-
     (   get_assoc(Id, A, P) -> true ; existence_error(pdis_of, Id) ).
+
+%!  single_group_class(+TrainExamples, +PdisOf, -Class) is semidet.
+%
+%   Class is the first class (standard order) whose training examples
+%   come from a single PDIS (or fold): inner_folds/5 has nothing to hold
+%   out for it. A dataset of two instance sets per class is like that
+%   under the folder split.
+single_group_class(Train, PdisOf, Class) :-
+    must_be(list, Train),
+    list_to_assoc(PdisOf, A),
+    findall(C-P, ( member(example(Id, C, _), Train), pdis(A, Id, P) ), CP0),
+    sort(CP0, CP),
+    findall(C, member(C-_, CP), Cs0),
+    sort(Cs0, Classes),
+    member(Class, Classes),
+    aggregate_all(count, member(Class-_, CP), 1), !.
 
 %!  check_candidates(+Candidates) is det.
 %

@@ -73,6 +73,16 @@ test(inner_folds_need_two_groups, [error(domain_error(validation_groups, b), _)]
     Es = [ example(x, a, []), example(y, a, []), example(z, b, []) ],
     inner_folds(Es, [x-p1, y-p2, z-q1], [], _, _).
 
+test(single_group_class_names_the_class) :-
+    Es = [ example(x, a, []), example(y, a, []), example(z, b, []), example(w, c, []) ],
+    single_group_class(Es, [x-p1, y-p2, z-q1, w-r1], C),
+    assertion(C == b).
+
+test(single_group_class_fails_when_every_class_has_two, [fail]) :-
+    examples(Es), pdis_of(PO),
+    training_examples(trial(1, [a-a3, b-b1]), Es, PO, Tr),
+    single_group_class(Tr, PO, _).
+
 test(scores) :-
     validation_score(balanced_accuracy, confusion(3, 1, 1, 5), BA),
     assertion(abs(BA - (0.75 + 5/6) / 2) < 1e-12),
