@@ -17,15 +17,13 @@
 :- use_module(library(yall)).
 :- autoload(library(plocrl/experiment),
             [ experiment_definition/3, experiment_run/3, experiment_prepare/3,
-              experiment_prepared/3, experiment_dataset/2, experiment_out_dir/2,
-              spec_libraries/2, import_spec_libraries/1 ]).
-:- autoload(library(plocrl/dataset), [resolve_path/3, dataset_scenes/2, dataset_action/2]).
-:- autoload(library(plocrl/results), [results_load/2, result_save/2, write_file_atomically/2]).
+              experiment_out_dir/2, spec_libraries/2, import_spec_libraries/1 ]).
+:- autoload(library(plocrl/dataset), [resolve_path/3]).
+:- autoload(library(plocrl/results), [results_load/2, write_file_atomically/2]).
 :- autoload(library(plocrl/metrics),
             [ multiclass_accuracy/3, class_summary/3, overall_summary/2,
               write_table/4, format_table/4 ]).
-:- autoload(library(plocrl/baseline), [baseline_run/4]).
-:- autoload(library(plocrl/object_baseline), [object_baseline_run/4]).
+:- autoload(library(plocrl/experiment_baseline), [experiment_baseline/4]).
 
 /** <module> Issue 7's ablation: every lever alone and all together, in one table
 
@@ -184,31 +182,15 @@ take_ident(_, []).
 %   Baseline is baseline(Out, Experiment). Runs the baseline once on the
 %   scenes, examples and split Experiment's preparation gives (the same
 %   split file), saves each result in Out and a done.pl marker; later
-%   calls load them.
+%   calls load them (library(plocrl/experiment_baseline)).
 ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
     project_path(Out0, Out),
     directory_file_path(Out, 'done.pl', Done),
     (   exists_file(Done)
     ->  results_load(Out, Results)
     ;   experiment_definition(File, Name, Exp),
-        Exp = experiment(_, EOs),
-        get_time(T0),
         experiment_prepare(Exp, [precompute(false)|RunOs], Prep),
-        experiment_prepared(Prep, trials, Trials),
-        experiment_prepared(Prep, pdis_of, PO),
-        experiment_dataset(EOs, Dataset),
-        dataset_action(Dataset, Action),
-        (   Action == auto
-        ->  dataset_scenes(Dataset, Scenes),
-            option(threads(T), RunOs, 2),
-            baseline_run(Scenes, Trials, [pdis_of(PO), threads(T)], Results)
-        ;   experiment_prepared(Prep, examples, Es),
-            object_baseline_run(Es, PO, Trials, Results)
-        ),
-        get_time(T1), Secs is T1 - T0,
-        make_directory_path(Out),
-        forall(member(R, Results), result_save(Out, R)),
-        write_file_atomically(Done, write_term_line(baseline(Name, Action, seconds(Secs))))
+        experiment_baseline(Prep, Out, RunOs, Results)
     ).
 
                  /*******************************
@@ -418,7 +400,6 @@ write_csv_rows(Rows, S) :- csv_write_stream(S, Rows, []).
 % Writers and tests as named predicates, not lambdas with outer variables
 % (those are lost when library(yall) is loaded before this file compiles).
 group_in(Only, ablation(G, _, _, _)) :- memberchk(G, Only).
-write_term_line(T, S) :- format(S, '~q.~n', [T]).
 group_markdown_to(Title, H1, R1, H2, R2, S) :- group_markdown(S, Title, H1, R1, H2, R2).
 all_markdown_to(Groups, GRs, S) :- all_markdown(S, Groups, GRs).
 
