@@ -73,3 +73,24 @@ experiment(osd_kfold,
              settings([noise=10, nodes=1000]),
              out('out/osd_kfold')
            ]).
+
+% The recommended configuration: what `./plocrl learn --data DIR` runs on
+% any folder in the UW layout (DIR replaces this dataset's root; its
+% camera, crop, companions, file step and scene options stay). Change the
+% product's configuration here and nowhere else. Today it is the
+% ablation's chosen row, abl_uw_size_validated (experiments/ablation.pl
+% says how it was chosen): configuration 6 (configuration 5 + absolute
+% size), the engine settings validated per trial and class on the
+% training split only, the folder split, 10 trials, seed 1.
+experiment(recommended,
+           [ dataset(uw_objects),
+             scene_options([min_region_base(10)]),
+             spec(config6),
+             split(folder),
+             trials(10),
+             seed(1),
+             settings(validate([ [noise=10, nodes=1000],
+                                 [noise=5, nodes=1000],
+                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             out('out/recommended')
+           ]).

@@ -2,6 +2,7 @@
 % testing one theory per trial and class, resumable; prints each class's
 % rules and the tables, writes them (Markdown and CSV) to the out folder.
 %
+%   ./plocrl learn --data DIR [--out OUT]
 %   ./plocrl learn --experiment demo
 %   ./plocrl learn --dataset uw_objects --spec config5 --trials 10 --seed 1 \
 %                  --out out/uw_config5 [--threads 2] [--neg-percent P] \
@@ -13,11 +14,13 @@
 :- use_module(library(filesex), [delete_directory_and_contents/1]).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/experiment)).
+:- use_module(library(plocrl/folder_learning)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/progress), [duration_text/2]).
 
 :- initialization(main, main).
 
+opt_type(data, data, atom).
 opt_type(experiment, experiment, atom).
 opt_type(experiments, experiments, atom).
 opt_type(dataset, dataset, atom).
@@ -40,7 +43,8 @@ opt_type(quiet, quiet, boolean).
 opt_type(precompute, precompute, boolean).
 opt_type(fresh, fresh, boolean).
 
-opt_help(help(usage), " [--experiment NAME | --dataset NAME --spec SPEC ...] [options]").
+opt_help(help(usage), " [--data DIR | --experiment NAME | --dataset NAME --spec SPEC ...] [options]").
+opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment of experiments/experiments.pl on it (10 trials of the folder split, seed 1) and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT out/data/NAME of the checkout, NAME the folder's name; a relative DIR or --out is taken from the current folder").
 opt_help(experiment, "a named experiment of experiments/experiments.pl (demo, uw_config1, uw_config5, ...)").
 opt_help(experiments, "file of experiment definitions (default experiments/experiments.pl)").
 opt_help(dataset, "a dataset of experiments/datasets.pl (uw_objects, uw_objects_embedded, ...)").
@@ -49,7 +53,7 @@ opt_help(spec, "config1 .. config5 (specs/NAME.b) or a .b file").
 opt_help(trials, "trials of the folder-based split (default 10)").
 opt_help(kfold, "plain k-fold with K folds instead of the folder-based split").
 opt_help(seed, "seed of the split, the negative sampling and the shuffle (default 1)").
-opt_help(out, "results folder (default out/NAME); an existing one is resumed").
+opt_help(out, "results folder (default out/NAME); an existing one is resumed; relative to the checkout (with --data: to the current folder)").
 opt_help(threads, "worker threads (default: the cores)").
 opt_help(neg_percent, "keep only P percent of each other class's training PDIS as negatives").
 opt_help(shuffle, "shuffle the training positives").
@@ -72,6 +76,28 @@ main(Argv) :-
     catch(learn(Opts), E, ( print_message(error, E), halt(2) )).
 
 learn(Opts) :-
+    option(data(_), Opts), !,
+    data_experiment(Opts, Exp),
+    Exp = experiment(Name, EOs),
+    run_options(Opts, RunOs),
+    (   option(fresh(true), Opts) -> remove_out(Exp) ; true ),
+    format("experiment ~w: ~q~n", [Name, EOs]),
+    folder_learning_run(Exp, RunOs, summary(Report, Rows)),
+    Report = report(Out, Results, Done, Failed, Timing),
+    (   Results == [] -> true ; print_experiment(user_output, Name, Results) ),
+    print_timing(Done, Timing),
+    format("~nresults and tables (table_7_2, table_7_3, multiclass, trials, decision; .md and .csv): ~w~n", [Out]),
+    (   member(result(_, _, Ps), Results), memberchk(validation_skipped(Why), Ps)
+    ->  format("settings not validated (~q): a trial trains on one instance set of that class, none is left to hold out; the first candidate was taken~n", [Why])
+    ;   true
+    ),
+    (   Rows == incomplete
+    ->  format("summary.csv waits until every job has a result; the same command resumes~n")
+    ;   print_summary(Rows),
+        format("summary: ~w/summary.csv~n", [Out])
+    ),
+    report_failed(Failed).
+learn(Opts) :-
     experiment_of(Opts, Exp0),
     override(Opts, Exp0, Exp),
     Exp = experiment(Name, EOs),
@@ -85,13 +111,40 @@ learn(Opts) :-
     ),
     print_timing(Done, Timing),
     format("~nresults and tables (table_7_2, table_7_3, multiclass, trials; .md and .csv): ~w~n", [Out]),
-    (   Failed == []
-    ->  true
-    ;   length(Failed, NF),
-        format(user_error, "~w jobs failed (not saved; a rerun retries them):~n", [NF]),
-        forall(member(J-E, Failed), print_message(error, format("~q: ~q", [J, E]))),
-        halt(1)
-    ).
+    report_failed(Failed).
+
+report_failed([]) :- !.
+report_failed(Failed) :-
+    length(Failed, NF),
+    format(user_error, "~w jobs failed (not saved; a rerun retries them):~n", [NF]),
+    forall(member(J-E, Failed), print_message(error, format("~q: ~q", [J, E]))),
+    halt(1).
+
+%   --data DIR: the recommended experiment (or --experiment NAME) with
+%   DIR as its dataset's root. DIR and --out are the user's paths, taken
+%   from the current folder; the default out folder is the checkout's
+%   out/data/NAME. The usual options (--trials, --file-step, ...) apply.
+data_experiment(Opts, Exp) :-
+    option(data(D0), Opts),
+    absolute_file_name(D0, Dir),
+    option(experiment(Name), Opts, recommended),
+    option(experiments(F0), Opts, project('experiments/experiments.pl')),
+    resolve_path(F0, '.', F),
+    experiment_definition(F, Name, Def0),
+    (   option(out(O), Opts)
+    ->  absolute_file_name(O, Out)
+    ;   file_base_name(Dir, Base),
+        atom_concat('out/data/', Base, Rel),
+        resolve_path(project(Rel), '.', Out)
+    ),
+    override(Opts, Def0, Def),
+    folder_experiment(Def, Dir, Out, Exp).
+
+print_summary(Rows) :-
+    format("~nsummary (accuracy in percent, mean and sd over the trials):~n~n", []),
+    format("| method | accuracy | frames used | frames skipped |~n|---|---|---|---|~n", []),
+    forall(member(summary(M, A, S, U, K), Rows),
+           format("| ~w | ~2f ± ~2f | ~w | ~w |~n", [M, A, S, U, K])).
 
 experiment_of(Opts, Exp) :-
     (   option(experiment(Name), Opts)

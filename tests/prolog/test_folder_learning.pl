@@ -1,0 +1,241 @@
+:- module(test_folder_learning, [test_folder_learning/0]).
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(process)).
+:- use_module(library(filesex)).
+:- use_module(library(readutil)).
+:- use_module(library(csv)).
+:- use_module(library(plocrl/dataset), [natural_key/2]).
+:- use_module(library(plocrl/experiment), [experiment_definition/3, import_spec_libraries/1]).
+:- use_module(library(plocrl/folder_learning)).
+:- use_module(library(plocrl/results), [results_load/2]).
+:- use_module(library(plocrl/metrics), [multiclass_accuracy/3, decision_accuracy/3]).
+:- use_module(library(plocrl/decision),
+              [results_decisions/4, decisions_decided/3, decision_default_rule/1]).
+
+/** <module> End-to-end tests of `./plocrl learn --data DIR`
+
+A fresh folder in the UW layout per test, made of real crops copied from
+the shared uw-objects data: ball and cereal_box, two instance sets each,
+three frames per set, plus three frames that are not as they should be:
+
+  - ball_1_1_900: a real crop whose _loc.txt puts it at 630,470, so that
+    most of its 73x56 pixels lie past the 640x480 frame: placed by the
+    pinhole model, used;
+  - ball_2_1_901: a _depthcrop.png of garbage bytes: skipped;
+  - cereal_box_2_1_902: a real crop whose _loc.txt puts its top-left at
+    700,10, wholly outside the frame: skipped.
+
+The command runs as the front end runs it (swipl on experiments/learn.pl),
+from the temporary folder with a relative --data and --out, with 2 trials
+and every file taken (--file-step 1) so that it takes seconds; the rest
+is the recommended experiment.
+*/
+
+test_folder_learning :-
+    run_tests([folder_learning]).
+
+source_pdis(ball, ball_1).
+source_pdis(ball, ball_2).
+source_pdis(cereal_box, cereal_box_1).
+source_pdis(cereal_box, cereal_box_2).
+
+shared_objects(Dir) :-
+    (   getenv('PLOCRL_SHARED', S), S \== '' -> true ; S = '../shared' ),
+    directory_file_path(S, 'data/uw-objects', Dir).
+
+fresh_dir(D) :- tmp_file(plocrl_data, D), make_directory(D).
+remove_dir(D) :- catch(delete_directory_and_contents(D), _, true).
+
+%   Root/uw/Class/Pdis/ with frames 1, 21 and 41 of each source PDIS
+%   (natural order) and the three odd frames.
+make_dataset(Root) :-
+    shared_objects(Src),
+    directory_file_path(Root, uw, Data),
+    forall(source_pdis(C, P),
+           ( atomic_list_concat([Src, C, P], '/', SrcDir),
+             atomic_list_concat([Data, C, P], '/', DstDir),
+             make_directory_path(DstDir),
+             directory_files(SrcDir, Fs0),
+             include([F]>>sub_atom(F, _, _, 0, '_depthcrop.png'), Fs0, Fs1),
+             map_list_to_pairs(natural_key, Fs1, Keyed), keysort(Keyed, Sorted),
+             pairs_values(Sorted, Fs),
+             forall(( member(I, [1, 21, 41]), nth1(I, Fs, F) ),
+                    copy_frame(SrcDir, F, DstDir, F)) )),
+    atomic_list_concat([Src, ball, ball_1], '/', Ball1),
+    atomic_list_concat([Data, ball, ball_1], '/', Ball1Dst),
+    copy_frame(Ball1, 'ball_1_1_10_depthcrop.png', Ball1Dst, 'ball_1_1_900_depthcrop.png'),
+    write_text(Ball1Dst, 'ball_1_1_900_loc.txt', "630,470\n"),
+    atomic_list_concat([Data, ball, ball_2], '/', Ball2Dst),
+    write_text(Ball2Dst, 'ball_2_1_901_depthcrop.png', "\x89\PNG but nothing after it is an image"),
+    write_text(Ball2Dst, 'ball_2_1_901_loc.txt', "200,200\n"),
+    atomic_list_concat([Src, cereal_box, cereal_box_1], '/', Box1),
+    atomic_list_concat([Data, cereal_box, cereal_box_2], '/', Box2Dst),
+    copy_frame(Box1, 'cereal_box_1_1_101_depthcrop.png', Box2Dst, 'cereal_box_2_1_902_depthcrop.png'),
+    write_text(Box2Dst, 'cereal_box_2_1_902_loc.txt', "700,10\n").
+
+%   The crop and its _loc.txt under a new name.
+copy_frame(SrcDir, F, DstDir, G) :-
+    directory_file_path(SrcDir, F, SF), directory_file_path(DstDir, G, DF),
+    copy_file(SF, DF),
+    atom_concat(FS, '_depthcrop.png', F), atom_concat(GS, '_depthcrop.png', G),
+    atom_concat(FS, '_loc.txt', FL), atom_concat(GS, '_loc.txt', GL),
+    directory_file_path(SrcDir, FL, SL), directory_file_path(DstDir, GL, DL),
+    copy_file(SL, DL).
+
+write_text(Dir, Name, Text) :-
+    directory_file_path(Dir, Name, F),
+    setup_call_cleanup(open(F, write, S, [type(binary)]), format(S, '~s', [Text]), close(S)).
+
+%   learn(+Cwd, +Args, -Status, -Output, -Errors): experiments/learn.pl
+%   in a fresh swipl started in Cwd, as the front end runs it.
+learn(Cwd, Args, Status, Output, Errors) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    module_property(test_folder_learning, file(Here)),
+    file_directory_name(Here, T1), file_directory_name(T1, T2), file_directory_name(T2, Root),
+    directory_file_path(Root, prolog, PL), directory_file_path(Root, aleph, AL),
+    directory_file_path(Root, 'experiments/learn.pl', Script),
+    format(atom(LP), 'library=~w', [PL]), format(atom(AP), 'library=~w', [AL]),
+    format(atom(FP), 'foreign=~w', [LibDir]),
+    append(['-p', LP, '-p', AP, '-p', FP, Script], Args, Argv),
+    % stderr to a file: reading two pipes one after the other could block
+    tmp_file(plocrl_stderr, ErrFile),
+    setup_call_cleanup(
+        open(ErrFile, write, ES),
+        ( process_create(path(swipl), Argv,
+                         [cwd(Cwd), stdin(null), stdout(pipe(Out)), stderr(stream(ES)),
+                          process(Pid)]),
+          read_string(Out, _, Output), close(Out),
+          process_wait(Pid, exit(Status)) ),
+        close(ES)),
+    read_file_to_string(ErrFile, Errors, []),
+    delete_file(ErrFile).
+
+read_summary(File, Rows) :-
+    csv_read_file(File, Rows, [functor(row), convert(true)]).
+
+skipped_lines(Errors, Lines) :-
+    split_string(Errors, "\n", "", All),
+    include([L]>>sub_string(L, 0, _, _, "plocrl: skipped frame "), All, Lines).
+
+:- begin_tests(folder_learning).
+
+test(data_folder_end_to_end, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    make_dataset(D),
+    learn(D, ['--data', uw, '--out', result, '--trials', '2', '--file-step', '1',
+              '--threads', '2', '--quiet'],
+          Status, Output, Errors),
+    assertion(Status == 0),
+    (   Status == 0 -> true ; format(user_error, "~s~n~s~n", [Output, Errors]) ),
+    % the relative --out is the current folder's, not the checkout's
+    directory_file_path(D, result, Out),
+    directory_file_path(Out, 'summary.csv', Summary),
+    assertion(exists_file(Summary)),
+    read_file_to_string(Summary, Text, []),
+    split_string(Text, "\n", "", [Header|_]),
+    assertion(Header == "method,accuracy_mean,accuracy_sd,frames_used,frames_skipped"),
+    read_summary(Summary, [_, row(plocrl, LM, LS, LU, LK), row(baseline, BM, BS, BU, BK)]),
+    % 4 PDIS x 3 frames + the crop past the frame edge; 2 skipped
+    assertion(LU == 13), assertion(LK == 2),
+    assertion(BU == 13), assertion(BK == 2),
+    assertion(( number(LM), LM >= 0, LM =< 100, number(LS), LS >= 0 )),
+    assertion(( number(BM), BM >= 0, BM =< 100, number(BS), BS >= 0 )),
+    % the figures are the decision's and the baseline's on the saved results
+    results_load(Out, Rs),
+    length(Rs, 4),
+    % two instance sets per class: a trial trains on one, nothing to
+    % validate on, so every job took the recommended first candidate
+    forall(member(result(_, _, Ps), Rs),
+           ( assertion(memberchk(settings([noise=10, nodes=1000]), Ps)),
+             assertion(memberchk(validation_skipped(single_training_pdis(_)), Ps)) )),
+    assertion(sub_string(Output, _, _, _, "settings not validated")),
+    % the theories' size literals prove where the decision proves them
+    directory_file_path(Out, 'experiment.pl', MF),
+    read_file_to_terms(MF, [Meaning], []),
+    arg(2, Meaning, Spec),
+    import_spec_libraries(Spec),
+    decision_default_rule(Rule),
+    results_decisions(Out, Rs, [], Ds),
+    decisions_decided(Ds, Rule, Dd),
+    length(Dd, NDecided),
+    % every test frame of both trials was decided, the skipped ones not
+    findall(T-Tp, ( member(result(T, _, Ps), Rs), memberchk(test_pos(Tp), Ps) ), TPs),
+    aggregate_all(sum(N), member(_-N, TPs), NTest),
+    assertion(NDecided == NTest),
+    decision_accuracy(Dd, _, pm(M, S)),
+    assertion(abs(LM - M * 100) < 1.0e-3),
+    assertion(abs(LS - S * 100) < 1.0e-3),
+    directory_file_path(Out, baseline, BDir),
+    results_load(BDir, BRs),
+    multiclass_accuracy(BRs, _, pm(BM0, BS0)),
+    assertion(abs(BM - BM0 * 100) < 1.0e-3),
+    assertion(abs(BS - BS0 * 100) < 1.0e-3),
+    % one line per skipped frame on stderr, with its reason
+    skipped_lines(Errors, Lines),
+    assertion(length(Lines, 2)),
+    assertion(( member(L1, Lines), sub_string(L1, _, _, _, "ball_2_1_901_depthcrop.png") )),
+    assertion(( member(L2, Lines), sub_string(L2, _, _, _, "cereal_box_2_1_902"),
+                sub_string(L2, _, _, _, "wholly outside") )),
+    directory_file_path(Out, 'skipped_frames.pl', SF),
+    read_file_to_terms(SF, Skipped, []),
+    assertion(length(Skipped, 2)),
+    % the crop past the frame edge is an example of the run
+    directory_file_path(Out, 'scenes.pl', Manifest),
+    read_file_to_terms(Manifest, Scenes, []),
+    assertion(memberchk(scene(ball_1_1_900, _, _), Scenes)),
+    assertion(\+ memberchk(scene(ball_2_1_901, _, _), Scenes)),
+    length(Scenes, 13),
+    sub_string(Output, _, _, _, "summary (accuracy in percent"), !.
+
+test(help_documents_data) :-
+    tmp_file(plocrl_help, D), make_directory(D),
+    learn(D, ['--help'], _, Output, Errors),
+    remove_dir(D),
+    string_concat(Output, Errors, All),
+    assertion(sub_string(All, _, _, _, "--data")),
+    assertion(sub_string(All, _, _, _, "summary.csv")).
+
+test(missing_folder_is_an_error_and_writes_nothing, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    learn(D, ['--data', nowhere, '--out', result], Status, _, Errors),
+    assertion(Status == 2),
+    assertion(sub_string(Errors, _, _, _, "nowhere")),
+    directory_file_path(D, result, Out),
+    assertion(\+ exists_directory(Out)),
+    % a folder without class folders is no dataset
+    directory_file_path(D, empty, Empty), make_directory(Empty),
+    learn(D, ['--data', empty, '--out', result], Status2, _, Errors2),
+    assertion(Status2 == 2),
+    assertion(sub_string(Errors2, _, _, _, "class_folder")),
+    assertion(\+ exists_directory(Out)).
+
+test(one_instance_set_is_an_error, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    make_dataset(D),
+    atomic_list_concat([D, uw, cereal_box, cereal_box_2], '/', Box2),
+    delete_directory_and_contents(Box2),
+    directory_file_path(D, uw, Data),
+    module_property(test_folder_learning, file(Here)),
+    file_directory_name(Here, T1), file_directory_name(T1, T2), file_directory_name(T2, Root),
+    directory_file_path(Root, 'experiments/experiments.pl', Defs),
+    experiment_definition(Defs, recommended, experiment(N, Os)),
+    Def = experiment(N, [dataset_options([file_step(1)])|Os]),
+    directory_file_path(D, result, Out),
+    catch(folder_experiment(Def, Data, Out, _), E, true),
+    assertion(subsumes_term(error(domain_error(two_instance_sets, cereal_box), _), E)),
+    assertion(\+ exists_directory(Out)).
+
+test(summary_csv_is_written_whole, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    directory_file_path(D, 'summary.csv', F),
+    write_summary_csv(F, [summary(plocrl, 86.28123456, 6.8, 407, 0),
+                          summary(baseline, 91.42, 5.93, 407, 0)]),
+    read_file_to_string(F, Text, []),
+    assertion(Text == "method,accuracy_mean,accuracy_sd,frames_used,frames_skipped\nplocrl,86.2812,6.8,407,0\nbaseline,91.42,5.93,407,0\n"),
+    % a bad row raises and leaves the file as it was
+    catch(write_summary_csv(F, [summary(plocrl, 1.0, 0.0, 3, 0), summary(baseline, x, 0, 3, 0)]),
+          E, true),
+    assertion(subsumes_term(error(type_error(number, x), _), E)),
+    read_file_to_string(F, Text2, []),
+    assertion(Text2 == Text).
+
+:- end_tests(folder_learning).
