@@ -21,8 +21,9 @@
 /** <module> One command for any dataset: the recommended run on a folder
 
 `./plocrl learn --data DIR` takes a folder in the UW RGB-D layout
-(DIR/Class/Class_Instance/ holding X_depthcrop.png crops with their X_loc.txt) and runs
-on it the recommended experiment of experiments/experiments.pl
+(DIR/Class/Class_Instance/ holding X_depthcrop.png crops with their
+X_loc.txt) and runs on it the recommended experiment of
+experiments/experiments.pl
 (`experiment(recommended, ...)`, the one place the product's
 configuration is defined) with the folder as its dataset's root: the
 dataset's camera, crop, companions, file step and scene options stay as
@@ -52,7 +53,8 @@ finish. summary.csv is written, atomically, when every job has a result.
 %
 %   Experiment is the experiment(Name, Options) term Definition with its
 %   dataset's root replaced by the folder Dir and its results folder by
-%   Out (both absolute). Every class folder of Dir must hold at least two
+%   Out (relative paths are taken from the working directory, not from
+%   the dataset file's folder). Every class folder of Dir must hold at least two
 %   instance-set folders: the folder split tests on one and trains on
 %   the others.
 %
@@ -61,11 +63,13 @@ finish. summary.csv is written, atomically, when every job has a result.
 %   @error domain_error(two_instance_sets, Class) for a class with one.
 %   @error existence_error(pdis_folder, ClassDir), existence_error(
 %          file_matching(Pattern), PdisDir) as dataset_scenes/2.
-folder_experiment(experiment(Name, Os0), Dir, Out, experiment(Name, Os)) :-
+folder_experiment(experiment(Name, Os0), Dir0, Out0, experiment(Name, Os)) :-
     must_be(atom, Name),
     must_be(list, Os0),
-    must_be(atom, Dir),
-    must_be(atom, Out),
+    must_be(atom, Dir0),
+    must_be(atom, Out0),
+    absolute_file_name(Dir0, Dir),
+    absolute_file_name(Out0, Out),
     (   exists_directory(Dir) -> true ; existence_error(directory, Dir) ),
     option(dataset_options(DO0), Os0, []),
     exclude(root_option, DO0, DO1),
@@ -91,7 +95,7 @@ replaced_option(out(_)).
 %   learner's jobs and tables, and writes Out/summary.csv when every job
 %   has a result. Summary is summary(Report, Rows): Report the runner's
 %   report(Out, Results, Done, Failed, Timing), Rows those of
-%   summary_rows/3, or `incomplete` while jobs are missing or failed.
+%   summary_rows/4, or `incomplete` while jobs are missing or failed.
 %   RunOptions are the runner's (threads(N), max_jobs(N), quiet(B),
 %   verbose(B), precompute(B)).
 folder_learning_run(Exp, RunOs, summary(Report, Rows)) :-
