@@ -44,7 +44,7 @@ opt_type(precompute, precompute, boolean).
 opt_type(fresh, fresh, boolean).
 
 opt_help(help(usage), " [--data DIR | --experiment NAME | --dataset NAME --spec SPEC ...] [options]").
-opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment of experiments/experiments.pl on it (10 trials of the folder split, seed 1) and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT out/data/NAME of the checkout, NAME the folder's name; a relative DIR or --out is taken from the current folder").
+opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment of experiments/experiments.pl on it (or the one --experiment names; 10 trials of the folder split, seed 1) and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT out/data/NAME of the checkout, NAME the folder's name; a relative DIR or --out is taken from the current folder").
 opt_help(experiment, "a named experiment of experiments/experiments.pl (demo, uw_config1, uw_config5, ...)").
 opt_help(experiments, "file of experiment definitions (default experiments/experiments.pl)").
 opt_help(dataset, "a dataset of experiments/datasets.pl (uw_objects, uw_objects_embedded, ...)").
