@@ -6,10 +6,9 @@
 // Cache: SceneData keeps a region's points but not the frame's normals or
 // the points no region took, which the smooth components need
 // (curved_surfaces.hpp). So the first curved query on a scene loads its
-// file once more and estimates its normals with the same options, finds
-// each region's points in the grid, and keeps only the fits and the region
-// assignment here, per scene id,
-// tied to the SceneData it was made for: a flush, eviction or
+// file once more (scene_grid.hpp) and estimates its normals with the same
+// options, and keeps only the fits and the region assignment here, per
+// scene id, tied to the SceneData it was made for: a flush, eviction or
 // re-registration makes a new SceneData and the next query recomputes.
 
 // The core's headers first: SWI-cpp2.h defines macros (A1, ...) that
@@ -24,14 +23,13 @@
 #include "region_term.hpp"
 #include "remembered_scene.hpp"
 #include "scene_cache.hpp"
+#include "scene_grid.hpp"
 #include "terms_pl.hpp"
 
 #include <SWI-cpp2.h>
 
 #include <atomic>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -60,48 +58,14 @@ std::mutex cache_mutex;
 std::unordered_map<std::string, Entry> cache;
 std::atomic<long> scenes_computed{0};
 
-// A point's exact coordinates as a key: the cached regions' points are the
-// loaded frame's floats, bit for bit (disk_cache.cpp stores them as float).
-struct PointKey {
-  std::uint32_t x, y, z;
-  bool operator==(const PointKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct PointKeyHash {
-  std::size_t operator()(const PointKey& k) const {
-    return std::size_t(k.x) * 0x9E3779B97F4A7C15ull ^ std::size_t(k.y) * 0xC2B2AE3D27D4EB4Full ^ std::size_t(k.z);
-  }
-};
-PointKey key_of(const Point& p) {
-  PointKey k;
-  std::memcpy(&k.x, &p.x(), 4);
-  std::memcpy(&k.y, &p.y(), 4);
-  std::memcpy(&k.z, &p.z(), 4);
-  return k;
-}
-
-// The frame is loaded again and its normals estimated with the scene's
-// options; each cached region is found in the grid by its points'
-// coordinates, so the assignment never depends on segmenting again the
-// same way (a disk cache made by another build, another segmentation).
+// The frame's grid and each cached region's place in it (scene_grid.hpp),
+// then its normals estimated with the scene's options.
 std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneData& data) {
-  const SceneSpec spec = SceneCache::instance().spec(id);
-  const CoreOptions options = core_options(spec.options);
-  const OrganizedCloud cloud = load_frame(spec.file, options.frame);
+  const SceneGrid grid = scene_grid(id, data);
+  const CoreOptions& options = grid.options;
+  const OrganizedCloud& cloud = grid.cloud;
+  const std::vector<Region>& regions = grid.regions;
   const std::vector<Point> normals = estimate_normals(cloud, options.normals);
-  std::unordered_map<PointKey, int, PointKeyHash> grid_index;
-  grid_index.reserve(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.valid(i)) grid_index.emplace(key_of(cloud.points[i]), int(i));
-  std::vector<Region> regions(data.region_count());
-  for (std::size_t r = 0; r < regions.size(); ++r) {
-    const RegionData& d = data.region_data(r);
-    regions[r].normal = d.normal;
-    regions[r].mass = d.mass;
-    for (const Point& p : d.points) {
-      const auto it = grid_index.find(key_of(p));
-      if (it != grid_index.end()) regions[r].indices.push_back(it->second);
-    }
-  }
   SegmentParams params = options.params;
   params.camera_density = options.frame.camera.density;
   params.xstep = options.frame.xstep;
