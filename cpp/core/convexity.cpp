@@ -45,9 +45,9 @@ EdgeShape edge_shape(const Eigen::Vector3d& mass_a, const Eigen::Vector3d& norma
   out.elevation_ab = elevation_deg(mass_a, na, mass_b);
   out.elevation_ba = elevation_deg(mass_b, nb, mass_a);
   if (out.angle < params.parallel_deg) return out;
-  const double m = params.margin_deg;
-  if (out.elevation_ab < -m && out.elevation_ba < -m) out.kind = EdgeKind::convex;
-  else if (out.elevation_ab > m && out.elevation_ba > m) out.kind = EdgeKind::concave;
+  const double m = params.margin_deg, ab = out.elevation_ab, ba = out.elevation_ba;
+  if (ab < m && ba < m && ab + ba < -2 * m) out.kind = EdgeKind::convex;
+  else if (ab > -m && ba > -m && ab + ba > 2 * m) out.kind = EdgeKind::concave;
   return out;
 }
 

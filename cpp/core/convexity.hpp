@@ -10,17 +10,30 @@
 //
 //     elevation(a, b) = asin(n_a . (m_b - m_a) / |m_b - m_a|),
 //
-// negative when b lies behind a's plane. The edge is convex when each
-// region lies behind the other's plane, elevation(a, b) < -margin and
-// elevation(b, a) < -margin, and concave when each lies in front of the
-// other's, both > margin. The sum test of local convexity (Stein et al.,
-// CVPR 2014: convex when (n_a - n_b) . (m_a - m_b) > 0) decides every
-// pair; requiring both signs instead answers `neither` when the two views
-// disagree (a region that runs past the other's plane, as a table under a
-// box's front face does), which is fewer answers but sure ones: a learner
-// takes a wrong convex literal as noise. Planes within parallel_deg of
-// each other (angle between the turned normals) are neither: a crease
-// that shallow is within the segmentation's own angle threshold.
+// negative when b lies behind a's plane. Two tests are common: each
+// region behind the other's plane (both elevations negative), and the sum
+// test of local convexity (Stein et al., CVPR 2014: convex when (n_a -
+// n_b) . (m_a - m_b) > 0, about the sum of the two elevations being
+// negative). Ours sits between them:
+//
+//   convex:  elevation(a, b) < margin, elevation(b, a) < margin and their
+//            sum < -2 margin;
+//   concave: both > -margin and their sum > 2 margin;
+//   neither: otherwise, and for planes within parallel_deg of each other
+//            (angle between the turned normals).
+//
+// Both-negative misses the narrow strips that segmentation leaves along a
+// crease (normals blur across it): a strip's mass lies on the edge of the
+// face beside it, so the face sees it at an elevation near 0 (measured on
+// uw-objects cereal boxes: -0.5 to -1.5 degrees from the front face, -16
+// to -37 from the strip back to it). The sum alone decides every pair,
+// also a box's face on a table that runs in front of and behind it (the
+// face lies above the table, the table's mass behind the face's plane:
+// the sum says convex, the corner is concave). Requiring that neither
+// elevation contradicts the verdict by more than the margin answers
+// `neither` there: fewer answers but sure ones, as a learner takes a wrong
+// convex literal as noise. A crease shallower than parallel_deg is within
+// the segmentation's own angle threshold.
 
 #include <Eigen/Core>
 
@@ -31,7 +44,7 @@ const char* edge_kind_name(EdgeKind kind);  // "convex", "concave", "neither"
 
 struct ConvexityParams {
   double parallel_deg = 15;  // the angle bin '0 ± 15' that angle/3 calls parallel
-  double margin_deg = 3;     // elevations within this of 0 decide nothing
+  double margin_deg = 3;     // an elevation within this of 0 neither decides nor contradicts
 };
 
 struct EdgeShape {

@@ -28,13 +28,13 @@ can ask for "two faces that meet convexly" on any box, whatever its size.
     are not adjacent. The rule and its thresholds are in
     cpp/core/adjacency.hpp.
   - convex/2, concave/2: the two regions are adjacent, their normals
-    (turned toward the camera) differ by at least 15 degrees, and each
-    region's mass lies behind the other's plane (convex), resp. in front of
-    it (concave), by more than 3 degrees as seen from the other's mass
-    (edge_elevation/3). The angle is angle/3's: segmentation's normals
-    already face the camera.
-    When the two disagree, the edge is neither (cpp/core/convexity.hpp says
-    why this test and not the usual sum of the two).
+    differ by at least 15 degrees (angle/3), and the two regions' masses
+    lie behind each other's planes (convex), resp. in front (concave): the
+    elevations of each mass seen from the other (edge_elevation/3) sum to
+    less than -6 degrees (more than 6) and neither is above 3 degrees
+    (below -3). When they disagree the edge is neither; the narrow strips
+    along a crease, whose mass lies on the face beside them, still count
+    (cpp/core/convexity.hpp compares this with the usual tests).
 
 Computed on the first query about a scene (its frame is loaded again for
 the grid, all its contacts found at once) and cached with the scene's

@@ -1,6 +1,6 @@
 // Convex and concave edges between planar regions (convexity.hpp):
-// constructed masses and normals of a box's edge, a stair step's inner
-// corner, a box standing on a table, parallel planes; and the faces of a
+// constructed masses and normals of a box's edge, the strip along it, a
+// stair step's inner corner, a box standing on a table, parallel planes; and the faces of a
 // ray-cast box with masses from their points.
 #include "convexity.hpp"
 
@@ -51,6 +51,18 @@ TEST_CASE("Convexity/BoxEdgeIsConvex") {
   // Commutative, and the same with normals given pointing away.
   CHECK(edge_shape(front_mass, toward_camera, top_mass, up).kind == EdgeKind::convex);
   CHECK(edge_shape(top_mass, -up, front_mass, -toward_camera).kind == EdgeKind::convex);
+}
+
+TEST_CASE("Convexity/CreaseStripIsConvex") {
+  // The narrow strip segmentation leaves along the box's edge, its normal
+  // halfway between the two faces': its mass lies almost on the front
+  // face's plane, so only one elevation is clearly negative.
+  const V strip(0, 0.302, 1.002), halfway = (up + toward_camera).normalized();
+  const EdgeShape e = edge_shape(front_mass, toward_camera, strip, halfway);
+  CHECK(e.elevation_ab == doctest::Approx(-1.17).epsilon(0.01));
+  CHECK(e.elevation_ba < -40);
+  CHECK(e.kind == EdgeKind::convex);
+  CHECK(edge_shape(top_mass, up, strip, halfway).kind == EdgeKind::convex);
 }
 
 TEST_CASE("Convexity/StairInnerCornerIsConcave") {
