@@ -21,6 +21,14 @@
 // of unassigned pixels where the normals blur across a crease. Two regions
 // are adjacent when they have at least min_contacts contacts, so that a
 // stray pixel does not make a relation.
+//
+// Each side of a contact also gets the mean of its region's points near
+// the shared edge: those reached from its contact pixels through the
+// region's own pixels (8-neighbours) in at most `band` steps. That is
+// where the two surfaces meet, so convexity.hpp judges the edge by it, not
+// by the whole regions' masses: a table runs in front of and behind the
+// box standing on it, but next to the box's bottom edge the camera sees
+// only the part in front.
 
 #include "cloud.hpp"
 
@@ -34,11 +42,13 @@ struct AdjacencyParams {
   double max_slope = 4.0;    // up to 76 degrees from facing the camera
   double noise_at_1m = 0.006;  // metres at 1 m: about two depth steps
   std::size_t min_contacts = 5;
+  int band = 12;             // pixels: about 2 cm at 1 m on a Kinect, well past a crease's blur
 };
 
 struct RegionContact {
   int a = 0, b = 0;          // 0-based region indices, a < b
   std::size_t contacts = 0;  // boundary pixels of a touching b plus those of b touching a
+  Point near_a = Point::Zero(), near_b = Point::Zero();  // mean points of a, b near the edge (camera frame, metres)
 };
 
 // The label grid of a segmentation: per grid point, the index of the region
@@ -51,7 +61,7 @@ std::vector<int> label_grid(std::size_t grid_size, const std::vector<std::vector
 // label_grid, one per point of cloud; a labelled point must be valid.
 // Throws std::invalid_argument for a label grid of another size, a label
 // below -1, a labelled point without a reading, gap < 0, max_slope < 0 or
-// noise_at_1m < 0.
+// noise_at_1m < 0 or band < 0.
 std::vector<RegionContact> region_contacts(const OrganizedCloud& cloud, const std::vector<int>& labels,
                                            const AdjacencyParams& params = AdjacencyParams());
 

@@ -1,8 +1,9 @@
 #pragma once
 // Whether the edge between two adjacent planar regions is convex (the
 // outside edge of a box) or concave (the inside corner of a stair step, a
-// desk against a wall), from their masses (mean points) and normals. Ours;
-// the report has no such relation.
+// desk against a wall), from a point of each region ("mass": the foreign
+// library passes each region's mean point next to the edge, adjacency.hpp)
+// and their normals. Ours; the report has no such relation.
 //
 // Each region's normal is turned toward the camera (the side it shows; the
 // camera is the origin). The elevation of b seen from a is the angle, in

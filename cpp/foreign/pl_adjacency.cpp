@@ -40,8 +40,8 @@ using namespace plocrl::foreign;
 
 namespace {
 
-// Every pair of a scene's regions in contact, sorted by (a, b), and the
-// edge kind of each.
+// Every pair of a scene's regions in contact, sorted by (a, b), with their
+// points next to the edge, and the edge kind of each.
 struct ContactTable {
   std::vector<RegionContact> contacts;
   std::vector<EdgeKind> kinds;
@@ -71,10 +71,11 @@ ContactTable compute(const std::string& id, const SceneData& data) {
   for (const RegionContact& c : t.contacts) {
     const RegionData &a = data.region_data(std::size_t(c.a)), &b = data.region_data(std::size_t(c.b));
     EdgeKind kind = EdgeKind::neither;
-    // Masses that coincide or a zero normal decide nothing (no such region
+    // Judged by the two regions' points next to the edge (adjacency.hpp).
+    // Points that coincide or a zero normal decide nothing (no such region
     // comes out of segmentation; a hand-made cache file might hold one).
     try {
-      kind = edge_shape(as_double(a.mass), as_double(a.normal), as_double(b.mass), as_double(b.normal)).kind;
+      kind = edge_shape(as_double(c.near_a), as_double(a.normal), as_double(c.near_b), as_double(b.normal)).kind;
     } catch (const std::invalid_argument&) {
     }
     t.kinds.push_back(kind);
@@ -218,15 +219,20 @@ PREDICATE(adjacency_neighbours_native, 2) {
   });
 }
 
-// adjacency_shape_native(+R1, +R2, -shape(ElevationAB, ElevationBA, Angle)):
-// the raw values of the edge test (degrees) for any two regions of a scene,
-// adjacent or not.
+// adjacency_shape_native(+R1, +R2, -shape(Elevation12, Elevation21, Angle)):
+// the raw values of the edge test (degrees, from R1's and R2's points next
+// to their edge) for two regions in contact; fails for regions that do
+// not touch.
 PREDICATE(adjacency_shape_native, 3) {
   return translate_errors([&]() -> foreign_t {
     Pair p;
     if (!pair_of(PL_A1.C_, PL_A2.C_, p)) return false;
-    const RegionData &a = p.s.scene->region_data(p.i), &b = p.s.scene->region_data(p.j);
-    const EdgeShape e = edge_shape(as_double(a.mass), as_double(a.normal), as_double(b.mass), as_double(b.normal));
+    const RegionContact* c = p.s.table->find(p.i, p.j);
+    if (!c) return false;
+    const bool first_is_a = p.i < p.j;
+    const RegionData &r1 = p.s.scene->region_data(p.i), &r2 = p.s.scene->region_data(p.j);
+    const EdgeShape e = edge_shape(as_double(first_is_a ? c->near_a : c->near_b), as_double(r1.normal),
+                                   as_double(first_is_a ? c->near_b : c->near_a), as_double(r2.normal));
     return PL_A3.unify_term(PlCompound(
         "shape", PlTermv(PlTerm_float(e.elevation_ab), PlTerm_float(e.elevation_ba), PlTerm_float(e.angle))));
   });

@@ -28,12 +28,13 @@ can ask for "two faces that meet convexly" on any box, whatever its size.
     are not adjacent. The rule and its thresholds are in
     cpp/core/adjacency.hpp.
   - convex/2, concave/2: the two regions are adjacent, their normals
-    differ by at least 15 degrees (angle/3), and the two regions' masses
-    lie behind each other's planes (convex), resp. in front (concave): the
-    elevations of each mass seen from the other (edge_elevation/3) sum to
-    less than -6 degrees (more than 6) and neither is above 3 degrees
-    (below -3). When they disagree the edge is neither; the narrow strips
-    along a crease, whose mass lies on the face beside them, still count
+    differ by at least 15 degrees (angle/3), and next to their edge (each
+    region's points within 12 pixels of it) they lie behind each other's
+    planes (convex), resp. in front (concave): the elevations of each seen
+    from the other (edge_elevation/3) sum to less than -6 degrees (more
+    than 6) and neither is above 3 degrees (below -3). When they disagree
+    the edge is neither; the narrow strips along a crease, whose points
+    lie on the edge of the face beside them, still count
     (cpp/core/convexity.hpp compares this with the usual tests).
 
 Computed on the first query about a scene (its frame is loaded again for
@@ -107,10 +108,11 @@ adjacency_contacts(R1, R2, N) :-
 
 %!  edge_elevation(+Region1, +Region2, -Degrees) is semidet.
 %
-%   Degrees (-90..90) is the elevation of Region2's mass above Region1's
-%   plane, seen from Region1's mass, Region1's normal turned toward the
-%   camera: negative when Region2 lies behind the plane. The raw value of
-%   the convexity test, for any two regions of a scene.
+%   Degrees (-90..90) is the elevation of Region2 above Region1's plane,
+%   Region1's normal turned toward the camera, each region taken at the
+%   mean of its points next to their edge: negative when Region2 lies
+%   behind the plane. The raw value of the convexity test; fails for
+%   regions that do not touch (adjacency_contacts/3 is 0).
 
 edge_elevation(R1, R2, E) :-
     plocrl_adjacency_native:adjacency_shape_native(R1, R2, shape(E, _, _)).
