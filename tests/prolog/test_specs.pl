@@ -141,6 +141,7 @@ extension(config6, [plocrl/size]).
 extension(config6_lazy, [plocrl/size]).
 extension(config7, [plocrl/curved]).
 extension(config8, [plocrl/support, plocrl/size, plocrl/curved]).
+extension(config9, [plocrl/size, plocrl/relative_size, plocrl/adjacency]).
 
 test(extensions_keep_config5, [forall(extension(Name, Libs))]) :-
     spec_terms('config5.b', T5), directives(T5, D5),
@@ -163,7 +164,7 @@ test(engine_reads_specs, [ condition(engine_available),
                                                 'config4.b', 'config5.b', 'stairs.b',
                                                 'config5_support.b', 'config6.b',
                                                 'config6_lazy.b', 'config7.b',
-                                                'config8.b', 'stairs_angle.b'])),
+                                                'config8.b', 'config9.b', 'stairs_angle.b'])),
                            setup(tiny_examples(D, F, N)),
                            cleanup(delete_directory_and_contents(D)) ]) :-
     spec_file(Spec, B),
