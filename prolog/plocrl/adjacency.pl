@@ -131,3 +131,11 @@ adjacency_flush :-
 
 adjacency_statistics(Computed, Held) :-
     plocrl_adjacency_native:adjacency_statistics_native(Computed, Held).
+
+%@ ?- scene_open('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png',
+%@               _, [min_region_base(10)]),
+%@    Front = r(cereal_box_1_1_105, 8), Side = r(cereal_box_1_1_105, 17),
+%@    findall(K, ( between(1, 38, K), convex(Front, r(cereal_box_1_1_105, K)),
+%@                 convex(r(cereal_box_1_1_105, K), Side) ), Strips),
+%@    concave(Front, r(cereal_box_1_1_105, 33)).
+%@ Strips = [19, 30].

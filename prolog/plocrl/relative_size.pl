@@ -141,7 +141,8 @@ check_rel_bin(Bin) :-
     ;   domain_error(rel_bin, Bin)
     ).
 
-%@ ?- scene_open('../shared/data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png',
-%@               _, [camera(kinect), min_region_base(10)]),
-%@    segment(cereal_box_1_1_105, Rs), Rs = [R|_],
-%@    region_rel_size1(R, Rs, F), region_rel_size1_bin(R, Rs, B).
+%@ ?- scene_open('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png',
+%@               _, [min_region_base(10)]),
+%@    segment(cereal_box_1_1_105, Rs), R = r(cereal_box_1_1_105, 8),
+%@    region_rel_size1(R, Rs, F), region_rel_area_bin(R, Rs, B).
+%@ F = 0.54, B = '0.5-0.8'.
