@@ -1,8 +1,6 @@
-// The core's headers first: SWI-cpp2.h (via scene_cache.hpp's users)
-// defines macros that OpenCV's and Eigen's templates would meet otherwise.
-#include "frame.hpp"
-
 #include "scene_grid.hpp"
+
+#include "frame.hpp"
 
 #include "scene_cache.hpp"
 

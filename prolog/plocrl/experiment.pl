@@ -455,7 +455,8 @@ precompute_features(Spec, Labelled, Threads) :-
 %!  spec_libraries(+SpecFile, -Libraries) is det.
 %
 %   The library(plocrl/...) terms the spec's use_module directives load
-%   (a lever's predicates: support, size, curved).
+%   (the predicates beyond the paper's: support, size, curved,
+%   relative_size, adjacency).
 spec_libraries(Spec, Libs) :-
     spec_terms(Spec, Terms),
     findall(library(plocrl/L),

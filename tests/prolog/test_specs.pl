@@ -159,6 +159,18 @@ test(extensions_keep_config5, [forall(extension(Name, Libs))]) :-
     assertion(Added \== []),
     forall(member(L, Libs), assertion(memberchk(use_module(library(L)), Ds))).
 
+% Configuration 9's contact predicates are symmetric, and the runner
+% finds the libraries that define its predicates.
+test(config9_contacts_and_libraries, [condition(engine_available)]) :-
+    spec_terms('config9.b', Ts), directives(Ts, Ds),
+    forall(member(P, [adjacent/2, convex/2, concave/2]),
+           assertion(memberchk(commutative(P), Ds))),
+    spec_file('config9.b', F),
+    use_module(library(plocrl/experiment), []),
+    plocrl_experiment:spec_libraries(F, Libs),
+    assertion(Libs == [library(plocrl/size), library(plocrl/relative_size),
+                       library(plocrl/adjacency)]).
+
 test(engine_reads_specs, [ condition(engine_available),
                            forall(member(Spec, ['config1.b', 'config2.b', 'config3.b',
                                                 'config4.b', 'config5.b', 'stairs.b',
