@@ -14,6 +14,19 @@
 %     wall), judged by their points next to the edge.
 % Everything else is configuration 6 (specs/config6.b), which is
 % configuration 5 plus the size bins.
+%
+% Measured against configuration 6, same build, one run each:
+%   ./plocrl learn --experiments experiments/ablation.pl \
+%       --experiment abl_uw_size --spec SPEC --out DIR --fresh
+% (uw-objects, folder split, 10 trials, noise 10, nodes 1000) gave the
+% multi-class accuracy (report's measure; true multi-class decision):
+%   config6:         86.28 ± 6.11; 85.03 ± 6.39; 10.7 s CPU
+%   config9 (this):  87.01 ± 5.44; 84.81 ± 5.94; 11.7 s CPU
+% The rules take region_rel_size1_bin/3 and region_rel_area_bin/3 for
+% balls and mugs (`member(B, A), region_rel_size1_bin(B, A, '0.5-0.8')`
+% beside a size bin); adjacent/2, convex/2 and concave/2 are in every
+% bottom clause but in no rule: the size bins already separate the six
+% classes' training instances.
 :- use_module(library(plocrl)).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(plocrl/size)).
