@@ -6,29 +6,56 @@
 
 #include <cstdint>
 #include <cstring>
-#include <unordered_map>
+#include <vector>
 
 namespace plocrl::foreign {
 
 namespace {
 
-// A point's exact coordinates as a key.
-struct PointKey {
-  std::uint32_t x, y, z;
-  bool operator==(const PointKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct PointKeyHash {
-  std::size_t operator()(const PointKey& k) const {
-    return std::size_t(k.x) * 0x9E3779B97F4A7C15ull ^ std::size_t(k.y) * 0xC2B2AE3D27D4EB4Full ^ std::size_t(k.z);
+// The grid index of each valid point by its exact coordinates: an open
+// addressing table of indices into the cloud (keys compared bit for bit in
+// the cloud itself). A node-based std::unordered_map took 50 ms on a
+// 640x480 frame, more than segmenting it.
+class PointIndex {
+ public:
+  explicit PointIndex(const OrganizedCloud& cloud) : cloud_(cloud) {
+    std::size_t size = 16;
+    while (size < 2 * cloud.size()) size *= 2;
+    slots_.assign(size, -1);
+    mask_ = size - 1;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (!cloud.valid(i)) continue;
+      std::size_t s = hash(cloud.points[i]) & mask_;
+      while (slots_[s] >= 0 && !same(cloud.points[std::size_t(slots_[s])], cloud.points[i])) s = (s + 1) & mask_;
+      if (slots_[s] < 0) slots_[s] = int(i);  // the first of two equal points keeps the slot
+    }
   }
+  // The grid index of p, or -1.
+  int find(const Point& p) const {
+    for (std::size_t s = hash(p) & mask_;; s = (s + 1) & mask_) {
+      const int i = slots_[s];
+      if (i < 0 || same(cloud_.points[std::size_t(i)], p)) return i;
+    }
+  }
+
+ private:
+  static std::uint32_t bits(float v) {
+    std::uint32_t b;
+    std::memcpy(&b, &v, 4);
+    return b;
+  }
+  static bool same(const Point& a, const Point& b) {
+    return bits(a.x()) == bits(b.x()) && bits(a.y()) == bits(b.y()) && bits(a.z()) == bits(b.z());
+  }
+  static std::size_t hash(const Point& p) {
+    const std::uint64_t h = std::uint64_t(bits(p.x())) * 0x9E3779B97F4A7C15ull ^
+                            std::uint64_t(bits(p.y())) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(bits(p.z()));
+    return std::size_t(h ^ (h >> 29));
+  }
+  const OrganizedCloud& cloud_;
+  std::vector<int> slots_;
+  std::size_t mask_ = 0;
 };
-PointKey key_of(const Point& p) {
-  PointKey k;
-  std::memcpy(&k.x, &p.x(), 4);
-  std::memcpy(&k.y, &p.y(), 4);
-  std::memcpy(&k.z, &p.z(), 4);
-  return k;
-}
 
 }  // namespace
 
@@ -37,10 +64,7 @@ SceneGrid scene_grid(const std::string& id, const SceneData& data) {
   SceneGrid out;
   out.options = core_options(spec.options);
   out.cloud = load_frame(spec.file, out.options.frame);
-  std::unordered_map<PointKey, int, PointKeyHash> grid_index;
-  grid_index.reserve(out.cloud.size());
-  for (std::size_t i = 0; i < out.cloud.size(); ++i)
-    if (out.cloud.valid(i)) grid_index.emplace(key_of(out.cloud.points[i]), int(i));
+  const PointIndex grid_index(out.cloud);
   out.regions.resize(data.region_count());
   for (std::size_t r = 0; r < out.regions.size(); ++r) {
     const RegionData& d = data.region_data(r);
@@ -48,10 +72,8 @@ SceneGrid scene_grid(const std::string& id, const SceneData& data) {
     region.normal = d.normal;
     region.mass = d.mass;
     region.indices.reserve(d.points.size());
-    for (const Point& p : d.points) {
-      const auto it = grid_index.find(key_of(p));
-      if (it != grid_index.end()) region.indices.push_back(it->second);
-    }
+    for (const Point& p : d.points)
+      if (const int i = grid_index.find(p); i >= 0) region.indices.push_back(i);
   }
   return out;
 }
