@@ -1,9 +1,11 @@
 // Which regions touch (adjacency.hpp): ray-cast boxes and stairs with their
 // ground-truth labels as the label grid (faces that meet, faces across a
-// depth jump, regions far apart, a seam of unassigned pixels), and the
-// regions our segmentation finds on the same box.
+// depth jump, regions far apart, a seam of unassigned pixels, the points
+// next to an edge that convexity.hpp judges it by), and the regions our
+// segmentation finds on the same box.
 #include "adjacency.hpp"
 
+#include "convexity.hpp"
 #include "pipeline.hpp"
 #include "synthetic_scenes.hpp"
 
@@ -159,6 +161,53 @@ TEST_CASE("Adjacency/SegmentedBox") {
   CHECK(touching(s.front, s.top));
   CHECK(touching(s.front, s.floor));
   CHECK_FALSE(touching(s.top, s.floor));
+}
+
+TEST_CASE("Adjacency/NearEdgePointsJudgeTheBoxOnTheFloor") {
+  // A box 1 m in front of the camera's foot on a floor that runs 2.5 m on
+  // behind it: the floor's mass lies behind the front face's plane while
+  // the face stands above the floor, so whole masses give no verdict.
+  // Next to the box's bottom edge the camera sees only floor in front of
+  // it: concave. The near points lie within a few centimetres of the edge
+  // (the band is 12 pixels; a pixel spans about 2 mm here, more on the
+  // face seen at a slant).
+  synthetic::Scene scene(camera_by_name("kinect"), 1.0, 35);
+  const int floor = scene.add_horizontal(0.0, -2, 2, 0.3, 3.5);
+  const int front = scene.add_facing(1.0, -0.2, 0.2, 0.0, 0.3);
+  const int top = scene.add_horizontal(0.3, -0.2, 0.2, 1.0, 1.3);
+  std::vector<int> labels;
+  const OrganizedCloud cloud = scene.render(&labels, 1.5);
+  const std::vector<RegionContact> cs = region_contacts(cloud, truth_grid(labels));
+  const auto contact = [&](int a, int b) {
+    for (const RegionContact& c : cs)
+      if (c.a == std::min(a, b) - 1 && c.b == std::max(a, b) - 1) return c;
+    FAIL("no contact");
+    return RegionContact{};
+  };
+  std::map<int, Eigen::Vector3d> mass;
+  std::map<int, int> n;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (labels[i] <= 0) continue;
+    mass.try_emplace(labels[i], Eigen::Vector3d::Zero()).first->second += cloud.points[i].cast<double>();
+    ++n[labels[i]];
+  }
+  for (auto& [l, m] : mass) m /= n[l];
+  const Eigen::Vector3d up = scene.direction_to_camera({0, 1, 0}), facing = scene.direction_to_camera({0, 0, -1});
+  CHECK(edge_shape(mass[floor], up, mass[front], facing).kind == EdgeKind::neither);
+  const RegionContact c = contact(floor, front);  // floor: label 1, side a
+  CHECK(edge_shape(c.near_a.cast<double>(), up, c.near_b.cast<double>(), facing).kind == EdgeKind::concave);
+  // The box's bottom edge, world (x, 0, 1), in the camera frame.
+  const Eigen::Vector3d edge = scene.to_camera({0, 0, 1.0}), along = scene.direction_to_camera({1, 0, 0});
+  const auto off_edge = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - edge;
+    return (d - d.dot(along) * along).norm();
+  };
+  CHECK(off_edge(c.near_a.cast<double>()) < 0.05);
+  CHECK(off_edge(c.near_b.cast<double>()) < 0.05);
+  CHECK(off_edge(mass[floor]) > 0.2);
+  // Faces meeting at the box's top edge: convex by their near points too.
+  const RegionContact t = contact(front, top);
+  CHECK(edge_shape(t.near_a.cast<double>(), facing, t.near_b.cast<double>(), up).kind == EdgeKind::convex);
 }
 
 TEST_CASE("Adjacency/BadInput") {
