@@ -24,11 +24,13 @@
 //            (angle between the turned normals).
 //
 // Both-negative misses the narrow strips that segmentation leaves along a
-// crease (normals blur across it): a strip's mass lies on the edge of the
-// face beside it, so the face sees it at an elevation near 0 (measured on
-// uw-objects cereal boxes: -0.5 to -1.5 degrees from the front face, -16
-// to -37 from the strip back to it). The sum alone decides every pair,
-// also a box's face on a table that runs in front of and behind it (the
+// crease (normals blur across it): a strip lies on the edge of the face
+// beside it, so the face sees it at an elevation near 0 (measured on the
+// crop cereal_box_1_1_105, the box's vertical edge: from a face to a strip
+// -0.5 to -1.5 degrees by whole masses, -2.4 to -10 by the points next to
+// the edge; from the strip back to the face -14 to -37). The sum alone
+// decides every pair, also where the two views disagree, as whole masses
+// do for a box's face on a table that runs in front of and behind it (the
 // face lies above the table, the table's mass behind the face's plane:
 // the sum says convex, the corner is concave). Requiring that neither
 // elevation contradicts the verdict by more than the margin answers
