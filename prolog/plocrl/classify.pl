@@ -2,6 +2,7 @@
           [ load_theory/2,              % +Source, -Theory
             theory_rules/2,             % +Theory, -Rules
             theory_scene_options/2,     % +Source, -SceneOptions
+            theory_libraries/2,         % +Source, -Libraries
             classify_file/4,            % +File, +Theory, +Options, -Result
             classify_scene/4,           % +Scene, +Theory, +Options, -Result
             classify_regions/4,         % +RegionSet, +Theory, +Options, -Decision
@@ -15,6 +16,7 @@
 :- autoload(library(readutil), [read_term_from_atom/3]).
 :- use_module(library(plocrl), [scene_open/3, scene_id/2, segment/2]).
 :- use_module(library(plocrl/render), [scene_picture/3]).
+:- autoload(library(plocrl/experiment), [spec_libraries/2]).
 :- use_module(library(plocrl/decision),
               [clause_prefix/6, clause_body_length/2, decision_choose/3,
                decision_rule/1, decision_default_rule/1]).
@@ -77,8 +79,10 @@ highlighted and their hulls and OBBs drawn (library(plocrl/render)).
 %   clause_stats), a folder (its `*.pl` and `*.result` files, sorted by
 %   name: `trial_T/` gives every class of that trial), a list of these, `clauses(List)` (items Clause or Clause-cover(P, N)),
 %   or a Theory already loaded (returned as it is). The clauses are added
-%   to a fresh module that imports library(plocrl) and library(lists), so
-%   recursive clauses prove their own calls. Directives in a file are
+%   to a fresh module that imports library(plocrl), library(lists) and,
+%   for a theory of an experiment folder, the libraries its spec loads
+%   (theory_libraries/2), so recursive clauses prove their own calls and
+%   a rule of configuration 6 finds rs_size1_bin/2. Directives in a file are
 %   ignored.
 %
 %   @error existence_error(file, Source) for a missing file or folder.
@@ -95,6 +99,8 @@ load_theory(Source, theory(M, Rules)) :-
     atom_concat(plocrl_theory_, K, M),
     M:use_module(library(plocrl)),
     M:use_module(library(lists), [member/2]),
+    forall(( source_atom(Source, A), theory_libraries(A, Libs), member(L, Libs) ),
+           M:use_module(L)),
     forall(member(rule(_, _, Clause, _, _), Rules),
            ( copy_term(Clause, C), assertz(M:C) )).
 
@@ -244,6 +250,34 @@ theory_scene_options(Source, Options) :-
     ->  dataset_scene_options(DOs, Options)
     ;   Options = []
     ).
+
+%!  theory_libraries(+Source, -Libraries) is det.
+%
+%   The libraries beyond library(plocrl) that define the predicates of
+%   the theory (library(plocrl/size) for rs_size1_bin/2, ...), when Source
+%   is a trial folder or a result file of an experiment folder: those the
+%   experiment's spec loads (spec_libraries/2). [] for any other Source,
+%   or when the spec file is not there.
+
+theory_libraries(Source, Libs) :-
+    (   atom(Source),
+        experiment_of(Source, Exp),
+        directory_file_path(Exp, 'experiment.pl', F),
+        exists_file(F),
+        catch(read_file_to_terms(F, [Meaning], []), _, fail),
+        Meaning =.. [meaning, _, Spec|_],
+        atom(Spec),
+        exists_file(Spec)
+    ->  spec_libraries(Spec, Libs)
+    ;   Libs = []
+    ).
+
+source_atom(Source, Source) :-
+    atom(Source).
+source_atom(Sources, A) :-
+    is_list(Sources),
+    member(A, Sources),
+    atom(A).
 
 experiment_of(Source, Exp) :-
     (   exists_directory(Source)

@@ -156,6 +156,40 @@ test(theory_scene_options) :-
     theory_scene_options(T, O3),
     assertion(O3 == []).
 
+% A trial of an experiment whose spec loads libraries beyond
+% library(plocrl) (config9.b: size, relative size, contacts): its rules
+% prove where the theory is loaded, as the experiment's own tables do.
+spec_experiment(Dir) :-
+    out_dir(Dir),
+    absolute_file_name('specs/config9.b', Spec),
+    directory_file_path(Dir, 'experiment.pl', E),
+    setup_call_cleanup(open(E, write, S),
+                       format(S, "~q.~n", [meaning(dataset(fixture, [camera(kinect), scene_options([min_region_base(10)])]),
+                                                   Spec, folder, 1, 1, 100, false, [])]),
+                       close(S)),
+    directory_file_path(Dir, trial_1, T),
+    make_directory(T),
+    directory_file_path(T, 'coffee_mug.result', R),
+    Theory = [ (class(coffee_mug, A) :- member(B, A), member(C, A), convex(B, C)),
+               (class(coffee_mug, A2) :- rs_size1_bin(A2, '8-12cm'), member(B2, A2),
+                                         region_rel_size1_bin(B2, A2, '0.5-0.8')) ],
+    setup_call_cleanup(open(R, write, S2),
+                       format(S2, "~q.~n", [result(1, coffee_mug, [clause_stats([clause(5, 0, 3), clause(5, 0, 4)]),
+                                                                     theory(Theory)])]),
+                       close(S2)).
+
+test(theory_with_spec_libraries, [setup(spec_experiment(Dir)), cleanup(remove_dir(Dir))]) :-
+    directory_file_path(Dir, trial_1, Trial),
+    theory_libraries(Trial, Libs),
+    assertion(Libs == [library(plocrl/size), library(plocrl/relative_size), library(plocrl/adjacency)]),
+    load_theory(Trial, T),
+    mug(F),
+    classify_file(F, T, [picture(false), min_region_base(10)],
+                  classification(Class, _, _, _, _)),
+    assertion(Class == coffee_mug),
+    theory(Plain),
+    assertion(theory_libraries(Plain, [])).
+
 test(laplace) :-
     laplace(30, 2, L),
     assertion(abs(L - 31/34) < 1e-12).
