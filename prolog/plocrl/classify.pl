@@ -16,7 +16,7 @@
 :- autoload(library(readutil), [read_term_from_atom/3]).
 :- use_module(library(plocrl), [scene_open/3, scene_id/2, segment/2]).
 :- use_module(library(plocrl/render), [scene_picture/3]).
-:- autoload(library(plocrl/experiment), [spec_libraries/2]).
+:- autoload(library(plocrl/experiment), [experiment_folder_libraries/2]).
 :- use_module(library(plocrl/decision),
               [clause_prefix/6, clause_body_length/2, decision_choose/3,
                decision_rule/1, decision_default_rule/1]).
@@ -256,19 +256,13 @@ theory_scene_options(Source, Options) :-
 %   The libraries beyond library(plocrl) that define the predicates of
 %   the theory (library(plocrl/size) for rs_size1_bin/2, ...), when Source
 %   is a trial folder or a result file of an experiment folder: those the
-%   experiment's spec loads (spec_libraries/2). [] for any other Source,
-%   or when the spec file is not there.
+%   experiment's spec loads (experiment_folder_libraries/2). [] for any
+%   other Source, or when the spec file is not there.
 
 theory_libraries(Source, Libs) :-
     (   atom(Source),
-        experiment_of(Source, Exp),
-        directory_file_path(Exp, 'experiment.pl', F),
-        exists_file(F),
-        catch(read_file_to_terms(F, [Meaning], []), _, fail),
-        Meaning =.. [meaning, _, Spec|_],
-        atom(Spec),
-        exists_file(Spec)
-    ->  spec_libraries(Spec, Libs)
+        experiment_of(Source, Exp)
+    ->  experiment_folder_libraries(Exp, Libs)
     ;   Libs = []
     ).
 

@@ -21,6 +21,7 @@
 :- autoload(library(pairs), [pairs_keys_values/3]).
 :- autoload(library(thread), [concurrent_maplist/3]).
 :- use_module(library(plocrl), [load_scene_manifest/1]).
+:- autoload(library(plocrl/experiment), [experiment_folder_libraries/2]).
 :- use_module(library(plocrl/results), [results_load/2, result_file/4]).
 :- use_module(library(plocrl/proof_timer), [with_proof_timer/2, timed_proof/2]).
 :- use_module(library(plocrl/metrics),
@@ -285,6 +286,11 @@ results_decisions(Dir, Results, Options, Decisions) :-
     (   Limit > 0 -> true ; domain_error(positive_time_limit, Limit) ),
     option(threads(Threads), Options, 1),
     must_be(positive_integer, Threads),
+    % The proof modules inherit from user: the libraries of the spec's
+    % predicates beyond library(plocrl) go there (a process that did not
+    % run the experiment, such as `./plocrl report`, has not loaded them).
+    experiment_folder_libraries(Dir, Libs),
+    forall(member(L, Libs), user:use_module(L)),
     directory_file_path(Dir, 'scenes.pl', Manifest),
     (   exists_file(Manifest)
     ->  load_scene_manifest(Manifest),

@@ -12,6 +12,7 @@
             print_experiment/3,         % +Stream, +Name, +Results
             engine_thread_safe/0,
             spec_libraries/2,           % +SpecFile, -Libraries
+            experiment_folder_libraries/2, % +Dir, -Libraries
             import_spec_libraries/1     % +SpecFile
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2,
@@ -463,6 +464,23 @@ spec_libraries(Spec, Libs) :-
             ( member((:- D), Terms),
               ( D = use_module(library(plocrl/L)) ; D = use_module(library(plocrl/L), _) ) ),
             Libs).
+
+%!  experiment_folder_libraries(+Dir, -Libraries) is det.
+%
+%   The spec libraries (spec_libraries/2) of the experiment whose results
+%   are in folder Dir, by the spec its experiment.pl records: what a
+%   theory read from Dir needs to prove outside this run. [] when Dir has
+%   no experiment.pl or the spec file is not there any more.
+experiment_folder_libraries(Dir, Libs) :-
+    directory_file_path(Dir, 'experiment.pl', F),
+    (   exists_file(F),
+        catch(read_file_to_terms(F, [Meaning], []), _, fail),
+        Meaning =.. [meaning, _, Spec|_],
+        atom(Spec),
+        exists_file(Spec)
+    ->  spec_libraries(Spec, Libs)
+    ;   Libs = []
+    ).
 
 %!  import_spec_libraries(+SpecFile) is det.
 %
