@@ -141,6 +141,7 @@ extension(config6, [plocrl/size]).
 extension(config6_lazy, [plocrl/size]).
 extension(config7, [plocrl/curved]).
 extension(config8, [plocrl/support, plocrl/size, plocrl/curved]).
+extension(config9, [plocrl/size, plocrl/relative_size, plocrl/adjacency]).
 
 test(extensions_keep_config5, [forall(extension(Name, Libs))]) :-
     spec_terms('config5.b', T5), directives(T5, D5),
@@ -158,12 +159,24 @@ test(extensions_keep_config5, [forall(extension(Name, Libs))]) :-
     assertion(Added \== []),
     forall(member(L, Libs), assertion(memberchk(use_module(library(L)), Ds))).
 
+% Configuration 9's contact predicates are symmetric, and the runner
+% finds the libraries that define its predicates.
+test(config9_contacts_and_libraries, [condition(engine_available)]) :-
+    spec_terms('config9.b', Ts), directives(Ts, Ds),
+    forall(member(P, [adjacent/2, convex/2, concave/2]),
+           assertion(memberchk(commutative(P), Ds))),
+    spec_file('config9.b', F),
+    use_module(library(plocrl/experiment), []),
+    plocrl_experiment:spec_libraries(F, Libs),
+    assertion(Libs == [library(plocrl/size), library(plocrl/relative_size),
+                       library(plocrl/adjacency)]).
+
 test(engine_reads_specs, [ condition(engine_available),
                            forall(member(Spec, ['config1.b', 'config2.b', 'config3.b',
                                                 'config4.b', 'config5.b', 'stairs.b',
                                                 'config5_support.b', 'config6.b',
                                                 'config6_lazy.b', 'config7.b',
-                                                'config8.b', 'stairs_angle.b'])),
+                                                'config8.b', 'config9.b', 'stairs_angle.b'])),
                            setup(tiny_examples(D, F, N)),
                            cleanup(delete_directory_and_contents(D)) ]) :-
     spec_file(Spec, B),
