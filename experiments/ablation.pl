@@ -47,10 +47,13 @@ ablation(uw, 'uw-objects: 6 classes, every 5th frame, folder-based split, 10 tri
            'config5 + validated settings' - abl_uw_validated,
            'all: config8 + drop + validated' - abl_uw_all,
            'config6 + validated settings' - abl_uw_size_validated,
+           'config9 (config6 + part predicates)' - abl_uw_parts,
            'tree: config5 tests (tree5)' - abl_uw_tree5,
            'tree: + sizes and counts by thresholds (tree6)' - abl_uw_tree6,
            'tree: + curved primitives (tree7)' - abl_uw_tree7,
-           'tree: + part predicates (tree9)' - abl_uw_tree9
+           'tree: + part predicates (tree9)' - abl_uw_tree9,
+           'tree7, every frame' - abl_uw_tree7_every_frame,
+           'tree9, every frame' - abl_uw_tree9_every_frame
          ],
          baseline('out/ablation/uw/baseline', abl_uw_base)).
 
@@ -63,6 +66,7 @@ ablation(osd, 'osd: boxes against cylinders, one example per object, 5-fold over
            'config5 + validated settings' - abl_osd_validated,
            'all: config8 + drop + validated' - abl_osd_all,
            'config6 + validated settings' - abl_osd_size_validated,
+           'config9 (config6 + part predicates)' - abl_osd_parts,
            'tree: config5 tests (tree5)' - abl_osd_tree5,
            'tree: + sizes and counts by thresholds (tree6)' - abl_osd_tree6,
            'tree: + curved primitives (tree7)' - abl_osd_tree7,
@@ -225,3 +229,14 @@ experiment(abl_uw_tree9_every_frame,
              spec(tree9), split(folder), trials(10), seed(1), learner(tree),
              settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
              out('out/ablation/uw/tree9_every_frame') ]).
+
+% The part predicates for the cover loop: configuration 6 plus relative
+% size bins, adjacency and convex/concave edges (specs/config9.b).
+experiment(abl_uw_parts,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(config9), split(folder), trials(10), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/uw/parts') ]).
+experiment(abl_osd_parts,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(config9), split(kfold(5)), seed(1),
+             settings([noise=10, nodes=1000]), out('out/ablation/osd/parts') ]).
