@@ -170,10 +170,10 @@ run_on(Os, Defs, R, Part, Classes, Cand, RunOs, Out) :-
 %   the same classes (every candidate shares the dataset and the seed, so
 %   the split, made again in the baseline's own folder, is the same).
 run_baseline_on(Os, Defs, R, Part, Classes, [_-First|_], RunOs) :-
-    restricted(Os, Defs, R, Part, Classes, First, experiment(N, EOs0)),
+    restricted(Os, Defs, R, Part, Classes, First, experiment(Name, EOs0)),
     rotation_dir(Os, R, Part, baseline, BOut),
     select_option(out(_), EOs0, EOs1),
-    Exp = experiment(N, [out(BOut)|EOs1]),
+    Exp = experiment(Name, [out(BOut)|EOs1]),
     catch(( ablation_baseline_run(Exp, BOut, RunOs, BRs), length(BRs, N),
             format("baseline on ~w: ~w results~n", [Part, N]) ),
           E, ( print_message(error, E), format("baseline FAILED~n") )).

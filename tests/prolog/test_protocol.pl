@@ -92,6 +92,7 @@ test(small_protocol_on_real_frames,
     directory_file_path(Tables, 'protocol.md', MD),
     read_file_to_string(MD, Text, []),
     once(sub_string(Text, _, _, _, "| 1 |")),
-    once(sub_string(Log, _, _, _, "chosen")).
+    once(sub_string(Log, _, _, _, "chosen")),
+    assertion(\+ sub_string(Log, _, _, _, "FAILED")).
 
 :- end_tests(protocol_run).
