@@ -595,10 +595,13 @@ spec_body_predicates(Spec, Preds) :-
     ;   op(500, fy, plocrl_spec_ops:(#))
     ),
     read_file_to_terms(Spec, Terms, [module(plocrl_spec_ops)]),
-    % a lazily evaluated literal (lteq/2) compares numbers: no feature
+    % the paper's features, which library(plocrl) exports: what else is
+    % visible from it depends on what was imported into user before (a
+    % previous run's spec libraries), and adjacent/2 or lteq/2 called as a
+    % feature of one region raises
+    module_property(plocrl, exports(Exports)),
     findall(P/A, ( member((:- determination(_, P/A)), Terms),
-                   \+ memberchk((:- lazy_evaluate(P/A)), Terms),
-                   current_predicate(plocrl:P/A) ), Ps0),
+                   memberchk(P/A, Exports) ), Ps0),
     sort(Ps0, Preds).
 
 scene_features(Preds, Rs) :-
