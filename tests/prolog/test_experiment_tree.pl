@@ -118,6 +118,19 @@ test(resumed_run_does_nothing) :-
     assertion(Done == []),
     assertion(Rs =@= Rs0).
 
+test(part_predicates_after_a_previous_run,
+     [setup(( tmp_file(plocrl_tree9, Out), make_directory(Out) )),
+      cleanup(delete_directory_and_contents(Out))]) :-
+    % a previous run's spec libraries are visible from user (as after an
+    % ablation's earlier variant): the part predicates are no features to
+    % warm per region, and the tree9 run completes
+    user:use_module(library(plocrl/adjacency)),
+    user:use_module(library(plocrl/relative_size)),
+    fixture(tree9, Out, Exp),
+    experiment_run(Exp, [quiet(true), verbose(false)], report(_, Rs, _, Failed, _)),
+    assertion(Failed == []),
+    length(Rs, 4).
+
 test(tree_settings_must_be_a_list, [error(domain_error(tree_settings_list, _))]) :-
     tmp_file(plocrl_tree_bad, Out),
     fixture(tree5, Out, experiment(N, Os0)),

@@ -21,3 +21,9 @@ experiment(tree6_all,
              scene_options([min_region_base(10)]),
              spec(tree6), split(folder), trials(1), seed(1), learner(tree),
              settings([minpos=2, prune_tree=true]) ]).
+experiment(tree9,
+           [ dataset(uw_objects_embedded),
+             dataset_options([classes([ball, cereal_box, spray, water_bottle]), file_step(3)]),
+             scene_options([min_region_base(10)]),
+             spec(tree9), split(folder), trials(1), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true]) ]).
