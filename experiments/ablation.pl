@@ -240,3 +240,9 @@ experiment(abl_osd_parts,
            [ dataset(osd), scene_options([min_region_base(20)]),
              spec(config9), split(kfold(5)), seed(1),
              settings([noise=10, nodes=1000]), out('out/ablation/osd/parts') ]).
+experiment(abl_uw_tree6_every_frame,
+           [ dataset(uw_objects), dataset_options([file_step(1)]),
+             scene_options([min_region_base(10)]),
+             spec(tree6), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree6_every_frame') ]).
