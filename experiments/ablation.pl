@@ -52,6 +52,7 @@ ablation(uw, 'uw-objects: 6 classes, every 5th frame, folder-based split, 10 tri
            'tree: + sizes and counts by thresholds (tree6)' - abl_uw_tree6,
            'tree: + curved primitives (tree7)' - abl_uw_tree7,
            'tree: + part predicates (tree9)' - abl_uw_tree9,
+           'tree6, every frame' - abl_uw_tree6_every_frame,
            'tree7, every frame' - abl_uw_tree7_every_frame,
            'tree9, every frame' - abl_uw_tree9_every_frame
          ],

@@ -4,17 +4,18 @@
 % settings. Command-line options override any of these.
 
 % The demo (`./plocrl demo`): the embedded uw-objects subset (data/, 208
-% frames, 6 classes x 3 PDIS), configuration 5, the folder-based split.
-% Trials and nodes are cut so the whole run fits in 5 minutes on 2 cores
-% (see the runner's report for the timings); the report's noise 10.
+% frames, 6 classes x 3 PDIS) with the recommended configuration (below:
+% the multi-class tree of specs/tree6.b, C4.5's settings), 10 trials of
+% the folder-based split.
 experiment(demo,
            [ dataset(uw_objects_embedded),
              scene_options([min_region_base(10)]),
-             spec(config5),
+             spec(tree6),
+             learner(tree),
              split(folder),
-             trials(3),
+             trials(10),
              seed(1),
-             settings([noise=10, nodes=1000]),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
              out('out/demo/learn')
            ]).
 
@@ -77,20 +78,21 @@ experiment(osd_kfold,
 % The recommended configuration: what `./plocrl learn --data DIR` runs on
 % any folder in the UW layout (DIR replaces this dataset's root; its
 % camera, crop, companions, file step and scene options stay). Change the
-% product's configuration here and nowhere else. Today it is the
-% ablation's chosen row, abl_uw_size_validated (experiments/ablation.pl
-% says how it was chosen): configuration 6 (configuration 5 + absolute
-% size), the engine settings validated per trial and class on the
-% training split only, the folder split, 10 trials, seed 1.
+% product's configuration here and nowhere else. It is the choice of the
+% leave-classes-out protocol (experiments/PROTOCOL.md, ./plocrl protocol):
+% the multi-class tree on configuration 5's tests with sizes and counts
+% compared by thresholds (specs/tree6.b), C4.5's settings (a branch keeps
+% 2 examples, pessimistic pruning at confidence 0.25, mingain 0.05 bits,
+% depth at most 6), every 5th frame, the folder split, 10 trials, seed 1.
 experiment(recommended,
            [ dataset(uw_objects),
              scene_options([min_region_base(10)]),
-             spec(config6),
+             spec(tree6),
+             learner(tree),
              split(folder),
              trials(10),
              seed(1),
-             settings(validate([ [noise=10, nodes=1000],
-                                 [noise=5, nodes=1000],
-                                 [noise=20, nodes=1000, minacc=0.7] ])),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
              out('out/recommended')
            ]).
+
