@@ -1,4 +1,4 @@
-% ./plocrl ablation [--only uw|osd] [--threads N] [--tables-only]: issue 7's
+% ./plocrl ablation [--only uw|osd] [--threads N] [--tables-only]: the
 % ablation (experiments/ablation.pl, library(plocrl/ablation)). Runs every
 % variant and baseline not complete yet (each resumable), skips those whose
 % spec or library is not there yet, then writes the tables to out/ablation/

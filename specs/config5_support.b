@@ -1,5 +1,5 @@
 % plocrl spec: configuration 5 (specs/config5.b, report Figure 7.1) plus the
-% support and background marks of library(plocrl/support) (issue 7, lever 1,
+% support and background marks of library(plocrl/support) (lever 1,
 % the "mark" variant): the region sets keep the table and wall regions, and
 % rules can say which regions are the object's, which is the support, and
 % how a region stands to the support (touching it, its height above it, the

@@ -1,4 +1,4 @@
-% plocrl spec, configuration 6 (issue 7, lever 2): configuration 5 plus
+% plocrl spec, configuration 6 (lever 2): configuration 5 plus
 % absolute size. The paper's features are all scale-free (angles, ratios),
 % while size is the strongest cue on uw-objects; library(plocrl/size) gives
 % the OBB extents d1 >= d2 >= d3 and the hull area of a region and of a
@@ -66,7 +66,7 @@
 :- determination(class/2, rel_dif_nv_theta/3).
 
 
-% Size (issue 7, lever 2): the bins of the region set's extents and
+% Size (lever 2): the bins of the region set's extents and
 % total area, and of each region's largest extent and area.
 :- modeb(1, rs_size1_bin(+region_set, #size_bin)).
 :- modeb(1, rs_size2_bin(+region_set, #size_bin)).

@@ -1,5 +1,5 @@
-% plocrl spec: configuration 6 with lazy thresholds instead of bins (issue 7,
-% lever 2), kept for the comparison written in specs/config6.b, which uses
+% plocrl spec: configuration 6 with lazy thresholds instead of bins (the
+% ablation's lever 2), kept for the comparison written in specs/config6.b, which uses
 % the bins. Configuration 5 plus the raw sizes of library(plocrl/size)
 % (metres, m², rounded to the millimetre, resp. 0.1 cm²) and lteq/2,
 % gteq/2 declared lazy: the engine leaves the threshold open in the bottom
@@ -45,7 +45,7 @@
 :- determination(class/2, rel_dif_nv_theta/3).
 
 
-% Size (issue 7, lever 2): absolute extents and areas, library(plocrl/size).
+% Size (lever 2): absolute extents and areas, library(plocrl/size).
 :- lazy_evaluate(lteq/2).
 :- lazy_evaluate(gteq/2).
 :- modeb(1, rs_size1(+region_set, -size)).

@@ -1,4 +1,4 @@
-% plocrl spec, configuration 7 (issue 7, lever 3): configuration 5 plus the
+% plocrl spec, configuration 7 (lever 3): configuration 5 plus the
 % curved primitives of library(plocrl/curved). The planar segmentation cuts
 % balls, mugs, bottles and spray cans into narrow strips that are planar
 % within the sensor noise; library(plocrl/curved) fits spheres and

@@ -1,4 +1,4 @@
-% plocrl spec, configuration 8 (issue 7, all levers together): configuration
+% plocrl spec, configuration 8 (all levers together): configuration
 % 5 (specs/config5.b, report Figure 7.1) plus
 %   - the support and background marks of library(plocrl/support)
 %     (specs/config5_support.b, lever 1's "mark" variant),

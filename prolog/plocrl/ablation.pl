@@ -27,7 +27,7 @@
               write_table/4, format_table/4 ]).
 :- autoload(library(plocrl/experiment_baseline), [experiment_baseline/4]).
 
-/** <module> Issue 7's ablation: every lever alone and all together, in one table
+/** <module> The ablation: every lever alone and all together, in one table
 
 The ablation is a file of experiment definitions (experiments/ablation.pl)
 with, per group (uw, osd), a fact
@@ -430,7 +430,7 @@ group_markdown(S, Title, H1, R1, H2, R2) :-
     format_table(S, markdown, H2, R2).
 
 all_markdown(S, Groups, GRs) :-
-    format(S, '## Ablation (issue 7)~n~n', []),
+    format(S, '## Ablation~n~n', []),
     format(S, 'Each lever alone on top of configuration 5, then all together, beside the non-relational baseline on the same splits (experiments/ablation.pl says what each variant is and how its settings were fixed). Accuracies in percent, mean±sd over the trials weighted by the test positives (multi-class) or test set size (per class); learning time in CPU seconds of the engine, the inner validation included.~n~n', []),
     forall(( member(G-Rows, GRs), memberchk(ablation(G, Title, _, _), Groups) ),
            ( ablation_tables(Title, Rows, [summary-table(H1, R1), classes-table(H2, R2)]),

@@ -19,7 +19,7 @@
 
 /** <module> Curved primitives: cylinders and spheres under the planar regions
 
-Issue 7, lever 3 (the report's own future work). The planar segmentation
+Lever 3 of the ablation (the report's own future work). The planar segmentation
 cuts a ball, a mug or a bottle into narrow strips, each planar within the
 sensor noise; so the fits are made on the frame's smooth components (points
 joined through grid neighbours whose normals turn by at most 8 degrees a

@@ -496,7 +496,7 @@ ablation_html(_, none).
 ablation_html(S, file(File)) :-
     read_file_to_string(File, Text, []),
     split_string(Text, "\n", "\r", Lines),
-    format(S, '<h2 id="ablation">Ablation (issue 7)</h2>~n', []),
+    format(S, '<h2 id="ablation">Ablation</h2>~n', []),
     html_escape(File, EFile),
     format(S, '<p class="small">This experiment is one variant of the ablation; the group\'s table, \c
 from <code>~w</code> (<code>./plocrl ablation</code>):</p>~n', [EFile]),

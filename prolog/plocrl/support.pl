@@ -38,7 +38,7 @@ The rule and the reason for each threshold are in cpp/core/support.hpp
 scene and kept with it (library(plocrl/cache): a scene dropped from the
 cache is classified again when it comes back).
 
-Two ways to use it in learning (issue 7, lever 1): drop the support and
+Two ways to use it in learning (lever 1 of the ablation): drop the support and
 background from each example's region set (object_regions/3), or keep
 them and mark them, with support/1, background/1, object_region/1 and
 the relations of a region to the support (on_support/1,

@@ -20,7 +20,7 @@
 
 /** <module> Search settings chosen by validation on the training split only
 
-Issue 7's lever 5: the engine's settings (nodes, noise, minacc,
+Lever 5 of the ablation: the engine's settings (nodes, noise, minacc,
 clauselength, ...) are chosen per trial and class without looking at the
 test split. The training split of a trial is cut once more, "leave one
 training group out": with the folder split a class has two training PDIS,
