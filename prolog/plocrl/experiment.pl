@@ -835,11 +835,16 @@ run_tree_job(Prep, N, result(N, Job, [correct(Right), test_examples(NTe), rules(
             PerClass),
     findall(E, ( member(_-sets(TrP, _), PerClass), member(E, TrP) ), Train),
     findall(E, ( member(_-sets(_, TeP), PerClass), member(E, TeP) ), Test),
-    % each class's test examples where the decision reads them
+    % each class's test examples where the decision and the report read
+    % them: its own in test.f, the others' under its name in test.n
     forall(member(C-sets(_, TeP), PerClass),
            ( job_dir(Out, N, C, CD),
              directory_file_path(CD, 'test.f', TF),
-             write_examples(TF, TeP) )),
+             write_examples(TF, TeP),
+             findall(class(C, S), ( member(C2-sets(_, TeP2), PerClass), C2 \== C,
+                                    member(class(_, S), TeP2) ), TeN),
+             directory_file_path(CD, 'test.n', TNF),
+             write_examples(TNF, TeN) )),
     job_dir(Out, N, Job, Dir),
     directory_file_path(Dir, 'train.f', FF),
     directory_file_path(Dir, 'test.f', TFAll),

@@ -74,7 +74,15 @@ test(tree_and_log_written) :-
     read_file_to_string(Log, S, []),
     once(sub_string(S, _, _, _, "is decided by:")),
     format(atom(TF), '~w/trial_1/ball/test.f', [Out]),
-    assertion(exists_file(TF)).
+    format(atom(TN), '~w/trial_1/ball/test.n', [Out]),
+    read_file_to_terms(TF, Pos, []), read_file_to_terms(TN, Neg, []),
+    % the class's test positives and every other class's test example
+    forall(member(E, Pos), assertion(E = class(ball, _))),
+    forall(member(E, Neg), assertion(E = class(ball, _))),
+    format(atom(AllF), '~w/trial_1/multiclass_tree/test.f', [Out]),
+    read_file_to_terms(AllF, All, []),
+    length(Pos, NP), length(Neg, NN), length(All, NA),
+    assertion(NP + NN =:= NA).
 
 test(decision_is_the_tree) :-
     % the rules of a tree exclude each other: the decision never sees two
