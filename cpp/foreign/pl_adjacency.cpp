@@ -19,6 +19,7 @@
 #include "convexity.hpp"
 
 #include "errors_pl.hpp"
+#include "per_scene_table.hpp"
 #include "region_term.hpp"
 #include "remembered_scene.hpp"
 #include "scene_cache.hpp"
@@ -83,48 +84,9 @@ ContactTable compute(const std::string& id, const SceneData& data) {
   return t;
 }
 
-// SceneData -> its table; entries whose scene has gone are pruned as the
-// table grows (as pl_support.cpp's).
-class AdjacencyCache {
- public:
-  std::shared_ptr<const ContactTable> get(const std::string& id, const std::shared_ptr<SceneData>& scene) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto it = table_.find(scene);
-      if (it != table_.end()) return it->second;
-    }
-    // Computed outside the lock (a full frame takes tens of milliseconds);
-    // two threads may both compute a scene, with the same result.
-    auto result = std::make_shared<const ContactTable>(compute(id, *scene));
-    computed_.fetch_add(1, std::memory_order_relaxed);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (table_.size() >= prune_at_) {
-      for (auto it = table_.begin(); it != table_.end();) it = it->first.expired() ? table_.erase(it) : std::next(it);
-      prune_at_ = std::max<std::size_t>(64, 2 * table_.size());
-    }
-    return table_.emplace(scene, std::move(result)).first->second;
-  }
-  void flush() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    table_.clear();
-    prune_at_ = 64;
-  }
-  long computed() const { return computed_.load(); }
-  std::size_t size() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return table_.size();
-  }
-
- private:
-  std::mutex mutex_;
-  std::map<std::weak_ptr<SceneData>, std::shared_ptr<const ContactTable>, std::owner_less<std::weak_ptr<SceneData>>>
-      table_;
-  std::size_t prune_at_ = 64;
-  std::atomic<long> computed_{0};
-};
-
-AdjacencyCache& adjacency_cache() {
-  static AdjacencyCache cache;
+// Each loaded scene's contact table.
+PerSceneTable<ContactTable>& adjacency_cache() {
+  static PerSceneTable<ContactTable> cache;
   return cache;
 }
 
@@ -140,7 +102,7 @@ SceneTable scene_table(atom_t id) {
   if (std::shared_ptr<SceneData> scene = last_scene.recall(id)) return {scene, last_scene.derived()};
   const std::string name = atom_string(id);
   std::shared_ptr<SceneData> scene = SceneCache::instance().get(name);
-  std::shared_ptr<const ContactTable> table = adjacency_cache().get(name, scene);
+  std::shared_ptr<const ContactTable> table = adjacency_cache().get(scene, [&name](const SceneData& d) { return compute(name, d); });
   last_scene.remember(id, scene, table);
   return {std::move(scene), std::move(table)};
 }

@@ -5,6 +5,7 @@
 // The documented predicates are in library(plocrl/support).
 
 #include "errors_pl.hpp"
+#include "per_scene_table.hpp"
 #include "region_term.hpp"
 #include "remembered_scene.hpp"
 #include "scene_cache.hpp"
@@ -28,61 +29,19 @@ using namespace plocrl::foreign;
 
 namespace {
 
-// The classification of each loaded scene, keyed by the scene's identity
-// (its SceneData's control block), not its id: a scene the cache drops and
-// loads again, or re-registers with other options, is another key, so a
-// stale result is never served. Entries whose scene has gone are pruned
-// as the table grows.
-class SupportTable {
- public:
-  std::shared_ptr<const SupportScene> get(const std::shared_ptr<SceneData>& scene) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto it = table_.find(scene);
-      if (it != table_.end()) return it->second;
-    }
-    // Computed outside the lock (a full frame takes some milliseconds); two
-    // threads may both compute a scene, with the same result.
-    auto result = std::make_shared<const SupportScene>(compute(*scene));
-    computed_.fetch_add(1, std::memory_order_relaxed);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (table_.size() >= prune_at_) {
-      for (auto it = table_.begin(); it != table_.end();) it = it->first.expired() ? table_.erase(it) : std::next(it);
-      prune_at_ = std::max<std::size_t>(64, 2 * table_.size());
-    }
-    return table_.emplace(scene, std::move(result)).first->second;
+SupportScene classify(const SceneData& scene) {
+  std::vector<RegionView> views;
+  views.reserve(scene.region_count());
+  for (std::size_t i = 0; i < scene.region_count(); ++i) {
+    const RegionData& r = scene.region_data(i);
+    views.push_back({r.points.data(), r.points.size(), r.normal});
   }
-  void flush() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    table_.clear();
-    prune_at_ = 64;
-  }
-  long computed() const { return computed_.load(); }
-  std::size_t size() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return table_.size();
-  }
+  return classify_support(views);
+}
 
- private:
-  static SupportScene compute(const SceneData& scene) {
-    std::vector<RegionView> views;
-    views.reserve(scene.region_count());
-    for (std::size_t i = 0; i < scene.region_count(); ++i) {
-      const RegionData& r = scene.region_data(i);
-      views.push_back({r.points.data(), r.points.size(), r.normal});
-    }
-    return classify_support(views);
-  }
-
-  std::mutex mutex_;
-  std::map<std::weak_ptr<SceneData>, std::shared_ptr<const SupportScene>, std::owner_less<std::weak_ptr<SceneData>>>
-      table_;
-  std::size_t prune_at_ = 64;
-  std::atomic<long> computed_{0};
-};
-
-SupportTable& support_table() {
-  static SupportTable table;
+// The classification of each loaded scene.
+PerSceneTable<SupportScene>& support_table() {
+  static PerSceneTable<SupportScene> table;
   return table;
 }
 
@@ -100,7 +59,7 @@ thread_local RememberedScene<std::shared_ptr<const SupportScene>> last_support;
 SceneSupport scene_support(atom_t id) {
   if (std::shared_ptr<SceneData> scene = last_support.recall(id)) return {scene, last_support.derived()};
   std::shared_ptr<SceneData> scene = SceneCache::instance().get(atom_string(id));
-  std::shared_ptr<const SupportScene> support = support_table().get(scene);
+  std::shared_ptr<const SupportScene> support = support_table().get(scene, classify);
   last_support.remember(id, scene, support);
   return {std::move(scene), std::move(support)};
 }

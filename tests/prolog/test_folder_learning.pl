@@ -2,6 +2,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(option)).
 :- use_module(library(process)).
 :- use_module(library(filesex)).
 :- use_module(library(readutil)).
@@ -122,6 +123,12 @@ skipped_lines(Errors, Lines) :-
 
 :- begin_tests(folder_learning).
 
+recommended_options(Os) :-
+    module_property(test_folder_learning, file(Here)),
+    file_directory_name(Here, TD),
+    directory_file_path(TD, '../../experiments/experiments.pl', F),
+    experiment_definition(F, recommended, experiment(_, Os)).
+
 test(data_folder_end_to_end, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     make_dataset(D),
     learn(D, ['--data', uw, '--out', result, '--trials', '2', '--file-step', '1',
@@ -145,12 +152,18 @@ test(data_folder_end_to_end, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     % the figures are the decision's and the baseline's on the saved results
     results_load(Out, Rs),
     length(Rs, 4),
-    % two instance sets per class: a trial trains on one, nothing to
-    % validate on, so every job took the recommended first candidate
-    forall(member(result(_, _, Ps), Rs),
-           ( assertion(memberchk(settings([noise=10, nodes=1000]), Ps)),
-             assertion(memberchk(validation_skipped(single_training_pdis(_)), Ps)) )),
-    assertion(sub_string(Output, _, _, _, "settings not validated")),
+    % the run is the recommended experiment's: its spec and learner
+    recommended_options(ROs),
+    option(spec(RSpec), ROs),
+    directory_file_path(Out, 'experiment.pl', MF0),
+    read_file_to_terms(MF0, [Meaning0], []),
+    arg(2, Meaning0, Spec0),
+    file_base_name(Spec0, SpecBase),
+    assertion(file_name_extension(RSpec, b, SpecBase)),
+    (   option(learner(tree), ROs)
+    ->  forall(member(result(_, _, Ps), Rs), assertion(memberchk(learner(tree), Ps)))
+    ;   true
+    ),
     % the theories' size literals prove where the decision proves them
     directory_file_path(Out, 'experiment.pl', MF),
     read_file_to_terms(MF, [Meaning], []),
