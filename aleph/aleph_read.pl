@@ -168,6 +168,9 @@ directive(commutative(P), _, _) :- !,
     must_be_pi(P), add_commutative(P).
 directive(lazy_evaluate(P), _, _) :- !,
     must_be_pi(P), add_lazy(P).
+directive(Goal, M, Dir) :-
+    included_file(Goal, Dir, File), !,
+    load_background(File, M).
 directive(Goal0, M, Dir) :-
     %   files a directive loads are found beside the .b file, as when the
     %   .b file is consulted
@@ -176,6 +179,24 @@ directive(Goal0, M, Dir) :-
     ->  (   var(E) -> true ; throw(E) )
     ;   print_message(warning, goal_failed(directive, M:Goal))
     ).
+
+%   consult/1, ensure_loaded/1 or [File] of a plain (non-module) file: its
+%   terms are read into the problem as the .b file's own are. SWI-Prolog
+%   would load such a file into one module only, so the next problem
+%   consulting it (another class's, a learned concept's) would be refused;
+%   read this way every problem gets its own copy.
+included_file(Goal, Dir, File) :-
+    (   Goal = consult(Spec) ; Goal = ensure_loaded(Spec) ; Goal = [Spec] ), !,
+    atom(Spec),
+    absolute_file_name(Spec, File, [relative_to(Dir), file_type(prolog),
+                                    access(read), file_errors(fail)]),
+    \+ module_file(File).
+
+module_file(File) :-
+    setup_call_cleanup(open(File, read, S),
+                       catch(read_term(S, T, []), _, fail),
+                       close(S)),
+    nonvar(T), T = (:- module(_, _)).
 
 must_be_pi(P) :-
     (   P = N/A, atom(N), integer(A), A >= 0 -> true

@@ -1,0 +1,3 @@
+flag(o1).
+flag(o2).
+flag(o3).
