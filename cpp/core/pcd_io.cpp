@@ -2,6 +2,7 @@
 
 #include "errors.hpp"
 #include "input_file.hpp"
+#include "pcd_header.hpp"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/conversions.h>
@@ -25,6 +26,7 @@ const pcl::PCLPointField* find_field(const pcl::PCLPointCloud2& blob, const std:
 
 OrganizedCloud read_organized_pcd(const std::string& path) {
   require_regular_file(path);
+  check_pcd_layout(path);     // PCL trusts the header: it must add up first
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;
   Eigen::Vector4f origin;

@@ -3,6 +3,7 @@
 #include "depth_io.hpp"
 #include "errors.hpp"
 #include "frame.hpp"
+#include "pcd_header.hpp"
 #include "pcd_io.hpp"
 
 #include <doctest/doctest.h>
@@ -290,5 +291,56 @@ TEST_CASE("Frame/BadInputNamesFileAndReason") {
     fs::copy_file(kBall + "_loc.txt", dir.file("z_loc.txt"));
     cv::imwrite(dir.file("z_maskcrop.png"), cv::Mat(3, 3, CV_8UC1, cv::Scalar(255)));
     check_input_error([&] { load_frame(dir.file("z_depthcrop.png")); }, "z_maskcrop.png", "mask is 3x3");
+  }
+}
+
+// PCL trusts a PCD header: these files crashed its reader (a compressed
+// size of 0) or made it loop (COUNT -1). The header is checked first.
+TEST_CASE("PcdIo/HostileHeadersRefusedBeforePcl") {
+  TempDir dir;
+  const std::string head3 = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  const std::string view = "VIEWPOINT 0 0 0 1 0 0 0\n";
+  SUBCASE("binary_compressed with sizes 0, 0") {
+    write_text(dir.file("zero.pcd"), head3 + "WIDTH 2\nHEIGHT 2\n" + view + "POINTS 4\nDATA binary_compressed\n" +
+                                        std::string(8, '\0') + "abcdefgh");
+    check_input_error([&] { load_frame(dir.file("zero.pcd")); }, "zero.pcd", "unpacks to 0 bytes, its header needs 48");
+  }
+  SUBCASE("compressed size past the end of the file") {
+    std::string sizes = {char(200), 0, 0, 0, char(48), 0, 0, 0};
+    write_text(dir.file("long.pcd"), head3 + "WIDTH 2\nHEIGHT 2\n" + view + "POINTS 4\nDATA binary_compressed\n" +
+                                        sizes + "abc");
+    check_input_error([&] { load_frame(dir.file("long.pcd")); }, "long.pcd", "compressed size 200 does not fit");
+  }
+  SUBCASE("COUNT -1 on a field other than x, y, z") {
+    for (const std::string data : {"binary", "binary_compressed", "ascii"}) {
+      write_text(dir.file("neg.pcd"),
+                 "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 -1\n"
+                 "WIDTH 2\nHEIGHT 2\n" + view + "POINTS 4\nDATA " + data + "\n" + std::string(64, '\0'));
+      check_input_error([&] { load_frame(dir.file("neg.pcd")); }, "neg.pcd", "field 'label' has COUNT -1");
+    }
+  }
+  SUBCASE("more points than the file holds") {
+    write_text(dir.file("big.pcd"), head3 + "WIDTH 100000\nHEIGHT 1000\n" + view + "DATA binary\n" + std::string(48, '\0'));
+    check_input_error([&] { load_frame(dir.file("big.pcd")); }, "big.pcd", "binary data is 48 bytes");
+    write_text(dir.file("huge.pcd"), head3 + "WIDTH 4000000000\nHEIGHT 2\n" + view + "DATA ascii\n1 2 3\n");
+    check_input_error([&] { load_frame(dir.file("huge.pcd")); }, "huge.pcd", "WIDTH 4000000000 is out of range");
+  }
+  SUBCASE("POINTS that is not WIDTH x HEIGHT, a SIZE of 3, a header without DATA") {
+    write_text(dir.file("pts.pcd"), head3 + "WIDTH 2\nHEIGHT 2\n" + view + "POINTS 5\nDATA ascii\n1 2 3\n");
+    check_input_error([&] { load_frame(dir.file("pts.pcd")); }, "pts.pcd", "POINTS 5 is not WIDTH x HEIGHT");
+    write_text(dir.file("s3.pcd"), "# .PCD v0.7\nFIELDS x y z\nSIZE 4 3 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 2\nDATA ascii\n");
+    check_input_error([&] { load_frame(dir.file("s3.pcd")); }, "s3.pcd", "field 'y' has SIZE 3");
+    write_text(dir.file("nodata.pcd"), head3 + "WIDTH 2\nHEIGHT 2\n");
+    check_input_error([&] { load_frame(dir.file("nodata.pcd")); }, "nodata.pcd", "header ends before its DATA line");
+  }
+  SUBCASE("every real PCD of the data passes, with the layout PCL reads") {
+    for (const std::string f : {"/osd/learn/learn0.pcd", "/osd/learn/learn33.pcd",
+                                "/pcl/table_scene_mug_stereo_textured.pcd", "/pcl/milk_cartoon_all_small_clorox.pcd"}) {
+      const PcdLayout l = check_pcd_layout(kData + f);
+      CHECK(l.width == 640);
+      CHECK(l.height == 480);
+      CHECK(l.data == "binary_compressed");
+      CHECK(l.point_step >= 12);
+    }
   }
 }
