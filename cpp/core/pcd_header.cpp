@@ -2,6 +2,7 @@
 
 #include "errors.hpp"
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -39,6 +40,31 @@ long long integer(const std::string& path, const std::string& key, const std::st
 
 std::uint32_t le32(const unsigned char* b) {
   return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+}
+
+// Every point of ascii data is a line of sum-of-COUNT numbers (PCL reads a
+// word that is no number as 0 and goes on).
+void check_ascii_points(const std::string& path, std::istream& in, const PcdLayout& l, std::uint64_t npoints) {
+  std::uint64_t per_point = 0;
+  for (int c : l.counts) per_point += std::uint64_t(c);
+  std::uint64_t seen = 0;
+  std::string line;
+  while (seen < npoints && std::getline(in, line)) {
+    const std::vector<std::string> w = words(line);
+    if (w.empty()) continue;
+    ++seen;
+    if (w.size() != per_point)
+      throw InputError(path, "PCD ascii point " + std::to_string(seen) + " has " + std::to_string(w.size()) +
+                                 " values, its header needs " + std::to_string(per_point));
+    for (const std::string& v : w) {
+      char* end = nullptr;
+      std::strtod(v.c_str(), &end);
+      if (end != v.c_str() + v.size())
+        throw InputError(path, "PCD ascii point " + std::to_string(seen) + " has '" + v + "', not a number");
+    }
+  }
+  if (seen < npoints)
+    throw InputError(path, "PCD ascii data has " + std::to_string(seen) + " of its " + std::to_string(npoints) + " points");
 }
 
 }  // namespace
@@ -122,8 +148,8 @@ PcdLayout check_pcd_layout(const std::string& path) {
                                  std::to_string(bytes));
     if (compressed == 0 || compressed > left - 8)
       throw InputError(path, "PCD compressed size " + std::to_string(compressed) + " does not fit the file");
-  } else if (left < npoints) {   // ascii: at least one byte a point
-    throw InputError(path, "PCD ascii data is shorter than its " + std::to_string(npoints) + " points");
+  } else {
+    check_ascii_points(path, in, l, npoints);
   }
   return l;
 }

@@ -24,7 +24,8 @@ struct PcdLayout {
 // Throws InputError naming the file and what does not add up: a header line
 // missing or malformed, a field without a positive COUNT or a SIZE of 1, 2,
 // 4 or 8, more points than the file can hold, compressed sizes that
-// disagree with the header or the file.
+// disagree with the header or the file, an ascii point that is not its
+// header's count of numbers.
 PcdLayout check_pcd_layout(const std::string& path);
 
 }  // namespace plocrl

@@ -333,6 +333,17 @@ TEST_CASE("PcdIo/HostileHeadersRefusedBeforePcl") {
     write_text(dir.file("nodata.pcd"), head3 + "WIDTH 2\nHEIGHT 2\n");
     check_input_error([&] { load_frame(dir.file("nodata.pcd")); }, "nodata.pcd", "header ends before its DATA line");
   }
+  SUBCASE("ascii words that are no numbers, too few values or points") {
+    const std::string h = head3 + "WIDTH 2\nHEIGHT 2\n" + view + "POINTS 4\nDATA ascii\n";
+    write_text(dir.file("word.pcd"), h + "1 2 3\nfoo bar baz\n1 2 3\n1 2 3\n");
+    check_input_error([&] { load_frame(dir.file("word.pcd")); }, "word.pcd", "point 2 has 'foo', not a number");
+    write_text(dir.file("two.pcd"), h + "1 2 3\n1 2\n1 2 3\n1 2 3\n");
+    check_input_error([&] { load_frame(dir.file("two.pcd")); }, "two.pcd", "point 2 has 2 values, its header needs 3");
+    write_text(dir.file("few.pcd"), h + "1 2 3\n");
+    check_input_error([&] { load_frame(dir.file("few.pcd")); }, "few.pcd", "ascii data has 1 of its 4 points");
+    write_text(dir.file("ok.pcd"), h + "1 2 3\nnan nan nan\n1.5 -2e-3 3\n1 2 3\n");
+    CHECK(read_organized_pcd(dir.file("ok.pcd")).size() == 4);
+  }
   SUBCASE("every real PCD of the data passes, with the layout PCL reads") {
     for (const std::string f : {"/osd/learn/learn0.pcd", "/osd/learn/learn33.pcd",
                                 "/pcl/table_scene_mug_stereo_textured.pcd", "/pcl/milk_cartoon_all_small_clorox.pcd"}) {
