@@ -80,6 +80,7 @@ GridPlacement placement_of(const SceneSegmentation& s) {
 
 std::vector<double> number_list(const PlTerm& list) {
   std::vector<double> out;
+  require_acyclic(list.C_);
   PlTerm_tail tail(list);
   PlTerm_var item;
   while (tail.next(item)) {
@@ -93,6 +94,7 @@ std::vector<double> number_list(const PlTerm& list) {
 
 std::vector<int> integer_list(const PlTerm& list) {
   std::vector<int> out;
+  require_acyclic(list.C_);
   PlTerm_tail tail(list);
   PlTerm_var item;
   while (tail.next(item)) out.push_back(int(integer_of(item)));
@@ -102,6 +104,7 @@ std::vector<int> integer_list(const PlTerm& list) {
 
 std::vector<std::vector<double>> vector_list(const PlTerm& list) {
   std::vector<std::vector<double>> out;
+  require_acyclic(list.C_);
   PlTerm_tail tail(list);
   PlTerm_var item;
   while (tail.next(item)) out.push_back(number_list(item));
@@ -194,6 +197,7 @@ PREDICATE(region_objects_native, 3) {
 PREDICATE(region_boxes_native, 3) {
   return translate_errors([&] {
     std::vector<PixelBox> boxes;
+    require_acyclic(PL_A2.C_);
     PlTerm_tail tail(PL_A2);
     PlTerm_var item;
     static const functor_t b4 = PL_new_functor(PL_new_atom("b"), 4);

@@ -257,6 +257,7 @@ PREDICATE(curved_set_has_native, 2) {
     else throw PlDomainError("curved_kind", PL_A2);
     PlTerm tail(PL_A1.copy_term_ref());
     PlTerm_var head;
+    require_acyclic(PL_A1.C_);   // it may stop at the first match: check first
     while (PL_get_list(tail.C_, head.C_, tail.C_))
       if (kind_of(region_query(head)) == want) return true;
     if (PL_is_variable(tail.C_)) instantiation_error();

@@ -173,7 +173,9 @@ bool parse_region_set(const PlTerm& set, SetRef& out) {
   atom_t& scene = out.scene;
   scene = 0;
   out.numbers.clear();
+  std::size_t step = 0;
   while (PL_get_list(tail.C_, head.C_, tail.C_)) {
+    check_cycle_at(++step, set.C_);
     if (PL_is_variable(head.C_)) instantiation_error();
     if (!PL_is_functor(head.C_, region_functor)) throw PlTypeError("region", head);
     PlCheck(PL_get_arg(1, head.C_, id_term.C_));
@@ -406,7 +408,9 @@ class LineBits {
 template <class F>
 void for_each_element(term_t list, F&& f) {
   const term_t tail = PL_copy_term_ref(list), head = PL_new_term_ref();
+  std::size_t step = 0;
   while (PL_get_list(tail, head, tail)) {
+    check_cycle_at(++step, list);
     const term_t mark = PL_new_term_ref();  // the element's own term refs are freed after it
     f(head);
     PL_reset_term_refs(mark);

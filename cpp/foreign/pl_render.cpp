@@ -32,6 +32,7 @@ PREDICATE(render_scene_native, 4) {
   return translate_errors([&] {
     const std::string id = atom_text(PL_A1);
     OverlayOptions overlay;
+    require_acyclic(PL_A2.C_);
     PlTerm_tail list(PL_A2);
     PlTerm_var item;
     while (list.next(item)) overlay.highlight.push_back(int(integer_of(item)));

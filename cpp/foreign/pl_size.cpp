@@ -13,6 +13,7 @@
 
 #include "errors_pl.hpp"
 #include "region_term.hpp"
+#include "terms_pl.hpp"
 #include "remembered_scene.hpp"
 #include "scene_cache.hpp"
 
@@ -120,7 +121,9 @@ bool parse_set(term_t set, atom_t& scene, std::vector<long>& numbers) {
   scene = 0;
   numbers.clear();
   bool mixed = false;
+  std::size_t step = 0;
   while (PL_get_list(tail, head, tail)) {
+    check_cycle_at(++step, set);
     atom_t a;
     long n;
     region_parts(head, a, n);

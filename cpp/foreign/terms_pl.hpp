@@ -5,6 +5,7 @@
 
 #include <SWI-cpp2.h>
 
+#include <cstddef>
 #include <string>
 
 namespace plocrl::foreign {
@@ -30,6 +31,19 @@ inline long integer_of(const PlTerm& t) {
   long v = 0;
   PlCheck(PL_get_long_ex(t.C_, &v));
   return v;
+}
+
+// Raises type_error(list, T) for a cyclic list, whose walk would never end
+// (a partial or improper list is the walk's own error, at its end).
+inline void require_acyclic(term_t t) {
+  std::size_t len = 0;
+  if (PL_skip_list(t, 0, &len) == PL_CYCLIC_TERM) throw PlTypeError("list", PlTerm_term_t(t));
+}
+
+// For the hot walks of region sets (millions a run): the cycle check runs
+// once, when a walk passes a length no real list reaches.
+inline void check_cycle_at(std::size_t step, term_t list) {
+  if (step == (std::size_t(1) << 16)) require_acyclic(list);
 }
 
 }  // namespace plocrl::foreign
