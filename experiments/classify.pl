@@ -1,12 +1,14 @@
 % ./plocrl classify --theory PATH [--theory PATH...] [--camera NAME] [--step N]
-%                   [--min-region-base N] [--angle DEG] [--out DIR] [--no-picture]
+%                   [--min-region-base N] [--preset NAME] [--normal-radius N]
+%                   [--angle DEG] [--out DIR] [--no-picture]
 %                   [--time-limit SECONDS] FILE...
 %
 % PATH: a theory file (write_rules/1), an experiment's trial folder
 % (out/NAME/trial_T: every class of that trial, with the training cover of
 % each clause) or one of its .result files. For a trial folder or result
 % file the experiment's segmentation options (camera, step, min_region_base,
-% ...) are used unless given here.
+% preset, ...) are used unless given here; without a minimum region base
+% from either, a crop gets 10 and a full frame 175 (library(plocrl/scenes)).
 %
 % Classifies each depth frame with the learned theories (library(plocrl/classify))
 % and prints one line per file: the file, the class (or unknown), the clause
@@ -46,7 +48,8 @@ main :-
 usage(Msg) :-
     format(user_error, "plocrl classify: ~w~n", [Msg]),
     format(user_error, "usage: plocrl classify --theory PATH [--theory PATH...] [--camera kinect|xtion|sr3000]~n", []),
-    format(user_error, "         [--step N] [--min-region-base N] [--angle DEG] [--out DIR] [--no-picture]~n", []),
+    format(user_error, "         [--step N] [--min-region-base N] [--preset default|kinect_far] [--normal-radius N]~n", []),
+    format(user_error, "         [--angle DEG] [--out DIR] [--no-picture]~n", []),
     format(user_error, "         [--time-limit SECONDS] FILE...~n", []),
     halt(2).
 
@@ -57,6 +60,10 @@ parse_args(['--camera', X|R], opts(T, S, F, P), O) :- !,
     parse_args(R, opts(T, [camera(X)|S], F, P), O).
 parse_args(['--min-region-base', X|R], opts(T, S, F, P), O) :- !,
     number_arg('--min-region-base', X, N), parse_args(R, opts(T, [min_region_base(N)|S], F, P), O).
+parse_args(['--preset', X|R], opts(T, S, F, P), O) :- !,
+    parse_args(R, opts(T, [preset(X)|S], F, P), O).
+parse_args(['--normal-radius', X|R], opts(T, S, F, P), O) :- !,
+    number_arg('--normal-radius', X, N), parse_args(R, opts(T, [normal_radius(N)|S], F, P), O).
 parse_args(['--angle', X|R], opts(T, S, F, P), O) :- !,
     number_arg('--angle', X, N), parse_args(R, opts(T, [angle(N)|S], F, P), O).
 parse_args(['--step', X|R], opts(T, S, F, P), O) :- !,

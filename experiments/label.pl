@@ -2,7 +2,7 @@
 % facts) from segmented depth frames.
 %
 %   ./plocrl label manual --out DIR [--class X --regions 3,1,4 --min K --max M]
-%                         [--camera NAME] [--step N] [--min-region-base N] FILE
+%                         [SCENE OPTIONS] FILE
 %       Segments FILE and writes DIR/<id>_regions.png (every region in its
 %       legend colour with its number) and lists the
 %       regions. The user names the object's class and its regions in order,
@@ -16,12 +16,19 @@
 %       examples positive, the other classes' negative.
 %
 %   ./plocrl label auto --out DIR (--dataset NAME [--datasets FILE] | FOLDER
-%                       [--pattern GLOB] [--file-step S] [--camera NAME] [--step N]
-%                       [--min-region-base N])
+%                       [--pattern GLOB] [--file-step S]) [SCENE OPTIONS] [--allow-empty]
 %       Automatic labelling (report 8.3) of single-object frames:
 %       FOLDER/<class>/<pdis>/<files> (or a dataset of experiments/datasets.pl);
 %       all regions of a frame form one example of its class. Writes
 %       DIR/scenes.pl, DIR/examples.pl and DIR/X.f, DIR/X.n for every class.
+%       A frame with no regions would give an example with an empty region
+%       set, which nothing can learn from: each is named, and nothing is
+%       written, unless --allow-empty keeps them.
+%
+%   SCENE OPTIONS: --camera NAME, --step N, --min-region-base N,
+%   --preset default|kinect_far, --normal-radius N; they replace a
+%   dataset's own. Without --min-region-base a crop gets 10 and a full
+%   frame 175 (library(plocrl/scenes)), said once per run.
 
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/labelling)).
@@ -30,6 +37,7 @@
 :- use_module(library(plocrl/results), [write_file_atomically/2]).
 :- use_module(library(lists), [append/3, append/2, member/2, nth1/3]).
 :- use_module(library(apply), [maplist/3, exclude/3, include/3, foldl/4]).
+:- use_module(library(lists), [clumped/2]).
 :- use_module(library(readutil), [read_line_to_string/2]).
 
 :- initialization(main, main).
@@ -53,10 +61,11 @@ run(_) :-
 usage(Msg) :-
     format(user_error, "plocrl label: ~w~n", [Msg]),
     format(user_error, "usage: plocrl label manual --out DIR [--class X --regions N,N,... --min K --max M]~n", []),
-    format(user_error, "                           [--camera NAME] [--step N] [--min-region-base N] FILE~n", []),
+    format(user_error, "                           [SCENE OPTIONS] FILE~n", []),
     format(user_error, "       plocrl label auto --out DIR (--dataset NAME [--datasets FILE] | FOLDER~n", []),
-    format(user_error, "                         [--pattern GLOB] [--file-step S] [--camera NAME] [--step N]~n", []),
-    format(user_error, "                         [--min-region-base N])~n", []),
+    format(user_error, "                         [--pattern GLOB] [--file-step S]) [SCENE OPTIONS] [--allow-empty]~n", []),
+    format(user_error, "scene options: [--camera kinect|xtion|sr3000] [--step N] [--min-region-base N]~n", []),
+    format(user_error, "               [--preset default|kinect_far] [--normal-radius N]~n", []),
     halt(2).
 
 fail_with(E) :-
@@ -76,6 +85,8 @@ message_text(E, Codes) :-
                  *******************************/
 
 parse([], Opts, Opts, []).
+parse(['--allow-empty'|Rest], Opts0, Opts, Files) :- !,
+    parse(Rest, [allow_empty(true)|Opts0], Opts, Files).
 parse([Flag, Value|Rest], Opts0, Opts, Files) :-
     flag_option(Flag, Value, Opt), !,
     parse(Rest, [Opt|Opts0], Opts, Files).
@@ -97,6 +108,8 @@ flag_option('--max', V, max(N)) :- positive(V, N).
 flag_option('--camera', V, camera(V)).
 flag_option('--step', V, step(N)) :- positive(V, N).
 flag_option('--min-region-base', V, min_region_base(N)) :- positive(V, N).
+flag_option('--preset', V, preset(V)).
+flag_option('--normal-radius', V, normal_radius(N)) :- positive(V, N).
 flag_option('--file-step', V, file_step(N)) :- positive(V, N).
 flag_option('--pattern', V, pattern(V)).
 flag_option('--dataset', V, dataset(V)).
@@ -114,7 +127,12 @@ out_dir(Opts, Dir) :-
     make_directory_path(Dir).
 
 scene_options(Opts, SOs) :-
-    include([O]>>( O = camera(_) ; O = step(_) ; O = min_region_base(_) ), Opts, SOs).
+    include([O]>>( O = camera(_) ; O = step(_) ; segmentation_option(O) ), Opts, SOs).
+
+% The command line's options that go into a dataset's scene_options.
+segmentation_option(min_region_base(_)).
+segmentation_option(preset(_)).
+segmentation_option(normal_radius(_)).
 
                  /*******************************
                  *            MANUAL            *
@@ -189,14 +207,53 @@ label_auto(Folders, Dir, Opts) :-
     length(Scenes, NS),
     format("~d frames~n", [NS]),
     forall(member(scene(Id, F, _, _, SOs), Scenes), scene_register(Id, F, SOs)),
+    say_defaults(Scenes),
     findall(scene(Id, Class, Rs),
             ( member(scene(Id, _, Class, _, _), Scenes),
               scene_region_count(Id, Count),
               findall(r(Id, N), between(1, Count, N), Rs) ),
             Labelled),
+    check_empty(Labelled, Opts),
     auto_examples(Labelled, Examples),
     update_scenes(Dir, Scenes),
     write_outputs(Dir, Examples).
+
+% The minimum region base each kind of frame got without a
+% --min-region-base or a dataset's own: one line per kind, once per run.
+say_defaults(Scenes) :-
+    findall(Kind-Base,
+            ( member(scene(Id, _, _, _, SOs), Scenes),
+              \+ memberchk(min_region_base(_), SOs),
+              scene_input_default(Id, Kind, Base0),
+              Base is round(Base0) ),
+            Pairs0),
+    msort(Pairs0, Pairs),
+    clumped(Pairs, Counts),
+    forall(member((Kind-Base)-N, Counts),
+           ( kind_text(Kind, Text, Default),
+             format(user_error, "plocrl label: ~d frames are ~w: min region base ~w (~w default)~n",
+                    [N, Text, Base, Default]) )).
+
+kind_text(crop, 'UW crops', object).
+kind_text(full_frame, 'full frames', planar).
+kind_text(point_cloud, 'point clouds', planar).
+
+% A frame with no regions gives class(C, []): nothing to learn from and a
+% sure miss when tested, so it is an error unless --allow-empty.
+check_empty(Labelled, Opts) :-
+    findall(Id-Class, member(scene(Id, Class, []), Labelled), Empty),
+    length(Empty, NE),
+    (   NE =:= 0
+    ->  true
+    ;   forall(member(Id-Class, Empty),
+               format(user_error, "plocrl label: warning: frame ~w (~w) has no regions: its example has an empty region set~n",
+                      [Id, Class])),
+        (   memberchk(allow_empty(true), Opts)
+        ->  format(user_error, "plocrl label: ~d examples with an empty region set kept (--allow-empty)~n", [NE])
+        ;   format(user_error, "plocrl label: ~d frames have no regions; nothing written (a smaller --min-region-base may help; --allow-empty keeps them)~n", [NE]),
+            halt(1)
+        )
+    ).
 
 auto_dataset([], Opts, Dataset) :-
     memberchk(dataset(Name), Opts), !,
@@ -216,7 +273,8 @@ auto_dataset([Folder], Opts, dataset(cli, DOs)) :- !,
     (   memberchk(file_step(S), Opts) -> true ; S = 1 ),
     (   memberchk(camera(C), Opts) -> true ; C = kinect ),
     (   memberchk(step(St), Opts) -> Cloud = [cloud_step(St)] ; Cloud = [] ),
-    (   memberchk(min_region_base(MB), Opts) -> More = [scene_options([min_region_base(MB)])] ; More = [] ),
+    include(segmentation_option, Opts, SegOs),
+    (   SegOs == [] -> More = [] ; More = [scene_options(SegOs)] ),
     (   sub_atom(P, _, _, _, depthcrop) -> Crop = [crop(640, 480)] ; Crop = [] ),
     append([[root(Root), pattern(P), file_step(S), camera(C), action(auto),
              companions([loc-'_loc.txt', mask-'_maskcrop.png', colour-'_crop.png'])],
@@ -230,9 +288,10 @@ cli_dataset_option(camera(C), DOs0, DOs) :- !,
 cli_dataset_option(step(S), DOs0, DOs) :- !,
     exclude([O]>>( O = cloud_step(_) ; O = cloud_step(_, _) ), DOs0, DOs1),
     append(DOs1, [cloud_step(S)], DOs).
-cli_dataset_option(min_region_base(B), DOs0, DOs) :- !,
+cli_dataset_option(O, DOs0, DOs) :-
+    segmentation_option(O), !,
     (   memberchk(scene_options(SOs0), DOs0) -> true ; SOs0 = [] ),
-    replace_option(min_region_base(B), SOs0, SOs),
+    replace_option(O, SOs0, SOs),
     replace_option(scene_options(SOs), DOs0, DOs).
 cli_dataset_option(_, DOs, DOs).
 

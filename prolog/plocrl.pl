@@ -8,6 +8,7 @@
             scene_id/2,                 % +Scene, -Id
             segment/2,                  % +Scene, -Regions
             scene_region_count/2,       % +Scene, -Count
+            scene_input_default/3,      % +Scene, -Kind, -MinRegionBase
             region/1,                   % ?Region
             % features
             normal_spherical_theta/2,   % +Region, ?AngleBin

@@ -46,7 +46,7 @@ struct SceneSegmentation {
 SceneSegmentation segment_scene(const std::string& id, bool check_cache) {
   SceneSegmentation s;
   s.spec = SceneCache::instance().spec(id);
-  s.options = core_options(s.spec.options);
+  s.options = core_options(s.spec);
   s.seg = segment_file(s.spec.file, s.options.frame, s.options.normals, s.options.params);
   if (check_cache) {
     const std::size_t cached = SceneCache::instance().get(id)->region_count();

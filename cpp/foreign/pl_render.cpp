@@ -45,7 +45,7 @@ PREDICATE(render_scene_native, 4) {
     const std::size_t cached = cache.get(id)->region_count();
     for (int n : overlay.highlight)
       if (n < 1 || std::size_t(n) > cached) throw UnknownRegion(id, n, cached);
-    const CoreOptions options = core_options(spec.options);
+    const CoreOptions options = core_options(spec);
     const Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
     if (seg.regions.size() != cached)
       throw std::runtime_error("render_scene_native: segmenting " + spec.file + " again gave " +

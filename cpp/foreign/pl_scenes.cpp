@@ -112,7 +112,7 @@ bool unify_atom_list(const PlTerm& t, const std::vector<std::string>& items) {
 PREDICATE(scene_register_native, 3) {
   return translate_errors([&] {
     SceneSpec spec{atom_text(PL_A1), text_of(PL_A2), options_of(PL_A3)};
-    core_options(spec.options);  // checks the camera name now, not at first use
+    core_options(spec);  // checks the camera name now, not at first use
     SceneCache::instance().register_scene(spec);
     return true;
   });
@@ -144,6 +144,19 @@ PREDICATE(scene_load_native, 2) {
   return translate_errors([&] {
     const auto scene = SceneCache::instance().get(atom_text(PL_A1));
     return unify_long(PL_A2, long(scene->region_count()));
+  });
+}
+
+// scene_input_default_native(+Id, -Kind, -MinRegionBase): the input kind of
+// a registered scene (crop, full_frame, point_cloud) and the minimum region
+// base its segmentation uses, for library(plocrl/scenes) to say the default.
+PREDICATE(scene_input_default_native, 3) {
+  return translate_errors([&] {
+    const CoreOptions options = core_options(SceneCache::instance().spec(atom_text(PL_A1)));
+    const char* kind = options.kind == InputKind::crop          ? "crop"
+                       : options.kind == InputKind::point_cloud ? "point_cloud"
+                                                                : "full_frame";
+    return PL_A2.unify_atom(kind) && PL_unify_float(PL_A3.C_, options.params.min_region_size_base);
   });
 }
 

@@ -133,7 +133,7 @@ std::shared_ptr<SceneData> SceneCache::get(const std::string& id) {
 }
 
 std::shared_ptr<SceneData> SceneCache::load(const SceneSpec& spec) {
-  const CoreOptions options = core_options(spec.options);
+  const CoreOptions options = core_options(spec);
   const std::string dir = disk_dir();
   DiskKey key;
   std::vector<RegionData> regions;

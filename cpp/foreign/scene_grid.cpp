@@ -62,7 +62,7 @@ class PointIndex {
 SceneGrid scene_grid(const std::string& id, const SceneData& data) {
   const SceneSpec spec = SceneCache::instance().spec(id);
   SceneGrid out;
-  out.options = core_options(spec.options);
+  out.options = core_options(spec);
   out.cloud = load_frame(spec.file, out.options.frame);
   const PointIndex grid_index(out.cloud);
   out.regions.resize(data.region_count());

@@ -15,7 +15,8 @@ bool SceneOptions::operator==(const SceneOptions& o) const {
          normal_radius == o.normal_radius && distance_factor == o.distance_factor;
 }
 
-CoreOptions core_options(const SceneOptions& o) {
+CoreOptions core_options(const SceneSpec& spec) {
+  const SceneOptions& o = spec.options;
   CoreOptions c;
   if (o.camera) c.frame.camera = camera_by_name(*o.camera);
   if (o.xstep) c.frame.xstep = *o.xstep;
@@ -25,7 +26,8 @@ CoreOptions core_options(const SceneOptions& o) {
   if (o.max_range) c.frame.max_range = *o.max_range;
   if (o.angle) c.params.angle_threshold_deg = *o.angle;
   if (o.distance_threshold) c.params.use_distance_threshold = *o.distance_threshold;
-  if (o.min_region_base) c.params.min_region_size_base = *o.min_region_base;
+  c.kind = input_kind(spec.file, c.frame);
+  c.params.min_region_size_base = o.min_region_base ? *o.min_region_base : default_min_region_base(c.kind);
   if (o.smoothing) c.normals.smoothing = *o.smoothing;
   // As the segment tool: the preset needs the camera, explicit values win.
   if (o.preset) {

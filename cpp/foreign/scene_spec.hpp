@@ -5,6 +5,7 @@
 // in one place.
 
 #include "frame.hpp"
+#include "input_defaults.hpp"
 #include "normals.hpp"
 #include "segment.hpp"
 
@@ -42,12 +43,16 @@ struct SceneSpec {
 
 // The core's option structs for a scene (throws std::invalid_argument for an
 // unknown camera, an unknown preset or a preset the camera does not take).
+// Without min_region_base the scene gets the base that fits its input kind
+// (input_defaults.hpp: 10 for a crop, 175 otherwise), as the segment tool
+// does, so a crop segments the same however it is reached.
 struct CoreOptions {
   FrameOptions frame;
   NormalOptions normals;
   SegmentParams params;
+  InputKind kind = InputKind::full_frame;
 };
-CoreOptions core_options(const SceneOptions& options);
+CoreOptions core_options(const SceneSpec& spec);
 
 // Every parameter that changes a segmentation, as canonical text (numbers
 // with 17 significant digits), for the disk cache key.

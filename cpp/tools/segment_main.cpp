@@ -9,6 +9,7 @@
 #include "camera.hpp"
 #include "cli_number.hpp"
 #include "errors.hpp"
+#include "input_defaults.hpp"
 #include "pipeline.hpp"
 #include "region_pcd.hpp"
 #include "region_summary.hpp"
@@ -42,6 +43,9 @@ struct Arguments {
   std::string preset = "default";
   int normal_radius = 0;         // 0 = the preset's
   double distance_factor = 0;    // 0 = the preset's
+  // Without --min-region-base each file gets the base that fits its kind
+  // (input_defaults.hpp: 10 for a crop, 175 otherwise).
+  bool min_region_base_given = false;
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -80,6 +84,7 @@ Arguments parse_arguments(int argc, char** argv) {
       args.params.use_distance_threshold = false;
     } else if (arg == "--min-region-base") {
       args.params.min_region_size_base = parse_number(arg, value());
+      args.min_region_base_given = true;
       if (args.params.min_region_size_base < 0) usage_error("--min-region-base must not be negative");
     } else if (arg == "--step") {
       const double step = parse_number(arg, value());
@@ -157,7 +162,14 @@ void write_outputs(const Segmentation& seg, const std::string& id, const std::fi
 // atomically; when a later one fails the earlier ones of this frame are
 // removed, so a failed frame leaves nothing behind.
 void segment_one(const std::string& file, const Arguments& args) {
-  const Segmentation seg = segment_file(file, args.frame, args.normals, args.params);
+  SegmentParams params = args.params;
+  const InputKind kind = input_kind(file, args.frame);
+  if (!args.min_region_base_given) params.min_region_size_base = default_min_region_base(kind);
+  const Segmentation seg = segment_file(file, args.frame, args.normals, params);
+  if (!args.min_region_base_given)  // the default is chosen here, per file, and said once
+    std::cerr << "plocrl segment: " << std::filesystem::path(file).filename().string() << " is a "
+              << input_kind_name(kind) << ": min region base " << params.min_region_size_base
+              << (kind == InputKind::crop ? " (object default)" : " (planar default)") << "\n";
   const std::string id = scene_id_from_path(file);
   const std::filesystem::path out(args.out_dir);
   std::vector<std::string> written;
@@ -167,6 +179,9 @@ void segment_one(const std::string& file, const Arguments& args) {
     for (const std::string& path : written) std::remove(path.c_str());
     throw;
   }
+  if (seg.regions.empty())  // an empty result is written (it is one) but never silently
+    std::cerr << "plocrl segment: warning: " << file << ": no regions (" << seg.cloud.valid_count()
+              << " points, min region base " << params.min_region_size_base << ")\n";
   std::printf("%-28s %8zu %5zu %9.2f\n", id.c_str(), seg.cloud.valid_count(), seg.regions.size(),
               seg.load_ms + seg.normals_ms + seg.grow_ms);
   std::fflush(stdout);

@@ -8,6 +8,7 @@
             scene_blob_native/2,        % +Id, -Blob
             scene_blob_id_native/2,     % +Blob, -Id
             scene_id_from_path_native/2, % +Path, -Id
+            scene_input_default_native/3, % +Id, -Kind, -MinRegionBase
             region_feature_bin_native/3, % +Feature, +Region, ?Bin
             pair_feature_bin_native/4,  % +Feature, +Region1, +Region2, ?Bin
             region_line_native/4,       % +Feature, +List, +Bin, -Bits
@@ -71,6 +72,16 @@ Scene handles are blobs of type `plocrl_scene`, printed as
 %
 %   Scene handles (blobs of type `plocrl_scene`) and the id the core
 %   derives from a file name.
+
+%!  scene_input_default_native(+Id, -Kind, -MinRegionBase) is det.
+%
+%   Kind is what registered scene Id is, `crop` (placed by a crop
+%   location: loc, or the `_loc.txt` of an `X_depthcrop` image),
+%   `full_frame` or `point_cloud`, and MinRegionBase (a float) the base
+%   its segmentation uses: the scene's min_region_base option, else the
+%   kind's default (cpp/core/input_defaults.hpp).
+%
+%   @error existence_error(scene, Id) for an unregistered Id.
 
 %!  region_feature_bin_native(+Feature, +Region, ?Bin) is semidet.
 %!  pair_feature_bin_native(+Feature, +Region1, +Region2, ?Bin) is semidet.

@@ -7,6 +7,7 @@
             scene_id/2,                 % +Scene, -Id
             segment/2,                  % +Scene, -Regions
             scene_region_count/2,       % +Scene, -Count
+            scene_input_default/3,      % +Scene, -Kind, -MinRegionBase
             region/1,                   % ?Region
             region_ref/3                % +Region, -SceneId, -N
           ]).
@@ -22,7 +23,7 @@
                 scene_spec_native/3, scene_ids_native/1, scene_load_native/2,
                 scene_registered_native/1,
                 scene_blob_native/2, scene_blob_id_native/2,
-                scene_id_from_path_native/2
+                scene_id_from_path_native/2, scene_input_default_native/3
               ]).
 
 /** <module> Scenes: depth frames opened, registered and segmented
@@ -49,7 +50,10 @@ otherwise):
   - max_range(+Metres): drop points farther than this
   - angle(+Degrees): the region-growing angle threshold
   - distance_threshold(+Bool): use the neighbour distance threshold
-  - min_region_base(+N): the minimum region size base (METHOD.md 2)
+  - min_region_base(+N): the minimum region size base (METHOD.md 2);
+    without it a crop (loc(File), or the `_loc.txt` beside an
+    `X_depthcrop` image) gets 10, the object default of the report's
+    section 7.1, and any other frame 175, the planar default
   - smoothing(+Bool): smooth normals before growing
   - preset(+Name): a named segmentation parameter set, `default` or
     `kinect_far` (Kinect / Xtion frames with planes out to 3 m: normal
@@ -74,6 +78,10 @@ otherwise):
 %   the cached segmentation. A handle names its id: opening the file again
 %   under other options re-registers the id, and earlier handles then
 %   see the new segmentation; give id(Id) to keep both.
+%
+%   Without min_region_base(N) the frame gets the base of its kind (a
+%   crop 10, a full frame 175), and an informational message says which
+%   it got. A frame that keeps no region gives a warning.
 %
 %   @error existence_error(file, File) if File does not exist.
 %   @error domain_error(scene_file, File) if File cannot be read as a
@@ -106,7 +114,59 @@ scene_open(File, Scene, Options) :-
           ;   scene_forget_native(Id),
               throw(Error)
           )),
+    scene_say_default_(Id, Path, Options),
     scene_blob_native(Id, Scene).
+
+% The default is chosen in the foreign layer, by the frame's kind; it is
+% said here, once per opening, unless the caller chose the base.
+scene_say_default_(Id, Path, Options) :-
+    scene_load_native(Id, Count),
+    scene_input_default_native(Id, Kind, Base0),
+    base_number_(Base0, Base),
+    file_base_name(Path, Name),
+    (   option(min_region_base(_), Options)
+    ->  true
+    ;   print_message(informational, plocrl(input_default(Name, Kind, Base)))
+    ),
+    (   Count =:= 0
+    ->  print_message(warning, plocrl(no_regions(Id, Base)))
+    ;   true
+    ).
+
+:- multifile prolog:message//1.
+
+prolog:message(plocrl(input_default(Name, Kind, Base))) -->
+    { input_kind_text_(Kind, Text, Default) },
+    [ '~w is a ~w: min region base ~w (~w default)'-[Name, Text, Base, Default] ].
+prolog:message(plocrl(no_regions(Id, Base))) -->
+    [ 'scene ~w has no regions (min region base ~w)'-[Id, Base] ].
+
+% 10 rather than 10.0, as the segment tool says it.
+base_number_(Base0, Base) :-
+    (   float(Base0), Base0 =:= truncate(Base0) -> Base is truncate(Base0) ; Base = Base0 ).
+
+input_kind_text_(crop, 'UW crop', object).
+input_kind_text_(full_frame, 'full frame', planar).
+input_kind_text_(point_cloud, 'point cloud', planar).
+
+%!  scene_input_default(+Scene, -Kind, -MinRegionBase) is det.
+%
+%   Kind is the input kind of Scene, `crop` (placed in the full frame by
+%   a crop location), `full_frame` or `point_cloud`, and MinRegionBase
+%   the minimum region base its segmentation uses: its min_region_base
+%   option, else the kind's default (10 for a crop, 175 otherwise).
+%
+%   @error existence_error(scene, Id) for an unregistered scene.
+%
+%   ==
+%   ?- scene_register(b, 'data/uw-objects/ball/ball_1/ball_1_1_10_depthcrop.png', []),
+%      scene_input_default(b, Kind, Base).
+%   Kind = crop, Base = 10.0.
+%   ==
+
+scene_input_default(Scene, Kind, Base) :-
+    scene_id(Scene, Id),
+    scene_input_default_native(Id, Kind, Base).
 
 %!  scene_register(+Id, +File, +Options) is det.
 %
