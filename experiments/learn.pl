@@ -7,6 +7,8 @@
 %   ./plocrl learn --dataset uw_objects --spec config5 --trials 10 --seed 1 \
 %                  --out out/uw_config5 [--threads 2] [--neg-percent P] \
 %                  [--noise N] [--nodes N] [--kfold K]
+%                  [--camera NAME] [--min-region-base N] [--preset NAME]
+%                  [--step N] [--normal-radius N] [--allow-degenerate]
 :- use_module(library(main)).
 :- use_module(library(option)).
 :- use_module(library(lists)).
@@ -42,6 +44,12 @@ opt_type(max_jobs, max_jobs, number).
 opt_type(quiet, quiet, boolean).
 opt_type(precompute, precompute, boolean).
 opt_type(fresh, fresh, boolean).
+opt_type(camera, camera, oneof([kinect, xtion, sr3000])).
+opt_type(min_region_base, min_region_base, number).
+opt_type(preset, preset, oneof([default, kinect_far])).
+opt_type(step, step, integer).
+opt_type(normal_radius, normal_radius, integer).
+opt_type(allow_degenerate, allow_degenerate, boolean).
 
 opt_help(help(usage), " [--data DIR | --experiment NAME | --dataset NAME --spec SPEC ...] [options]").
 opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment of experiments/experiments.pl on it (or the one --experiment names; 10 trials of the folder split, seed 1) and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT out/data/NAME of the checkout, NAME the folder's name; a relative DIR or --out is taken from the current folder").
@@ -66,6 +74,12 @@ opt_help(max_jobs, "stop after N jobs of this run (resume later)").
 opt_help(quiet, "no progress bar").
 opt_help(fresh, "delete the out folder first (no resume)").
 opt_help(precompute, "compute all features of the spec before the jobs (default true)").
+opt_help(camera, "the dataset's camera: kinect, xtion or sr3000 (replaces the dataset's)").
+opt_help(min_region_base, "minimum region size base (replaces the dataset's; without one a crop gets 10, a full frame 175)").
+opt_help(preset, "segmentation preset: default or kinect_far (Kinect / Xtion frames with planes out to 3 m)").
+opt_help(step, "keep every N-th column and row of each frame (replaces the dataset's cloud_step)").
+opt_help(normal_radius, "normal window half-size, 1..15 (default 3; wins over the preset's)").
+opt_help(allow_degenerate, "exit 0 even when a theory is ground facts only (memorised examples, no rule)").
 
 main(Argv) :-
     argv_options(Argv, Positional, Opts),
@@ -96,7 +110,8 @@ learn(Opts) :-
     ;   print_summary(Rows),
         format("summary: ~w/summary.csv~n", [Out])
     ),
-    report_failed(Failed).
+    report_failed(Failed),
+    check_degenerate(Opts, Results).
 learn(Opts) :-
     experiment_of(Opts, Exp0),
     override(Opts, Exp0, Exp),
@@ -111,7 +126,8 @@ learn(Opts) :-
     ),
     print_timing(Done, Timing),
     format("~nresults and tables (table_7_2, table_7_3, multiclass, trials; .md and .csv): ~w~n", [Out]),
-    report_failed(Failed).
+    report_failed(Failed),
+    check_degenerate(Opts, Results).
 
 report_failed([]) :- !.
 report_failed(Failed) :-
@@ -156,7 +172,8 @@ experiment_of(Opts, Exp) :-
         (   option(out(O), Opts) -> file_base_name(O, Name)
         ;   atomic_list_concat([D, '_', S], Name)
         ),
-        Exp = experiment(Name, [dataset(D), scene_options([min_region_base(10)])])
+        % the dataset's own scene options hold; only a flag replaces them
+        Exp = experiment(Name, [dataset(D)])
     ;   throw(error(existence_error(option, '--experiment or --dataset'), _))
     ).
 
@@ -173,7 +190,44 @@ override(Opts, experiment(Name, Os0), experiment(Name, Os)) :-
     ->  atomic_list_concat(Cs, ',', CsA), set_opt(classes(Cs), DO1, DO2)
     ;   DO2 = DO1
     ),
-    (   DO2 == [] -> Os = Os3 ; set_opt(dataset_options(DO2), Os3, Os) ).
+    (   option(camera(Cam), Opts) -> set_opt(camera(Cam), DO2, DO3) ; DO3 = DO2 ),
+    (   DO3 == [] -> Os4 = Os3 ; set_opt(dataset_options(DO3), Os3, Os4) ),
+    scene_flags(Opts, Os4, Os).
+
+% --min-region-base, --preset, --step and --normal-radius replace the
+% experiment's scene options, which replace the dataset's
+% (experiment_dataset/2); step(N) comes after the dataset's cloud_step and
+% wins over it.
+scene_flags(Opts, Os0, Os) :-
+    findall(O, ( member(K, [min_region_base, preset, step, normal_radius]),
+                 O =.. [K, _], option(O, Opts) ),
+            Flags),
+    (   Flags == []
+    ->  Os = Os0
+    ;   option(scene_options(SO0), Os0, []),
+        foldl(set_opt, Flags, SO0, SO),
+        set_opt(scene_options(SO), Os0, Os)
+    ).
+
+% A theory of ground facts only memorised its training examples: it has
+% no rule, and its figures say nothing of the class.
+check_degenerate(Opts, Results) :-
+    findall(T-C-K, ( member(result(T, C, Ps), Results),
+                     memberchk(rules(0), Ps),
+                     memberchk(ground_facts(K), Ps), K > 0 ),
+            Bad),
+    (   Bad == []
+    ->  true
+    ;   forall(member(T-C-K, Bad),
+               format(user_error, "plocrl learn: warning: trial ~w, class ~w: the theory is ~d ground facts only (memorised training examples, no rule)~n",
+                      [T, C, K])),
+        (   option(allow_degenerate(true), Opts)
+        ->  true
+        ;   length(Bad, NB),
+            format(user_error, "plocrl learn: ~d theories learned no rule (--allow-degenerate accepts them)~n", [NB]),
+            halt(1)
+        )
+    ).
 
 override_one(Opts, Key, Os0, Os) :-
     T =.. [Key, V],

@@ -318,6 +318,7 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     scene_examples(Action, Dataset, Labelled, Examples),
     get_time(T2),
     make_split(Split, Out, Scenes, NT, Seed, Classes, PdisOf, Trials),
+    check_two_classes(Classes),
     % a folder with every job done needs no features (a resumed ablation)
     (   option(precompute(true), RunOs, true),
         once(( member(trial(TN, _), Trials), member(TC, Classes),
@@ -338,6 +339,18 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
                   segmentation(Seg), features(Feat)]}.
 
 prep(prep(P), Key, V) :- get_dict(Key, P, V).
+
+% A class's negatives are the other classes' examples: with one class
+% there are none, and a theory that covers everything (class(c, _))
+% would score 100 percent by construction.
+check_two_classes(Classes) :-
+    (   Classes = [Only]
+    ->  format(string(Msg),
+               "one class (~w): its negatives would be the other classes' examples, and there are none; a run needs two classes at least",
+               [Only]),
+        throw(error(domain_error(two_classes_or_more, Classes), context(experiment_prepare/3, Msg)))
+    ;   true
+    ).
 
 %!  experiment_prepared(+Prepared, ?Key, -Value) is nondet.
 %
@@ -770,6 +783,12 @@ run_job(Prep, job(N, Class), Result) :-
     trial_sets(trial(N, Choice), Class, Es, PO,
                [neg_percent(NegP), shuffle(Sh), seed(Seed)],
                sets(TrP, TrN, TeP, TeN)),
+    (   TrN == []
+    ->  format(string(Msg), "trial ~w, class ~w: no negative training examples (neg_percent ~w)",
+               [N, Class, NegP]),
+        throw(error(domain_error(negative_examples, []), context(run_job/3, Msg)))
+    ;   true
+    ),
     job_dir(Out, N, Class, Dir),
     write_class_files(Dir, Class, TrP, TrN),
     directory_file_path(Dir, 'test.f', TF),
