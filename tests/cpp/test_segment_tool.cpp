@@ -256,3 +256,43 @@ TEST_CASE("SegmentTool/OneBadFileDoesNotStopTheOthers") {
   CHECK(fs::exists(out.path / "ball_1_1_10.seg"));
   CHECK(r.output.find("no_such.png") != std::string::npos);
 }
+
+// The minimum region base fits the input kind when --min-region-base is not
+// given (input_defaults.hpp), and the tool says which it chose, once per file.
+TEST_CASE("SegmentTool/CropGetsTheObjectDefault") {
+  TempDir out;
+  const RunResult r = run_tool(quote(kCrop + "_depthcrop.png") + " --out " + quote(out.path.string()));
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("plocrl segment: ball_1_1_10_depthcrop.png is a UW crop: min region base 10 (object default)") !=
+        std::string::npos);
+  const plocrl::SegmentationFile seg = plocrl::read_segmentation_file((out.path / "ball_1_1_10.seg").string());
+  CHECK(seg.regions.size() == 21);  // as with --min-region-base 10; 0 with the planar 175
+  CHECK(r.output.find("warning") == std::string::npos);
+}
+
+TEST_CASE("SegmentTool/FullFrameKeepsThePlanarDefault") {
+  TempDir out;
+  const std::string frame = kData + "/uw-scenes/table_1/table_1_60_depth.png";
+  const RunResult r = run_tool(quote(frame) + " --out " + quote(out.path.string()));
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("plocrl segment: table_1_60_depth.png is a full frame: min region base 175 (planar default)") !=
+        std::string::npos);
+  const plocrl::SegmentationFile seg = plocrl::read_segmentation_file((out.path / "table_1_60.seg").string());
+  CHECK(seg.regions.size() == 34);
+}
+
+// An explicit option wins and no default is said; a frame left with no
+// region is written (it is the result) with a warning.
+TEST_CASE("SegmentTool/ExplicitBaseWinsAndAnEmptyResultWarns") {
+  TempDir out;
+  const RunResult r = run_tool(quote(kCrop + "_depthcrop.png") + " --min-region-base 175 --out " + quote(out.path.string()));
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find(" default)") == std::string::npos);
+  CHECK(r.output.find("warning: " + kCrop + "_depthcrop.png: no regions (2453 points, min region base 175)") !=
+        std::string::npos);
+  const plocrl::SegmentationFile seg = plocrl::read_segmentation_file((out.path / "ball_1_1_10.seg").string());
+  CHECK(seg.regions.empty());
+}

@@ -16,6 +16,9 @@ test_classify :-
     run_tests([plocrl_classify]).
 
 theory('tests/prolog/fixtures_report/theory.pl').
+% The fixture theory's clauses and the cases below were written for these
+% crops segmented with the planar base (4 and 3 regions), which the tests
+% name: a crop's own default is 10 (library(plocrl/scenes)).
 cereal('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png').
 mug('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_15_depthcrop.png').
 
@@ -43,7 +46,7 @@ test(theory_read_with_covers) :-
 % regions of the crop, for which the clause's literals hold.
 test(cereal_box_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), cereal(F),
-    classify_file(F, T, [out(D)], classification(Class, Clause, Bindings, Pic, Details)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(Class, Clause, Bindings, Pic, Details)),
     assertion(Class == cereal_box),
     memberchk(fired(Fired), Details),
     assertion(Fired == [1-cereal_box, 2-coffee_mug]),
@@ -72,7 +75,7 @@ test(cereal_box_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 
 test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), mug(F),
-    classify_file(F, T, [out(D)], classification(Class, _, Bindings, Pic, Details)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(Class, _, Bindings, Pic, Details)),
     assertion(Class == coffee_mug),
     assertion(memberchk(fired([3-coffee_mug]), Details)),
     memberchk('B'=B, Bindings),
@@ -83,7 +86,7 @@ test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 % outlined), and both are valid PNGs of the same size.
 test(picture_highlights, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), cereal(F),
-    classify_file(F, T, [out(D)], classification(_, _, _, Pic, _)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(_, _, _, Pic, _)),
     directory_file_path(D, 'plain.png', Plain),
     scene_picture(cereal_box_1_1_105, Plain, [outline(false)]),
     png_size(Pic, W, H), png_size(Plain, W2, H2),
@@ -114,7 +117,7 @@ test(no_records_first_clause) :-
     cereal(F),
     load_theory(clauses([ (class(coffee_mug, A) :- n_of_parts(A, 4)),
                           (class(cereal_box, A) :- member(B, A), obb_ratio12(B, '4.5 ± 0.25')) ]), T),
-    classify_file(F, T, [picture(false)], classification(Class, _, Bs, Pic, Details)),
+    classify_file(F, T, [picture(false), min_region_base(175)], classification(Class, _, Bs, Pic, Details)),
     assertion(Class == coffee_mug),
     assertion(Bs == []),
     assertion(Pic == none),
@@ -125,13 +128,13 @@ test(recorded_clause_outranks) :-
     cereal(F),
     load_theory(clauses([ (class(coffee_mug, A) :- n_of_parts(A, 4)),
                           (class(cereal_box, A) :- member(B, A), obb_ratio12(B, '4.5 ± 0.25'))-cover(1, 5) ]), T),
-    classify_file(F, T, [picture(false)], classification(Class, _, _, _, _)),
+    classify_file(F, T, [picture(false), min_region_base(175)], classification(Class, _, _, _, _)),
     assertion(Class == cereal_box).
 
 test(none_fires_unknown, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     mug(F),
     load_theory(clauses([ (class(ball, A) :- n_of_parts(A, 9)) ]), T),
-    classify_file(F, T, [out(D)], classification(Class, Clause, Bs, Pic, Details)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(Class, Clause, Bs, Pic, Details)),
     assertion(Class-Clause-Bs == unknown-none-[]),
     assertion(memberchk(fired([]), Details)),
     assertion(png_size(Pic, _, _)).
@@ -143,7 +146,7 @@ test(theory_from_trial_folder) :-
     theory_rules(T, Rules),
     findall(C-Cover, member(rule(_, C, _, _, Cover), Rules), Got),
     assertion(Got == [cereal_box-cover(30, 2), coffee_mug-cover(10, 8), coffee_mug-cover(20, 0)]),
-    classify_file(F, T, [picture(false)], classification(Class, _, _, _, _)),
+    classify_file(F, T, [picture(false), min_region_base(175)], classification(Class, _, _, _, _)),
     assertion(Class == cereal_box).
 
 % The segmentation options a trial's theories were learned under.
@@ -215,7 +218,7 @@ test(bad_time_limit, [error(domain_error(positive_time_limit, 0))]) :-
 test(none_fires_nearest) :-
     theory(T),
     classify_file('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png', T,
-                  [picture(false)], classification(Class, Clause, Bs, _, Details)),
+                  [picture(false), min_region_base(175)], classification(Class, Clause, Bs, _, Details)),
     assertion(Class == coffee_mug),
     assertion(memberchk(fired([]), Details)),
     assertion(memberchk(decided_by(nearest(3, 4)), Details)),
@@ -225,7 +228,7 @@ test(none_fires_nearest) :-
     assertion(normal_spherical_phi(B, '180 ± 15')),
     assertion(\+ angle(B, C, '45 ± 15')),
     classify_file('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png', T,
-                  [picture(false), none(unknown)], classification(U, none, [], _, DU)),
+                  [picture(false), none(unknown), min_region_base(175)], classification(U, none, [], _, DU)),
     assertion(U == unknown),
     assertion(memberchk(decided_by(none), DU)).
 

@@ -14,6 +14,8 @@ crops of the embedded data (data/uw-objects), and reads the files it wrote.
 test_label :-
     run_tests([plocrl_label]).
 
+% With the planar base 175, which the labelling tests name (a crop's own
+% default is 10; the defaults have tests of their own below):
 cereal('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png').   % 4 regions
 mug('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_15_depthcrop.png').       % 3 regions
 
@@ -31,6 +33,44 @@ label(Args, Input, Status, Output) :-
     read_stream_to_codes(Err, _), close(Err),
     process_wait(Pid, exit(Status)),
     string_codes(Output, OC).
+
+% label_errors(+Args, -Status, -Output, -Errors): as label/4 with no
+% input, and stderr (through a file: reading two pipes one after the other
+% could block).
+label_errors(Args, Status, Output, Errors) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', foreign=LibDir,
+            'experiments/label.pl'], Args, Argv0),
+    maplist([A, T]>>( A = (K=V) -> format(atom(T), '~w=~w', [K, V]) ; T = A ), Argv0, Argv),
+    tmp_file(label_stderr, ErrFile),
+    setup_call_cleanup(
+        open(ErrFile, write, ES),
+        ( process_create(path(swipl), Argv,
+                         [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)]),
+          read_string(Out, _, Output), close(Out),
+          process_wait(Pid, exit(Status)) ),
+        close(ES)),
+    read_file_to_string(ErrFile, Errors, []),
+    delete_file(ErrFile).
+
+% Root/<class>/<pdis>/ with real UW crops of the shared data (each with its
+% _loc.txt): balls 10 and 20, which keep no region with the planar base
+% 175, and mugs 10 and 20, which do.
+shared_crops(Root) :-
+    (   getenv('PLOCRL_SHARED', S), S \== '' -> true ; S = '../shared' ),
+    forall(member(Class/Pdis/Frame, [ball/ball_1/ball_1_1_10, ball/ball_1/ball_1_1_20,
+                                     coffee_mug/coffee_mug_1/coffee_mug_1_1_10,
+                                     coffee_mug/coffee_mug_1/coffee_mug_1_1_20]),
+           ( format(atom(Dst), '~w/~w/~w', [Root, Class, Pdis]),
+             make_directory_path(Dst),
+             forall(member(Suffix, ['_depthcrop.png', '_loc.txt']),
+                    ( format(atom(Src), '~w/data/uw-objects/~w/~w/~w~w', [S, Class, Pdis, Frame, Suffix]),
+                      format(atom(To), '~w/~w~w', [Dst, Frame, Suffix]),
+                      copy_file(Src, To) )) )).
+
+set_sizes(Facts, Sizes) :-
+    maplist([class(_, Rs), N]>>length(Rs, N), Facts, Sizes).
 
 out_dir(Dir) :-
     tmp_file(label, Dir),
@@ -52,12 +92,12 @@ regions(Id, Ns, Rs) :- maplist([N, r(Id, N)]>>true, Ns, Rs).
 % cereal box's negative and the other way round.
 test(manual_two_classes, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     cereal(C), mug(M),
-    label([manual, '--out', D, '--class', cereal_box, '--regions', '2,1,4',
+    label([manual, '--min-region-base', '175', '--out', D, '--class', cereal_box, '--regions', '2,1,4',
            '--min', '2', '--max', '3', C], "", S1, Out1),
     assertion(S1 == 0),
     assertion(sub_string(Out1, _, _, _, "4 regions")),
     assertion(sub_string(Out1, _, _, _, "3 examples of cereal_box")),
-    label([manual, '--out', D, '--class', coffee_mug, '--regions', '1,2,3',
+    label([manual, '--min-region-base', '175', '--out', D, '--class', coffee_mug, '--regions', '1,2,3',
            '--min', '3', '--max', '3', M], "", S2, _),
     assertion(S2 == 0),
     regions(cereal_box_1_1_105, [2,1], A), regions(cereal_box_1_1_105, [1,4], B),
@@ -75,11 +115,11 @@ test(manual_two_classes, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 % Labelling the same frame and class again replaces its examples.
 test(manual_relabel_replaces, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     cereal(C),
-    label([manual, '--out', D, '--class', cereal_box, '--regions', '1,2,3,4',
+    label([manual, '--min-region-base', '175', '--out', D, '--class', cereal_box, '--regions', '1,2,3,4',
            '--min', '1', '--max', '4', C], "", 0, _),
     facts(D, 'cereal_box.f', F1), length(F1, N1),
     assertion(N1 =:= 10),
-    label([manual, '--out', D, '--class', cereal_box, '--regions', '3',
+    label([manual, '--min-region-base', '175', '--out', D, '--class', cereal_box, '--regions', '3',
            '--min', '1', '--max', '1', C], "", 0, _),
     regions(cereal_box_1_1_105, [3], R3),
     facts(D, 'cereal_box.f', F2), assertion(F2 == [class(cereal_box, R3)]).
@@ -87,7 +127,7 @@ test(manual_relabel_replaces, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 % Asked on the terminal when not given.
 test(manual_interactive, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     mug(M),
-    label([manual, '--out', D, M], "coffee_mug\n3 1\n1\n2\n", S, Out),
+    label([manual, '--min-region-base', '175', '--out', D, M], "coffee_mug\n3 1\n1\n2\n", S, Out),
     assertion(S == 0),
     assertion(sub_string(Out, _, _, _, "class name: ")),
     regions(coffee_mug_1_1_15, [3], A), regions(coffee_mug_1_1_15, [1], B),
@@ -97,14 +137,14 @@ test(manual_interactive, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 
 test(manual_bad_region, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     mug(M),
-    label([manual, '--out', D, '--class', x, '--regions', '1,9', '--min', '1', '--max', '2', M], "", S, _),
+    label([manual, '--min-region-base', '175', '--out', D, '--class', x, '--regions', '1,9', '--min', '1', '--max', '2', M], "", S, _),
     assertion(S == 2),
     directory_file_path(D, 'x.f', F),
     assertion(\+ exists_file(F)).
 
 test(manual_min_above_max, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     mug(M),
-    label([manual, '--out', D, '--class', x, '--regions', '1,2', '--min', '3', '--max', '2', M], "", S, _),
+    label([manual, '--min-region-base', '175', '--out', D, '--class', x, '--regions', '1,2', '--min', '3', '--max', '2', M], "", S, _),
     assertion(S == 2).
 
 % Automatic labelling of a folder root/<class>/<pdis>/: each frame is one
@@ -121,7 +161,7 @@ test(auto_folder, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
                     ( format(atom(Src), 'data/uw-objects/~w/~w/~w~w', [Class, Pdis, Frame, Suffix]),
                       format(atom(To), '~w/~w~w', [Dst, Frame, Suffix]),
                       copy_file(Src, To) )) )),
-    label([auto, '--out', Out, Root], "", S, Output),
+    label([auto, '--min-region-base', '175', '--out', Out, Root], "", S, Output),
     assertion(S == 0),
     assertion(sub_string(Output, _, _, _, "3 frames")),
     regions(cereal_box_1_1_105, [1,2,3,4], C1),
@@ -131,6 +171,49 @@ test(auto_folder, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     facts(Out, 'cereal_box.n', CN), assertion(CN == [class(cereal_box, M1)]),
     facts(Out, 'coffee_mug.f', MF), assertion(MF == [class(coffee_mug, M1)]),
     facts(Out, 'scenes.pl', Scenes), assertion(length(Scenes, 3)).
+
+% Crops get the object default (min region base 10) without an option,
+% said once for the run: every example has its regions.
+test(auto_crops_get_the_object_default, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    directory_file_path(D, data, Root), directory_file_path(D, out, Out),
+    shared_crops(Root),
+    label_errors([auto, '--out', Out, Root], S, _, Errors),
+    assertion(S == 0),
+    assertion(sub_string(Errors, _, _, _,
+                         "plocrl label: 4 frames are UW crops: min region base 10 (object default)")),
+    facts(Out, 'ball.f', BF), set_sizes(BF, BS), assertion(BS == [21, 18]),
+    facts(Out, 'coffee_mug.f', MF), set_sizes(MF, MS), assertion(MS == [11, 14]).
+
+% A frame with no regions would give an example with an empty region set:
+% the run names each such frame, fails and writes nothing, unless
+% --allow-empty keeps them.
+test(auto_empty_region_set_fails, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    directory_file_path(D, data, Root), directory_file_path(D, out, Out),
+    shared_crops(Root),
+    label_errors([auto, '--min-region-base', '175', '--out', Out, Root], S, _, Errors),
+    assertion(S == 1),
+    assertion(sub_string(Errors, _, _, _, "frame ball_1_1_10 (ball) has no regions")),
+    assertion(sub_string(Errors, _, _, _, "frame ball_1_1_20 (ball) has no regions")),
+    assertion(sub_string(Errors, _, _, _, "2 frames have no regions; nothing written")),
+    assertion(\+ sub_string(Errors, _, _, _, " default)")),
+    directory_file_path(Out, 'ball.f', BF),
+    assertion(\+ exists_file(BF)),
+    label_errors([auto, '--min-region-base', '175', '--allow-empty', '--out', Out, Root], S2, _, Errors2),
+    assertion(S2 == 0),
+    assertion(sub_string(Errors2, _, _, _, "2 examples with an empty region set kept (--allow-empty)")),
+    facts(Out, 'ball.f', Balls),
+    assertion(Balls == [class(ball, []), class(ball, [])]),
+    facts(Out, 'coffee_mug.f', MF), set_sizes(MF, MS), assertion(MS == [4, 3]).
+
+% --preset and --normal-radius reach the scenes, as the manifest records.
+test(auto_scene_flags, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    directory_file_path(D, data, Root), directory_file_path(D, out, Out),
+    shared_crops(Root),
+    label_errors([auto, '--preset', kinect_far, '--normal-radius', '5', '--out', Out, Root], S, _, _),
+    assertion(S == 0),
+    facts(Out, 'scenes.pl', [scene(_, _, Os)|_]),
+    assertion(memberchk(preset(kinect_far), Os)),
+    assertion(memberchk(normal_radius(5), Os)).
 
 test(usage_error) :-
     label([nonsense], "", S, _),

@@ -227,6 +227,59 @@ test(preset_and_default_do_not_share_a_cache_entry) :-
     assertion(D2-P2 == 34-44),
     assertion(H1 =:= H0 + 2).
 
+% The minimum region base fits the input kind when no option sets it: a
+% real UW crop (with its _loc.txt) gets the object default 10, through
+% scene_open/3 and through the registry alike, with the regions the
+% explicit option gives; a full frame keeps the planar 175.
+test(crop_gets_the_object_default) :-
+    object_frame('ball/ball_1/ball_1_1_10', F),
+    scene_open(F, S, [id(ball_default)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == crop-10.0),
+    scene_region_count(S, N),
+    assertion(N =:= 21),
+    scene_open(F, S10, [id(ball_base10), min_region_base(10)]),
+    scene_region_count(S10, N10),
+    assertion(N10 =:= N),
+    scene_register(ball_lazy, F, []),
+    scene_region_count(ball_lazy, NL),
+    assertion(NL =:= N).
+
+test(full_frame_keeps_the_planar_default) :-
+    table_frame(60, F),
+    scene_open(F, S, [id(t60_default)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == full_frame-175.0),
+    scene_region_count(S, N),
+    assertion(N =:= 34),
+    scene_open(F, S175, [id(t60_base175), min_region_base(175)]),
+    scene_region_count(S175, N175),
+    assertion(N175 =:= N).
+
+% An explicit option wins over the kind's default; the crop then keeps no
+% region, which is a result (the empty list), with a warning.
+test(explicit_base_wins_over_the_crop_default) :-
+    object_frame('ball/ball_1/ball_1_1_10', F),
+    scene_open(F, S, [id(ball_planar), min_region_base(175)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == crop-175.0),
+    segment(S, Rs),
+    assertion(Rs == []).
+
+% A crop location given as an option makes any depth image a crop.
+test(loc_option_makes_a_crop) :-
+    object_frame('ball/ball_1/ball_1_1_10', F),
+    temp_dir(Dir),
+    directory_file_path(Dir, 'plain.png', Copy),
+    copy_file(F, Copy),
+    atom_concat(Stem, '_depthcrop.png', F),
+    atom_concat(Stem, '_loc.txt', Loc),
+    scene_open(Copy, S, [id(plain_crop), loc(Loc)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == crop-10.0),
+    scene_region_count(S, N),
+    assertion(N =:= 21).
+
 :- end_tests(plocrl_scenes).
 
 :- begin_tests(plocrl_scene_errors, [setup(fresh)]).
