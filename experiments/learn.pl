@@ -87,7 +87,20 @@ main(Argv) :-
     ;   format(user_error, "plocrl learn: unexpected arguments ~w (see --help)~n", [Positional]),
         halt(2)
     ),
-    catch(learn(Opts), E, ( print_message(error, E), halt(2) )).
+    catch(( check_scene_flags(Opts), learn(Opts) ), E, ( print_message(error, E), halt(2) )).
+
+% A bad value is refused before anything is listed, segmented or written.
+check_scene_flags(Opts) :-
+    (   option(step(S), Opts) -> must_be(positive_integer, S) ; true ),
+    (   option(normal_radius(R), Opts)
+    ->  must_be(integer, R),
+        (   between(1, 15, R) -> true ; domain_error(normal_radius, R) )
+    ;   true
+    ),
+    (   option(min_region_base(B), Opts)
+    ->  (   B >= 0 -> true ; domain_error(min_region_base, B) )
+    ;   true
+    ).
 
 learn(Opts) :-
     option(data(_), Opts), !,

@@ -1,0 +1,153 @@
+:- module(test_learn, [test_learn/0]).
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(process)).
+:- use_module(library(readutil), [read_file_to_terms/3, read_file_to_string/3]).
+:- use_module(library(filesex), [directory_file_path/3, delete_directory_and_contents/1]).
+:- use_module(library(plocrl)).
+
+/** <module> End-to-end tests of `./plocrl learn` (experiments/learn.pl): scene options
+
+A dataset's own scene options hold under `learn --dataset`, and only a
+flag (--camera, --min-region-base, --preset, --step, --normal-radius)
+replaces them; a one-class run is an error that says why. The dataset is
+fixtures_learn/datasets.pl (17 real crops). `--max-jobs 0
+--precompute=false` prepares the run (frames listed, registered and
+segmented, the manifest written) and learns nothing, so each test takes
+a second; the manifest, OUT/scenes.pl, holds the options every scene was
+segmented under.
+*/
+
+test_learn :-
+    run_tests([plocrl_learn]).
+
+here_dir(Dir) :-
+    module_property(test_learn, file(Here)),
+    file_directory_name(Here, Dir).
+
+datasets_file(F) :-
+    here_dir(Dir),
+    directory_file_path(Dir, 'fixtures_learn/datasets.pl', F).
+
+%   learn(+Args, -Status, -Output, -Errors): experiments/learn.pl in a
+%   fresh swipl, as the front end runs it.
+learn(Args, Status, Output, Errors) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    here_dir(TD), file_directory_name(TD, T2), file_directory_name(T2, Root),
+    directory_file_path(Root, prolog, PL), directory_file_path(Root, aleph, AL),
+    directory_file_path(Root, 'experiments/learn.pl', Script),
+    format(atom(LP), 'library=~w', [PL]), format(atom(AP), 'library=~w', [AL]),
+    format(atom(FP), 'foreign=~w', [LibDir]),
+    append(['-p', LP, '-p', AP, '-p', FP, Script], Args, Argv),
+    % stderr to a file: reading two pipes one after the other could block
+    tmp_file(plocrl_stderr, ErrFile),
+    setup_call_cleanup(
+        open(ErrFile, write, ES),
+        ( process_create(path(swipl), Argv,
+                         [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)]),
+          read_string(Out, _, Output), close(Out),
+          process_wait(Pid, exit(Status)) ),
+        close(ES)),
+    read_file_to_string(ErrFile, Errors, []),
+    delete_file(ErrFile).
+
+prepare(Out, Flags, Status, Errors) :-
+    datasets_file(DF),
+    append(['--datasets', DF, '--dataset', own_options, '--out', Out,
+            '--trials', '1', '--max-jobs', '0', '--precompute=false'], Flags, Args),
+    learn(Args, Status, _, Errors).
+
+fresh_dir(D) :- tmp_file(plocrl_learn, D).
+remove_dir(D) :- catch(delete_directory_and_contents(D), _, true).
+
+manifest(Out, Scenes) :-
+    directory_file_path(Out, 'scenes.pl', F),
+    read_file_to_terms(F, Scenes, []).
+
+% Every scene's options, without its loc (which differs per frame).
+scene_options_of(Scenes, Options) :-
+    findall(Os, ( member(scene(_, _, Os0), Scenes),
+                  exclude([O]>>( O = loc(_) ), Os0, Os) ),
+            All),
+    sort(All, Options).
+
+:- begin_tests(plocrl_learn).
+
+% learn --dataset keeps the dataset's own min_region_base(40) and
+% normal_radius(4) (no base 10 forced over them): the 17 frames are
+% segmented under them, and a crop has the regions scene_open/3 gives it
+% under the same options.
+test(dataset_options_hold, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    prepare(Out, [], Status, Errors),
+    assertion(Status == 0),
+    manifest(Out, Scenes),
+    length(Scenes, NS),
+    assertion(NS == 17),
+    scene_options_of(Scenes, Options),
+    assertion(Options == [[camera(kinect), min_region_base(40), normal_radius(4)]]),
+    assertion(\+ sub_string(Errors, _, _, _, "ERROR")),
+    Scenes = [scene(Id, File, Os)|_],
+    load_scene_manifest_copy(Out),
+    scene_input_default(Id, crop, Base),
+    assertion(Base == 40.0),
+    scene_region_count(Id, N),
+    scene_open(File, S2, [id(learn_check)|Os]),
+    scene_region_count(S2, N2),
+    assertion(N == N2).
+
+% Each flag replaces the dataset's option of the same name; the others
+% hold.
+test(flags_replace_dataset_options, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    prepare(Out, ['--min-region-base', '20', '--preset', kinect_far, '--step', '2',
+                  '--camera', xtion], Status, _),
+    assertion(Status == 0),
+    manifest(Out, Scenes),
+    scene_options_of(Scenes, Options),
+    assertion(Options == [[camera(xtion), normal_radius(4), min_region_base(20),
+                           preset(kinect_far), step(2)]]).
+
+test(normal_radius_flag, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    prepare(Out, ['--normal-radius', '6'], Status, _),
+    assertion(Status == 0),
+    manifest(Out, Scenes),
+    scene_options_of(Scenes, Options),
+    assertion(Options == [[camera(kinect), min_region_base(40), normal_radius(6)]]).
+
+test(step_flag_wins_over_cloud_step, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    prepare(Out, ['--step', '3'], Status, _),
+    assertion(Status == 0),
+    manifest(Out, [scene(Id, _, Os)|_]),
+    assertion(last(Os, step(3))),
+    load_scene_manifest_copy(Out),
+    scene_registered(Id, _, Registered),
+    assertion(subtract([xstep(3), ystep(3)], Registered, [])).
+
+% A bad flag value is an error naming it, and the run does not start.
+test(bad_flag_value, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    prepare(Out, ['--normal-radius', '40'], Status, Errors),
+    assertion(Status \== 0),
+    assertion(sub_string(Errors, _, _, _, "normal_radius")),
+    directory_file_path(Out, 'scenes.pl', M),
+    assertion(\+ exists_file(M)).
+
+% One class has no negatives (they are the other classes' examples), and
+% its theory would cover everything: an error naming the reason, no
+% result written.
+test(one_class_is_an_error, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    datasets_file(DF),
+    learn(['--datasets', DF, '--dataset', own_options, '--out', Out, '--trials', '1',
+           '--classes', ball], Status, Output, Errors),
+    assertion(Status \== 0),
+    assertion(sub_string(Errors, _, _, _,
+                         "one class (ball): its negatives would be the other classes' examples, and there are none")),
+    assertion(\+ sub_string(Output, _, _, _, "100")),
+    directory_file_path(Out, 'trial_1', Trial),
+    assertion(\+ exists_directory(Trial)).
+
+:- end_tests(plocrl_learn).
+
+% The manifest registers the scenes in this process too.
+load_scene_manifest_copy(Out) :-
+    directory_file_path(Out, 'scenes.pl', F),
+    load_scene_manifest(F).
