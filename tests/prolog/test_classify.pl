@@ -152,7 +152,7 @@ test(theory_from_trial_folder) :-
 % The segmentation options a trial's theories were learned under.
 test(theory_scene_options) :-
     theory_scene_options('tests/prolog/fixtures_report/exp/trial_1', O1),
-    assertion(O1 == [camera(kinect), step(1)]),
+    assertion(O1 == [camera(kinect), step(1), min_region_base(175)]),
     theory_scene_options('tests/prolog/fixtures_report/exp/trial_1/cereal_box.result', O2),
     assertion(O2 == O1),
     theory(T),
