@@ -78,6 +78,12 @@ An experiment is `experiment(Name, Options)` (experiments/experiments.pl):
     plane and far background left out) before the examples are made.
   - out(Dir): the results folder (relative: to the checkout).
 
+A run needs two classes at least: a class's negatives are the other
+classes' examples, and with one class a theory covering everything
+would score 100 percent. experiment_prepare/3 raises a domain error
+saying so, and a job left without negative training examples raises one
+too.
+
 Run options (not part of what the results mean, so they may change
 between a run and its resumption): threads(N) (default: the cores),
 max_jobs(N) (stop after N jobs of this run: tests, bounded runs; taken

@@ -10,7 +10,8 @@
 
 A dataset's own scene options hold under `learn --dataset`, and only a
 flag (--camera, --min-region-base, --preset, --step, --normal-radius)
-replaces them; a one-class run is an error that says why. The dataset is
+replaces them; a one-class run is an error that says why, and a theory
+of ground facts only makes the run fail unless allowed. The dataset is
 fixtures_learn/datasets.pl (17 real crops). `--max-jobs 0
 --precompute=false` prepares the run (frames listed, registered and
 segmented, the manifest written) and learns nothing, so each test takes
@@ -144,6 +145,24 @@ test(one_class_is_an_error, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :
     assertion(\+ sub_string(Output, _, _, _, "100")),
     directory_file_path(Out, 'trial_1', Trial),
     assertion(\+ exists_directory(Trial)).
+
+% With one node and clauses of one literal the engine finds no rule and
+% keeps each training positive as a ground fact: learn names each such
+% theory and exits 1; --allow-degenerate accepts them (the resumed run
+% reads the same results).
+test(ground_facts_only_theory_fails, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    datasets_file(DF),
+    Args = ['--datasets', DF, '--dataset', own_options, '--out', Out, '--trials', '1',
+            '--nodes', '1', '--clauselength', '1', '--quiet=true'],
+    learn(Args, Status, _, Errors),
+    assertion(Status == 1),
+    assertion(sub_string(Errors, _, _, _,
+                         "trial 1, class ball: the theory is 6 ground facts only (memorised training examples, no rule)")),
+    assertion(sub_string(Errors, _, _, _, "2 theories learned no rule (--allow-degenerate accepts them)")),
+    append(Args, ['--allow-degenerate=true'], Args2),
+    learn(Args2, Status2, _, Errors2),
+    assertion(Status2 == 0),
+    assertion(sub_string(Errors2, _, _, _, "class coffee_mug: the theory is 5 ground facts only")).
 
 :- end_tests(plocrl_learn).
 
