@@ -10,8 +10,8 @@ build="${PLOCRL_BUILD_DIR:-$root/build}"
 out="$root/out/demo"
 mkdir -p "$out/scenes" "$out/objects"
 
-# The planar defaults, as measured on the desk; the wall behind it (1.3 to
-# 1.7 m) comes in strips with them, and whole with --preset kinect_far.
+# The planar defaults, as measured on the desk; the wall behind it (1.2 to
+# 1.5 m) comes in strips with them, and whole with --preset kinect_far.
 echo "== desk scenes (uw-scenes/table_1, min region base 175; the wall comes in strips, --preset kinect_far keeps it whole) =="
 "$build/bin/plocrl-segment" --camera kinect --min-region-base 175 --out "$out/scenes" \
   "$root"/data/uw-scenes/table_1/*_depth.png

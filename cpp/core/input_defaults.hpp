@@ -14,12 +14,12 @@
 // real Kinect frames within 1.5 m and kinect_far on simulated frames at
 // 1-3 m (segment_presets.hpp). A rule such as "median valid depth past
 // 1.5 m" never fires on the real full frames we have (table_1: medians
-// 0.69-1.21 m; frame 60, whose wall the defaults cut into strips, 1.17 m
-// with 12 percent of its points past 1.5 m), and a rule that would fire
-// there has no real ground truth to set its threshold on, while it would
-// change every desk frame the published support and contact figures were
-// measured on. So kinect_far stays asked for by name (--preset,
-// preset(kinect_far)).
+// 0.69-1.21 m). Frame 60, whose wall (median 1.39 m) the defaults cut into
+// strips and kinect_far keeps whole, has its median at 1.17 m and 12
+// percent of its points past 1.5 m; a rule that fired there has no real
+// ground truth to set its threshold on, and it would change desk frames
+// the published support and contact figures were measured on. So
+// kinect_far stays asked for by name (--preset, preset(kinect_far)).
 
 #include "frame.hpp"
 
