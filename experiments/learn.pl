@@ -9,6 +9,7 @@
 %                  [--noise N] [--nodes N] [--kfold K]
 %                  [--camera NAME] [--min-region-base N] [--preset NAME]
 %                  [--step N] [--normal-radius N] [--allow-degenerate]
+%                  [--allow-empty]
 :- use_module(library(main)).
 :- use_module(library(option)).
 :- use_module(library(lists)).
@@ -50,6 +51,7 @@ opt_type(preset, preset, oneof([default, kinect_far])).
 opt_type(step, step, integer).
 opt_type(normal_radius, normal_radius, integer).
 opt_type(allow_degenerate, allow_degenerate, boolean).
+opt_type(allow_empty, allow_empty, boolean).
 
 opt_help(help(usage), " [--data DIR | --experiment NAME | --dataset NAME --spec SPEC ...] [options]").
 opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment of experiments/experiments.pl on it (or the one --experiment names; 10 trials of the folder split, seed 1) and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT out/data/NAME of the checkout, NAME the folder's name; a relative DIR or --out is taken from the current folder").
@@ -80,6 +82,7 @@ opt_help(preset, "segmentation preset: default or kinect_far (Kinect / Xtion fra
 opt_help(step, "keep every N-th column and row of each frame (replaces the dataset's cloud_step)").
 opt_help(normal_radius, "normal window half-size, 1..15 (default 3; wins over the preset's)").
 opt_help(allow_degenerate, "exit 0 even when a theory is ground facts only (memorised examples, no rule)").
+opt_help(allow_empty, "keep examples with an empty region set (frames that kept no region; a test one counts as a miss) instead of stopping").
 
 main(Argv) :-
     argv_options(Argv, Positional, Opts),
@@ -269,7 +272,10 @@ remove_out(experiment(Name, Os)) :-
     ;   true
     ).
 
-run_options(Opts, RunOs) :-
+% An example with an empty region set stops the command line's run unless
+% --allow-empty (the library keeps it, with a warning).
+run_options(Opts, [allow_empty(AE)|RunOs]) :-
+    option(allow_empty(AE), Opts, false),
     findall(O, ( member(K, [threads, max_jobs, quiet, precompute]),
                  O =.. [K, _], option(O, Opts) ), RunOs).
 

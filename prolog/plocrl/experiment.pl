@@ -88,6 +88,8 @@ Run options (not part of what the results mean, so they may change
 between a run and its resumption): threads(N) (default: the cores),
 max_jobs(N) (stop after N jobs of this run: tests, bounded runs; taken
 class by class, see Threads below),
+allow_empty(Bool) (default true: an example with an empty region set
+is kept, with a warning; false makes it an error before any job),
 quiet(Bool) (no progress bar), precompute(Bool) (default true: every
 feature the spec names is computed for every region, on all threads,
 before the jobs; the jobs then only search), verbose(Bool) (a line per
@@ -322,6 +324,7 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     (   Scenes == [] -> domain_error(usable_frames, Dataset) ; true ),
     background_regions(Background, Segmented, Threads, Labelled),
     scene_examples(Action, Dataset, Labelled, Examples),
+    check_empty_examples(Examples, RunOs),
     get_time(T2),
     make_split(Split, Out, Scenes, NT, Seed, Classes, PdisOf, Trials),
     check_two_classes(Classes),
@@ -345,6 +348,23 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
                   segmentation(Seg), features(Feat)]}.
 
 prep(prep(P), Key, V) :- get_dict(Key, P, V).
+
+% An example with an empty region set (a frame that kept no region) is
+% kept by default, so that a test frame the segmentation missed counts as
+% a miss; it is always said, and allow_empty(false) makes it an error.
+check_empty_examples(Examples, RunOs) :-
+    findall(Id, member(example(Id, _, []), Examples), Ids),
+    length(Ids, N),
+    (   N =:= 0
+    ->  true
+    ;   option(allow_empty(false), RunOs)
+    ->  format(string(Msg),
+               "~d examples have an empty region set: these frames kept no region",
+               [N]),
+        throw(error(domain_error(non_empty_region_sets, Ids), context(experiment_prepare/3, Msg)))
+    ;   print_message(warning, format("~d examples have an empty region set (frames that kept no region: ~w)",
+                                      [N, Ids]))
+    ).
 
 % A class's negatives are the other classes' examples: with one class
 % there are none, and a theory that covers everything (class(c, _))

@@ -164,6 +164,20 @@ test(ground_facts_only_theory_fails, [setup(fresh_dir(Out)), cleanup(remove_dir(
     assertion(Status2 == 0),
     assertion(sub_string(Errors2, _, _, _, "class coffee_mug: the theory is 5 ground facts only")).
 
+% A frame that keeps no region (a base of 2000 leaves the fixture's crops none)
+% would give an example with an empty region set: learn names the frames
+% and stops before any job unless --allow-empty.
+test(empty_region_set_stops_the_run, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
+    prepare(Out, ['--min-region-base', '2000'], Status, Errors),
+    assertion(Status \== 0),
+    assertion(sub_string(Errors, _, _, _, "found `[ball_1_1_40,ball_1_2_20,")),
+    assertion(sub_string(Errors, _, _, _, "17 examples have an empty region set: these frames kept no region")),
+    fresh_dir(Out2),
+    prepare(Out2, ['--min-region-base', '2000', '--allow-empty'], Status2, Errors2),
+    remove_dir(Out2),
+    assertion(Status2 == 0),
+    assertion(sub_string(Errors2, _, _, _, "examples have an empty region set")).
+
 :- end_tests(plocrl_learn).
 
 % The manifest registers the scenes in this process too.
