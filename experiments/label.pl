@@ -37,7 +37,6 @@
 :- use_module(library(plocrl/results), [write_file_atomically/2]).
 :- use_module(library(lists), [append/3, append/2, member/2, nth1/3]).
 :- use_module(library(apply), [maplist/3, exclude/3, include/3, foldl/4]).
-:- use_module(library(lists), [clumped/2]).
 :- use_module(library(readutil), [read_line_to_string/2]).
 
 :- initialization(main, main).
@@ -221,22 +220,11 @@ label_auto(Folders, Dir, Opts) :-
 % The minimum region base each kind of frame got without a
 % --min-region-base or a dataset's own: one line per kind, once per run.
 say_defaults(Scenes) :-
-    findall(Kind-Base,
-            ( member(scene(Id, _, _, _, SOs), Scenes),
-              \+ memberchk(min_region_base(_), SOs),
-              scene_input_default(Id, Kind, Base0),
-              Base is round(Base0) ),
-            Pairs0),
-    msort(Pairs0, Pairs),
-    clumped(Pairs, Counts),
-    forall(member((Kind-Base)-N, Counts),
-           ( kind_text(Kind, Text, Default),
-             format(user_error, "plocrl label: ~d frames are ~w: min region base ~w (~w default)~n",
-                    [N, Text, Base, Default]) )).
-
-kind_text(crop, 'UW crops', object).
-kind_text(full_frame, 'full frames', planar).
-kind_text(point_cloud, 'point clouds', planar).
+    findall(Id-SOs, member(scene(Id, _, _, _, SOs), Scenes), IdOptions),
+    scene_input_defaults(IdOptions, Counts),
+    forall(member(Count, Counts),
+           ( message_text(plocrl(input_defaults([Count])), Text),
+             format(user_error, "plocrl label: ~s~n", [Text]) )).
 
 % A frame with no regions gives class(C, []): nothing to learn from and a
 % sure miss when tested, so it is an error unless --allow-empty.

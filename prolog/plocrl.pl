@@ -9,6 +9,7 @@
             segment/2,                  % +Scene, -Regions
             scene_region_count/2,       % +Scene, -Count
             scene_input_default/3,      % +Scene, -Kind, -MinRegionBase
+            scene_input_defaults/2,     % +IdOptions, -Counts
             region/1,                   % ?Region
             % features
             normal_spherical_theta/2,   % +Region, ?AngleBin

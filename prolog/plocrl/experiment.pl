@@ -316,6 +316,12 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     directory_file_path(Out, 'scenes.pl', Manifest),
     write_scene_manifest(Listed, Manifest),
     load_scene_manifest(Manifest),
+    % the minimum region base the frames got by their kind, said once
+    findall(Id-SOs, member(scene(Id, _, _, _, SOs), Listed), IdOptions),
+    scene_input_defaults(IdOptions, DefaultCounts),
+    (   DefaultCounts == [] -> true
+    ;   print_message(informational, plocrl(input_defaults(DefaultCounts)))
+    ),
     get_time(T1),
     findall(segment_scene(S, _), member(S, Listed), SegGoals),
     concurrent(Threads, SegGoals, []),

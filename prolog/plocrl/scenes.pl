@@ -8,6 +8,7 @@
             segment/2,                  % +Scene, -Regions
             scene_region_count/2,       % +Scene, -Count
             scene_input_default/3,      % +Scene, -Kind, -MinRegionBase
+            scene_input_defaults/2,     % +IdOptions, -Counts
             region/1,                   % ?Region
             region_ref/3                % +Region, -SceneId, -N
           ]).
@@ -16,7 +17,7 @@
             [ must_be/2, instantiation_error/1, type_error/2, domain_error/2,
               existence_error/2
             ]).
-:- autoload(library(lists), [member/2]).
+:- autoload(library(lists), [member/2, clumped/2]).
 :- autoload(library(option), [option/2]).
 :- use_module(native,
               [ scene_register_native/3, scene_forget_native/1,
@@ -138,12 +139,25 @@ scene_say_default_(Id, Path, Options) :-
 prolog:message(plocrl(input_default(Name, Kind, Base))) -->
     { input_kind_text_(Kind, Text, Default) },
     [ '~w is a ~w: min region base ~w (~w default)'-[Name, Text, Base, Default] ].
+prolog:message(plocrl(input_defaults(Counts))) -->
+    input_defaults_lines_(Counts).
 prolog:message(plocrl(no_regions(Id, Base))) -->
     [ 'scene ~w has no regions (min region base ~w)'-[Id, Base] ].
 
 % 10 rather than 10.0, as the segment tool says it.
 base_number_(Base0, Base) :-
     (   float(Base0), Base0 =:= truncate(Base0) -> Base is truncate(Base0) ; Base = Base0 ).
+
+input_defaults_lines_([]) --> [].
+input_defaults_lines_([count(Kind, Base, N)|Cs]) -->
+    { input_kind_text_(Kind, Text, Default),
+      (   N =:= 1
+      ->  Format = '~d frame is a ~w: min region base ~w (~w default)', What = Text
+      ;   Format = '~d frames are ~ws: min region base ~w (~w default)', What = Text
+      ) },
+    [ Format-[N, What, Base, Default] ],
+    (   { Cs == [] } -> [] ; [nl] ),
+    input_defaults_lines_(Cs).
 
 input_kind_text_(crop, 'UW crop', object).
 input_kind_text_(full_frame, 'full frame', planar).
@@ -167,6 +181,29 @@ input_kind_text_(point_cloud, 'point cloud', planar).
 scene_input_default(Scene, Kind, Base) :-
     scene_id(Scene, Id),
     scene_input_default_native(Id, Kind, Base).
+
+%!  scene_input_defaults(+IdOptions, -Counts) is det.
+%
+%   The defaults a set of registered scenes got: IdOptions is a list of
+%   Id-Options (the options each was registered with); Counts is a list
+%   of count(Kind, Base, N), one per kind and base, in standard order,
+%   for the scenes whose options set no min_region_base: N of them are
+%   of Kind and got Base (an integer when whole). A tool says these once
+%   per run; message plocrl(input_defaults(Counts)) says them.
+%
+%   @error existence_error(scene, Id) for an unregistered scene.
+
+scene_input_defaults(IdOptions, Counts) :-
+    must_be(list, IdOptions),
+    findall(Kind-Base,
+            ( member(Id-Options, IdOptions),
+              \+ memberchk(min_region_base(_), Options),
+              scene_input_default_native(Id, Kind, Base0),
+              base_number_(Base0, Base) ),
+            Pairs0),
+    msort(Pairs0, Pairs),
+    clumped(Pairs, Clumps),
+    findall(count(Kind, Base, N), member((Kind-Base)-N, Clumps), Counts).
 
 %!  scene_register(+Id, +File, +Options) is det.
 %

@@ -88,6 +88,7 @@ test(dataset_options_hold, [setup(fresh_dir(Out)), cleanup(remove_dir(Out))]) :-
     scene_options_of(Scenes, Options),
     assertion(Options == [[camera(kinect), min_region_base(40), normal_radius(4)]]),
     assertion(\+ sub_string(Errors, _, _, _, "ERROR")),
+    assertion(\+ sub_string(Errors, _, _, _, "(object default)")),   % the dataset chose
     Scenes = [scene(Id, File, Os)|_],
     load_scene_manifest_copy(Out),
     scene_input_default(Id, crop, Base),

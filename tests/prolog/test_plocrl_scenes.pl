@@ -25,6 +25,11 @@ region_points_(Id, Total) :-
     segment(Id, Rs),
     aggregate_all(sum(C), ( member(R, Rs), region_feature(R, point_count, C) ), Total).
 
+% A message term as the text print_message/2 would show.
+message_to_codes(Term, Text) :-
+    phrase(prolog:message(Term), Lines),
+    with_output_to(string(Text), print_message_lines(current_output, '', Lines)).
+
 % A fresh temporary folder, removed at halt.
 temp_dir(Dir) :-
     tmp_file(plocrl_scenes, Dir),
@@ -265,6 +270,22 @@ test(explicit_base_wins_over_the_crop_default) :-
     assertion(Kind-Base == crop-175.0),
     segment(S, Rs),
     assertion(Rs == []).
+
+% What a set of scenes got by their kind, for a tool to say once a run:
+% only the scenes whose options set no base count.
+test(input_defaults_of_a_set) :-
+    object_frame('ball/ball_1/ball_1_1_10', B10),
+    object_frame('ball/ball_1/ball_1_1_20', B20),
+    table_frame(60, T60),
+    scene_register(set_b10, B10, []),
+    scene_register(set_b20, B20, []),
+    scene_register(set_b10_own, B10, [min_region_base(10)]),
+    scene_register(set_t60, T60, [camera(kinect)]),
+    scene_input_defaults([set_b10-[], set_b20-[], set_b10_own-[min_region_base(10)],
+                          set_t60-[camera(kinect)]], Counts),
+    assertion(Counts == [count(crop, 10, 2), count(full_frame, 175, 1)]),
+    message_to_codes(plocrl(input_defaults(Counts)), Text),
+    assertion(Text == "2 frames are UW crops: min region base 10 (object default)\n1 frame is a full frame: min region base 175 (planar default)\n").
 
 % A crop location given as an option makes any depth image a crop.
 test(loc_option_makes_a_crop) :-
