@@ -173,7 +173,7 @@ input_kind_text_(point_cloud, 'point cloud', planar).
 %   @error existence_error(scene, Id) for an unregistered scene.
 %
 %   ==
-%   ?- scene_register(b, 'data/uw-objects/ball/ball_1/ball_1_1_10_depthcrop.png', []),
+%   ?- scene_register(b, 'data/uw-objects/ball/ball_1/ball_1_1_15_depthcrop.png', []),
 %      scene_input_default(b, Kind, Base).
 %   Kind = crop, Base = 10.0.
 %   ==

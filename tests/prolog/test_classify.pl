@@ -1,6 +1,8 @@
 :- module(test_classify, [test_classify/0]).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(process)).
+:- use_module(library(readutil), [read_file_to_string/3]).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify)).
 :- use_module(library(plocrl/render), [png_size/3, scene_picture/3]).
@@ -13,7 +15,7 @@ real crops of the embedded data; see its header for why each clause fires.
 */
 
 test_classify :-
-    run_tests([plocrl_classify]).
+    run_tests([plocrl_classify, classify_command_line]).
 
 theory('tests/prolog/fixtures_report/theory.pl').
 % The fixture theory's clauses and the cases below were written for these
@@ -248,3 +250,74 @@ test(bad_none_rule, [error(domain_error(decision_rule, maybe))]) :-
     classify_file(F, T, [picture(false), none(maybe)], _).
 
 :- end_tests(plocrl_classify).
+
+		 /*******************************
+		 *   THE COMMAND LINE (classify.pl)
+		 *******************************/
+
+% classify_cli(+Args, -Status, -Output, -Errors): experiments/classify.pl
+% in a fresh swipl, as the front end runs it (stderr through a file:
+% reading two pipes one after the other could block).
+classify_cli(Args, Status, Output, Errors) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    format(atom(FP), 'foreign=~w', [LibDir]),
+    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', FP,
+            'experiments/classify.pl'], Args, Argv),
+    tmp_file(classify_stderr, ErrFile),
+    setup_call_cleanup(
+        open(ErrFile, write, ES),
+        ( process_create(path(swipl), Argv,
+                         [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)]),
+          read_string(Out, _, Output), close(Out),
+          process_wait(Pid, exit(Status)) ),
+        close(ES)),
+    read_file_to_string(ErrFile, Errors, []),
+    delete_file(ErrFile).
+
+% A theory whose one clause never fires, so that the output line gives the
+% frame's region count: "FILE: unknown (no clause fired on its N regions)".
+never_theory(File) :-
+    tmp_file(never_theory, File),
+    setup_call_cleanup(open(File, write, S),
+                       format(S, "class(never, A) :- n_of_parts(A, 1000).~n", []),
+                       close(S)).
+
+shared_ball(F) :-
+    (   getenv('PLOCRL_SHARED', S), S \== '' -> true ; S = '../shared' ),
+    atom_concat(S, '/data/uw-objects/ball/ball_1/ball_1_1_10_depthcrop.png', F).
+
+cli_regions(Args, N, Errors) :-
+    never_theory(T), shared_ball(F),
+    append(['--theory', T, '--no-picture'|Args], [F], All),
+    classify_cli(All, Status, Output, Errors),
+    delete_file(T),
+    assertion(Status == 0),
+    sub_string(Output, B, _, _, "no clause fired on its "),
+    sub_string(Output, B, _, 0, Tail),
+    split_string(Tail, " ", "", [_, _, _, _, _, NS|_]),
+    number_string(N, NS).
+
+:- begin_tests(classify_command_line).
+
+% A real crop gets the object default without a flag (the line says so),
+% and every scene flag reaches the segmentation.
+test(crop_default_and_scene_flags) :-
+    cli_regions([], N, Errors),
+    assertion(N =:= 21),
+    assertion(sub_string(Errors, _, _, _, "ball_1_1_10_depthcrop.png is a UW crop: min region base 10 (object default)")),
+    cli_regions(['--min-region-base', '175'], N175, _),
+    assertion(N175 =:= 0),
+    cli_regions(['--normal-radius', '5'], NR, _),
+    cli_regions(['--preset', kinect_far], NP, _),
+    cli_regions(['--step', '2'], NS, _),
+    assertion(NR-NP-NS == 17-20-20).
+
+test(bad_preset_is_an_error) :-
+    never_theory(T), shared_ball(F),
+    classify_cli(['--theory', T, '--preset', nearby, F], Status, Output, _),
+    delete_file(T),
+    assertion(Status == 1),
+    assertion(sub_string(Output, _, _, _, "nearby")).
+
+:- end_tests(classify_command_line).
