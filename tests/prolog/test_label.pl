@@ -184,6 +184,22 @@ test(auto_crops_get_the_object_default, [setup(out_dir(D)), cleanup(remove_dir(D
     facts(Out, 'ball.f', BF), set_sizes(BF, BS), assertion(BS == [21, 18]),
     facts(Out, 'coffee_mug.f', MF), set_sizes(MF, MS), assertion(MS == [11, 14]).
 
+% A full uw-scenes frame keeps the planar default (175) and its 34 regions.
+test(auto_full_frame_keeps_the_planar_default, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    (   getenv('PLOCRL_SHARED', Sh), Sh \== '' -> true ; Sh = '../shared' ),
+    directory_file_path(D, 'data/desk/desk_1', Dst), make_directory_path(Dst),
+    directory_file_path(D, data, Root), directory_file_path(D, out, Out),
+    atom_concat(Sh, '/data/uw-scenes/table_1/table_1_60_depth.png', Src),
+    directory_file_path(Dst, 'table_1_60_depth.png', To),
+    copy_file(Src, To),
+    label_errors([auto, '--pattern', '*_depth.png', '--out', Out, Root], S, _, Errors),
+    assertion(S == 0),
+    assertion(sub_string(Errors, _, _, _,
+                         "plocrl label: 1 frame is a full frame: min region base 175 (planar default)")),
+    facts(Out, 'desk.f', [class(desk, Rs)]),
+    length(Rs, N),
+    assertion(N == 34).
+
 % A frame with no regions would give an example with an empty region set:
 % the run names each such frame, fails and writes nothing, unless
 % --allow-empty keeps them.
