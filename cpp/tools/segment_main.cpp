@@ -2,9 +2,11 @@
 //
 // For each FILE writes OUT/ID.seg (report Figure 8.6) and OUT/ID_labels.png,
 // optionally one PCD per region, and prints one line per frame:
-// id, points, regions, milliseconds. A file that fails prints its error and
-// leaves no output behind; the exit status is 1 when any file failed, 2 on a
-// usage error.
+// id, points, regions, milliseconds. Without --min-region-base one line on
+// stderr per file says the base its kind got (input_defaults.hpp); a frame
+// left with no region is written, with a warning. A file that fails prints
+// its error and leaves no output behind; the exit status is 1 when any file
+// failed, 2 on a usage error.
 
 #include "camera.hpp"
 #include "cli_number.hpp"
