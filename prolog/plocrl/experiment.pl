@@ -78,10 +78,18 @@ An experiment is `experiment(Name, Options)` (experiments/experiments.pl):
     plane and far background left out) before the examples are made.
   - out(Dir): the results folder (relative: to the checkout).
 
+A run needs two classes at least: a class's negatives are the other
+classes' examples, and with one class a theory covering everything
+would score 100 percent. experiment_prepare/3 raises a domain error
+saying so, and a job left without negative training examples raises one
+too.
+
 Run options (not part of what the results mean, so they may change
 between a run and its resumption): threads(N) (default: the cores),
 max_jobs(N) (stop after N jobs of this run: tests, bounded runs; taken
 class by class, see Threads below),
+allow_empty(Bool) (default true: an example with an empty region set
+is kept, with a warning; false makes it an error before any job),
 quiet(Bool) (no progress bar), precompute(Bool) (default true: every
 feature the spec names is computed for every region, on all threads,
 before the jobs; the jobs then only search), verbose(Bool) (a line per
@@ -308,6 +316,12 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     directory_file_path(Out, 'scenes.pl', Manifest),
     write_scene_manifest(Listed, Manifest),
     load_scene_manifest(Manifest),
+    % the minimum region base the frames got by their kind, said once
+    findall(Id-SOs, member(scene(Id, _, _, _, SOs), Listed), IdOptions),
+    scene_input_defaults(IdOptions, DefaultCounts),
+    (   DefaultCounts == [] -> true
+    ;   print_message(informational, plocrl(input_defaults(DefaultCounts)))
+    ),
     get_time(T1),
     findall(segment_scene(S, _), member(S, Listed), SegGoals),
     concurrent(Threads, SegGoals, []),
@@ -316,8 +330,10 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     (   Scenes == [] -> domain_error(usable_frames, Dataset) ; true ),
     background_regions(Background, Segmented, Threads, Labelled),
     scene_examples(Action, Dataset, Labelled, Examples),
+    check_empty_examples(Examples, RunOs),
     get_time(T2),
     make_split(Split, Out, Scenes, NT, Seed, Classes, PdisOf, Trials),
+    check_two_classes(Classes),
     % a folder with every job done needs no features (a resumed ablation)
     (   option(precompute(true), RunOs, true),
         once(( member(trial(TN, _), Trials), member(TC, Classes),
@@ -338,6 +354,35 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
                   segmentation(Seg), features(Feat)]}.
 
 prep(prep(P), Key, V) :- get_dict(Key, P, V).
+
+% An example with an empty region set (a frame that kept no region) is
+% kept by default, so that a test frame the segmentation missed counts as
+% a miss; it is always said, and allow_empty(false) makes it an error.
+check_empty_examples(Examples, RunOs) :-
+    findall(Id, member(example(Id, _, []), Examples), Ids),
+    length(Ids, N),
+    (   N =:= 0
+    ->  true
+    ;   option(allow_empty(false), RunOs)
+    ->  format(string(Msg),
+               "~d examples have an empty region set: these frames kept no region",
+               [N]),
+        throw(error(domain_error(non_empty_region_sets, Ids), context(experiment_prepare/3, Msg)))
+    ;   print_message(warning, format("~d examples have an empty region set (frames that kept no region: ~w)",
+                                      [N, Ids]))
+    ).
+
+% A class's negatives are the other classes' examples: with one class
+% there are none, and a theory that covers everything (class(c, _))
+% would score 100 percent by construction.
+check_two_classes(Classes) :-
+    (   Classes = [Only]
+    ->  format(string(Msg),
+               "one class (~w): its negatives would be the other classes' examples, and there are none; a run needs two classes at least",
+               [Only]),
+        throw(error(domain_error(two_classes_or_more, Classes), context(experiment_prepare/3, Msg)))
+    ;   true
+    ).
 
 %!  experiment_prepared(+Prepared, ?Key, -Value) is nondet.
 %
@@ -770,6 +815,12 @@ run_job(Prep, job(N, Class), Result) :-
     trial_sets(trial(N, Choice), Class, Es, PO,
                [neg_percent(NegP), shuffle(Sh), seed(Seed)],
                sets(TrP, TrN, TeP, TeN)),
+    (   TrN == []
+    ->  format(string(Msg), "trial ~w, class ~w: no negative training examples (neg_percent ~w)",
+               [N, Class, NegP]),
+        throw(error(domain_error(negative_examples, []), context(run_job/3, Msg)))
+    ;   true
+    ),
     job_dir(Out, N, Class, Dir),
     write_class_files(Dir, Class, TrP, TrN),
     directory_file_path(Dir, 'test.f', TF),

@@ -1,6 +1,8 @@
 :- module(test_classify, [test_classify/0]).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(process)).
+:- use_module(library(readutil), [read_file_to_string/3]).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify)).
 :- use_module(library(plocrl/render), [png_size/3, scene_picture/3]).
@@ -13,9 +15,12 @@ real crops of the embedded data; see its header for why each clause fires.
 */
 
 test_classify :-
-    run_tests([plocrl_classify]).
+    run_tests([plocrl_classify, classify_command_line]).
 
 theory('tests/prolog/fixtures_report/theory.pl').
+% The fixture theory's clauses and the cases below were written for these
+% crops segmented with the planar base (4 and 3 regions), which the tests
+% name: a crop's own default is 10 (library(plocrl/scenes)).
 cereal('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png').
 mug('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_15_depthcrop.png').
 
@@ -43,7 +48,7 @@ test(theory_read_with_covers) :-
 % regions of the crop, for which the clause's literals hold.
 test(cereal_box_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), cereal(F),
-    classify_file(F, T, [out(D)], classification(Class, Clause, Bindings, Pic, Details)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(Class, Clause, Bindings, Pic, Details)),
     assertion(Class == cereal_box),
     memberchk(fired(Fired), Details),
     assertion(Fired == [1-cereal_box, 2-coffee_mug]),
@@ -72,7 +77,7 @@ test(cereal_box_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 
 test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), mug(F),
-    classify_file(F, T, [out(D)], classification(Class, _, Bindings, Pic, Details)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(Class, _, Bindings, Pic, Details)),
     assertion(Class == coffee_mug),
     assertion(memberchk(fired([3-coffee_mug]), Details)),
     memberchk('B'=B, Bindings),
@@ -83,7 +88,7 @@ test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 % outlined), and both are valid PNGs of the same size.
 test(picture_highlights, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), cereal(F),
-    classify_file(F, T, [out(D)], classification(_, _, _, Pic, _)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(_, _, _, Pic, _)),
     directory_file_path(D, 'plain.png', Plain),
     scene_picture(cereal_box_1_1_105, Plain, [outline(false)]),
     png_size(Pic, W, H), png_size(Plain, W2, H2),
@@ -114,7 +119,7 @@ test(no_records_first_clause) :-
     cereal(F),
     load_theory(clauses([ (class(coffee_mug, A) :- n_of_parts(A, 4)),
                           (class(cereal_box, A) :- member(B, A), obb_ratio12(B, '4.5 ± 0.25')) ]), T),
-    classify_file(F, T, [picture(false)], classification(Class, _, Bs, Pic, Details)),
+    classify_file(F, T, [picture(false), min_region_base(175)], classification(Class, _, Bs, Pic, Details)),
     assertion(Class == coffee_mug),
     assertion(Bs == []),
     assertion(Pic == none),
@@ -125,13 +130,13 @@ test(recorded_clause_outranks) :-
     cereal(F),
     load_theory(clauses([ (class(coffee_mug, A) :- n_of_parts(A, 4)),
                           (class(cereal_box, A) :- member(B, A), obb_ratio12(B, '4.5 ± 0.25'))-cover(1, 5) ]), T),
-    classify_file(F, T, [picture(false)], classification(Class, _, _, _, _)),
+    classify_file(F, T, [picture(false), min_region_base(175)], classification(Class, _, _, _, _)),
     assertion(Class == cereal_box).
 
 test(none_fires_unknown, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     mug(F),
     load_theory(clauses([ (class(ball, A) :- n_of_parts(A, 9)) ]), T),
-    classify_file(F, T, [out(D)], classification(Class, Clause, Bs, Pic, Details)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(Class, Clause, Bs, Pic, Details)),
     assertion(Class-Clause-Bs == unknown-none-[]),
     assertion(memberchk(fired([]), Details)),
     assertion(png_size(Pic, _, _)).
@@ -143,13 +148,13 @@ test(theory_from_trial_folder) :-
     theory_rules(T, Rules),
     findall(C-Cover, member(rule(_, C, _, _, Cover), Rules), Got),
     assertion(Got == [cereal_box-cover(30, 2), coffee_mug-cover(10, 8), coffee_mug-cover(20, 0)]),
-    classify_file(F, T, [picture(false)], classification(Class, _, _, _, _)),
+    classify_file(F, T, [picture(false), min_region_base(175)], classification(Class, _, _, _, _)),
     assertion(Class == cereal_box).
 
 % The segmentation options a trial's theories were learned under.
 test(theory_scene_options) :-
     theory_scene_options('tests/prolog/fixtures_report/exp/trial_1', O1),
-    assertion(O1 == [camera(kinect), step(1)]),
+    assertion(O1 == [camera(kinect), step(1), min_region_base(175)]),
     theory_scene_options('tests/prolog/fixtures_report/exp/trial_1/cereal_box.result', O2),
     assertion(O2 == O1),
     theory(T),
@@ -215,7 +220,7 @@ test(bad_time_limit, [error(domain_error(positive_time_limit, 0))]) :-
 test(none_fires_nearest) :-
     theory(T),
     classify_file('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png', T,
-                  [picture(false)], classification(Class, Clause, Bs, _, Details)),
+                  [picture(false), min_region_base(175)], classification(Class, Clause, Bs, _, Details)),
     assertion(Class == coffee_mug),
     assertion(memberchk(fired([]), Details)),
     assertion(memberchk(decided_by(nearest(3, 4)), Details)),
@@ -225,7 +230,7 @@ test(none_fires_nearest) :-
     assertion(normal_spherical_phi(B, '180 ± 15')),
     assertion(\+ angle(B, C, '45 ± 15')),
     classify_file('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png', T,
-                  [picture(false), none(unknown)], classification(U, none, [], _, DU)),
+                  [picture(false), none(unknown), min_region_base(175)], classification(U, none, [], _, DU)),
     assertion(U == unknown),
     assertion(memberchk(decided_by(none), DU)).
 
@@ -245,3 +250,74 @@ test(bad_none_rule, [error(domain_error(decision_rule, maybe))]) :-
     classify_file(F, T, [picture(false), none(maybe)], _).
 
 :- end_tests(plocrl_classify).
+
+		 /*******************************
+		 *   THE COMMAND LINE (classify.pl)
+		 *******************************/
+
+% classify_cli(+Args, -Status, -Output, -Errors): experiments/classify.pl
+% in a fresh swipl, as the front end runs it (stderr through a file:
+% reading two pipes one after the other could block).
+classify_cli(Args, Status, Output, Errors) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    format(atom(FP), 'foreign=~w', [LibDir]),
+    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', FP,
+            'experiments/classify.pl'], Args, Argv),
+    tmp_file(classify_stderr, ErrFile),
+    setup_call_cleanup(
+        open(ErrFile, write, ES),
+        ( process_create(path(swipl), Argv,
+                         [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)]),
+          read_string(Out, _, Output), close(Out),
+          process_wait(Pid, exit(Status)) ),
+        close(ES)),
+    read_file_to_string(ErrFile, Errors, []),
+    delete_file(ErrFile).
+
+% A theory whose one clause never fires, so that the output line gives the
+% frame's region count: "FILE: unknown (no clause fired on its N regions)".
+never_theory(File) :-
+    tmp_file(never_theory, File),
+    setup_call_cleanup(open(File, write, S),
+                       format(S, "class(never, A) :- n_of_parts(A, 1000).~n", []),
+                       close(S)).
+
+shared_ball(F) :-
+    (   getenv('PLOCRL_SHARED', S), S \== '' -> true ; S = '../shared' ),
+    atom_concat(S, '/data/uw-objects/ball/ball_1/ball_1_1_10_depthcrop.png', F).
+
+cli_regions(Args, N, Errors) :-
+    never_theory(T), shared_ball(F),
+    append(['--theory', T, '--no-picture'|Args], [F], All),
+    classify_cli(All, Status, Output, Errors),
+    delete_file(T),
+    assertion(Status == 0),
+    sub_string(Output, B, _, _, "no clause fired on its "),
+    sub_string(Output, B, _, 0, Tail),
+    split_string(Tail, " ", "", [_, _, _, _, _, NS|_]),
+    number_string(N, NS).
+
+:- begin_tests(classify_command_line).
+
+% A real crop gets the object default without a flag (the line says so),
+% and every scene flag reaches the segmentation.
+test(crop_default_and_scene_flags) :-
+    cli_regions([], N, Errors),
+    assertion(N =:= 21),
+    assertion(sub_string(Errors, _, _, _, "ball_1_1_10_depthcrop.png is a UW crop: min region base 10 (object default)")),
+    cli_regions(['--min-region-base', '175'], N175, _),
+    assertion(N175 =:= 0),
+    cli_regions(['--normal-radius', '5'], NR, _),
+    cli_regions(['--preset', kinect_far], NP, _),
+    cli_regions(['--step', '2'], NS, _),
+    assertion(NR-NP-NS == 17-20-20).
+
+test(bad_preset_is_an_error) :-
+    never_theory(T), shared_ball(F),
+    classify_cli(['--theory', T, '--preset', nearby, F], Status, Output, _),
+    delete_file(T),
+    assertion(Status == 1),
+    assertion(sub_string(Output, _, _, _, "nearby")).
+
+:- end_tests(classify_command_line).

@@ -25,6 +25,11 @@ region_points_(Id, Total) :-
     segment(Id, Rs),
     aggregate_all(sum(C), ( member(R, Rs), region_feature(R, point_count, C) ), Total).
 
+% A message term as the text print_message/2 would show.
+message_to_codes(Term, Text) :-
+    phrase(prolog:message(Term), Lines),
+    with_output_to(string(Text), print_message_lines(current_output, '', Lines)).
+
 % A fresh temporary folder, removed at halt.
 temp_dir(Dir) :-
     tmp_file(plocrl_scenes, Dir),
@@ -226,6 +231,75 @@ test(preset_and_default_do_not_share_a_cache_entry) :-
     plocrl_cache_statistic(disk_hits, H1),
     assertion(D2-P2 == 34-44),
     assertion(H1 =:= H0 + 2).
+
+% The minimum region base fits the input kind when no option sets it: a
+% real UW crop (with its _loc.txt) gets the object default 10, through
+% scene_open/3 and through the registry alike, with the regions the
+% explicit option gives; a full frame keeps the planar 175.
+test(crop_gets_the_object_default) :-
+    object_frame('ball/ball_1/ball_1_1_10', F),
+    scene_open(F, S, [id(ball_default)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == crop-10.0),
+    scene_region_count(S, N),
+    assertion(N =:= 21),
+    scene_open(F, S10, [id(ball_base10), min_region_base(10)]),
+    scene_region_count(S10, N10),
+    assertion(N10 =:= N),
+    scene_register(ball_lazy, F, []),
+    scene_region_count(ball_lazy, NL),
+    assertion(NL =:= N).
+
+test(full_frame_keeps_the_planar_default) :-
+    table_frame(60, F),
+    scene_open(F, S, [id(t60_default)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == full_frame-175.0),
+    scene_region_count(S, N),
+    assertion(N =:= 34),
+    scene_open(F, S175, [id(t60_base175), min_region_base(175)]),
+    scene_region_count(S175, N175),
+    assertion(N175 =:= N).
+
+% An explicit option wins over the kind's default; the crop then keeps no
+% region, which is a result (the empty list), with a warning.
+test(explicit_base_wins_over_the_crop_default) :-
+    object_frame('ball/ball_1/ball_1_1_10', F),
+    scene_open(F, S, [id(ball_planar), min_region_base(175)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == crop-175.0),
+    segment(S, Rs),
+    assertion(Rs == []).
+
+% What a set of scenes got by their kind, for a tool to say once a run:
+% only the scenes whose options set no base count.
+test(input_defaults_of_a_set) :-
+    object_frame('ball/ball_1/ball_1_1_10', B10),
+    object_frame('ball/ball_1/ball_1_1_20', B20),
+    table_frame(60, T60),
+    scene_register(set_b10, B10, []),
+    scene_register(set_b20, B20, []),
+    scene_register(set_b10_own, B10, [min_region_base(10)]),
+    scene_register(set_t60, T60, [camera(kinect)]),
+    scene_input_defaults([set_b10-[], set_b20-[], set_b10_own-[min_region_base(10)],
+                          set_t60-[camera(kinect)]], Counts),
+    assertion(Counts == [count(crop, 10, 2), count(full_frame, 175, 1)]),
+    message_to_codes(plocrl(input_defaults(Counts)), Text),
+    assertion(Text == "2 frames are UW crops: min region base 10 (object default)\n1 frame is a full frame: min region base 175 (planar default)\n").
+
+% A crop location given as an option makes any depth image a crop.
+test(loc_option_makes_a_crop) :-
+    object_frame('ball/ball_1/ball_1_1_10', F),
+    temp_dir(Dir),
+    directory_file_path(Dir, 'plain.png', Copy),
+    copy_file(F, Copy),
+    atom_concat(Stem, '_depthcrop.png', F),
+    atom_concat(Stem, '_loc.txt', Loc),
+    scene_open(Copy, S, [id(plain_crop), loc(Loc)]),
+    scene_input_default(S, Kind, Base),
+    assertion(Kind-Base == crop-10.0),
+    scene_region_count(S, N),
+    assertion(N =:= 21).
 
 :- end_tests(plocrl_scenes).
 
