@@ -109,7 +109,10 @@ learn(Opts) :-
     option(data(_), Opts), !,
     data_experiment(Opts, Exp),
     Exp = experiment(Name, EOs),
-    run_options(Opts, RunOs),
+    % --data runs on folders no one has checked: a frame that kept no region
+    % is said and goes on as a miss, as unreadable frames are skipped
+    append(Opts, [allow_empty(true)], DataOpts),     % a flag still wins
+    run_options(DataOpts, RunOs),
     (   option(fresh(true), Opts) -> remove_out(Exp) ; true ),
     format("experiment ~w: ~q~n", [Name, EOs]),
     folder_learning_run(Exp, RunOs, summary(Report, Rows)),
