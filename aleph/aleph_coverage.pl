@@ -39,6 +39,7 @@
 :- use_module(aleph_group_cache).
 :- use_module(aleph_join, []).
 :- use_module(aleph_native, [group_split/10, group_results_set/4, group_results_unary/3]).
+:- use_module(aleph_proof_error, [proof_error/1]).
 
 /** <module> Coverage: which examples a clause proves
 
@@ -193,12 +194,14 @@ assert_rec_ref(M, _, H, Ref) :-
 %!  bounded_once(:Goal) is semidet.
 %
 %   Goal's first solution within the `proof_inferences` bound; errors count
-%   as failure (a background predicate that raises proves nothing).
+%   as failure (a background predicate that raises proves nothing), except
+%   those the background declares with aleph:propagate_error/1.
+%   @error an error declared by aleph:propagate_error/1.
 bounded_once(G) :-
     setting(proof_inferences, L),
     (   L == inf
-    ->  catch(G, _, fail), !
-    ;   catch(call_with_inference_limit(G, L, R), _, fail),
+    ->  catch(G, Err, proof_error(Err)), !
+    ;   catch(call_with_inference_limit(G, L, R), Err, proof_error(Err)),
         R \== inference_limit_exceeded, !
     ).
 
@@ -516,9 +519,9 @@ unqualify(M, Q, G) :-
     (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ).
 
 proves_group(inf, g(M, Id), E) :- !,
-    catch(M:'$aleph_group'(Id, E), _, fail), !.
+    catch(M:'$aleph_group'(Id, E), Err, proof_error(Err)), !.
 proves_group(L, g(M, Id), E) :-
-    catch(call_with_inference_limit(M:'$aleph_group'(Id, E), L, R), _, fail),
+    catch(call_with_inference_limit(M:'$aleph_group'(Id, E), L, R), Err, proof_error(Err)),
     (   R == inference_limit_exceeded
     ->  flag(aleph_limit_hits, C, C + 1), fail
     ;   !
@@ -624,10 +627,10 @@ proves(ext(H, Gs, Vars, Last, Memo), L, I, E) :-
 
 proves_(inf, H, Gs, E) :- !,
     H = E,
-    catch(prove_goals(Gs), _, fail), !.
+    catch(prove_goals(Gs), Err, proof_error(Err)), !.
 proves_(L, H, Gs, E) :-
     H = E,
-    catch(call_with_inference_limit(prove_goals(Gs), L, R), _, fail),
+    catch(call_with_inference_limit(prove_goals(Gs), L, R), Err, proof_error(Err)),
     (   R == inference_limit_exceeded
     ->  flag(aleph_limit_hits, C, C + 1), fail
     ;   !
@@ -665,9 +668,9 @@ prefix_solutions(memo(H, Gs, Vars, Arr), L, I, E, Sols) :-
 bounded_all(L, Vars, H, Gs, E, Sols) :-
     Goal = findall(Vars, limit(201, ( H = E, prove_goals(Gs) )), Sols0),
     (   L == inf
-    ->  catch(Goal, _, fail)
+    ->  catch(Goal, Err, proof_error(Err))
     ;   Lim is L * 10,
-        catch(call_with_inference_limit(Goal, Lim, R), _, fail),
+        catch(call_with_inference_limit(Goal, Lim, R), Err, proof_error(Err)),
         R \== inference_limit_exceeded
     ),
     (   length(Sols0, N), N > 200 -> Sols = overflow ; Sols = Sols0 ).

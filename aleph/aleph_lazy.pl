@@ -7,6 +7,7 @@
 :- use_module(aleph_state).
 :- use_module(aleph_refine, [child_parts/7]).
 :- use_module(aleph_coverage, [bounded_once/1]).
+:- use_module(aleph_proof_error, [proof_error/1]).
 :- use_module(aleph_margin, [threshold_between/3]).
 
 /** <module> Lazy evaluation: constants computed from the examples
@@ -91,7 +92,7 @@ best_threshold(M, Cands, PV, NV, K) :-
 count_true(M, Vals, C, N) :-
     aggregate_all(count,
                   ( member(_-Gs, Vals),
-                    once(( member(G-CV, Gs), \+ \+ ( CV = C, catch(M:G, _, fail) ) )) ),
+                    once(( member(G-CV, Gs), \+ \+ ( CV = C, catch(M:G, Err, proof_error(Err)) ) )) ),
                   N).
 
 list_conj([], true).

@@ -7,6 +7,7 @@
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [member/2]).
 :- use_module(aleph_state).
+:- use_module(aleph_proof_error, [proof_error/1]).
 
 /** <module> Mode declarations
 
@@ -50,7 +51,7 @@ type_ok(M, Type, Value) :-
     functor(G, Type, 1),
     (   type_predicate(M, G)
     ->  arg(1, G, Value),
-        catch(\+ \+ M:G, _, fail)
+        catch(\+ \+ M:G, Err, proof_error(Err))
     ;   true
     ).
 

@@ -116,12 +116,27 @@ syntax_error_in(File, What, Ctx) :-
 
 %!  read_examples(+File, -Terms) is det.
 %
-%   The examples in File, each a callable term.
-%   @error type_error(callable, T) with context file(File, Line, 0, 0).
+%   The examples in File, each a callable term. A directive `:- Goal` in
+%   an example file runs in the problem module when the file is read, as
+%   one in the .b file does, so that example files can register the data
+%   their examples name (`./plocrl label` writes
+%   `:- load_scene_manifest(File)`); it is not an example.
+%   @error type_error(example, T) with context file(File, Line, 0, 0).
+%   @error the error of a directive, with context file(File, Line, 0, 0).
 read_examples(File, Terms) :-
     (   problem_module(M) -> true ; M = user ),
     file_terms(File, M, TLs),
-    findall(T, ( member(T-L, TLs), check_example(File, T, L) ), Terms).
+    absolute_file_name(File, Abs),
+    file_directory_name(Abs, Dir),
+    example_terms(TLs, File, M, Dir, Terms).
+
+example_terms([], _, _, _, []).
+example_terms([(:- Goal)-L|TLs], File, M, Dir, Terms) :- !,
+    catch(goal_directive(Goal, M, Dir), E, rethrow_at(E, File, L)),
+    example_terms(TLs, File, M, Dir, Terms).
+example_terms([T-L|TLs], File, M, Dir, [T|Terms]) :-
+    check_example(File, T, L),
+    example_terms(TLs, File, M, Dir, Terms).
 
 check_example(File, T, L) :-
     (   callable(T), T \= (_ :- _)
@@ -168,9 +183,12 @@ directive(commutative(P), _, _) :- !,
     must_be_pi(P), add_commutative(P).
 directive(lazy_evaluate(P), _, _) :- !,
     must_be_pi(P), add_lazy(P).
-directive(Goal0, M, Dir) :-
-    %   files a directive loads are found beside the .b file, as when the
-    %   .b file is consulted
+directive(Goal, M, Dir) :-
+    goal_directive(Goal, M, Dir).
+
+goal_directive(Goal0, M, Dir) :-
+    %   files a directive loads are found beside the file it is in, as
+    %   when that file is consulted
     load_relative(Goal0, Dir, Goal),
     (   catch(M:Goal, E, true)
     ->  (   var(E) -> true ; throw(E) )

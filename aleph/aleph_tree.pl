@@ -16,6 +16,7 @@
 :- use_module(aleph_state).
 :- use_module(aleph_modes, [mode_instance/3, type_ok/3, body_modes/2]).
 :- use_module(aleph_coverage, [bounded_once/1]).
+:- use_module(aleph_proof_error, [proof_error/1]).
 :- use_module(aleph_margin, [threshold_between/3]).
 
 /** <module> First-order decision trees over all classes at once
@@ -251,7 +252,7 @@ direction(M, Lazy, In, K, Dir) :-
     ).
 
 holds(M, Lazy, In, K, X, Y) :-
-    \+ \+ ( In = X, K = Y, catch(M:Lazy, _, fail) ).
+    \+ \+ ( In = X, K = Y, catch(M:Lazy, Err, proof_error(Err)) ).
 
 %   Cuts between neighbouring distinct values, in sweep order: the yes
 %   branch is every example before the cut (values up to it for le, from

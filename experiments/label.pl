@@ -13,7 +13,9 @@
 %       DIR/examples.pl (labelling the same frame and class again replaces
 %       them), the frames in DIR/scenes.pl (a scene manifest), and every
 %       class's DIR/X.f and DIR/X.n are rewritten from all of them: X's
-%       examples positive, the other classes' negative.
+%       examples positive, the other classes' negative. Each X.f and X.n
+%       opens with `:- load_scene_manifest('DIR/scenes.pl').`, which the
+%       ILP engine's read_all/1 runs, so the files are ready to learn from.
 %
 %   ./plocrl label auto --out DIR (--dataset NAME [--datasets FILE] | FOLDER
 %                       [--pattern GLOB] [--file-step S] [--camera NAME] [--step N]
@@ -271,7 +273,12 @@ update_scenes(Dir, New) :-
     append(Kept, New, All),
     write_scene_manifest(All, F).
 
+% X.f and X.n open with the directive that registers the manifest's scenes,
+% so read_all/1 resolves their regions with no step of the user's (the
+% manifest's frame paths are absolute, and so is its own).
 write_outputs(Dir, Examples) :-
+    scenes_file(Dir, SF0),
+    absolute_file_name(SF0, SF),
     examples_file(Dir, EF),
     write_file_atomically(EF, [S]>>forall(member(E, Examples),
                                           format(S, '~q.~n', [E]))),
@@ -279,6 +286,6 @@ write_outputs(Dir, Examples) :-
     sort(Cs0, Classes),
     forall(member(C, Classes),
            ( class_examples(Examples, C, Pos, Neg),
-             write_class_files(Dir, C, Pos, Neg),
+             write_class_files(Dir, C, Pos, Neg, [load_scene_manifest(SF)]),
              length(Pos, NP), length(Neg, NN),
              format("~w/~w.f: ~d positives, ~w.n: ~d negatives~n", [Dir, C, NP, C, NN]) )).

@@ -7,7 +7,9 @@
             example_fact/3,             % +Class, +Example, -Fact
             unary_fact/2,               % +ClassFact, -UnaryFact
             write_examples/2,           % +File, +Facts
-            write_class_files/4         % +Dir, +Class, +Pos, +Neg
+            write_examples/3,           % +File, +Directives, +Facts
+            write_class_files/4,        % +Dir, +Class, +Pos, +Neg
+            write_class_files/5         % +Dir, +Class, +Pos, +Neg, +Directives
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, type_error/2]).
 :- autoload(library(lists), [member/2, append/3, numlist/3]).
@@ -147,6 +149,17 @@ unary_fact(F, U) :-
 %   scene ids read back), atomically. A fact is class(Class, RegionSet),
 %   or Class(RegionSet) (unary_fact/2).
 write_examples(File, Facts) :-
+    write_examples(File, [], Facts).
+
+%!  write_examples(+File, +Directives, +Facts) is det.
+%
+%   As write_examples/2, the file opening with `:- Goal.` for each Goal
+%   of Directives. The ILP engine's read_all/1 runs them when it reads
+%   the file (before the examples), so a file can register the scenes
+%   its examples name.
+write_examples(File, Directives, Facts) :-
+    must_be(list, Directives),
+    forall(member(D, Directives), must_be(callable, D)),
     must_be(list, Facts),
     forall(member(F, Facts),
            (   (   F = class(C, S), atom(C), is_list(S)
@@ -155,9 +168,11 @@ write_examples(File, Facts) :-
            ->  true
            ;   type_error(example_fact, F)
            )),
-    write_file_atomically(File, write_facts(Facts)).
+    write_file_atomically(File, write_facts(Directives, Facts)).
 
-write_facts(Facts, S) :-
+write_facts(Directives, Facts, S) :-
+    forall(member(D, Directives),
+           write_term(S, (:- D), [quoted(true), fullstop(true), nl(true), spacing(next_argument)])),
     forall(member(F, Facts),
            write_term(S, F, [quoted(true), fullstop(true), nl(true), spacing(next_argument)])).
 
@@ -165,12 +180,19 @@ write_facts(Facts, S) :-
 %
 %   Writes Dir/Class.f (Pos) and Dir/Class.n (Neg), each atomically.
 write_class_files(Dir, Class, Pos, Neg) :-
+    write_class_files(Dir, Class, Pos, Neg, []).
+
+%!  write_class_files(+Dir, +Class, +Pos, +Neg, +Directives) is det.
+%
+%   As write_class_files/4, both files opening with Directives
+%   (write_examples/3).
+write_class_files(Dir, Class, Pos, Neg, Directives) :-
     must_be(atom, Dir),
     must_be(atom, Class),
     format(atom(F), '~w/~w.f', [Dir, Class]),
     format(atom(N), '~w/~w.n', [Dir, Class]),
-    write_examples(F, Pos),
-    write_examples(N, Neg).
+    write_examples(F, Directives, Pos),
+    write_examples(N, Directives, Neg).
 
 %@ ?- manual_region_sets([p1,p2,p3,p4,p5,p6,p7], 4, 7, Sets), length(Sets, N).
 %@ N = 10.

@@ -65,6 +65,14 @@ otherwise):
     pictures)
 */
 
+:- multifile aleph:propagate_error/1.
+
+%   An example naming a scene nobody registered makes every proof of the
+%   ILP engine fail, and the search would learn the examples as ground
+%   facts: the engine (library(aleph)) raises this error instead of
+%   counting it as failure, as it does every other error of a feature.
+aleph:propagate_error(error(existence_error(scene, _), _)).
+
 %!  scene_open(+File, -Scene, +Options) is det.
 %
 %   Registers File under its scene id (or id(Id) of Options), loads and
@@ -245,14 +253,18 @@ scene_region_count(Scene, Count) :-
 %   True when Region is `r(Id, N)`, a region of a registered scene (the
 %   ALEPH type `region`). With Region bound it checks it (loading its
 %   scene); unbound, it enumerates the regions of every registered scene,
-%   loading each.
+%   loading each. A term that is no region fails; a region of a scene
+%   nobody registered raises, so that the ILP engine stops on examples
+%   whose scenes are missing instead of rejecting every region silently.
+%
+%   @error existence_error(scene, Id) for r(Id, N) with Id not registered.
 
 region(Region) :-
     (   nonvar(Region),
         Region = r(Id, N),
         atom(Id),
         integer(N)
-    ->  scene_registered_native(Id),
+    ->  (   scene_registered_native(Id) -> true ; existence_error(scene, Id) ),
         scene_load_native(Id, Count),
         between(1, Count, N)
     ;   Region = r(Id, N)

@@ -4,6 +4,8 @@
 :- use_module(library(process)).
 :- use_module(library(readutil), [read_file_to_terms/3, read_stream_to_codes/2]).
 :- use_module(library(plocrl/render), [png_size/3]).
+:- use_module(library(plocrl/labelling), [write_examples/2]).
+:- use_module(library(apply), [exclude/3, maplist/3]).
 
 /** <module> End-to-end tests of `./plocrl label` (experiments/label.pl)
 
@@ -39,9 +41,49 @@ out_dir(Dir) :-
 remove_dir(Dir) :-
     catch(delete_directory_and_contents(Dir), _, true).
 
+% facts(+Dir, +Name, -Facts): the terms of Dir/Name but its directives.
 facts(Dir, Name, Facts) :-
     directory_file_path(Dir, Name, F),
-    read_file_to_terms(F, Facts, [encoding(utf8)]).
+    read_file_to_terms(F, Terms, [encoding(utf8)]),
+    exclude([T]>>( T = (:- _) ), Terms, Facts).
+
+% directives(+Dir, +Name, -Goals): the directives of Dir/Name.
+directives(Dir, Name, Goals) :-
+    directory_file_path(Dir, Name, F),
+    read_file_to_terms(F, Terms, [encoding(utf8)]),
+    findall(G, member((:- G), Terms), Goals).
+
+% shell(+Dir, +Goal, -Status, -Output, -Errors): Goal in a fresh swipl
+% started in Dir as `./plocrl shell -g Goal -t halt` starts it.
+shell(Dir, Goal, Status, Output, Errors) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    absolute_file_name(library(plocrl), PL, [file_type(prolog), access(read)]),
+    file_directory_name(PL, PrologDir),
+    file_directory_name(PrologDir, Root),
+    directory_file_path(Root, aleph, AlephDir),
+    format(atom(F), 'foreign=~w', [LibDir]),
+    format(atom(L1), 'library=~w', [PrologDir]),
+    format(atom(L2), 'library=~w', [AlephDir]),
+    process_create(path(swipl),
+                   ['-p', F, '-p', L1, '-p', L2,
+                    '-g', 'use_module(library(plocrl))', '-g', 'use_module(library(aleph))',
+                    '-g', Goal, '-t', halt],
+                   [cwd(Dir), stdin(null), stdout(pipe(Out)), stderr(pipe(Err)), process(Pid)]),
+    read_stream_to_codes(Out, OC), close(Out),
+    read_stream_to_codes(Err, EC), close(Err),
+    process_wait(Pid, exit(Status)),
+    string_codes(Output, OC),
+    string_codes(Errors, EC).
+
+% copy_spec(+Spec, +Dir, +Stem): specs/Spec.b as Dir/Stem.b, as a user does.
+copy_spec(Spec, Dir, Stem) :-
+    format(atom(From), 'specs/~w.b', [Spec]),
+    format(atom(To), '~w/~w.b', [Dir, Stem]),
+    copy_file(From, To).
+
+% A clause with a body: not a ground fact.
+rule_clause((class(_, S) :- Body)) :- var(S), Body \== true.
 
 regions(Id, Ns, Rs) :- maplist([N, r(Id, N)]>>true, Ns, Rs).
 
@@ -131,6 +173,45 @@ test(auto_folder, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     facts(Out, 'cereal_box.n', CN), assertion(CN == [class(cereal_box, M1)]),
     facts(Out, 'coffee_mug.f', MF), assertion(MF == [class(coffee_mug, M1)]),
     facts(Out, 'scenes.pl', Scenes), assertion(length(Scenes, 3)).
+
+% The files label writes are ready for the engine: X.f opens with the
+% directive that registers the manifest, and in a new shell with a spec
+% copied beside them, read_all, induce and write_rules learn rules that
+% test regions, not the examples as ground facts.
+test(auto_then_induce_in_shell, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    label([auto, '--out', D, 'data/uw-objects', '--file-step', '6',
+           '--min-region-base', '10'], "", 0, _),
+    directives(D, 'ball.f', Goals),
+    directory_file_path(D, 'scenes.pl', Manifest0),
+    absolute_file_name(Manifest0, Manifest),
+    assertion(Goals == [load_scene_manifest(Manifest)]),
+    directives(D, 'ball.n', NGoals), assertion(NGoals == Goals),
+    facts(D, 'ball.f', Pos), length(Pos, NP), assertion(NP =:= 6),
+    facts(D, 'ball.n', Neg), length(Neg, NN), assertion(NN =:= 26),
+    copy_spec(config1, D, ball),
+    shell(D, "read_all(ball), induce, write_rules('hyp.pl')", S, _, Err),
+    assertion(S == 0),
+    assertion(\+ sub_string(Err, _, _, _, "rror")),
+    facts(D, 'hyp.pl', Rules),
+    assertion(Rules \== []),
+    assertion(forall(member(R, Rules), rule_clause(R))).
+
+% Without the manifest the examples name scenes nobody registered: the
+% run stops with existence_error(scene, Id), it does not learn facts.
+test(unknown_scene_stops_induce, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    label([auto, '--out', D, 'data/uw-objects', '--file-step', '6',
+           '--min-region-base', '10'], "", 0, _),
+    forall(member(Name, ['ball.f', 'ball.n']),
+           ( facts(D, Name, Fs),
+             directory_file_path(D, Name, File),
+             write_examples(File, Fs) )),
+    copy_spec(config1, D, ball),
+    shell(D, "catch((read_all(ball), induce), error(existence_error(scene, Id), _), (format('unknown scene ~w~n', [Id]), halt(3)))",
+          S, Out, _),
+    assertion(S == 3),
+    assertion(sub_string(Out, _, _, _, "unknown scene ball_1_1_")),
+    directory_file_path(D, 'hyp.pl', Hyp),
+    assertion(\+ exists_file(Hyp)).
 
 test(usage_error) :-
     label([nonsense], "", S, _),

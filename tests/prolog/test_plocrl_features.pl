@@ -106,7 +106,8 @@ test(region_type) :-
     \+ region(r(Id, 0)),
     N1 is N + 1,
     \+ region(r(Id, N1)),
-    \+ region(r(no_such_scene, 1)),
+    catch(region(r(no_such_scene, 1)), E, true),
+    assertion(subsumes_term(error(existence_error(scene, no_such_scene), _), E)),
     \+ region(foo),
     aggregate_all(count, region(r(Id, _)), N).
 
