@@ -1,0 +1,2 @@
+fine(e).
+fine(a).
