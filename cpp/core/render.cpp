@@ -5,6 +5,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cmath>
 #include <stdexcept>
 
 namespace plocrl {
@@ -41,7 +42,7 @@ void draw_legend(cv::Mat& strip) {
     // Dark digits on light cells, light on dark ones (Rec. 601 luma).
     const double luma = 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
     const cv::Scalar ink = luma > 128 ? cv::Scalar(0, 0, 0) : cv::Scalar(255, 255, 255);
-    const std::string text = std::to_string(i);
+    const std::string text = legend_cell_text(i);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.35, 1, &baseline);
     cv::putText(strip, text,
@@ -60,6 +61,13 @@ const std::array<cv::Vec3b, legend_size>& legend_colours() {
     return out;
   }();
   return colours;
+}
+
+std::string legend_cell_text(int cell) {
+  if (cell < 0 || cell >= legend_size)
+    throw std::invalid_argument("legend_cell_text: cell " + std::to_string(cell) + " outside 0.." +
+                                std::to_string(legend_size - 1));
+  return std::to_string(cell + 1);
 }
 
 cv::Vec3b region_colour(int number) {
@@ -112,6 +120,16 @@ cv::Mat render_label_picture(const OrganizedCloud& cloud, const std::vector<Regi
   cv::Mat strip = picture(cv::Rect(0, cloud.height * s, cloud.width * s, legend_height));
   draw_legend(strip);
   return picture;
+}
+
+cv::Mat shrink_to_width(const cv::Mat& picture, int max_width) {
+  if (picture.empty()) throw std::invalid_argument("shrink_to_width: empty picture");
+  if (max_width < 0) throw std::invalid_argument("shrink_to_width: negative width " + std::to_string(max_width));
+  if (max_width == 0 || picture.cols <= max_width) return picture.clone();
+  const int height = std::max(1, int(std::lround(double(picture.rows) * max_width / picture.cols)));
+  cv::Mat out;
+  cv::resize(picture, out, cv::Size(max_width, height), 0, 0, cv::INTER_AREA);
+  return out;
 }
 
 void write_png(const std::string& path, const cv::Mat& image) {

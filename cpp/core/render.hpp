@@ -1,7 +1,8 @@
 #pragma once
 // Label pictures of a segmentation (report Figure 4.2, legend of Figure 8.5):
 // each region painted in its legend colour with its number written on it,
-// and the colour legend (2 rows x 15 cells, numbered 0..29) below.
+// and the colour legend (2 rows x 15 cells, numbered 1..30 as the regions
+// of the .seg file) below.
 
 #include "cloud.hpp"
 #include "region.hpp"
@@ -35,6 +36,11 @@ const std::array<cv::Vec3b, legend_size>& legend_colours();
 // std::invalid_argument for N < 1.
 cv::Vec3b region_colour(int number);
 
+// The number written in legend cell `cell` (0..29): the region it colours,
+// as the .seg file numbers regions ("1" for cell 0; regions 31, 61, ...
+// share it). Throws std::invalid_argument outside 0..29.
+std::string legend_cell_text(int cell);
+
 // How much render_label_picture enlarges a grid of this width (nearest
 // neighbour, integer factor) so the legend's 15 cells of 25 px fit under it:
 // 1 for widths >= 375, e.g. 4 for a 100 px crop.
@@ -45,11 +51,18 @@ int label_picture_scale(int grid_width);
 // the s x s block at (s*col, s*row). Points of regions[N-1] take
 // region_colour(N), valid points in no region unassigned_colour, invalid
 // points invalid_colour; each region's number is written at its pixel
-// centroid. The legend (2 x 15 cells of 25 x 20 px, each with its number)
+// centroid. The legend (2 x 15 cells of 25 x 20 px, each with
+// legend_cell_text)
 // fills the 40 rows appended below. Size: (s*height + 40) x (s*width).
 // Throws std::invalid_argument for an empty or inconsistent cloud or a
 // region index outside the grid.
 cv::Mat render_label_picture(const OrganizedCloud& cloud, const std::vector<Region>& regions);
+
+// `picture` scaled down (area averaging, aspect kept) to max_width pixels
+// wide when it is wider; otherwise, or for max_width 0, a copy. For
+// pictures sized for a page. Throws std::invalid_argument for an empty
+// picture or a negative max_width.
+cv::Mat shrink_to_width(const cv::Mat& picture, int max_width);
 
 // Writes a PNG atomically (atomic_file.hpp). Throws std::invalid_argument
 // for an empty image, InputError(path, reason) when encoding or writing fails.

@@ -14,6 +14,7 @@
 
 #include "pipeline.hpp"
 #include "render.hpp"
+#include "render_caption.hpp"
 #include "render_overlay.hpp"
 
 #include <SWI-cpp2.h>
@@ -25,10 +26,13 @@
 using namespace plocrl;
 using namespace plocrl::foreign;
 
-// render_scene_native(+Id, +Highlight, +Outline, +File): Highlight a list
-// of region numbers ([] = all, none dimmed), Outline true/false (hulls and
-// OBBs of the highlighted regions).
-PREDICATE(render_scene_native, 4) {
+// render_scene_native(+Id, +Highlight, +Outline, +Caption, +MaxWidth, +File):
+// Highlight a list of region numbers ([] = all, none dimmed), Outline
+// true/false (hulls and OBBs of the highlighted regions), Caption a list of
+// lines (atoms or strings) written below the picture, MaxWidth the widest
+// picture in pixels (0: as rendered), shrunk before the caption is added
+// so the text stays sharp.
+PREDICATE(render_scene_native, 6) {
   return translate_errors([&] {
     const std::string id = atom_text(PL_A1);
     OverlayOptions overlay;
@@ -38,7 +42,13 @@ PREDICATE(render_scene_native, 4) {
     int outline = 0;
     PlCheck(PL_get_bool_ex(PL_A3.C_, &outline));
     overlay.hulls = overlay.obbs = outline != 0;
-    const std::string file = text_of(PL_A4);
+    std::vector<std::string> caption;
+    PlTerm_tail lines(PL_A4);
+    PlTerm_var line;
+    while (lines.next(line)) caption.push_back(text_of(line));
+    const long max_width = integer_of(PL_A5);
+    if (max_width < 0) throw PlDomainError("picture_max_width", PL_A5);
+    const std::string file = text_of(PL_A6);
 
     SceneCache& cache = SceneCache::instance();
     const SceneSpec spec = cache.spec(id);
@@ -52,7 +62,8 @@ PREDICATE(render_scene_native, 4) {
                                std::to_string(seg.regions.size()) + " regions, the cache holds " +
                                std::to_string(cached));
     const PixelProjection projection = frame_projection(spec.file, options.frame, seg.cloud);
-    write_png(file, render_overlay_picture(seg.cloud, seg.regions, projection, overlay));
+    const cv::Mat picture = render_overlay_picture(seg.cloud, seg.regions, projection, overlay);
+    write_png(file, add_caption(shrink_to_width(picture, int(max_width)), caption));
     return true;
   });
 }

@@ -6,6 +6,7 @@
             classify_file/4,            % +File, +Theory, +Options, -Result
             classify_scene/4,           % +Scene, +Theory, +Options, -Result
             classify_regions/4,         % +RegionSet, +Theory, +Options, -Decision
+            decision_caption/5,         % +Class, +Clause, +Bindings, +How, -Lines
             laplace/3                   % +Pos, +Neg, -Precision
           ]).
 :- autoload(library(error),
@@ -65,7 +66,8 @@ and clause_stats).
 The explanation is the firing clause with its variables named as in the
 file (`A`, `B`, ...), the bindings of its body variables to regions (`B =
 r(ball_1_1_10, 2)`), and a picture of the segmentation with those regions
-highlighted and their hulls and OBBs drawn (library(plocrl/render)).
+highlighted and their hulls and OBBs drawn (library(plocrl/render)), the
+class, the clause and its bindings written below it (decision_caption/5).
 */
 
                  /*******************************
@@ -334,8 +336,9 @@ scene_option(O) :-
 %     - Bindings: Name = Value for the clause's body variables, Value a
 %       region r(Id, N) (or what else the proof bound).
 %     - Picture: the PNG written, with the bound regions highlighted (all
-%       regions when the clause binds none, or when nothing fired), or
-%       `none` under picture(false).
+%       regions when the clause binds none, or when nothing fired) and
+%       the lines of decision_caption/5 below it, or `none` under
+%       picture(false).
 %     - Details: [scene(Id), regions(Count), quality(Q), fired(Fired),
 %       decided_by(How)], Q cover(P, N, Laplace) or `unknown`, Fired the
 %       list of Index-Class of every clause that fired, in theory order,
@@ -358,12 +361,64 @@ classify_scene(Scene, Theory, Options, Result) :-
     ->  Highlight = all
     ;   bound_regions(Bindings, Highlight)
     ),
-    picture(Id, Highlight, Options, Picture),
+    decision_caption(Class, Clause, Bindings, How, Caption),
+    picture(Id, Highlight, Caption, Options, Picture),
     Result = classification(Class, Clause, Bindings, Picture,
                             [scene(Id), regions(Count), quality(Q), fired(FiredList),
                              decided_by(How)]).
 
 
+
+%!  decision_caption(+Class, +Clause, +Bindings, +How, -Lines) is det.
+%
+%   The text written below a classified picture, one string per line:
+%   the class and how it was decided, the clause (variables named as in
+%   the theory file), and the region each body variable is bound to, by
+%   its number in the segmentation (the picture's and the .seg file's).
+%   Class, Clause, Bindings and How as classify_scene/4 gives them. The
+%   picture's font has no `±`: bins are written `90 +/- 15`.
+%
+%   ==
+%   ?- decision_caption(ball, (class(ball, '$VAR'('A')) :- member('$VAR'('B'), '$VAR'('A'))),
+%                       ['B' = r(ball_1_1_10, 2)], fired, Lines).
+%   Lines = ["class: ball (a clause fired)",
+%            "class(ball, A) :- member(B, A).", "B = region 2"].
+%   ==
+
+decision_caption(Class, Clause, Bindings, How, Lines) :-
+    must_be(list, Bindings),
+    how_text(How, HowText),
+    format(string(Head), "class: ~w (~w)", [Class, HowText]),
+    (   Clause == none
+    ->  Lines = [Head]
+    ;   clause_line(Clause, CT0),
+        plus_minus(CT0, CT),
+        findall(B, ( member(N=V, Bindings), binding_text(N, V, B) ), Bs),
+        (   Bs == [] -> Rest = [] ; atomic_list_concat(Bs, ', ', BA), atom_string(BA, BS), Rest = [BS] ),
+        Lines = [Head, CT|Rest]
+    ).
+
+clause_line(Clause, Text) :-
+    Opts = [quoted(true), numbervars(true), spacing(next_argument)],
+    (   Clause = (H :- B)
+    ->  format(string(Text), "~W :- ~W.", [H, Opts, B, Opts])
+    ;   format(string(Text), "~W.", [Clause, Opts])
+    ).
+
+how_text(fired, 'a clause fired') :- !.
+how_text(nearest(Held, Len), T) :- !,
+    format(atom(T), 'none fired; nearest clause: ~d of ~d body literals hold', [Held, Len]).
+how_text(none, 'no clause fired').
+
+binding_text(N, r(_, R), B) :- integer(R), !, format(string(B), "~w = region ~d", [N, R]).
+binding_text(N, V, B) :-
+    format(string(B0), "~w = ~q", [N, V]),
+    plus_minus(B0, B).
+
+plus_minus(S0, S) :-
+    split_string(S0, "±", "", Parts),
+    atomic_list_concat(Parts, '+/-', A),
+    atom_string(A, S).
 
 %!  classify_regions(+RegionSet, +Theory, +Options, -Decision) is det.
 %
@@ -437,7 +492,7 @@ bound_regions(Bindings, Highlight) :-
 region_in(V, R) :- V = r(_, _), !, R = V.
 region_in(V, R) :- is_list(V), member(X, V), nonvar(X), X = r(_, _), R = X.
 
-picture(Id, Highlight, Options, Picture) :-
+picture(Id, Highlight, Caption, Options, Picture) :-
     (   option(picture(false), Options)
     ->  Picture = none
     ;   (   option(picture(File), Options), File \== true
@@ -448,7 +503,7 @@ picture(Id, Highlight, Options, Picture) :-
             format(atom(Base), '~w_classified.png', [Id]),
             directory_file_path(Dir, Base, File)
         ),
-        scene_picture(Id, File, [highlight(Highlight)]),
+        scene_picture(Id, File, [highlight(Highlight), caption(Caption)]),
         Picture = File
     ).
 

@@ -31,6 +31,13 @@ which library(plocrl/native) loads; it is called there by its module.
 %       `all` (default) highlights every region and dims none.
 %     - outline(+Bool): draw the highlighted regions' hulls and OBBs
 %       (default `true`).
+%     - caption(+Lines): lines of text (atoms or strings) written below
+%       the picture, wrapped at spaces to its width (default none).
+%       Characters the picture's font lacks are drawn as `?`: pass
+%       `+/-` for `±`.
+%     - max_width(+Pixels): the widest picture; a wider one is scaled
+%       down, keeping its aspect, before the caption is added (default
+%       0: as rendered, a crop enlarged to the legend's 375 pixels).
 %
 %   The frame is segmented again to find each region's pixels (the cache
 %   keeps points only); for a crop this takes some milliseconds, for a
@@ -49,8 +56,12 @@ scene_picture(Scene, File, Options) :-
     option(highlight(H), Options, all),
     option(outline(Outline), Options, true),
     must_be(boolean, Outline),
+    option(caption(Caption), Options, []),
+    must_be(list(text), Caption),
+    option(max_width(MaxWidth), Options, 0),
+    must_be(nonneg, MaxWidth),
     highlight_numbers(H, Id, Ns),
-    plocrl_native:render_scene_native(Id, Ns, Outline, File).
+    plocrl_native:render_scene_native(Id, Ns, Outline, Caption, MaxWidth, File).
 
 highlight_numbers(all, _, []) :- !.
 highlight_numbers(H, Id, Ns) :-

@@ -89,6 +89,49 @@ TEST_CASE("Render/FullFramePictureHasGridSizePlusLegend") {
   CHECK(picture.at<cv::Vec3b>(485, 500) == invalid_colour);  // right of the legend
 }
 
+namespace {
+
+// Columns of legend cell i in which some pixel differs from the cell's
+// colour: the width of the number written in it.
+int legend_ink_width(const cv::Mat& picture, int legend_top, int i) {
+  const cv::Vec3b colour = legend_colours()[std::size_t(i)];
+  const int x0 = (i % 15) * 25, y0 = legend_top + (i / 15) * 20;
+  int first = 25, last = -1;
+  for (int dx = 0; dx < 25; ++dx)
+    for (int dy = 0; dy < 20; ++dy)
+      if (picture.at<cv::Vec3b>(y0 + dy, x0 + dx) != colour) {
+        first = std::min(first, dx);
+        last = std::max(last, dx);
+      }
+  return last < first ? 0 : last - first + 1;
+}
+
+}  // namespace
+
+// The legend numbers its cells as the .seg file numbers regions: cell 0
+// shows "1", the number of the region painted in its colour.
+TEST_CASE("Render/LegendNumbersRegionsFromOne") {
+  CHECK(legend_cell_text(0) == "1");
+  CHECK(legend_cell_text(8) == "9");
+  CHECK(legend_cell_text(9) == "10");
+  CHECK(legend_cell_text(29) == "30");
+  for (int i = 0; i < legend_size; ++i)
+    CHECK(region_colour(std::stoi(legend_cell_text(i))) == legend_colours()[std::size_t(i)]);
+  CHECK_THROWS_AS(legend_cell_text(-1), std::invalid_argument);
+  CHECK_THROWS_AS(legend_cell_text(30), std::invalid_argument);
+
+  // In the picture: cell 8 holds one digit ("9"), cell 9 two ("10"); with
+  // colour indices they would be "8" and "9", as wide as each other.
+  std::vector<Region> regions;
+  const OrganizedCloud cloud = test_cloud(640, 480, regions);
+  const cv::Mat picture = render_label_picture(cloud, regions);
+  const int one_digit = legend_ink_width(picture, 480, 8);
+  const int two_digits = legend_ink_width(picture, 480, 9);
+  REQUIRE(one_digit > 0);
+  CHECK(two_digits > one_digit + 3);
+  CHECK(legend_ink_width(picture, 480, 0) < legend_ink_width(picture, 480, 29));  // "1" against "30"
+}
+
 TEST_CASE("Render/NarrowCropIsEnlargedToFitTheLegend") {
   std::vector<Region> regions;
   const OrganizedCloud cloud = test_cloud(100, 60, regions);
@@ -131,4 +174,16 @@ TEST_CASE("Render/WritePngRoundTripAndFailure") {
   CHECK_THROWS_AS(write_png(path, cv::Mat()), std::invalid_argument);
   CHECK(std::distance(fs::directory_iterator(folder), fs::directory_iterator()) == 1);
   fs::remove_all(folder);
+}
+
+TEST_CASE("Render/ShrinkToWidthKeepsAspect") {
+  const cv::Mat picture(280, 400, CV_8UC3, cv::Scalar(10, 20, 30));
+  const cv::Mat small = shrink_to_width(picture, 200);
+  CHECK(small.cols == 200);
+  CHECK(small.rows == 140);
+  CHECK(small.at<cv::Vec3b>(70, 100) == cv::Vec3b(10, 20, 30));  // area averaging of one colour
+  CHECK(shrink_to_width(picture, 400).size() == picture.size());  // not wider: unchanged
+  CHECK(shrink_to_width(picture, 0).size() == picture.size());    // 0: no limit
+  CHECK_THROWS_AS(shrink_to_width(picture, -1), std::invalid_argument);
+  CHECK_THROWS_AS(shrink_to_width(cv::Mat(), 10), std::invalid_argument);
 }

@@ -63,12 +63,41 @@ test(cereal_box_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(Pic == Pic0),
     assertion(png_size(Pic, _, _)),
     % The crop's grid enlarged by the integer factor that makes it at
-    % least the legend's 375 pixels wide, with the 40 legend rows below.
+    % least the legend's 375 pixels wide, with the 40 legend rows below
+    % and the caption's lines (16 pixels each, 8 of margin) below them:
+    % the class, the clause (wrapped to the width) and the bindings.
     png_size(F, CW, CH),
     Scale is (375 + CW - 1) // CW,
     png_size(Pic, W, H),
     assertion(W =:= Scale * CW),
-    assertion(H =:= Scale * CH + 40).
+    Caption is H - (Scale * CH + 40) - 8,
+    assertion(Caption mod 16 =:= 0),
+    assertion(Caption // 16 >= 3).
+
+% The caption of a classified picture: the class and how it was decided,
+% the clause as the theory file names its variables (bins with +/-, which
+% the picture's font can draw), the bindings by region number.
+test(caption_of_the_cereal_crop) :-
+    theory(T), cereal(F),
+    classify_file(F, T, [picture(false)], classification(Class, Clause, Bindings, _, Details)),
+    memberchk(decided_by(How), Details),
+    decision_caption(Class, Clause, Bindings, How, Lines),
+    memberchk('B'=r(_, NB), Bindings), memberchk('C'=r(_, NC), Bindings),
+    format(string(BL), "B = region ~d, C = region ~d", [NB, NC]),
+    Lines = [Head, ClauseText, BindingsLine],
+    assertion(Head == "class: cereal_box (a clause fired)"),
+    assertion(BindingsLine == BL),
+    assertion(sub_string(ClauseText, 0, _, _, "class(cereal_box, A) :- member(B, A)")),
+    assertion(sub_string(ClauseText, _, _, _, "obb_ratio12(B, '4.5 +/- 0.25')")),
+    assertion(\+ sub_string(ClauseText, _, _, _, "±")).
+
+test(caption_when_none_fired) :-
+    decision_caption(unknown, none, [], none, Lines),
+    assertion(Lines == ["class: unknown (no clause fired)"]),
+    decision_caption(ball, (class(ball, '$VAR'('A')) :- member('$VAR'('B'), '$VAR'('A')), sphere('$VAR'('B'))),
+                     ['B'=r(x, 2)], nearest(1, 2), L2),
+    assertion(L2 == ["class: ball (none fired; nearest clause: 1 of 2 body literals hold)",
+                     "class(ball, A) :- member(B, A), sphere(B).", "B = region 2"]).
 
 test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), mug(F),
@@ -79,13 +108,15 @@ test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(normal_spherical_phi(B, '180 ± 15')),
     assertion(exists_file(Pic)).
 
-% The highlighted picture differs from the plain one (regions dimmed and
-% outlined), and both are valid PNGs of the same size.
+% The highlighted picture differs from the plain one with the same caption
+% (regions dimmed and outlined), and both are valid PNGs of the same size.
 test(picture_highlights, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), cereal(F),
-    classify_file(F, T, [out(D)], classification(_, _, _, Pic, _)),
+    classify_file(F, T, [out(D)], classification(Class, Clause, Bs, Pic, Details)),
+    memberchk(decided_by(How), Details),
+    decision_caption(Class, Clause, Bs, How, Caption),
     directory_file_path(D, 'plain.png', Plain),
-    scene_picture(cereal_box_1_1_105, Plain, [outline(false)]),
+    scene_picture(cereal_box_1_1_105, Plain, [outline(false), caption(Caption)]),
     png_size(Pic, W, H), png_size(Plain, W2, H2),
     assertion(W-H == W2-H2),
     read_file_to_codes(Pic, C1, [type(binary)]),
@@ -107,7 +138,8 @@ test(table_1_full_frame, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     memberchk(regions(N), Details),
     assertion(N > 10),
     png_size(Pic, W, H),
-    assertion(W-H == 640-520).
+    assertion(W == 640),
+    assertion(H > 520 + 3 * 16).
 
 % Without coverage records the first firing clause decides.
 test(no_records_first_clause) :-
