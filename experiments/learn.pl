@@ -11,7 +11,8 @@
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(filesex), [delete_directory_and_contents/1]).
+:- use_module(library(filesex), [delete_directory_and_contents/1, directory_file_path/3]).
+:- use_module(library(readutil), [read_file_to_string/3]).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/experiment)).
 :- use_module(library(plocrl/folder_learning)).
@@ -87,6 +88,7 @@ learn(Opts) :-
     (   Results == [] -> true ; print_experiment(user_output, Name, Results) ),
     print_timing(Done, Timing),
     format("~nresults and tables (table_7_2, table_7_3, multiclass, trials, decision; .md and .csv): ~w~n", [Out]),
+    print_decision_summary(Out),
     (   member(result(_, _, Ps), Results), memberchk(validation_skipped(Why), Ps)
     ->  format("settings not validated (~q): a trial trains on one instance set of that class, none is left to hold out; the first candidate was taken~n", [Why])
     ;   true
@@ -111,7 +113,20 @@ learn(Opts) :-
     ),
     print_timing(Done, Timing),
     format("~nresults and tables (table_7_2, table_7_3, multiclass, trials; .md and .csv): ~w~n", [Out]),
+    print_decision_summary(Out),
     report_failed(Failed).
+
+% The run ends with the true multi-class accuracy (one class decided per
+% frame, library(plocrl/decision)) beside the report's measure, the table
+% the runner wrote as Out/decision_summary.md.
+print_decision_summary(Out) :-
+    directory_file_path(Out, 'decision_summary.md', F),
+    (   exists_file(F)
+    ->  read_file_to_string(F, Table, []),
+        format("~none class per frame (true multi-class accuracy) beside the report's measure, ~w:~n~n~s",
+               [F, Table])
+    ;   true
+    ).
 
 report_failed([]) :- !.
 report_failed(Failed) :-

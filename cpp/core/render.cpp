@@ -138,7 +138,11 @@ void write_png(const std::string& path, const cv::Mat& image) {
   // name's extension (".tmp.<pid>") and fail.
   std::vector<unsigned char> bytes;
   try {
-    if (!cv::imencode(".png", image, bytes)) throw InputError(path, "PNG encoding failed");
+    // zlib's best compression: a report holds hundreds of these pictures,
+    // and level 9 makes a label picture about half the size of OpenCV's
+    // default for a few milliseconds more
+    if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+      throw InputError(path, "PNG encoding failed");
   } catch (const cv::Exception& e) {
     throw InputError(path, std::string("PNG encoding failed: ") + e.what());
   }

@@ -98,6 +98,8 @@ sizes, is saved atomically (library(plocrl/results)); a saved job is
 never redone, so a killed run resumed loses nothing that had finished.
 Out/experiment.pl records what the results mean (dataset, spec, split,
 settings); resuming into a folder made by another experiment is an error.
+Out/name.pl, `experiment_name(Name).`, names the experiment that last ran
+in the folder (the HTML report's title).
 
 Threads: the jobs run on a pool of threads in this process. The engine
 (library(aleph)) keeps its problem and settings in global dynamic
@@ -286,6 +288,9 @@ experiment_prepare(Exp, RunOs, prep(P)) :-
     ;   Meaning = meaning(Dataset, Spec, Split, NT, Seed, NegP, Shuffle, Settings, Extras)
     ),
     check_meaning(Out, Meaning),
+    % the name is not part of the meaning: one folder may be run under
+    % several names (`learn --out`); the report is titled with the last
+    write_file_atomically_in(Out, 'name.pl', write_terms([experiment_name(Name)])),
     dataset_action(Dataset, Action),
     (   memberchk(Action, [auto, labels]) -> true
     ;   domain_error(supported_labelling_action([auto, labels]), Action)

@@ -9,7 +9,7 @@
           ]).
 :- autoload(library(error), [must_be/2, existence_error/2, domain_error/2]).
 :- autoload(library(lists),
-            [member/2, append/3, append/2, nth1/3, sum_list/2, max_list/2]).
+            [member/2, append/3, append/2, nth1/3, sum_list/2, max_list/2, list_to_set/2]).
 :- autoload(library(apply), [maplist/2, maplist/3, maplist/4, foldl/4, include/3, exclude/3]).
 :- autoload(library(option), [option/2, option/3]).
 :- autoload(library(pairs), [pairs_keys_values/3, pairs_values/2]).
@@ -49,15 +49,26 @@ pictures in Dir/report_files/:
   - for a variant of an ablation (folder AblDir/Group/Variant, as
     `./plocrl ablation` lays them out), the group's table AblDir/Group.md:
     every lever alone and together beside the baseline;
-  - the rules of each class, per trial, with each clause's training cover;
+  - the rules of each class, per trial, with each clause's training cover
+    and, beside it, one training example the clause covers (of the
+    class's examples outside that trial's test set, the first in trial
+    order that it fires on) with its picture and the regions the clause
+    binds there;
   - every false positive and false negative of every (trial, class), each
-    with its segmentation picture (regions in the legend's colours; for a
-    false positive the regions the firing clause bound highlighted, with
-    their hulls and OBBs), linked to the full-size picture, and the colour
-    frame beside it when the frame has one (X_crop.png beside
+    with its segmentation picture (regions in the legend's colours, each
+    numbered as in the .seg file; for a false positive the regions the
+    firing clause bound, by number), linked to the full-size picture, and
+    the colour frame beside it when the frame has one (X_crop.png beside
     X_depthcrop.png, X.png beside X_depth.png).
 
+The page is titled with the experiment's name (Dir/name.pl, written by
+the runner; the folder's name for a folder without it). A frame's
+picture is drawn once, Dir/report_files/Id.png, however many entries
+show it, and at most 400 pixels wide (the legend stays legible; the page
+shows it smaller and links to it).
+
 The folder layout read: Dir/scenes.pl (scene manifest), Dir/experiment.pl,
+Dir/name.pl (`experiment_name(Name).`),
 Dir/trial_T/Class.result (result(T, Class, Properties) with tp, fp, fn, tn,
 theory(Clauses), clause_stats([clause(P, N, L), ...])), and the test
 examples Dir/trial_T/Class/test.f and test.n as the runner wrote them.
@@ -196,13 +207,23 @@ write_report(Dir, Options) :-
     make_directory_path(FilesDir),
     option(pictures(Pictures), Options, true),
     must_be(boolean, Pictures),
-    error_entries(Outcomes, Pictures, FilesDir, Entries),
-    file_base_name(Dir, Name),
+    error_entries(Outcomes, Entries0),
+    rule_examples(Dir, Outcomes, Examples0),
+    (   Pictures == true
+    ->  entries_pictures(FilesDir, Entries0, Entries, Jobs1),
+        entries_pictures(FilesDir, Examples0, Examples, Jobs2),
+        append(Jobs1, Jobs2, Jobs0),
+        sort(Jobs0, Jobs),                  % one job per frame
+        maplist(picture_job, Jobs)
+    ;   Entries = Entries0,
+        Examples = Examples0
+    ),
+    experiment_name(Dir, Name),
     read_meaning(Dir, Meaning),
     read_timing(Dir, Timing),
     ablation_table_file(Dir, Ablation),
     write_file_atomically(Page,
-                          page(Name, Meaning, Timing, Outcomes, Entries, Ablation)),
+                          page(Name, Meaning, Timing, Outcomes, Entries, Examples, Ablation)),
     option(decision_tables(Tables), Options, true),
     must_be(boolean, Tables),
     (   Tables == true -> write_outcome_tables(PageDir, Outcomes) ; true ).
@@ -217,6 +238,16 @@ write_outcome_tables(Dir, outcomes(Results, Trials)) :-
              format(atom(CSV), '~w/~w.csv', [Dir, N]),
              write_table(MD, markdown, H, Rows),
              write_table(CSV, csv, H, Rows) )).
+
+% The experiment's name as the runner recorded it, else the folder's.
+experiment_name(Dir, Name) :-
+    directory_file_path(Dir, 'name.pl', F),
+    (   exists_file(F),
+        catch(read_file_to_terms(F, Terms, []), _, fail),
+        memberchk(experiment_name(Name0), Terms), atom(Name0)
+    ->  Name = Name0
+    ;   file_base_name(Dir, Name)
+    ).
 
 read_meaning(Dir, Meaning) :-
     directory_file_path(Dir, 'experiment.pl', F),
@@ -234,7 +265,7 @@ read_timing(Dir, Timing) :-
 
 % One entry per false positive and false negative:
 % error(Kind, Trial, Class, TrueClass, Set, Bindings, Picture, Colour).
-error_entries(outcomes(Results, Trials), Pictures, FilesDir, Entries) :-
+error_entries(outcomes(Results, Trials), Entries) :-
     findall(E,
             ( member(trial(T, Es, Bin), Trials),
               member(binary(C, _, _, _, _, FPs, FNs), Bin),
@@ -244,13 +275,46 @@ error_entries(outcomes(Results, Trials), Pictures, FilesDir, Entries) :-
               ),
               memberchk(example(Set, True, _, Decision, _), Es),
               error_entry(Kind, Theory, True, Set, Decision, T, C, E) ),
-            Entries0),
-    (   Pictures == true
-    ->  maplist(entry_picture(FilesDir), Entries0, Entries, Jobss),
-        append(Jobss, Jobs0),
-        sort(Jobs0, Jobs),
-        maplist(picture_job, Jobs)
-    ;   Entries = Entries0
+            Entries).
+
+% One entry per rule of every (trial, class):
+% example(Trial, Class, Index, Set, Bindings, Picture, Colour), Set the
+% first training example of the class the rule covers (`none`: none it
+% covers), Bindings its body variables' values there. The training
+% examples of trial T are the class's test examples of the other trials
+% that are not among trial T's.
+rule_examples(Dir, outcomes(Results, Trials), Examples) :-
+    findall(T-C-Pos,
+            ( member(trial(T, _, Bin), Trials),
+              member(binary(C, _, _, _, _, _, _), Bin),
+              test_files(Dir, T, C, test(C, Pos, _)) ),
+            Tests),
+    findall(E,
+            ( member(result(T, C, Ps), Results),
+              theory_items(Ps, Items),
+              nth1(I, Items, Item),
+              item_clause(Item, Clause),
+              training_candidates(Tests, T, C, Cands),
+              rule_example(Clause, Cands, T, C, I, E) ),
+            Examples).
+
+item_clause(Clause-cover(_, _), Clause) :- !.
+item_clause(Clause, Clause).
+
+training_candidates(Tests, T, C, Cands) :-
+    (   memberchk(T-C-Own, Tests) -> true ; Own = [] ),
+    findall(Set, ( member(T1-C1-Pos, Tests), T1 \== T, C1 == C,
+                   member(Set, Pos), \+ memberchk(Set, Own) ), Sets0),
+    list_to_set(Sets0, Cands).
+
+rule_example(Clause, Cands, T, C, I, example(T, C, I, Set, Bindings, none, none)) :-
+    load_theory(clauses([Clause]), Theory),
+    (   member(Set, Cands),
+        classify_regions(Set, Theory, [none(unknown), time_limit(2)],
+                         decision(Class, _, Bindings, _, _)),
+        Class \== unknown
+    ->  true
+    ;   Set = none, Bindings = []
     ).
 
 % Class C's theory of trial T alone, loaded only when it has false
@@ -268,29 +332,40 @@ error_entry(fp, Theory, True, Set, decided(D, _), T, C,
 error_entry(fn, _, True, Set, decided(D, _), T, C,
             error(fn, T, C, True, Set, decided(D), none, none)).
 
-% Names the pictures of an entry; draw(Id, Highlight, Pic) and
-% colour(Id, Colour) say what is to be drawn or copied, each once.
+% Names the pictures of error and rule entries; draw(Id, Pic) and
+% copy(Src, Colour) say what is to be drawn or copied, each once a frame.
+entries_pictures(FilesDir, Entries0, Entries, Jobs) :-
+    maplist(entry_picture(FilesDir), Entries0, Entries, Jobss),
+    append(Jobss, Jobs).
+
 entry_picture(FilesDir, error(K, T, C, True, Set, Why, _, _),
-              error(K, T, C, True, Set, Why, Pic, Colour), Jobs) :-
+              error(K, T, C, True, Set, Why, Pic, Colour), Jobs) :- !,
+    set_pictures(FilesDir, Set, Pic, Colour, Jobs).
+entry_picture(FilesDir, example(T, C, I, Set, Bs, _, _),
+              example(T, C, I, Set, Bs, Pic, Colour), Jobs) :-
+    set_pictures(FilesDir, Set, Pic, Colour, Jobs).
+
+set_pictures(FilesDir, Set, Pic, Colour, Jobs) :-
     (   Set = [r(Id, _)|_]
-    ->  highlight(Why, Set, H),
-        picture_name(K, T, C, Id, H, Base),
+    ->  format(atom(Base), '~w.png', [Id]),
         directory_file_path(FilesDir, Base, Pic),
         (   colour_source(Id, Src)
         ->  format(atom(CBase), '~w_colour.png', [Id]),
             directory_file_path(FilesDir, CBase, Colour),
-            Jobs = [draw(Id, H, Pic), copy(Src, Colour)]
+            Jobs = [draw(Id, Pic), copy(Src, Colour)]
         ;   Colour = none,
-            Jobs = [draw(Id, H, Pic)]
+            Jobs = [draw(Id, Pic)]
         )
-    ;   Pic = none, Colour = none,          % an empty region set: nothing to draw
+    ;   Pic = none, Colour = none,          % an empty region set, or no example
         Jobs = []
     ).
 
 % Pictures are drawn again on every run (the picture writer renames a
-% complete file into place), so a page never shows a stale one.
-picture_job(draw(Id, H, Pic)) :-
-    (   catch(scene_picture(Id, Pic, [highlight(H)]), E,
+% complete file into place), so a page never shows a stale one. Every
+% region is drawn and numbered, without outlines: one picture serves
+% every entry of its frame, and the entries name the regions.
+picture_job(draw(Id, Pic)) :-
+    (   catch(scene_picture(Id, Pic, [outline(false), max_width(400)]), E,
               ( print_message(warning, E), fail ))
     ->  true
     ;   true
@@ -299,18 +374,6 @@ picture_job(copy(Src, Colour)) :-
     atom_concat(Colour, '.tmp', Tmp),
     copy_file(Src, Tmp),
     rename_file(Tmp, Colour).
-
-highlight(fired(_, Bindings, _, _), Set, H) :- !,
-    findall(R, ( member(_=V, Bindings), nonvar(V), V = r(_, _), R = V ), Rs0),
-    sort(Rs0, Rs),
-    (   Rs == [] -> H = Set ; H = Rs ).
-highlight(_, Set, Set).
-
-picture_name(fn, _, _, Id, _, Base) :- !,
-    format(atom(Base), '~w.png', [Id]).
-picture_name(fp, T, C, Id, _, Base) :-
-    uri_encoded(segment, C, CE),
-    format(atom(Base), '~w_t~w_~w.png', [Id, T, CE]).
 
 % The colour companion of the scene's frame (copied beside the pictures).
 colour_source(Id, Src) :-
@@ -327,7 +390,7 @@ colour_file(File, Src) :-
                  *             HTML             *
                  *******************************/
 
-page(Name, Meaning, Timing, Outcomes, Entries, Ablation, S) :-
+page(Name, Meaning, Timing, Outcomes, Entries, Examples, Ablation, S) :-
     Outcomes = outcomes(Results, Trials),
     findall(C, member(result(_, C, _), Results), Cs0),
     sort(Cs0, Classes),
@@ -342,7 +405,7 @@ page(Name, Meaning, Timing, Outcomes, Entries, Ablation, S) :-
     confusion_html(S, Outcomes),
     tables_html(S, Name, Results, Trials),
     ablation_html(S, Ablation),
-    rules_html(S, Results, Classes),
+    rules_html(S, Results, Classes, Examples),
     errors_html(S, Entries),
     format(S, '<footer>Written by <code>./plocrl report</code> (library(plocrl/report)).</footer>~n', []),
     format(S, '</body></html>~n', []).
@@ -355,7 +418,8 @@ td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}~n\c
 th{background:#eee}td.l,th.l{text-align:left}~n\c
 pre{background:#f6f6f6;padding:6px;margin:2px 0;white-space:pre-wrap}~n\c
 .err{display:inline-block;vertical-align:top;margin:6px;padding:6px;border:1px solid #ccc;width:400px}~n\c
-.err img{height:220px;max-width:190px;object-fit:contain;vertical-align:top;margin-right:4px}~n\c
+.err img,.rule img{height:220px;max-width:190px;object-fit:contain;vertical-align:top;margin-right:4px}~n\c
+.rule{display:flex;gap:12px;align-items:flex-start;margin:6px 0}.rule pre{flex:1}~n\c
 .note{color:#a40}.small{font-size:85%}~n\c
 </style>~n', []).
 
@@ -571,33 +635,65 @@ cell_text(pm(M, Sd), T) :- !, format(atom(T), '~2f ± ~2f', [M, Sd]).
 cell_text(X, T) :- float(X), !, format(atom(T), '~2f', [X]).
 cell_text(X, T) :- format(atom(A), '~w', [X]), html_escape(A, T).
 
-rules_html(S, Results, Classes) :-
+rules_html(S, Results, Classes, Examples) :-
     format(S, '<h2>Rules</h2>~n', []),
+    format(S, '<p class="small">Beside each rule, a training example it covers: its \c
+frame with every region numbered, and the regions the rule binds there.</p>~n', []),
     forall(member(C, Classes),
            ( html_escape(C, EC),
              findall(T-Ps, member(result(T, C, Ps), Results), TPs),
              format(S, '<h3>~w</h3>~n', [EC]),
-             forall(member(T-Ps, TPs), trial_rules(S, T, Ps)) )).
+             forall(member(T-Ps, TPs), trial_rules(S, T, C, Ps, Examples)) )).
 
-trial_rules(S, T, Ps) :-
+trial_rules(S, T, C, Ps, Examples) :-
     theory_items(Ps, Items),
     length(Items, N),
     (   T =:= 1 -> Open = ' open' ; Open = '' ),
     format(S, '<details~w><summary>trial ~w: ~d rule(s)</summary>~n', [Open, T, N]),
     (   Items == []
     ->  format(S, '<p class="small">No rule: nothing is classified as this class.</p>~n', [])
-    ;   forall(member(Item, Items), rule_html(S, Item))
+    ;   forall(nth1(I, Items, Item),
+               ( (   memberchk(example(T, C, I, Set, Bs, Pic, Colour), Examples)
+                 ->  true
+                 ;   Set = none, Bs = [], Pic = none, Colour = none
+                 ),
+                 rule_html(S, Item, example(Set, Bs, Pic, Colour)) ))
     ),
     format(S, '</details>~n', []).
 
-rule_html(S, Item) :-
+rule_html(S, Item, Example) :-
     (   Item = Clause-cover(P, N)
     ->  laplace(P, N, L),
         format(atom(Cover), 'training cover: ~d positive, ~d negative; Laplace ~3f', [P, N, L])
     ;   Clause = Item, Cover = 'training cover not recorded'
     ),
     clause_text(Clause, Text),
-    format(S, '<pre>~w</pre><div class="small">~w</div>~n', [Text, Cover]).
+    format(S, '<div class="rule"><div style="flex:1"><pre>~w</pre><div class="small">~w</div></div>~n',
+           [Text, Cover]),
+    rule_example_html(S, Example),
+    format(S, '</div>~n', []).
+
+rule_example_html(S, example(none, _, _, _)) :- !,
+    format(S, '<div class="small">No training example in the folder that it covers.</div>~n', []).
+rule_example_html(S, example(Set, Bindings, Pic, Colour)) :-
+    ( Set = [r(Id, _)|_] -> true ; Id = '(no regions)' ),
+    html_escape(Id, EId),
+    format(S, '<div class="small"><b>~w</b><br>', [EId]),
+    picture_link(S, Pic, 'segmentation'),
+    picture_link(S, Colour, 'colour frame'),
+    bindings_text(Bindings, BA),
+    format(S, '<br>~w</div>~n', [BA]).
+
+% Bindings by region number, as the picture numbers regions.
+bindings_text(Bindings, Escaped) :-
+    findall(B, ( member(N=V, Bindings),
+                 (   nonvar(V), V = r(_, R), integer(R)
+                 ->  format(string(B), '~w = region ~d', [N, R])
+                 ;   format(string(B), '~w = ~q', [N, V])
+                 ) ),
+            Bs),
+    (   Bs == [] -> BA = 'no region variables' ; atomic_list_concat(Bs, ', ', BA) ),
+    html_escape(BA, Escaped).
 
 clause_text(Clause, Text) :-
     with_output_to(string(S0), portray_clause(Clause)),
@@ -609,7 +705,7 @@ errors_html(S, Entries) :-
     length(FPs, NFP), length(FNs, NFN),
     format(S, '<h2 id="fp">False positives (~d)</h2>~n', [NFP]),
     format(S, '<p class="small">A test example of another class that the class''s theory covers. \c
-Highlighted: the regions the firing clause bound, with their convex hulls (white) and OBBs.</p>~n', []),
+Below it: the regions the firing clause bound, by their numbers in the picture.</p>~n', []),
     forall(member(E, FPs), error_html(S, E)),
     format(S, '<h2 id="fn">False negatives (~d)</h2>~n', [NFN]),
     format(S, '<p class="small">A test example of the class that its theory does not cover.</p>~n', []),
@@ -639,9 +735,7 @@ picture_link(S, Pic, Alt) :-
 why_html(S, fired(Clause, Bindings, Q, D)) :- !,
     write_term_string(Clause, CT0),
     html_escape(CT0, CT),
-    findall(B, ( member(N=V, Bindings), format(string(B), '~w = ~q', [N, V]) ), Bs),
-    (   Bs == [] -> BA = 'no region variables' ; atomic_list_concat(Bs, ', ', BA) ),
-    html_escape(BA, EB),
+    bindings_text(Bindings, EB),
     (   Q = cover(P, Ng, L) -> format(atom(QA), ' (cover ~d+/~d-, Laplace ~3f)', [P, Ng, L]) ; QA = '' ),
     format(S, '<pre class="small">~w</pre><div class="small">~w~w; multi-class decision: ~w</div>~n',
            [CT, EB, QA, D]).

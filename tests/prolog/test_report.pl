@@ -42,6 +42,45 @@ absolute_scene_paths(From, To) :-
                                 portray_clause(S, scene(Id, A, Os)) )),
                        close(S)).
 
+% img_sources(+Html, -Srcs): the src of every <img>, in page order.
+img_sources(Html, Srcs) :-
+    findall(Src, ( sub_string(Html, B, _, _, "<img src=\""),
+                   Start is B + 10,
+                   sub_string(Html, Start, _, 0, Rest),
+                   once(sub_string(Rest, E, 1, _, "\"")),
+                   sub_string(Rest, 0, E, _, Src) ), Srcs).
+
+% two_trials(+From, +To): the fixture with a second trial whose test sets
+% are cereal_box_1_1_145 and coffee_mug_1_1_5 alone, so that its training
+% examples (the first trial's others) are cereal_box_1_1_105 and
+% coffee_mug_1_1_15, which its theories cover; and the experiment's name.
+two_trials(From, To) :-
+    copy_directory(From, To),
+    absolute_scene_paths(From, To),
+    directory_file_path(To, trial_2, T2),
+    forall(member(C, [cereal_box, coffee_mug]),
+           ( format(atom(R1), '~w/trial_1/~w.result', [To, C]),
+             read_file_to_terms(R1, [result(1, C, Ps)], []),
+             format(atom(R2), '~w/~w.result', [T2, C]),
+             make_directory_path(T2),
+             write_terms(R2, [result(2, C, Ps)]) )),
+    sets(cereal_box_1_1_145, 3, CB2), sets(coffee_mug_1_1_5, 2, M2),
+    test_set(T2, cereal_box, [class(cereal_box, CB2)], [class(cereal_box, M2)]),
+    test_set(T2, coffee_mug, [class(coffee_mug, M2)], [class(coffee_mug, CB2)]),
+    directory_file_path(To, 'name.pl', NF),
+    write_terms(NF, [experiment_name(two_trials)]).
+
+test_set(T2, C, Pos, Neg) :-
+    directory_file_path(T2, C, D),
+    make_directory_path(D),
+    directory_file_path(D, 'test.f', F), write_terms(F, Pos),
+    directory_file_path(D, 'test.n', N), write_terms(N, Neg).
+
+write_terms(File, Terms) :-
+    setup_call_cleanup(open(File, write, S),
+                       forall(member(T, Terms), format(S, '~q.~n', [T])),
+                       close(S)).
+
 :- begin_tests(plocrl_report).
 
 test(outcomes_binary) :-
@@ -108,7 +147,10 @@ test(page, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     assertion(NS =:= 6),
     forall(member(S, Srcs),
            ( directory_file_path(Out, S, P), assertion(png_size(P, _, _)) )),
-    assertion(memberchk("report_files/cereal_box_1_1_105_t1_coffee_mug.png", Srcs)),
+    % one picture per frame, named by its id (the false positive's frame)
+    assertion(memberchk("report_files/cereal_box_1_1_105.png", Srcs)),
+    % no other experiment name recorded: the folder's name
+    assertion(sub_string(Html, _, _, _, "<h1>Experiment <code>exp</code></h1>")),
     assertion(memberchk("report_files/cereal_box_1_1_105_colour.png", Srcs)),
     % the decision's tables beside the page
     directory_file_path(Out, 'decision_confusion_nearest.md', CN),
@@ -116,6 +158,47 @@ test(page, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
     assertion(sub_string(TN, _, _, _, "| cereal_box | 1 | 1 | 0 |\n| coffee_mug | 0 | 2 | 0 |")),
     directory_file_path(Out, 'decision_summary.csv', SC),
     assertion(exists_file(SC)).
+
+% The title is the experiment's name (name.pl); every rule sits beside a
+% training example it covers, with the regions it binds; each frame's
+% picture is written once and at most 400 pixels wide.
+test(rules_beside_examples, [setup(out_dir(Out)), cleanup(remove_dir(Out))]) :-
+    exp_dir(D),
+    directory_file_path(Out, exp, E),
+    two_trials(D, E),
+    write_report(E, []),
+    directory_file_path(E, 'report.html', Page),
+    read_file_to_string(Page, Html, [encoding(utf8)]),
+    assertion(sub_string(Html, _, _, _, "<title>plocrl report: two_trials</title>")),
+    assertion(sub_string(Html, _, _, _, "<h1>Experiment <code>two_trials</code></h1>")),
+    % trial 2's cereal_box rule covers cereal_box_1_1_105 of its training
+    % set, binding two of its regions; trial 1 has no training example here
+    sub_string(Html, RB, _, _, "<h2>Rules</h2>"),
+    sub_string(Html, RB, _, 0, Rules),
+    count("class=\"rule\"", Rules, NRules),
+    assertion(NRules =:= 2 * 3),            % two trials, three rules
+    count("No training example in the folder that it covers", Rules, NNone),
+    assertion(NNone =:= 3 + 1),             % trial 1's three, and trial 2's clause 2
+    assertion(sub_string(Rules, _, _, _, "<b>cereal_box_1_1_105</b><br><a href=\"report_files/cereal_box_1_1_105.png\">")),
+    assertion(sub_string(Rules, _, _, _, "<b>coffee_mug_1_1_15</b><br><a href=\"report_files/coffee_mug_1_1_15.png\">")),
+    once(( sub_string(Rules, P0, _, _, "<b>cereal_box_1_1_105</b>"),
+           sub_string(Rules, P0, 400, _, Near) )),
+    assertion(sub_string(Near, _, _, _, "B = region ")),
+    assertion(sub_string(Near, _, _, _, ", C = region ")),
+    % pictures: one file per frame shown, each shown picture a PNG at most
+    % 400 pixels wide; the four frames' pictures stay small
+    img_sources(Html, Srcs0), sort(Srcs0, Srcs),
+    exclude([S]>>sub_string(S, _, _, _, "_colour"), Srcs, Seg),
+    assertion(Seg == ["report_files/cereal_box_1_1_105.png", "report_files/cereal_box_1_1_145.png",
+                      "report_files/coffee_mug_1_1_15.png", "report_files/coffee_mug_1_1_5.png"]),
+    directory_file_path(E, report_files, FD),
+    directory_files(FD, Files0), exclude([F]>>sub_atom(F, 0, _, _, '.'), Files0, Files),
+    length(Files, NFiles),
+    assertion(NFiles =:= 8),                % four frames, four colour frames
+    forall(member(S, Seg),
+           ( directory_file_path(E, S, P),
+             png_size(P, W, _), assertion(W =< 400),
+             size_file(P, Bytes), assertion(Bytes < 60000) )).
 
 % An ablation variant (folder AblDir/Group/Variant) shows its group's
 % table, AblDir/Group.md; a page of another folder has no such section.
