@@ -12,7 +12,8 @@
 % and prints one line per file: the file, the class (or unknown), the clause
 % that decided it and the regions bound to its variables, then the picture
 % written (DIR/<scene id>_classified.png, the bound regions highlighted with
-% their hulls and OBBs). A file that cannot be read prints its error and the
+% their hulls and OBBs, the class, the clause and the bindings written below
+% the legend). A file that cannot be read prints its error and the
 % others go on; the exit status is then 1 (2 for a usage error).
 
 :- use_module(library(plocrl)).

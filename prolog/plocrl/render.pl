@@ -15,8 +15,9 @@ The picture of a scene's segmentation (report Figure 4.2): every region in
 its legend colour with its number, the 30-colour legend below; the regions
 an explanation names highlighted (the rest dimmed to 30 percent) with their
 convex hulls (white) and oriented bounding boxes (the region's colour)
-projected back onto the depth grid (cpp/core/render_overlay.hpp). Used by
-library(plocrl/classify) and library(plocrl/report).
+projected back onto the depth grid (cpp/core/render_overlay.hpp); optionally
+a caption below it (cpp/core/render_caption.hpp) and a width limit. Used
+by library(plocrl/classify) and library(plocrl/report).
 
 The foreign predicate lives in plocrl4pl.so (cpp/foreign/pl_render.cpp),
 which library(plocrl/native) loads; it is called there by its module.
