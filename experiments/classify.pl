@@ -99,10 +99,16 @@ print_result(File, classification(unknown, none, [], Picture, Details)) :- !,
 print_result(File, classification(Class, Clause, Bindings, Picture, Details)) :-
     memberchk(quality(Q), Details),
     memberchk(fired(Fired), Details),
+    memberchk(decided_by(How), Details),
     length(Fired, NF),
-    format("~w: ~w by ~W with ~@ [~@; ~d clause(s) fired]~@~n",
-           [File, Class, Clause, [quoted(true), numbervars(true), spacing(next_argument)],
+    format("~w: ~w ~@ ~W with ~@ [~@; ~d clause(s) fired]~@~n",
+           [File, Class, how_text(How), Clause, [quoted(true), numbervars(true), spacing(next_argument)],
             bindings_text(Bindings), quality_text(Q), NF, picture_text(Picture)]).
+
+% A class decided by the nearest clause says so: none of them fired.
+how_text(nearest(Held, Len)) :- !,
+    format("by the nearest clause (~d of its ~d body literals hold)", [Held, Len]).
+how_text(_) :- write(by).
 
 bindings_text([]) :- !, write('no region variables').
 bindings_text(Bs) :-

@@ -5,6 +5,7 @@
 :- use_module(library(plocrl/classify)).
 :- use_module(library(plocrl/render), [png_size/3, scene_picture/3]).
 :- use_module(library(plocrl/decision), [experiment_decisions/3]).
+:- use_module(library(process)).
 
 /** <module> Tests of library(plocrl/classify) on real uw-objects crops
 
@@ -18,6 +19,19 @@ test_classify :-
 theory('tests/prolog/fixtures_report/theory.pl').
 cereal('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png').
 mug('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_15_depthcrop.png').
+
+% classify_front_end(+Args, -Status, -Output): experiments/classify.pl in a
+% fresh swipl, as the front end runs it.
+classify_front_end(Args, Status, Output) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    format(atom(FP), 'foreign=~w', [LibDir]),
+    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', FP, 'experiments/classify.pl'],
+           Args, Argv),
+    process_create(path(swipl), Argv,
+                   [stdin(null), stdout(pipe(Out)), stderr(null), process(Pid)]),
+    read_string(Out, _, Output), close(Out),
+    process_wait(Pid, exit(Status)).
 
 out_dir(Dir) :-
     tmp_file(classify, Dir),
@@ -275,5 +289,25 @@ test(same_as_decision_module) :-
 test(bad_none_rule, [error(domain_error(decision_rule, maybe))]) :-
     theory(T), mug(F),
     classify_file(F, T, [picture(false), none(maybe)], _).
+
+% The front end (experiments/classify.pl, as ./plocrl classify runs it):
+% one line per frame naming how the class was decided, and the picture
+% with its caption.
+test(front_end_lines, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    theory(T), cereal(F),
+    Mug5 = 'data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png',
+    classify_front_end(['--theory', T, '--out', D, F, Mug5], Status, Output),
+    assertion(Status == 0),
+    split_string(Output, "\n", "", Lines),
+    assertion(( member(L1, Lines), sub_string(L1, 0, _, _, F),
+                sub_string(L1, _, _, _, ": cereal_box by class(cereal_box, A)"),
+                sub_string(L1, _, _, _, "2 clause(s) fired") )),
+    assertion(( member(L2, Lines), sub_string(L2, 0, _, _, Mug5),
+                sub_string(L2, _, _, _, ": coffee_mug by the nearest clause (3 of its 4 body literals hold) class(coffee_mug, A)"),
+                sub_string(L2, _, _, _, "0 clause(s) fired") )),
+    directory_file_path(D, 'coffee_mug_1_1_5_classified.png', Pic),
+    png_size(Pic, _, H),
+    png_size(Mug5, _, CH),
+    assertion(H > CH + 40 + 3 * 16).
 
 :- end_tests(plocrl_classify).

@@ -200,6 +200,16 @@ test(data_folder_end_to_end, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(memberchk(scene(ball_1_1_900, _, _), Scenes)),
     assertion(\+ memberchk(scene(ball_2_1_901, _, _), Scenes)),
     length(Scenes, 13),
+    % learn prints the one-class-per-frame accuracy beside the report's
+    % measure: the decision_summary table, whose default rule's row is
+    % summary.csv's figure
+    directory_file_path(Out, 'decision_summary.md', DSFile),
+    read_file_to_string(DSFile, DSText, []),
+    assertion(sub_string(Output, _, _, _, "one class per frame (true multi-class accuracy) beside the report's measure")),
+    assertion(sub_string(Output, _, _, _, DSText)),
+    assertion(sub_string(DSText, _, _, _, "| Report 7.2 (sum of TP / positive test examples) |")),
+    format(string(DefaultRow), "| Decision, none fired: ~w | ~2f±~2f |", [Rule, LM, LS]),
+    assertion(sub_string(DSText, _, _, _, DefaultRow)),
     sub_string(Output, _, _, _, "summary (accuracy in percent"), !.
 
 test(help_documents_data) :-
