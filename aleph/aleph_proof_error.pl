@@ -36,3 +36,9 @@ proof_error(Error) :-
     ->  throw(Error)
     ;   fail
     ).
+
+%@ ?- catch(proof_error(error(domain_error(bin, x), _)), E, true).
+%@ false.
+%@ ?- use_module(library(plocrl)),
+%@    catch(proof_error(error(existence_error(scene, s), _)), E, true).
+%@ E = error(existence_error(scene, s), _).
