@@ -138,10 +138,10 @@ void write_png(const std::string& path, const cv::Mat& image) {
   // name's extension (".tmp.<pid>") and fail.
   std::vector<unsigned char> bytes;
   try {
-    // zlib's best compression: a report holds hundreds of these pictures,
-    // and level 9 makes a label picture about half the size of OpenCV's
-    // default for a few milliseconds more
-    if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+    // zlib level 3: a report holds hundreds of these pictures. Measured on
+    // table_1_60's label picture (640x520): OpenCV's default 595 kB in
+    // 12 ms, level 3 289 kB in 29 ms, level 9 277 kB in 198 ms.
+    if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 3}))
       throw InputError(path, "PNG encoding failed");
   } catch (const cv::Exception& e) {
     throw InputError(path, std::string("PNG encoding failed: ") + e.what());

@@ -64,7 +64,8 @@ cv::Mat render_label_picture(const OrganizedCloud& cloud, const std::vector<Regi
 // picture or a negative max_width.
 cv::Mat shrink_to_width(const cv::Mat& picture, int max_width);
 
-// Writes a PNG atomically (atomic_file.hpp), at zlib's best compression. Throws std::invalid_argument
+// Writes a PNG atomically (atomic_file.hpp), at zlib compression level 3
+// (about half the size of OpenCV's default; render.cpp has the figures). Throws std::invalid_argument
 // for an empty image, InputError(path, reason) when encoding or writing fails.
 void write_png(const std::string& path, const cv::Mat& image);
 
