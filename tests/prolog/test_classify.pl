@@ -7,6 +7,7 @@
 :- use_module(library(plocrl/classify)).
 :- use_module(library(plocrl/render), [png_size/3, scene_picture/3]).
 :- use_module(library(plocrl/decision), [experiment_decisions/3]).
+:- use_module(library(process)).
 
 /** <module> Tests of library(plocrl/classify) on real uw-objects crops
 
@@ -23,6 +24,19 @@ theory('tests/prolog/fixtures_report/theory.pl').
 % name: a crop's own default is 10 (library(plocrl/scenes)).
 cereal('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png').
 mug('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_15_depthcrop.png').
+
+% classify_front_end(+Args, -Status, -Output): experiments/classify.pl in a
+% fresh swipl, as the front end runs it.
+classify_front_end(Args, Status, Output) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    format(atom(FP), 'foreign=~w', [LibDir]),
+    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', FP, 'experiments/classify.pl'],
+           Args, Argv),
+    process_create(path(swipl), Argv,
+                   [stdin(null), stdout(pipe(Out)), stderr(null), process(Pid)]),
+    read_string(Out, _, Output), close(Out),
+    process_wait(Pid, exit(Status)).
 
 out_dir(Dir) :-
     tmp_file(classify, Dir),
@@ -68,12 +82,43 @@ test(cereal_box_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(Pic == Pic0),
     assertion(png_size(Pic, _, _)),
     % The crop's grid enlarged by the integer factor that makes it at
-    % least the legend's 375 pixels wide, with the 40 legend rows below.
+    % least the legend's 375 pixels wide, with the 40 legend rows below
+    % and the caption's lines (16 pixels each, 8 of margin) below them:
+    % the class, the clause (wrapped to the width) and the bindings.
     png_size(F, CW, CH),
     Scale is (375 + CW - 1) // CW,
     png_size(Pic, W, H),
     assertion(W =:= Scale * CW),
-    assertion(H =:= Scale * CH + 40).
+    Caption is H - (Scale * CH + 40) - 8,
+    assertion(Caption mod 16 =:= 0),
+    assertion(Caption // 16 >= 3).
+
+% The caption of a classified picture: the class and how it was decided,
+% the clause as the theory file names its variables (bins with +/-, which
+% the picture's font can draw), the bindings by region number.
+test(caption_of_the_cereal_crop) :-
+    theory(T), cereal(F),
+    % the fixture's theory was learned on the planar base
+    classify_file(F, T, [picture(false), min_region_base(175)],
+                  classification(Class, Clause, Bindings, _, Details)),
+    memberchk(decided_by(How), Details),
+    decision_caption(Class, Clause, Bindings, How, Lines),
+    memberchk('B'=r(_, NB), Bindings), memberchk('C'=r(_, NC), Bindings),
+    format(string(BL), "B = region ~d, C = region ~d", [NB, NC]),
+    Lines = [Head, ClauseText, BindingsLine],
+    assertion(Head == "class: cereal_box (a clause fired)"),
+    assertion(BindingsLine == BL),
+    assertion(sub_string(ClauseText, 0, _, _, "class(cereal_box, A) :- member(B, A)")),
+    assertion(sub_string(ClauseText, _, _, _, "obb_ratio12(B, '4.5 +/- 0.25')")),
+    assertion(\+ sub_string(ClauseText, _, _, _, "±")).
+
+test(caption_when_none_fired) :-
+    decision_caption(unknown, none, [], none, Lines),
+    assertion(Lines == ["class: unknown (no clause fired)"]),
+    decision_caption(ball, (class(ball, '$VAR'('A')) :- member('$VAR'('B'), '$VAR'('A')), sphere('$VAR'('B'))),
+                     ['B'=r(x, 2)], nearest(1, 2), L2),
+    assertion(L2 == ["class: ball (none fired; nearest clause: 1 of 2 body literals hold)",
+                     "class(ball, A) :- member(B, A), sphere(B).", "B = region 2"]).
 
 test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), mug(F),
@@ -84,13 +129,15 @@ test(coffee_mug_real_crop, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     assertion(normal_spherical_phi(B, '180 ± 15')),
     assertion(exists_file(Pic)).
 
-% The highlighted picture differs from the plain one (regions dimmed and
-% outlined), and both are valid PNGs of the same size.
+% The highlighted picture differs from the plain one with the same caption
+% (regions dimmed and outlined), and both are valid PNGs of the same size.
 test(picture_highlights, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     theory(T), cereal(F),
-    classify_file(F, T, [out(D), min_region_base(175)], classification(_, _, _, Pic, _)),
+    classify_file(F, T, [out(D), min_region_base(175)], classification(Class, Clause, Bs, Pic, Details)),
+    memberchk(decided_by(How), Details),
+    decision_caption(Class, Clause, Bs, How, Caption),
     directory_file_path(D, 'plain.png', Plain),
-    scene_picture(cereal_box_1_1_105, Plain, [outline(false)]),
+    scene_picture(cereal_box_1_1_105, Plain, [outline(false), caption(Caption)]),
     png_size(Pic, W, H), png_size(Plain, W2, H2),
     assertion(W-H == W2-H2),
     read_file_to_codes(Pic, C1, [type(binary)]),
@@ -112,7 +159,8 @@ test(table_1_full_frame, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
     memberchk(regions(N), Details),
     assertion(N > 10),
     png_size(Pic, W, H),
-    assertion(W-H == 640-520).
+    assertion(W == 640),
+    assertion(H > 520 + 3 * 16).
 
 % Without coverage records the first firing clause decides.
 test(no_records_first_clause) :-
@@ -248,6 +296,26 @@ test(same_as_decision_module) :-
 test(bad_none_rule, [error(domain_error(decision_rule, maybe))]) :-
     theory(T), mug(F),
     classify_file(F, T, [picture(false), none(maybe)], _).
+
+% The front end (experiments/classify.pl, as ./plocrl classify runs it):
+% one line per frame naming how the class was decided, and the picture
+% with its caption.
+test(front_end_lines, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
+    theory(T), cereal(F),
+    Mug5 = 'data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_5_depthcrop.png',
+    classify_front_end(['--theory', T, '--min-region-base', '175', '--out', D, F, Mug5], Status, Output),
+    assertion(Status == 0),
+    split_string(Output, "\n", "", Lines),
+    assertion(( member(L1, Lines), sub_string(L1, 0, _, _, F),
+                sub_string(L1, _, _, _, ": cereal_box by class(cereal_box, A)"),
+                sub_string(L1, _, _, _, "2 clause(s) fired") )),
+    assertion(( member(L2, Lines), sub_string(L2, 0, _, _, Mug5),
+                sub_string(L2, _, _, _, ": coffee_mug by the nearest clause (3 of its 4 body literals hold) class(coffee_mug, A)"),
+                sub_string(L2, _, _, _, "0 clause(s) fired") )),
+    directory_file_path(D, 'coffee_mug_1_1_5_classified.png', Pic),
+    png_size(Pic, _, H),
+    png_size(Mug5, _, CH),
+    assertion(H > CH + 40 + 3 * 16).
 
 :- end_tests(plocrl_classify).
 
