@@ -55,7 +55,7 @@ experiment(embedded_kfold,
              out('out/embedded_kfold')
            ]).
 
-% Issue 5: box against cylinder objects of the labelled OSD scenes
+% Box against cylinder objects of the labelled OSD scenes
 % (learn0..16 boxes, learn33..44 cylinders), one example per object (its
 % regions by majority point label), plain k-fold over scenes so a scene's
 % objects never sit in both training and test. Settings fixed in advance:

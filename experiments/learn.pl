@@ -3,6 +3,7 @@
 % rules and the tables, writes them (Markdown and CSV) to the out folder.
 %
 %   ./plocrl learn --data DIR [--out OUT]
+%   ./plocrl learn --list
 %   ./plocrl learn --experiment demo
 %   ./plocrl learn --dataset uw_objects --spec config5 --trials 10 --seed 1 \
 %                  --out out/uw_config5 [--threads 2] [--neg-percent P] \
@@ -17,6 +18,8 @@
 :- use_module(library(plocrl/folder_learning)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/progress), [duration_text/2]).
+:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
+:- use_module(library(plocrl/catalogue), [print_catalogue/1]).
 
 :- initialization(main, main).
 
@@ -42,18 +45,35 @@ opt_type(max_jobs, max_jobs, number).
 opt_type(quiet, quiet, boolean).
 opt_type(precompute, precompute, boolean).
 opt_type(fresh, fresh, boolean).
+opt_type(list, list, boolean).
 
-opt_help(help(usage), " [--data DIR | --experiment NAME | --dataset NAME --spec SPEC ...] [options]").
+opt_meta(data, 'DIR').
+opt_meta(experiment, 'NAME').
+opt_meta(experiments, 'FILE').
+opt_meta(dataset, 'NAME').
+opt_meta(datasets, 'FILE').
+opt_meta(spec, 'SPEC').
+opt_meta(out, 'DIR').
+opt_meta(neg_percent, 'P').
+opt_meta(classes, 'C1,C2,...').
+
+opt_help(help(usage), " (--data DIR | --experiment NAME | --dataset NAME [--spec SPEC]) [options]\n       ./plocrl learn --list").
+opt_help(help(header), "Learns and tests one theory per class and trial of an experiment, resumably;\nprints each class's rules and the tables and writes them to the out folder.\nRelative paths (DIR, FILE, a .b file) are taken from the current folder.").
+opt_help(list, "list the experiments, datasets and specs, each with its description").
 opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment of experiments/experiments.pl on it (or the one --experiment names; 10 trials of the folder split, seed 1) and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT out/data/NAME of the checkout, NAME the folder's name; a relative DIR or --out is taken from the current folder").
-opt_help(experiment, "a named experiment of experiments/experiments.pl (demo, uw_config1, uw_config5, ...)").
+opt_help(experiment, "a named experiment of experiments/experiments.pl (or of --experiments FILE); --list shows them").
 opt_help(experiments, "file of experiment definitions (default experiments/experiments.pl)").
-opt_help(dataset, "a dataset of experiments/datasets.pl (uw_objects, uw_objects_embedded, ...)").
+opt_help(dataset, "a dataset of experiments/datasets.pl (or of --datasets FILE); --list shows them").
 opt_help(datasets, "file of dataset definitions (default experiments/datasets.pl)").
-opt_help(spec, "config1 .. config5 (specs/NAME.b) or a .b file").
+opt_help(spec, Help) :-
+    expand_file_name('$PLOCRL_ROOT/specs/*.b', Fs),
+    maplist([F, N]>>file_base_name_no_ext(F, N), Fs, Ns),
+    atomic_list_concat(Ns, ', ', List),
+    format(string(Help), "a spec of specs/ (~w; default config5) or a .b file", [List]).
 opt_help(trials, "trials of the folder-based split (default 10)").
 opt_help(kfold, "plain k-fold with K folds instead of the folder-based split").
 opt_help(seed, "seed of the split, the negative sampling and the shuffle (default 1)").
-opt_help(out, "results folder (default out/NAME); an existing one is resumed; relative to the checkout (with --data: to the current folder)").
+opt_help(out, "results folder (default out/NAME of the checkout); an existing one is resumed (--fresh starts over)").
 opt_help(threads, "worker threads (default: the cores)").
 opt_help(neg_percent, "keep only P percent of each other class's training PDIS as negatives").
 opt_help(shuffle, "shuffle the training positives").
@@ -68,12 +88,31 @@ opt_help(fresh, "delete the out folder first (no resume)").
 opt_help(precompute, "compute all features of the spec before the jobs (default true)").
 
 main(Argv) :-
-    argv_options(Argv, Positional, Opts),
+    cli_options(learn, Argv, Positional, Opts0),
     (   Positional == [] -> true
-    ;   format(user_error, "plocrl learn: unexpected arguments ~w (see --help)~n", [Positional]),
-        halt(2)
+    ;   format(string(M), "unexpected arguments ~w", [Positional]),
+        cli_usage_error(learn, user, M)
     ),
+    (   option(list(true), Opts0)
+    ->  print_catalogue(user_output),
+        halt(0)
+    ;   true
+    ),
+    (   ( option(data(_), Opts0) ; option(experiment(_), Opts0) ; option(dataset(_), Opts0) )
+    ->  true
+    ;   cli_usage_error(learn, user,
+                        "say what to run: --data DIR, --experiment NAME or --dataset NAME (./plocrl learn --list shows the experiments and datasets)")
+    ),
+    maplist(user_path, Opts0, Opts),
     catch(learn(Opts), E, ( print_message(error, E), halt(2) )).
+
+%   The user's --out is taken from the current folder, as every path on
+%   the command line; an experiment's own out(Dir) is the checkout's.
+user_path(out(O), out(Abs)) :- !, absolute_file_name(O, Abs).
+user_path(O, O).
+
+file_base_name_no_ext(F, N) :-
+    file_base_name(F, B), file_name_extension(N, _, B).
 
 learn(Opts) :-
     option(data(_), Opts), !,
@@ -157,7 +196,6 @@ experiment_of(Opts, Exp) :-
         ;   atomic_list_concat([D, '_', S], Name)
         ),
         Exp = experiment(Name, [dataset(D), scene_options([min_region_base(10)])])
-    ;   throw(error(existence_error(option, '--experiment or --dataset'), _))
     ).
 
 % Command-line options replace the definition's.

@@ -1,0 +1,127 @@
+:- module(plocrl_cli,
+          [ cli_options/4,              % +Verb, :Argv, -Positional, -Options
+            cli_usage/3,                % +Verb, +Module, +Stream
+            cli_usage_error/3           % +Verb, +Module, +Message
+          ]).
+:- autoload(library(main), [argv_options/4]).
+:- autoload(library(lists), [member/2, max_list/2]).
+:- autoload(library(apply), [maplist/3]).
+
+:- meta_predicate cli_options(+, :, -, -).
+
+/** <module> The front end's command-line convention
+
+Every verb of `./plocrl` that is a Prolog script reads its options the
+same way. The options are declared as library(main) declares them, by
+`opt_type(Name, Key, Type)` and `opt_help(Key, Text)` facts in the
+script's module (with `opt_help(help(usage), Text)` for the synopsis and
+`opt_meta(Key, Meta)` for a value's name); this module adds what
+library(main) does differently from the other verbs:
+
+  - `--help` or `-h` anywhere prints the usage to standard output and
+    exits 0 (library(main) prints it to standard error, only when it is
+    the sole argument);
+  - the usage names the front end (`./plocrl learn ...`), not swipl,
+    and spells every option with dashes (`--neg-percent`);
+  - an unknown option or a bad value is an error that names it, followed
+    by the usage on standard error, exit status 2.
+*/
+
+%!  cli_options(+Verb, :Argv, -Positional, -Options) is det.
+%
+%   Parses Argv with the opt_type/3 facts of the calling module. Halts
+%   with status 0 after printing the usage when Argv asks for help, and
+%   with status 2 after printing the error and the usage when Argv is
+%   not valid.
+cli_options(Verb, M:Argv, Positional, Options) :-
+    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    ->  cli_usage(Verb, M, user_output),
+        halt(0)
+    ;   true
+    ),
+    catch(argv_options(M:Argv, Positional, Options, []),
+          error(opt_error(E), _),
+          option_error(Verb, M, E)).
+
+option_error(Verb, M, unknown_option(_:Opt)) :- !,
+    dashed(Opt, D),
+    format(string(Msg), "unknown option --~w", [D]),
+    cli_usage_error(Verb, M, Msg).
+option_error(Verb, M, E) :-
+    message_to_codes(error(opt_error(E), _), Codes),
+    cli_usage_error(Verb, M, Codes).
+
+message_to_codes(E, Codes) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
+
+%!  cli_usage_error(+Verb, +Module, +Message) is det.
+%
+%   Prints `plocrl VERB: Message` and the usage to standard error and
+%   halts with status 2.
+cli_usage_error(Verb, M, Message) :-
+    format(user_error, "plocrl ~w: ~s~n", [Verb, Message]),
+    cli_usage(Verb, M, user_error),
+    halt(2).
+
+%!  cli_usage(+Verb, +Module, +Stream) is det.
+%
+%   Writes the usage of Verb from Module's declarations: the synopsis,
+%   the header, one line per option (dashed, with its value's name) and
+%   the footer.
+cli_usage(Verb, M, S) :-
+    (   in(M:opt_help(help(usage), U)) -> true ; U = " [options]" ),
+    format(S, "usage: ./plocrl ~w~w~n", [Verb, U]),
+    (   in(M:opt_help(help(header), H)) -> format(S, "~n~w~n", [H]) ; true ),
+    findall(Flag-Help, option_line(M, Flag, Help), Lines),
+    (   Lines == []
+    ->  true
+    ;   format(S, "~noptions:~n", []),
+        maplist([F-_, W]>>atom_length(F, W), Lines, Ws),
+        max_list(Ws, W0),
+        Width is min(W0, 28) + 4,
+        forall(member(F-Help, Lines), option_usage_line(S, Width, F, Help))
+    ),
+    format(S, "  --help, -h~t~*|this text~n", [Width]),
+    (   in(M:opt_help(help(footer), Ft)) -> format(S, "~n~w~n", [Ft]) ; true ).
+
+option_line(M, Flag, Help) :-
+    in(M:opt_type(Opt, Key, Type)),
+    Key \== help,
+    atom_length(Opt, L), L > 1,
+    dashed(Opt, D),
+    (   Type == boolean
+    ->  format(atom(Flag), "--~w", [D])
+    ;   (   in(M:opt_meta(Key, Meta)) -> true ; type_meta(Type, Meta) ),
+        format(atom(Flag), "--~w ~w", [D, Meta])
+    ),
+    (   in(M:opt_help(Key, Help)) -> true ; Help = "" ).
+
+%   A long flag gets its help on the next line.
+option_usage_line(S, Width, Flag, Help) :-
+    atom_length(Flag, L),
+    (   L + 2 >= Width
+    ->  format(S, "  ~w~n~t~*|~w~n", [Flag, Width, Help])
+    ;   format(S, "  ~w~t~*|~w~n", [Flag, Width, Help])
+    ).
+
+type_meta(integer, 'N') :- !.
+type_meta(nonneg, 'N') :- !.
+type_meta(natural, 'N') :- !.
+type_meta(number, 'X') :- !.
+type_meta(float, 'X') :- !.
+type_meta(oneof(L), Meta) :- !, atomic_list_concat(L, '|', Meta).
+type_meta(_, 'VALUE').
+
+dashed(Opt, D) :-
+    atomic_list_concat(Parts, '_', Opt),
+    atomic_list_concat(Parts, '-', D).
+
+in(M:Goal) :-
+    functor(Goal, N, A),
+    current_predicate(M:N/A),
+    call(M:Goal).
+
+%@ ?- cli_usage(ablation, user, user_output).   % in ablation_run.pl
+%@ usage: ./plocrl ablation [--only uw|osd] [--threads N] [--tables-only] [--table-dir DIR]
+%@ ...
