@@ -44,6 +44,8 @@
 :- use_module(library(plocrl/results), [results_load/2, write_file_atomically/2]).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/metrics), [format_table/4, multiclass_accuracy/3]).
+:- use_module(library(plocrl/progress), [progress_start/3, progress_step/2, progress_finish/1]).
+:- use_module(library(plocrl/cli), [cli_options/4]).
 
 opt_type(embedded, embedded, boolean).
 opt_type(full, full, boolean).
@@ -55,6 +57,10 @@ opt_type(report_jobs, report_jobs, integer).
 opt_type(out, out, atom).
 opt_type(spec, spec, atom).
 opt_type(child_timeout, child_timeout, integer).
+opt_type(quiet, quiet, boolean).
+
+opt_help(help(usage), " [--embedded | --full] [--trials N] [--nodes N] [--noise N] [options]").
+opt_help(quiet, "no progress bars (they show only on a terminal; the steps are always printed)").
 
 opt_help(embedded, "the embedded data (data/uw-objects, 208 frames), 3 trials: quick").
 opt_help(full, "the report's settings (nodes 10000, noise 10) on the full data: issue 5's experiment").
@@ -68,7 +74,7 @@ opt_help(spec, "spec (default config5)").
 opt_help(child_timeout, "seconds a job child may run (default 900); a killed child makes the report's time a lower bound").
 
 main(Argv) :-
-    argv_options(Argv, _, Opts),
+    cli_options('bench pipeline', Argv, _, Opts),
     catch(bench(Opts), E, ( print_message(error, E), halt(2) )).
 
 bench(Opts) :-
@@ -92,7 +98,10 @@ bench(Opts) :-
              split(folder), trials(NT), seed(1), settings([noise=Noise, nodes=Nodes]) ],
     format("bench pipeline: ~w, ~w trials, ~w, noise ~w, nodes ~w, ~w threads~n",
            [DS, NT, Spec, Noise, Nodes, Threads]),
-    RunOs = [threads(Threads), quiet(true), verbose(false)],
+    (   option(quiet(true), Opts) -> QOs = [quiet(true)] ; QOs = [] ),
+    append([threads(Threads), verbose(false)], QOs, RunOs),
+    format("1/4 lazy, cold (empty caches): segment, compute features, learn and test~n"),
+    flush_output,
     % lazy, cold: fresh disk cache, empty memory cache
     directory_file_path(Out, 'cache_lazy', CacheLazy),
     plocrl_set_cache_dir(CacheLazy),
@@ -102,6 +111,7 @@ bench(Opts) :-
                          report(_, ColdResults, _, F1, ColdTiming)), ColdWall, ColdCpu),
     assertion_ok(F1),
     % lazy, warm: the same process, caches full, a new results folder
+    format("2/4 lazy, warm (caches full): learn and test again~n"), flush_output,
     directory_file_path(Out, lazy_warm, WarmDir),
     timed(experiment_run(experiment(lazy, [out(WarmDir)|Base]), RunOs,
                          report(_, WarmResults, _, F2, _)), WarmWall, WarmCpu),
@@ -117,6 +127,7 @@ bench(Opts) :-
     directory_file_path(RDir, 'features.b', FeaturesB),
     directory_file_path(ColdDir, 'scenes.pl', Manifest),
     directory_file_path(Out, 'cache_report', CacheReport),
+    format("3/4 the report's way: export every feature to features.b (one swipl)~n"), flush_output,
     export_child(Manifest, FeaturesB, CacheReport, ExportWall, ExportHWM),
     size_file(FeaturesB, FBSize),
     ExportM is ExportHWM // 1024,
@@ -133,9 +144,14 @@ bench(Opts) :-
     length(Jobs, NR),
     option(child_timeout(CT), Opts, 900),
     findall(child_job(TrainB, ColdDir, J, [noise=Noise, nodes=Nodes], CT, R),
-            member(J, Jobs), Goals),
+            member(J, Jobs), Children),
+    format("4/4 the report's way: ~w jobs, one swipl each (~w at a time)~n", [NR, Threads]),
+    flush_output,
+    progress_start(NR, [label('report jobs')|QOs], Bar),
+    maplist([G, stepped(Bar, G)]>>true, Children, Goals),
     timed(concurrent(Threads, Goals, []), ChildWall0, _),
-    findall(R, member(child_job(_, _, _, _, _, R), Goals), ChildResults),
+    progress_finish(Bar),
+    findall(R, member(child_job(_, _, _, _, _, R), Children), ChildResults),
     include([R]>>(R = timeout(_)), ChildResults, TimedOut),
     length(TimedOut, NTO),
     (   NTO > 0
@@ -286,6 +302,13 @@ child_job(TrainB, ColdDir, job(T, C), Settings, Timeout, Result) :-
     ->  Result = timeout(job(T, C))
     ;   throw(error(domain_error(child_result(T, C), Term-Status), _))
     ).
+
+%   A child job, then one step of the progress bar.
+stepped(Bar, G) :-
+    call(G),
+    G = child_job(_, _, job(T, C), _, _, _),
+    format(atom(Note), 'trial ~w ~w', [T, C]),
+    progress_step(Bar, Note).
 
 % The engine may print before the result line: take the child(...) term.
 read_child_term(S, T) :-

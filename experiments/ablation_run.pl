@@ -8,10 +8,15 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/ablation)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
+:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
 
 :- initialization(main, main).
 
 opt_type(only, only, atom).
+
+opt_meta(only, 'GROUP').
+opt_meta(definitions, 'FILE').
+opt_meta(table_dir, 'DIR').
 opt_type(threads, threads, integer).
 opt_type(tables_only, tables_only, boolean).
 opt_type(quiet, quiet, boolean).
@@ -27,10 +32,10 @@ opt_help(definitions, "the ablation's definitions (default experiments/ablation.
 opt_help(table_dir, "where the tables go (default out/ablation)").
 
 main(Argv) :-
-    argv_options(Argv, Positional, Opts),
+    cli_options(ablation, Argv, Positional, Opts),
     (   Positional == [] -> true
-    ;   format(user_error, "plocrl ablation: unexpected arguments ~w (see --help)~n", [Positional]),
-        halt(2)
+    ;   format(string(M), "unexpected arguments ~w", [Positional]),
+        cli_usage_error(ablation, user, M)
     ),
     option(definitions(D0), Opts, project('experiments/ablation.pl')),
     resolve_path(D0, '.', D),

@@ -24,6 +24,10 @@
 
 main :-
     current_prolog_flag(argv, Argv),
+    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    ->  usage_text(user_output), halt(0)
+    ;   true
+    ),
     catch(parse_args(Argv, opts([], [], [], true), Opts), usage(Msg), usage(Msg)),
     Opts = opts(Theories, SceneOptions0, Files, Picture),
     (   Theories == [] -> usage("--theory PATH is required") ; true ),
@@ -45,10 +49,17 @@ main :-
 
 usage(Msg) :-
     format(user_error, "plocrl classify: ~w~n", [Msg]),
-    format(user_error, "usage: plocrl classify --theory PATH [--theory PATH...] [--camera kinect|xtion|sr3000]~n", []),
-    format(user_error, "         [--step N] [--min-region-base N] [--angle DEG] [--out DIR] [--no-picture]~n", []),
-    format(user_error, "         [--time-limit SECONDS] FILE...~n", []),
+    usage_text(user_error),
     halt(2).
+
+usage_text(S) :-
+    format(S, "usage: ./plocrl classify --theory PATH [--theory PATH...] [--camera kinect|xtion|sr3000]~n", []),
+    format(S, "         [--step N] [--min-region-base N] [--angle DEG] [--out DIR] [--no-picture]~n", []),
+    format(S, "         [--time-limit SECONDS] FILE...~n", []),
+    format(S, "~nClassifies each depth frame with the learned theories (a theory file, an~n", []),
+    format(S, "experiment's trial folder or one of its .result files) and explains which~n", []),
+    format(S, "clause fired on which regions; pictures go to DIR (default: the current folder).~n", []),
+    format(S, "  --help, -h  this text~n", []).
 
 parse_args([], opts(T, S, F, P), opts(T, S, F, P)).
 parse_args(['--theory', X|R], opts(T, S, F, P), O) :- !,

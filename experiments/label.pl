@@ -36,6 +36,10 @@
 
 main :-
     current_prolog_flag(argv, Argv),
+    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    ->  usage_text(user_output), halt(0)
+    ;   true
+    ),
     catch(run(Argv), E, fail_with(E)).
 
 run(['manual'|Args]) :- !,
@@ -52,12 +56,20 @@ run(_) :-
 
 usage(Msg) :-
     format(user_error, "plocrl label: ~w~n", [Msg]),
-    format(user_error, "usage: plocrl label manual --out DIR [--class X --regions N,N,... --min K --max M]~n", []),
-    format(user_error, "                           [--camera NAME] [--step N] [--min-region-base N] FILE~n", []),
-    format(user_error, "       plocrl label auto --out DIR (--dataset NAME [--datasets FILE] | FOLDER~n", []),
-    format(user_error, "                         [--pattern GLOB] [--file-step S] [--camera NAME] [--step N]~n", []),
-    format(user_error, "                         [--min-region-base N])~n", []),
+    usage_text(user_error),
     halt(2).
+
+usage_text(S) :-
+    format(S, "usage: ./plocrl label manual --out DIR [--class X --regions N,N,... --min K --max M]~n", []),
+    format(S, "                             [--camera NAME] [--step N] [--min-region-base N] FILE~n", []),
+    format(S, "       ./plocrl label auto --out DIR (--dataset NAME [--datasets FILE] | FOLDER~n", []),
+    format(S, "                           [--pattern GLOB] [--file-step S] [--camera NAME] [--step N]~n", []),
+    format(S, "                           [--min-region-base N])~n", []),
+    format(S, "~nWrites ALEPH's example files DIR/X.f and DIR/X.n (class(X, RegionSet) facts),~n", []),
+    format(S, "DIR/examples.pl and the scene manifest DIR/scenes.pl from segmented frames:~n", []),
+    format(S, "manual names the object's regions of one frame, auto takes all regions of~n", []),
+    format(S, "each frame of FOLDER/<class>/<pdis>/ as one example of its class.~n", []),
+    format(S, "  --help, -h  this text~n", []).
 
 fail_with(E) :-
     message_text(E, Text),

@@ -7,10 +7,15 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/protocol)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
+:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
 
 :- initialization(main, main).
 
 opt_type(only, only, atom).
+
+opt_meta(only, 'NAME').
+opt_meta(definitions, 'FILE').
+opt_meta(table_dir, 'DIR').
 opt_type(threads, threads, integer).
 opt_type(quiet, quiet, boolean).
 opt_type(definitions, definitions, atom).
@@ -24,10 +29,10 @@ opt_help(definitions, "the protocol's definitions (default experiments/protocol.
 opt_help(table_dir, "where the tables go (default out/protocol)").
 
 main(Argv) :-
-    argv_options(Argv, Positional, Opts),
+    cli_options(protocol, Argv, Positional, Opts),
     (   Positional == [] -> true
-    ;   format(user_error, "plocrl protocol: unexpected arguments ~w (see --help)~n", [Positional]),
-        halt(2)
+    ;   format(string(M), "unexpected arguments ~w", [Positional]),
+        cli_usage_error(protocol, user, M)
     ),
     option(definitions(D0), Opts, project('experiments/protocol.pl')),
     resolve_path(D0, '.', D),

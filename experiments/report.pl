@@ -6,16 +6,28 @@
 
 :- use_module(library(plocrl/report)).
 :- use_module(library(lists), [member/2]).
-:- use_module(library(apply), [exclude/3]).
+:- use_module(library(apply), [exclude/3, maplist/3]).
 
 :- initialization(main, main).
 
 main :-
     current_prolog_flag(argv, Argv),
-    parse(Argv, [], Opts, Dirs),
-    (   Dirs = [Dir] -> true ; usage("give one experiment folder DIR") ),
-    (   exists_directory(Dir) -> true ; usage("DIR is not a folder") ),
+    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    ->  usage_text(user_output), halt(0)
+    ;   true
+    ),
+    parse(Argv, [], Opts0, Dirs),
+    (   Dirs = [Dir0] -> true ; usage("give one experiment folder DIR") ),
+    % the user's paths are the current folder's
+    absolute_file_name(Dir0, Dir),
+    (   exists_directory(Dir) -> true
+    ;   format(string(M), "~w is not a folder", [Dir]), usage(M)
+    ),
+    maplist(absolute_out, Opts0, Opts),
     catch(run(Dir, Opts), E, failed(E)).
+
+absolute_out(out(F), out(A)) :- !, absolute_file_name(F, A).
+absolute_out(O, O).
 
 failed(error(existence_error(experiment_folder, Dir), _)) :- !,
     format(user_error, "plocrl report: no results (trial_*/*.result) in ~w~n", [Dir]),
@@ -43,8 +55,14 @@ run(Dir, Opts) :-
 
 usage(Msg) :-
     format(user_error, "plocrl report: ~w~n", [Msg]),
-    format(user_error, "usage: plocrl report DIR [--out FILE] [--no-pictures] [--time-limit SECONDS]~n", []),
+    usage_text(user_error),
     halt(2).
+
+usage_text(S) :-
+    format(S, "usage: ./plocrl report DIR [--out FILE] [--no-pictures] [--time-limit SECONDS]~n", []),
+    format(S, "~nWrites the HTML report of the experiment folder DIR (a relative DIR is the~n", []),
+    format(S, "current folder's): DIR/report.html (or FILE), its pictures in DIR/report_files/.~n", []),
+    format(S, "  --help, -h  this text~n", []).
 
 parse([], Opts, Opts, []).
 parse(['--out', F|R], O0, O, Ds) :- !, parse(R, [out(F)|O0], O, Ds).

@@ -1,20 +1,21 @@
 % The stairs experiments of the report (section 6 and 7.3) on simulated
-% rescue-domain frames (issue 6): stairs against pitch and roll ramps,
+% rescue-domain frames: stairs against pitch and roll ramps,
 % boxes, walls and floors. Dataset and experiment terms for
 % `./plocrl learn --experiments experiments/stairs.pl --experiment NAME`
 % (read by library(plocrl/experiment), not consulted).
 %
-% The data is made by the simulator, never committed. To reproduce:
+% The data is made by the simulator into the checkout's out/sim/rescue
+% (ignored by git, as all of out/), never committed. From the checkout:
 %
 %   ./plocrl simulate --class all --count 24 --frames-per-instance 8 \
-%       --seed 1 --camera sr3000 --out /work/scratch-sim2/data
+%       --seed 1 --camera sr3000 --out out/sim/rescue
 %   for e in stairs_section6 stairs_angle stairs_recursive; do
 %     nice -n 5 ./plocrl learn --experiments experiments/stairs.pl \
 %         --experiment $e --threads 2
 %   done
 %
-% (another folder: pass --out to simulate and replace root/1 below, or give
-% the dataset term inline). 6 classes x 3 instance sets (PDIS) x 8 views:
+% (data elsewhere: a dataset file of your own with its root, passed with
+% --datasets FILE and --dataset NAME). 6 classes x 3 instance sets (PDIS) x 8 views:
 % 144 frames of the SR3000 (176x144, the report's rescue robot camera),
 % objects 1-3 m away. SR3000 rather than Kinect frames: the default
 % segmentation, the only one a scene option can ask for today, finds 67
@@ -44,12 +45,13 @@
 
 % The simulated frames in the real data's layout: root/<class>/<class>_<k>/
 % <class>_<k>_1_<frame>_depth.png, full camera frames (no crop, no
-% companions: the _labels.png ground truth is not a mask). Automatic
+% companions: the _labels.png ground truth is not a mask), made by the
+% simulate command above into the checkout's out/sim/rescue. Automatic
 % labelling: all regions of a frame form one example of its class, the
 % floor's included (as a robot sees it; the report labelled its stairs
 % region sets by hand). min_region_base 175: the report's planar value.
 dataset(sim_rescue,
-        [ root('/work/scratch-sim2/data'),
+        [ root(project('out/sim/rescue')),
           classes(all),
           pattern('*_depth.png'),
           file_step(1),

@@ -44,12 +44,21 @@ struct Arguments {
   double distance_factor = 0;    // 0 = the preset's
 };
 
+void print_usage(std::ostream& out) {
+  out << "usage: ./plocrl segment FILE... [--camera kinect|sr3000|xtion] [--angle DEG]\n"
+         "         [--no-distance-threshold] [--min-region-base N] [--step N]\n"
+         "         [--max-range METRES] [--smooth] [--loc FILE] [--mask FILE] [--pcd] [--out DIR]\n"
+         "         [--preset default|kinect_far] [--normal-radius N] [--distance-factor F]\n"
+         "\n"
+         "Segments depth frames (16-bit PNG or PGM in mm, organized PCD) into planar regions:\n"
+         "OUT/ID.seg and OUT/ID_labels.png per frame (OUT default: the current folder);\n"
+         "prints id, points, regions and milliseconds per frame.\n"
+         "  --help, -h  this text\n";
+}
+
 [[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "plocrl segment: " << message << "\n"
-            << "usage: plocrl segment FILE... [--camera kinect|sr3000|xtion] [--angle DEG]\n"
-               "         [--no-distance-threshold] [--min-region-base N] [--step N]\n"
-               "         [--max-range METRES] [--smooth] [--loc FILE] [--mask FILE] [--pcd] [--out DIR]\n"
-               "         [--preset default|kinect_far] [--normal-radius N] [--distance-factor F]\n";
+  std::cerr << "plocrl segment: " << message << "\n";
+  print_usage(std::cerr);
   std::exit(2);
 }
 
@@ -60,6 +69,14 @@ double parse_number(const std::string& option, const std::string& text) {
 
 Arguments parse_arguments(int argc, char** argv) {
   Arguments args;
+  // help wins wherever it stands, before any other argument is checked
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      print_usage(std::cout);
+      std::exit(0);
+    }
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -107,8 +124,6 @@ Arguments parse_arguments(int argc, char** argv) {
       args.write_pcd = true;
     } else if (arg == "--out") {
       args.out_dir = value();
-    } else if (arg == "-h" || arg == "--help") {
-      usage_error("help");
     } else if (arg.rfind("--", 0) == 0) {
       usage_error("unknown option " + arg);
     } else {

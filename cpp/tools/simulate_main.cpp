@@ -24,11 +24,20 @@ namespace {
 
 using namespace plocrl;
 
+void print_usage(std::ostream& out) {
+  out << "usage: ./plocrl simulate --class stairs|pitch_ramp|roll_ramp|box|wall|floor|all --count N --seed S\n"
+         "         --camera kinect|xtion|sr3000 --out DIR [--frames-per-instance F]\n"
+         "         [--min-distance METRES] [--max-distance METRES] [--no-noise]\n"
+         "\n"
+         "Ray-casts synthetic depth frames with ground truth into DIR in the real data's\n"
+         "layout (DIR/class/class_k/...); the same seed gives the same files. The stairs\n"
+         "experiments read DIR = out/sim/rescue of the checkout (experiments/stairs.pl).\n"
+         "  --help, -h  this text\n";
+}
+
 [[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "plocrl simulate: " << message << "\n"
-            << "usage: plocrl simulate --class stairs|pitch_ramp|roll_ramp|box|wall|floor|all --count N --seed S\n"
-               "         --camera kinect|xtion|sr3000 --out DIR [--frames-per-instance F]\n"
-               "         [--min-distance METRES] [--max-distance METRES] [--no-noise]\n";
+  std::cerr << "plocrl simulate: " << message << "\n";
+  print_usage(std::cerr);
   std::exit(2);
 }
 
@@ -47,6 +56,14 @@ long parse_integer(const std::string& option, const std::string& text, long lo, 
 DatasetOptions parse_arguments(int argc, char** argv) {
   DatasetOptions o;
   bool have_class = false, have_count = false, have_seed = false, have_out = false;
+  // help wins wherever it stands, before any other argument is checked
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      print_usage(std::cout);
+      std::exit(0);
+    }
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -87,10 +104,10 @@ DatasetOptions parse_arguments(int argc, char** argv) {
       o.simulation.placement.max_distance = parse_number(arg, value());
     } else if (arg == "--no-noise") {
       o.simulation.noise = false;
-    } else if (arg == "-h" || arg == "--help") {
-      usage_error("help");
+    } else if (arg.rfind("-", 0) == 0) {
+      usage_error("unknown option " + arg);
     } else {
-      usage_error("unknown argument " + arg);
+      usage_error("unexpected argument " + arg);
     }
   }
   if (!have_class) usage_error("--class is required");

@@ -86,11 +86,18 @@ ablation_run(File, Options) :-
     ->  true
     ;   forall(member(A, Groups), run_group(File, A, RunOs))
     ),
-    findall(G-Rows, ( member(ablation(G, _, _, _), Groups), ablation_rows(File, G, Rows) ), GRs),
+    % the tables hold every group with results, not only the groups run
+    % now: --only osd leaves the uw section of ablation.md as it was
+    findall(G-Rows, ( member(ablation(G, _, _, _), Groups0),
+                      ablation_rows(File, G, Rows),
+                      (   memberchk(ablation(G, _, _, _), Groups) -> true
+                      ;   member(row(_, _, _, _, Rs), Rows), Rs \== []
+                      ->  true
+                      ) ), GRs),
     option(table_dir(TD0), Options, project('out/ablation')),
     resolve_path(TD0, '.', TD),
     make_directory_path(TD),
-    write_ablation_tables(TD, Groups, GRs),
+    write_ablation_tables(TD, Groups0, GRs),
     format("ablation tables: ~w/ablation.md~n", [TD]).
 
 run_group(File, ablation(G, Title, Variants, Baseline), RunOs) :-

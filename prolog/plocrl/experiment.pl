@@ -501,6 +501,14 @@ check_meaning(Out, Meaning) :-
     ;   write_file_atomically(F, write_terms([Meaning]))
     ).
 
+:- multifile prolog:error_message//1.
+
+%   The refused resume in words, with the way out, instead of the term.
+prolog:error_message(permission_error(resume, experiment_folder(Out), different_experiment(_))) -->
+    [ 'the results folder ~w holds another experiment''s results'-[Out], nl,
+      '(its experiment.pl differs from this run''s), so they are not resumed:'-[], nl,
+      'add --fresh to delete them and start over, or --out DIR for another folder'-[] ].
+
 make_split(folder, Out, Scenes, NT, Seed, Classes, PdisOf, Trials) :- !,
     class_pdis(Scenes, CP),
     pairs_keys_values(CP, Classes, _),

@@ -98,6 +98,37 @@ test(table_of_a_tiny_group, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     read_file_to_string(AllMd, Text2, []),
     assertion(Text2 == Text).
 
+%   A second group, "other", of the missing-spec variant alone, its
+%   baseline never run: no results.
+add_other_group(D, File) :-
+    directory_file_path(D, 'other_baseline', BOut),
+    setup_call_cleanup(open(File, append, S),
+                       format(S, '~q.~n', [ablation(other, 'other group',
+                                                    [ 'missing spec' - abl_missing ],
+                                                    baseline(BOut, abl_tiny))]),
+                       close(S)).
+
+test(only_keeps_the_other_groups_tables, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    write_definitions(D, File),
+    add_other_group(D, File),
+    with_output_to(string(_),
+                   ablation_run(File, [only(tiny), table_dir(D), threads(2), quiet(true),
+                                       verbose(false)])),
+    directory_file_path(D, 'ablation.md', AllMd),
+    read_file_to_string(AllMd, Text1, []),
+    assertion(sub_string(Text1, _, _, _, "### tiny group")),
+    % only the other group now: the tiny group's section stays, the other
+    % group (run now, nothing there) gets its section of 'not run' rows
+    with_output_to(string(_),
+                   ablation_run(File, [only(other), tables_only(true), table_dir(D)])),
+    read_file_to_string(AllMd, Text2, []),
+    assertion(sub_string(Text2, _, _, _, "### tiny group")),
+    assertion(sub_string(Text2, _, _, _, "| config5 | 2 |")),
+    assertion(sub_string(Text2, _, _, _, "### other group")),
+    sub_string(Text2, TinyAt, _, _, "### tiny group"),
+    sub_string(Text2, OtherAt, _, _, "### other group"),
+    assertion(TinyAt < OtherAt).    % in the definitions' order
+
 test(unknown_group, [setup(fresh_dir(D)), cleanup(remove_dir(D)),
                      error(existence_error(ablation_group, nope), _)]) :-
     write_definitions(D, File),
