@@ -13,15 +13,15 @@
 :- initialization(main, main).
 
 opt_type(only, only, atom).
-
-opt_meta(only, 'GROUP').
-opt_meta(definitions, 'FILE').
-opt_meta(table_dir, 'DIR').
 opt_type(threads, threads, integer).
 opt_type(tables_only, tables_only, boolean).
 opt_type(quiet, quiet, boolean).
 opt_type(definitions, definitions, atom).
 opt_type(table_dir, table_dir, atom).
+
+opt_meta(only, 'GROUP').
+opt_meta(definitions, 'FILE').
+opt_meta(table_dir, 'DIR').
 
 opt_help(help(usage), " [--only uw|osd] [--threads N] [--tables-only] [--table-dir DIR]").
 opt_help(only, "run one group only: uw (uw-objects) or osd (boxes against cylinders)").

@@ -51,6 +51,10 @@ run(['auto'|Args]) :- !,
     parse(Args, [], Opts, Folders),
     out_dir(Opts, Dir),
     label_auto(Folders, Dir, Opts).
+run([A|_]) :-
+    sub_atom(A, 0, _, _, '-'), !,
+    format(string(M), "unknown option ~w (the first argument is manual or auto)", [A]),
+    usage(M).
 run(_) :-
     usage("the first argument is manual or auto").
 

@@ -56,11 +56,14 @@ opt_meta(spec, 'SPEC').
 opt_meta(out, 'DIR').
 opt_meta(neg_percent, 'P').
 opt_meta(classes, 'C1,C2,...').
+opt_meta(kfold, 'K').
+opt_meta(max_jobs, 'N').
+opt_meta(noise, 'N').
 
 opt_help(help(usage), " (--data DIR | --experiment NAME | --dataset NAME [--spec SPEC]) [options]\n       ./plocrl learn --list").
 opt_help(help(header), "Learns and tests one theory per class and trial of an experiment, resumably;\nprints each class's rules and the tables and writes them to the out folder.\nRelative paths (DIR, FILE, a .b file) are taken from the current folder.").
 opt_help(list, "list the experiments, datasets and specs, each with its description").
-opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment of experiments/experiments.pl on it (or the one --experiment names; 10 trials of the folder split, seed 1) and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT out/data/NAME of the checkout, NAME the folder's name; a relative DIR or --out is taken from the current folder").
+opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment (or the one --experiment names) on it and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT: out/data/NAME of the checkout, NAME the folder's name").
 opt_help(experiment, "a named experiment of experiments/experiments.pl (or of --experiments FILE); --list shows them").
 opt_help(experiments, "file of experiment definitions (default experiments/experiments.pl)").
 opt_help(dataset, "a dataset of experiments/datasets.pl (or of --datasets FILE); --list shows them").
@@ -85,7 +88,7 @@ opt_help(classes, "comma-separated classes (default: the dataset's)").
 opt_help(max_jobs, "stop after N jobs of this run (resume later)").
 opt_help(quiet, "no progress bar").
 opt_help(fresh, "delete the out folder first (no resume)").
-opt_help(precompute, "compute all features of the spec before the jobs (default true)").
+opt_help(precompute, "compute all features of the spec before the jobs (the default; --no-precompute: lazily)").
 
 main(Argv) :-
     cli_options(learn, Argv, Positional, Opts0),

@@ -12,14 +12,14 @@
 :- initialization(main, main).
 
 opt_type(only, only, atom).
-
-opt_meta(only, 'NAME').
-opt_meta(definitions, 'FILE').
-opt_meta(table_dir, 'DIR').
 opt_type(threads, threads, integer).
 opt_type(quiet, quiet, boolean).
 opt_type(definitions, definitions, atom).
 opt_type(table_dir, table_dir, atom).
+
+opt_meta(only, 'NAME').
+opt_meta(definitions, 'FILE').
+opt_meta(table_dir, 'DIR').
 
 opt_help(help(usage), " [--only NAME] [--threads N] [--table-dir DIR]").
 opt_help(only, "run one protocol of the definitions only (uw)").

@@ -65,7 +65,7 @@ default_file(spec, _).
 %   does not read as terms (a script with its own operators) has none.
 definition_entry(Root, File, entry(Kind, Name, Rel, Desc)) :-
     relative_to(Root, File, Rel),
-    catch(setup_call_cleanup(open(File, read, In),
+    catch(setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
                              file_definitions(In, Defs),
                              close(In)),
           error(syntax_error(_), _), Defs = []),
@@ -128,7 +128,7 @@ block_lines(_, _, []).
 spec_entry(Root, File, entry(spec, Name, Rel, Desc)) :-
     relative_to(Root, File, Rel),
     file_base_name(File, B), file_name_extension(Name, _, B),
-    setup_call_cleanup(open(File, read, In), leading_comment(In, Lines), close(In)),
+    setup_call_cleanup(open(File, read, In, [encoding(utf8)]), leading_comment(In, Lines), close(In)),
     maplist([L0, L]>>strip_spec_prefix(L0, L), Lines, Block),
     block_description(Block, Desc).
 

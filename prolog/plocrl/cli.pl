@@ -5,7 +5,7 @@
           ]).
 :- autoload(library(main), [argv_options/4]).
 :- autoload(library(lists), [member/2, max_list/2]).
-:- autoload(library(apply), [maplist/3]).
+:- autoload(library(apply), [maplist/3, exclude/3]).
 
 :- meta_predicate cli_options(+, :, -, -).
 
@@ -97,13 +97,34 @@ option_line(M, Flag, Help) :-
     ),
     (   in(M:opt_help(Key, Help)) -> true ; Help = "" ).
 
-%   A long flag gets its help on the next line.
+%   The help wrapped to 79 columns beside the flag; a long flag gets its
+%   help on the next line.
 option_usage_line(S, Width, Flag, Help) :-
     atom_length(Flag, L),
+    split_string(Help, " ", " ", Words0),
+    exclude(==(""), Words0, Words),
+    Room is max(20, 79 - Width),
+    wrap(Words, Room, Lines),
     (   L + 2 >= Width
-    ->  format(S, "  ~w~n~t~*|~w~n", [Flag, Width, Help])
-    ;   format(S, "  ~w~t~*|~w~n", [Flag, Width, Help])
-    ).
+    ->  format(S, "  ~w~n", [Flag]), Rest = Lines
+    ;   Lines = [First|Rest]
+    ->  format(S, "  ~w~t~*|~s~n", [Flag, Width, First])
+    ;   format(S, "  ~w~n", [Flag]), Rest = []
+    ),
+    forall(member(Line, Rest), format(S, "~t~*|~s~n", [Width, Line])).
+
+wrap([], _, []).
+wrap([W|Ws], Room, [Line|Lines]) :-
+    take_line(Ws, Room, W, Line, Rest),
+    wrap(Rest, Room, Lines).
+
+take_line([W|Ws], Room, Line0, Line, Rest) :-
+    string_length(Line0, L0), string_length(W, LW),
+    L0 + 1 + LW =< Room, !,
+    atomic_list_concat([Line0, W], ' ', Line1),
+    take_line(Ws, Room, Line1, Line, Rest).
+take_line(Ws, _, Line0, Line, Ws) :-
+    atom_string(Line0, Line).
 
 type_meta(integer, 'N') :- !.
 type_meta(nonneg, 'N') :- !.

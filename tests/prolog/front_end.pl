@@ -1,0 +1,47 @@
+:- module(front_end, [front_end/5, front_end/6, checkout_root/1]).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
+:- use_module(library(filesex)).
+
+/** <module> Running ./plocrl as a user does, for the end-to-end tests
+
+The checkout's front end, on the build whose foreign library is loaded
+(PLOCRL_BUILD_DIR), with PLOCRL_NO_BUILD so that a test never builds.
+*/
+
+%!  checkout_root(-Root) is det.
+checkout_root(Root) :-
+    module_property(front_end, file(Here)),
+    file_directory_name(Here, T1), file_directory_name(T1, T2),
+    file_directory_name(T2, Root).
+
+build_dir(Build) :-
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    file_directory_name(LibDir, Build).
+
+%!  front_end(+Cwd, +Args, -Status, -Output, -Errors) is det.
+%!  front_end(+Cwd, +Args, +Env, -Status, -Output, -Errors) is det.
+%
+%   Runs ./plocrl with Args in Cwd, Env (Name=Value) added to the
+%   environment.
+front_end(Cwd, Args, Status, Output, Errors) :-
+    front_end(Cwd, Args, [], Status, Output, Errors).
+front_end(Cwd, Args, Env, Status, Output, Errors) :-
+    checkout_root(Root),
+    build_dir(Build),
+    directory_file_path(Root, plocrl, Exe),
+    % stderr to a file: reading two pipes one after the other could block
+    tmp_file(plocrl_stderr, ErrFile),
+    setup_call_cleanup(
+        open(ErrFile, write, ES),
+        ( process_create(Exe, Args,
+                         [ cwd(Cwd), stdin(null), stdout(pipe(Out)), stderr(stream(ES)),
+                           environment(['PLOCRL_NO_BUILD'='1', 'PLOCRL_BUILD_DIR'=Build|Env]),
+                           process(Pid) ]),
+          read_string(Out, _, Output), close(Out),
+          process_wait(Pid, exit(Status)) ),
+        close(ES)),
+    read_file_to_string(ErrFile, Errors, []),
+    delete_file(ErrFile).
+
