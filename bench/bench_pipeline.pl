@@ -63,7 +63,7 @@ opt_help(help(usage), " [--embedded | --full] [--trials N] [--nodes N] [--noise 
 opt_help(quiet, "no progress bars (they show only on a terminal; the steps are always printed)").
 
 opt_help(embedded, "the embedded data (data/uw-objects, 208 frames), 3 trials: quick").
-opt_help(full, "the report's settings (nodes 10000, noise 10) on the full data: issue 5's experiment").
+opt_help(full, "the report's settings (nodes 10000, noise 10) on the full data: the report's experiment").
 opt_help(trials, "trials of the folder-based split (default 10, embedded 3)").
 opt_help(nodes, "engine nodes (default 1000, --full 10000)").
 opt_help(noise, "engine noise (default 10)").

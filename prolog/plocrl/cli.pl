@@ -79,9 +79,10 @@ cli_usage(Verb, M, S) :-
     ;   format(S, "~noptions:~n", []),
         maplist([F-_, W]>>atom_length(F, W), Lines, Ws),
         max_list(Ws, W0),
-        Width is min(W0, 28) + 4,
+        Width is max(min(W0, 28) + 4, 14),   % 14: room for --help, -h
         forall(member(F-Help, Lines), option_usage_line(S, Width, F, Help))
     ),
+    (   var(Width) -> Width = 14 ; true ),
     format(S, "  --help, -h~t~*|this text~n", [Width]),
     (   in(M:opt_help(help(footer), Ft)) -> format(S, "~n~w~n", [Ft]) ; true ).
 

@@ -2,6 +2,8 @@
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(filesex)).
+:- use_module(library(apply), [exclude/3]).
+:- use_module(library(lists), [append/3]).
 
 /** <module> Running ./plocrl as a user does, for the end-to-end tests
 
@@ -24,20 +26,24 @@ build_dir(Build) :-
 %!  front_end(+Cwd, +Args, +Env, -Status, -Output, -Errors) is det.
 %
 %   Runs ./plocrl with Args in Cwd, Env (Name=Value) added to the
-%   environment.
+%   environment (PLOCRL_NO_BUILD=1 unless Env sets it).
 front_end(Cwd, Args, Status, Output, Errors) :-
     front_end(Cwd, Args, [], Status, Output, Errors).
 front_end(Cwd, Args, Env, Status, Output, Errors) :-
     checkout_root(Root),
     build_dir(Build),
     directory_file_path(Root, plocrl, Exe),
+    % Env wins over the defaults
+    exclude([N=_]>>memberchk(N=_, Env), ['PLOCRL_NO_BUILD'='1', 'PLOCRL_BUILD_DIR'=Build],
+            Defaults),
+    append(Env, Defaults, Environment),
     % stderr to a file: reading two pipes one after the other could block
     tmp_file(plocrl_stderr, ErrFile),
     setup_call_cleanup(
         open(ErrFile, write, ES),
         ( process_create(Exe, Args,
                          [ cwd(Cwd), stdin(null), stdout(pipe(Out)), stderr(stream(ES)),
-                           environment(['PLOCRL_NO_BUILD'='1', 'PLOCRL_BUILD_DIR'=Build|Env]),
+                           environment(Environment),
                            process(Pid) ]),
           read_string(Out, _, Output), close(Out),
           process_wait(Pid, exit(Status)) ),

@@ -125,8 +125,8 @@ test(only_keeps_the_other_groups_tables, [setup(fresh_dir(D)), cleanup(remove_di
     assertion(sub_string(Text2, _, _, _, "### tiny group")),
     assertion(sub_string(Text2, _, _, _, "| config5 | 2 |")),
     assertion(sub_string(Text2, _, _, _, "### other group")),
-    sub_string(Text2, TinyAt, _, _, "### tiny group"),
-    sub_string(Text2, OtherAt, _, _, "### other group"),
+    once(sub_string(Text2, TinyAt, _, _, "### tiny group")),
+    once(sub_string(Text2, OtherAt, _, _, "### other group")),
     assertion(TinyAt < OtherAt).    % in the definitions' order
 
 test(unknown_group, [setup(fresh_dir(D)), cleanup(remove_dir(D)),

@@ -5,20 +5,22 @@
 :- use_module(library(process)).
 :- use_module(library(filesex)).
 :- use_module(library(readutil)).
-:- use_module(front_end, [front_end/5, checkout_root/1]).
+:- use_module(front_end, [front_end/5, front_end/6, checkout_root/1]).
 
 /** <module> End-to-end tests of the front end's command-line convention
 
 Each test runs `./plocrl VERB ...` of this checkout as a user does, from
 a fresh temporary folder, on the build whose foreign library is loaded
-(PLOCRL_BUILD_DIR, with PLOCRL_NO_BUILD so that no test builds):
+(PLOCRL_BUILD_DIR, with PLOCRL_NO_BUILD so that no test but the quiet
+build's builds):
 
   - `--help` and `-h` on every verb print its usage, naming the front
     end, to standard output, exit 0 and do nothing else;
   - an unknown option is an error naming it, with the usage, exit 2;
   - relative paths (`learn --out`, `report DIR`) are the current folder's;
   - `learn --list` shows the experiments, datasets and specs;
-  - a refused resume says why and how to start over.
+  - a refused resume says why and how to start over;
+  - an up-to-date build is quiet.
 */
 
 test_cli :-
@@ -196,5 +198,15 @@ test(relative_out_and_report_dir, [setup(fresh_dir(D)), cleanup(remove_dir(D))])
     % and nothing of it was touched
     read_file_to_string(Meaning, MeaningText2, []),
     assertion(MeaningText2 == MeaningText).
+
+%   An up-to-date build says nothing (ninja's "Re-checking globbed
+%   directories..." and "no work to do." are dropped). The one test that
+%   lets the front end build: ctest runs on a finished build.
+test(up_to_date_build_is_quiet, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    front_end(D, [build], ['PLOCRL_NO_BUILD'=''], Status, Output, Errors),
+    assertion(Status == 0),
+    assertion(\+ sub_string(Errors, _, _, _, "Re-checking globbed directories")),
+    assertion(\+ sub_string(Errors, _, _, _, "no work to do")),
+    assertion(Output == "").
 
 :- end_tests(cli).
