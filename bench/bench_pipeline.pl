@@ -44,7 +44,7 @@
 :- use_module(library(plocrl/results), [results_load/2, write_file_atomically/2]).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/metrics), [format_table/4, multiclass_accuracy/3]).
-:- use_module(library(plocrl/progress), [progress_start/3, progress_step/2, progress_finish/1]).
+:- use_module(library(plocrl/progress), [progress_start/3, progress_step/2, progress_print/3, progress_finish/1]).
 :- use_module(library(plocrl/cli), [cli_options/4]).
 
 opt_type(embedded, embedded, boolean).
@@ -148,7 +148,7 @@ bench(Opts) :-
     format("4/4 the report's way: ~w jobs, one swipl each (~w at a time)~n", [NR, Threads]),
     flush_output,
     progress_start(NR, [label('report jobs')|QOs], Bar),
-    maplist([G, stepped(Bar, G)]>>true, Children, Goals),
+    maplist(stepped_goal(Bar), Children, Goals),
     timed(concurrent(Threads, Goals, []), ChildWall0, _),
     progress_finish(Bar),
     findall(R, member(child_job(_, _, _, _, _, R), Children), ChildResults),
@@ -303,11 +303,17 @@ child_job(TrainB, ColdDir, job(T, C), Settings, Timeout, Result) :-
     ;   throw(error(domain_error(child_result(T, C), Term-Status), _))
     ).
 
-%   A child job, then one step of the progress bar.
+%   A child job, then one step of the progress bar. A named predicate,
+%   not a lambda: the goal must share the job's result variable, and the
+%   bar must stay the bar.
+stepped_goal(Bar, G, stepped(Bar, G)).
+
 stepped(Bar, G) :-
     call(G),
     G = child_job(_, _, job(T, C), _, _, _),
     format(atom(Note), 'trial ~w ~w', [T, C]),
+    % a line per job as well: the bar shows only on a terminal
+    progress_print(Bar, "  ~w done~n", [Note]),
     progress_step(Bar, Note).
 
 % The engine may print before the result line: take the child(...) term.
