@@ -32,6 +32,8 @@ main :-
     Opts = opts(Theories, SceneOptions0, Files, Picture),
     (   Theories == [] -> usage("--theory PATH is required") ; true ),
     (   Files == [] -> usage("no FILE given") ; true ),
+    % the picture folder only once the command line is known to be good
+    (   Picture = out(Dir), \+ exists_directory(Dir) -> make_directory_path(Dir) ; true ),
     % The theory's own segmentation parameters (an experiment's trial
     % folder or result file) unless the command line sets them.
     findall(O, ( member(T, Theories), theory_scene_options(T, Os), member(O, Os) ), TOs0),
@@ -75,7 +77,6 @@ parse_args(['--step', X|R], opts(T, S, F, P), O) :- !,
 parse_args(['--time-limit', X|R], opts(T, S, F, P), O) :- !,
     number_arg('--time-limit', X, N), parse_args(R, opts(T, [time_limit(N)|S], F, P), O).
 parse_args(['--out', X|R], opts(T, S, F, _), O) :- !,
-    (   exists_directory(X) -> true ; make_directory_path(X) ),
     parse_args(R, opts(T, S, F, out(X)), O).
 parse_args(['--no-picture'|R], opts(T, S, F, _), O) :- !,
     parse_args(R, opts(T, S, F, false), O).

@@ -128,6 +128,17 @@ test(unknown_option, [setup(fresh_dir(D)), cleanup(remove_dir(D)),
     assertion(sub_string(Errors, _, _, _, "usage: ./plocrl")),
     assertion(Output == "").
 
+test(bad_command_line_creates_nothing, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    front_end(D, [classify, '--theory', 'th.pl', '--out', made, '--bogus', 'x.png'], S1, _, E1),
+    assertion(S1 == 2),
+    assertion(sub_string(E1, _, _, _, "--bogus")),
+    front_end(D, [label, auto, '--out', made, '--bogus'], S2, _, _),
+    assertion(S2 == 2),
+    front_end(D, [learn, '--experiment', demo, '--out', made, '--bogus'], S3, _, _),
+    assertion(S3 == 2),
+    directory_files(D, Fs),
+    assertion(subtract(Fs, ['.', '..'], [])).
+
 test(unknown_benchmark, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     front_end(D, [bench, nosuch], Status, _, Errors),
     assertion(Status == 2),
