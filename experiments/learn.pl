@@ -69,8 +69,11 @@ opt_help(experiments, "file of experiment definitions (default experiments/exper
 opt_help(dataset, "a dataset of experiments/datasets.pl (or of --datasets FILE); --list shows them").
 opt_help(datasets, "file of dataset definitions (default experiments/datasets.pl)").
 opt_help(spec, Help) :-
-    expand_file_name('$PLOCRL_ROOT/specs/*.b', Fs),
-    maplist([F, N]>>file_base_name_no_ext(F, N), Fs, Ns),
+    % what specs/ holds now, not a list to keep up to date
+    resolve_path(project('specs/*.b'), '.', Pattern),
+    expand_file_name(Pattern, Fs0),
+    msort(Fs0, Fs),
+    maplist(file_base_name_no_ext, Fs, Ns),
     atomic_list_concat(Ns, ', ', List),
     format(string(Help), "a spec of specs/ (~w; default config5) or a .b file", [List]).
 opt_help(trials, "trials of the folder-based split (default 10)").
