@@ -3,7 +3,7 @@
 % rules and the tables, writes them (Markdown and CSV) to the out folder.
 %
 %   ./plocrl learn --data DIR [--out OUT]
-%   ./plocrl learn --list
+%   ./plocrl learn --list [--experiments FILE] [--datasets FILE]
 %   ./plocrl learn --experiment demo
 %   ./plocrl learn --dataset uw_objects --spec config5 --trials 10 --seed 1 \
 %                  --out out/uw_config5 [--threads 2] [--neg-percent P] \
@@ -19,7 +19,7 @@
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/progress), [duration_text/2]).
 :- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
-:- use_module(library(plocrl/catalogue), [print_catalogue/1]).
+:- use_module(library(plocrl/catalogue), [print_catalogue/2]).
 
 :- initialization(main, main).
 
@@ -62,7 +62,7 @@ opt_meta(noise, 'N').
 
 opt_help(help(usage), " (--data DIR | --experiment NAME | --dataset NAME [--spec SPEC]) [options]\n       ./plocrl learn --list").
 opt_help(help(header), "Learns and tests one theory per class and trial of an experiment, resumably;\nprints each class's rules and the tables and writes them to the out folder.\nRelative paths (DIR, FILE, a .b file) are taken from the current folder.").
-opt_help(list, "list the experiments, datasets and specs, each with its description").
+opt_help(list, "list the experiments, datasets and specs, each with its description (and those of --experiments FILE and --datasets FILE)").
 opt_help(data, "a folder in the UW RGB-D layout (DIR/class/class_instance/*_depthcrop.png with _loc.txt): runs the recommended experiment (or the one --experiment names) on it and the SVM baseline on the same splits; unreadable frames are skipped with their reason; writes the tables and OUT/summary.csv (method,accuracy_mean,accuracy_sd,frames_used,frames_skipped); default OUT: out/data/NAME of the checkout, NAME the folder's name").
 opt_help(experiment, "a named experiment of experiments/experiments.pl (or of --experiments FILE); --list shows them").
 opt_help(experiments, "file of experiment definitions (default experiments/experiments.pl)").
@@ -100,7 +100,8 @@ main(Argv) :-
         cli_usage_error(learn, user, M)
     ),
     (   option(list(true), Opts0)
-    ->  print_catalogue(user_output),
+    ->  findall(F, ( member(K, [experiments, datasets]), T =.. [K, F], option(T, Opts0) ), Extra),
+        print_catalogue(user_output, Extra),
         halt(0)
     ;   true
     ),

@@ -1,8 +1,10 @@
 :- module(plocrl_catalogue,
           [ catalogue/1,                % -Entries
-            print_catalogue/1           % +Stream
+            catalogue/2,                % +ExtraFiles, -Entries
+            print_catalogue/1,          % +Stream
+            print_catalogue/2           % +Stream, +ExtraFiles
           ]).
-:- autoload(library(lists), [member/2, append/3, reverse/2, nth0/3]).
+:- autoload(library(lists), [member/2, append/3, reverse/2, nth0/3, subtract/3]).
 :- autoload(library(apply), [maplist/3, include/3, exclude/3]).
 :- autoload(library(readutil), [read_line_to_string/2]).
 :- autoload(library(plocrl/dataset), [resolve_path/3]).
@@ -22,9 +24,19 @@ spec's leading comment. The files are read, never consulted.
 %   of experiment, dataset and spec, File relative to the checkout, in
 %   file order.
 catalogue(Entries) :-
+    catalogue([], Entries).
+
+%!  catalogue(+ExtraFiles, -Entries) is det.
+%
+%   As catalogue/1, with the definitions of ExtraFiles (a user's
+%   `--experiments FILE` or `--datasets FILE`) first.
+catalogue(Extra0, Entries) :-
     resolve_path(project('.'), '.', Root),
     directory_file_path(Root, 'experiments/*.pl', EP),
-    expand_file_name(EP, EFs0), msort(EFs0, EFs),
+    expand_file_name(EP, EFs1), msort(EFs1, EFs0),
+    maplist([F0, F]>>absolute_file_name(F0, F), Extra0, Extra1),
+    subtract(Extra1, EFs0, Extra),
+    append(Extra, EFs0, EFs),
     findall(E, ( member(F, EFs), definition_entry(Root, F, E) ), Defs),
     directory_file_path(Root, 'specs/*.b', SP),
     expand_file_name(SP, SFs0), msort(SFs0, SFs),
@@ -36,7 +48,11 @@ catalogue(Entries) :-
 %   Prints the catalogue in three sections, with the option that selects
 %   each entry.
 print_catalogue(S) :-
-    catalogue(Es),
+    print_catalogue(S, []).
+
+%!  print_catalogue(+Stream, +ExtraFiles) is det.
+print_catalogue(S, Extra) :-
+    catalogue(Extra, Es),
     section(S, experiment, Es,
             "experiments (./plocrl learn --experiment NAME; another file: --experiments FILE)"),
     section(S, dataset, Es,

@@ -169,6 +169,18 @@ test(learn_list, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     once(sub_string(Output, P, _, _, "specs (--spec NAME")),
     assertion(( E < S, S < P )).
 
+test(learn_list_of_a_users_file, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    directory_file_path(D, 'my.pl', F),
+    setup_call_cleanup(open(F, write, S),
+                       format(S, "% My own experiment. More words.~nexperiment(mine, [dataset(uw_objects_embedded)]).~n", []),
+                       close(S)),
+    front_end(D, [learn, '--list', '--experiments', 'my.pl'], Status, Output, _),
+    assertion(Status == 0),
+    split_string(Output, "\n", "", Lines),
+    format(string(Where), "My own experiment. (~w)", [F]),
+    assertion(line_with(Lines, "  mine ", Where)),
+    assertion(line_with(Lines, "  demo ", "The demo")).
+
 line_with(Lines, Start, Text) :-
     member(L, Lines),
     sub_string(L, 0, _, _, Start),
