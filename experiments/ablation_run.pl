@@ -8,6 +8,7 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/ablation)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
+:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
 
 :- initialization(main, main).
 
@@ -18,6 +19,10 @@ opt_type(quiet, quiet, boolean).
 opt_type(definitions, definitions, atom).
 opt_type(table_dir, table_dir, atom).
 
+opt_meta(only, 'GROUP').
+opt_meta(definitions, 'FILE').
+opt_meta(table_dir, 'DIR').
+
 opt_help(help(usage), " [--only uw|osd] [--threads N] [--tables-only] [--table-dir DIR]").
 opt_help(only, "run one group only: uw (uw-objects) or osd (boxes against cylinders)").
 opt_help(threads, "worker threads per experiment (default: the cores)").
@@ -27,10 +32,10 @@ opt_help(definitions, "the ablation's definitions (default experiments/ablation.
 opt_help(table_dir, "where the tables go (default out/ablation)").
 
 main(Argv) :-
-    argv_options(Argv, Positional, Opts),
+    cli_options(ablation, Argv, Positional, Opts),
     (   Positional == [] -> true
-    ;   format(user_error, "plocrl ablation: unexpected arguments ~w (see --help)~n", [Positional]),
-        halt(2)
+    ;   format(string(M), "unexpected arguments ~w", [Positional]),
+        cli_usage_error(ablation, user, M)
     ),
     option(definitions(D0), Opts, project('experiments/ablation.pl')),
     resolve_path(D0, '.', D),

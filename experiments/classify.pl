@@ -27,10 +27,16 @@
 
 main :-
     current_prolog_flag(argv, Argv),
+    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    ->  usage_text(user_output), halt(0)
+    ;   true
+    ),
     catch(parse_args(Argv, opts([], [], [], true), Opts), usage(Msg), usage(Msg)),
     Opts = opts(Theories, SceneOptions0, Files, Picture),
     (   Theories == [] -> usage("--theory PATH is required") ; true ),
     (   Files == [] -> usage("no FILE given") ; true ),
+    % the picture folder only once the command line is known to be good
+    (   Picture = out(Dir), \+ exists_directory(Dir) -> make_directory_path(Dir) ; true ),
     % The theory's own segmentation parameters (an experiment's trial
     % folder or result file) unless the command line sets them.
     findall(O, ( member(T, Theories), theory_scene_options(T, Os), member(O, Os) ), TOs0),
@@ -48,11 +54,18 @@ main :-
 
 usage(Msg) :-
     format(user_error, "plocrl classify: ~w~n", [Msg]),
-    format(user_error, "usage: plocrl classify --theory PATH [--theory PATH...] [--camera kinect|xtion|sr3000]~n", []),
-    format(user_error, "         [--step N] [--min-region-base N] [--preset default|kinect_far] [--normal-radius N]~n", []),
-    format(user_error, "         [--angle DEG] [--out DIR] [--no-picture]~n", []),
-    format(user_error, "         [--time-limit SECONDS] FILE...~n", []),
+    usage_text(user_error),
     halt(2).
+
+usage_text(S) :-
+    format(S, "usage: ./plocrl classify --theory PATH [--theory PATH...] [--camera kinect|xtion|sr3000]~n", []),
+    format(S, "         [--step N] [--min-region-base N] [--preset default|kinect_far] [--normal-radius N]~n", []),
+    format(S, "         [--angle DEG] [--out DIR] [--no-picture]~n", []),
+    format(S, "         [--time-limit SECONDS] FILE...~n", []),
+    format(S, "~nClassifies each depth frame with the learned theories (a theory file, an~n", []),
+    format(S, "experiment's trial folder or one of its .result files) and explains which~n", []),
+    format(S, "clause fired on which regions; pictures go to DIR (default: the current folder).~n", []),
+    format(S, "  --help, -h  this text~n", []).
 
 parse_args([], opts(T, S, F, P), opts(T, S, F, P)).
 parse_args(['--theory', X|R], opts(T, S, F, P), O) :- !,
@@ -72,7 +85,6 @@ parse_args(['--step', X|R], opts(T, S, F, P), O) :- !,
 parse_args(['--time-limit', X|R], opts(T, S, F, P), O) :- !,
     number_arg('--time-limit', X, N), parse_args(R, opts(T, [time_limit(N)|S], F, P), O).
 parse_args(['--out', X|R], opts(T, S, F, _), O) :- !,
-    (   exists_directory(X) -> true ; make_directory_path(X) ),
     parse_args(R, opts(T, S, F, out(X)), O).
 parse_args(['--no-picture'|R], opts(T, S, F, _), O) :- !,
     parse_args(R, opts(T, S, F, false), O).

@@ -45,6 +45,10 @@
 
 main :-
     current_prolog_flag(argv, Argv),
+    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    ->  usage_text(user_output), halt(0)
+    ;   true
+    ),
     catch(run(Argv), E, fail_with(E)).
 
 run(['manual'|Args]) :- !,
@@ -56,18 +60,30 @@ run(['auto'|Args]) :- !,
     parse(Args, [], Opts, Folders),
     out_dir(Opts, Dir),
     label_auto(Folders, Dir, Opts).
+run([A|_]) :-
+    sub_atom(A, 0, _, _, '-'), !,
+    format(string(M), "unknown option ~w (the first argument is manual or auto)", [A]),
+    usage(M).
 run(_) :-
     usage("the first argument is manual or auto").
 
 usage(Msg) :-
     format(user_error, "plocrl label: ~w~n", [Msg]),
-    format(user_error, "usage: plocrl label manual --out DIR [--class X --regions N,N,... --min K --max M]~n", []),
-    format(user_error, "                           [SCENE OPTIONS] FILE~n", []),
-    format(user_error, "       plocrl label auto --out DIR (--dataset NAME [--datasets FILE] | FOLDER~n", []),
-    format(user_error, "                         [--pattern GLOB] [--file-step S]) [SCENE OPTIONS] [--allow-empty]~n", []),
-    format(user_error, "scene options: [--camera kinect|xtion|sr3000] [--step N] [--min-region-base N]~n", []),
-    format(user_error, "               [--preset default|kinect_far] [--normal-radius N]~n", []),
+    usage_text(user_error),
     halt(2).
+
+usage_text(S) :-
+    format(S, "usage: ./plocrl label manual --out DIR [--class X --regions N,N,... --min K --max M]~n", []),
+    format(S, "                             [SCENE OPTIONS] FILE~n", []),
+    format(S, "       ./plocrl label auto --out DIR (--dataset NAME [--datasets FILE] | FOLDER~n", []),
+    format(S, "                           [--pattern GLOB] [--file-step S]) [SCENE OPTIONS] [--allow-empty]~n", []),
+    format(S, "scene options: [--camera kinect|xtion|sr3000] [--step N] [--min-region-base N]~n", []),
+    format(S, "               [--preset default|kinect_far] [--normal-radius N]~n", []),
+    format(S, "~nWrites ALEPH's example files DIR/X.f and DIR/X.n (class(X, RegionSet) facts),~n", []),
+    format(S, "DIR/examples.pl and the scene manifest DIR/scenes.pl from segmented frames:~n", []),
+    format(S, "manual names the object's regions of one frame, auto takes all regions of~n", []),
+    format(S, "each frame of FOLDER/<class>/<pdis>/ as one example of its class.~n", []),
+    format(S, "  --help, -h  this text~n", []).
 
 fail_with(E) :-
     message_text(E, Text),
