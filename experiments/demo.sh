@@ -2,7 +2,8 @@
 # The demo on the embedded data (data/): segments every bundled frame, writes
 # the segmentation files and label pictures under out/demo/, prints a table of
 # regions per frame with timings and a summary per class; then runs the
-# folder-based split experiment with configuration 5 (experiments/experiments.pl,
+# folder-based split experiment with the recommended configuration, the
+# multi-class tree of specs/tree6.b (experiments/experiments.pl,
 # `demo`), prints each class's rules and the tables, and writes the HTML report.
 set -euo pipefail
 root="${PLOCRL_ROOT:?run through ./plocrl demo}"
@@ -31,6 +32,6 @@ echo
 echo "pictures and .seg files: $out"
 
 echo
-echo "== learning: folder-based split, configuration 5 (experiment 'demo') =="
+echo "== learning: folder-based split, the multi-class tree of specs/tree6.b (experiment 'demo') =="
 "$root/plocrl" learn --experiment demo --fresh
 "$root/plocrl" report "$out/learn"
