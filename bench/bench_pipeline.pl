@@ -26,7 +26,7 @@
     5th frame, 6 classes, 10 trials); --embedded: data/uw-objects (208
     frames) with 3 trials. Engine settings default to the demo's (noise
     10, nodes 1000) so that both ways finish; --full takes the report's
-    (noise 10, nodes 10000: issue 5's experiment, uw_config5; best with
+    (noise 10, nodes 10000: the earlier experiment, uw_config5; best with
     --report-jobs, as a report-way job takes minutes). The tables of the
     lazy run are in OUT/lazy_cold. Writes OUT/bench_pipeline.md.
 */

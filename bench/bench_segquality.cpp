@@ -1,4 +1,4 @@
-// Segmentation quality benchmark (issue 6): Hoover et al. 1996's measures
+// Segmentation quality benchmark: Hoover et al. 1996's measures
 // (cpp/core/segquality.hpp, tolerance T = 0.8) on simulated frames with
 // ground truth (cpp/core/simulate.hpp): Kinect and SR3000 frames of all six
 // rescue-domain classes, objects 1-3 m from the camera. Scored on the same
@@ -29,7 +29,7 @@
 // region, scored when larger than the minimum size with mean depth <= 3 m):
 // a plane cut in two by the object standing on it, or a tread seen edge-on
 // that grazing dropouts leave as specks, could never be correct there.
-// Target (issue 6): >= 90 percent of the large truth planes correctly
+// Target: >= 90 percent of the large truth planes correctly
 // detected on Kinect frames.
 //
 // Self-check before any figure: the truth scored against itself is all

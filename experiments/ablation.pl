@@ -7,7 +7,7 @@
 %
 % Settings fixed in advance, the same for every variant: noise 10 (the
 % report's Figure 7.1 value) and nodes 1000. Nodes 1000 was taken from the
-% previous session's runs (issue 5's closing note: uw_config5 70.8 percent
+% previous session's runs (that session's closing note: uw_config5 70.8 percent
 % at nodes 1000 against 58.4 and 66.7 percent on two trials at the
 % report's 10000, the theories no better for the longer search, and five
 % to ten times less time). Those figures were test-split figures of

@@ -7,7 +7,7 @@
 // "<centre> ± 15" ('±' is UTF-8 U+00B1, exactly as the paper's anglebin
 // facts). The label says "± 15" although neighbouring centres are 22.5 apart,
 // so the bins overlap. Default rule: the paper's order (see AngleBinRule),
-// because issue 3's acceptance test puts 14.9 degrees in '0 ± 15', which the
+// because the acceptance test puts 14.9 degrees in '0 ± 15', which the
 // nearest-centre reading of METHOD.md 3 would put in '22.5 ± 15'; the
 // nearest-centre rule stays available.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Curved primitives (issue 7, lever 3; the report's own future work): a
+// Curved primitives (lever 3 of the ablation; the report's own future work): a
 // sphere and a cylinder fitted by least squares to a set of points with
 // normals, and the rule that says whether the set is better described as a
 // plane, a cylinder, a sphere, or none of them.

@@ -1,5 +1,5 @@
 #pragma once
-// Curved surfaces of a segmented frame (issue 7, lever 3): which point sets
+// Curved surfaces of a segmented frame (lever 3 of the ablation): which point sets
 // the curved fits (curved_fit.hpp) are given, and which planar region lies
 // on which fitted surface.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// A non-relational depth descriptor of a whole frame (issue 5 item 6): the
+// A non-relational depth descriptor of a whole frame: the
 // baseline the relational learner is compared with, as the report's Table
 // 7.6 compares with depth kernel descriptors. One fixed-length vector per
 // frame, made of

@@ -1,6 +1,6 @@
 #pragma once
-// Regions of a segmented scene assigned to the objects of its annotation
-// (issue 5 item 1): per-point labels of a labelled organized PCD (modified
+// Regions of a segmented scene assigned to the objects of its annotation:
+// per-point labels of a labelled organized PCD (modified
 // OSD), or pixel boxes (UW RGB-D Scenes' bboxes.csv).
 //
 // Grid: regions index the (possibly sub-sampled) cloud; grid point

@@ -1,5 +1,5 @@
 #pragma once
-// Ray-casting a SceneModel through a CameraModel (issue 6): per pixel the
+// Ray-casting a SceneModel through a CameraModel: per pixel the
 // depth of the nearest surface along the pixel's ray, which object and
 // surface it is, the angle of incidence, and whether a structured-light
 // projector beside the camera lights that point.

@@ -1,5 +1,5 @@
 #pragma once
-// Scene descriptions for the simulator (issue 6): the urban search and
+// Scene descriptions for the simulator: the urban search and
 // rescue objects of the report (stairs, pitch and roll ramps, boxes, walls,
 // floors) as sets of oriented planar convex polygons, each tagged with an
 // object id and a surface id, and a camera pose.

@@ -1,5 +1,5 @@
 #pragma once
-// Depth sensor models for the scene simulator (issue 6): an ideal ray-cast
+// Depth sensor models for the scene simulator: an ideal ray-cast
 // image (raycast.hpp) becomes what a Kinect or a SwissRanger SR3000 would
 // deliver, as a 16-bit depth image in millimetres (0 = no reading) and the
 // matching 16-bit label image (encode_label).

@@ -1,5 +1,5 @@
 #pragma once
-// The scene simulator (issue 6): random rescue-domain scenes (scene_model),
+// The scene simulator: random rescue-domain scenes (scene_model),
 // ray-cast (raycast) through a camera with its sensor's noise
 // (sensor_noise), with per-pixel and per-plane ground truth, one frame in
 // memory or a whole dataset on disk.

@@ -1,5 +1,5 @@
 #pragma once
-// Absolute size of a region and of a region set (issue 7, lever 2): the
+// Absolute size of a region and of a region set (lever 2 of the ablation): the
 // paper's features are all ratios, so they cannot tell a mug from a box of
 // the same shape; these are metres and square metres.
 //

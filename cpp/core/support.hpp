@@ -1,5 +1,5 @@
 #pragma once
-// Object, support and background apart without masks (ours: issue 7,
+// Object, support and background apart without masks (ours: the ablation's
 // lever 1). A single-object crop or a table-top frame holds, beside the
 // object's regions, the plane it stands on (the table: "support") and far
 // planes behind it (a wall, the room: "background"). This finds both from

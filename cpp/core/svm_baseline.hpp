@@ -1,5 +1,5 @@
 #pragma once
-// The non-relational baseline classifier (issue 5 item 6): an RBF SVM
+// The non-relational baseline classifier: an RBF SVM
 // (OpenCV's cv::ml::SVM, C-SVC) on standardised descriptor vectors, with C
 // and gamma chosen by cross-validation on the training set only.
 //

@@ -1,5 +1,5 @@
 // Foreign predicates of the non-relational baseline and of scene labelling
-// from annotations (issue 5 items 6 and 1), used by library(plocrl/baseline)
+// from annotations, used by library(plocrl/baseline)
 // and library(plocrl/scene_labels) through library(plocrl/baseline_native).
 //
 // They are registered in module plocrl_baseline_native by name (PROLOG_MODULE

@@ -1,4 +1,4 @@
-// Curved-primitive predicates of plocrl4pl (issue 7, lever 3): whether a
+// Curved-primitive predicates of plocrl4pl (lever 3 of the ablation): whether a
 // region lies on a fitted cylinder or sphere, its radius, and the angle
 // between a cylinder's axis and another region's normal. The documented
 // predicates are in library(plocrl/curved).

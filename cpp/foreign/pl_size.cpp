@@ -1,4 +1,4 @@
-// Size predicates of plocrl4pl (issue 7, lever 2): a region's or region
+// Size predicates of plocrl4pl (lever 2 of the ablation): a region's or region
 // set's OBB extents, area and region count (size_features.hpp), raw or
 // binned, for library(plocrl/size). Registered in module
 // plocrl_size_native (not in the module that loads the library), so that

@@ -1,4 +1,4 @@
-// Support and background predicates of plocrl4pl (issue 7, lever 1): each
+// Support and background predicates of plocrl4pl (lever 1 of the ablation): each
 // region's role (object, support, background) and its relation to the
 // support plane, from classify_support (cpp/core/support.hpp), computed on
 // the first query about a scene and kept while the scene stays loaded.

@@ -1,5 +1,5 @@
 // plocrl-simulate: synthetic depth frames of the rescue domain with ground
-// truth (./plocrl simulate; issue 6). Layout and files: cpp/core/simulate.hpp.
+// truth (./plocrl simulate). Layout and files: cpp/core/simulate.hpp.
 //
 // usage: plocrl-simulate --class stairs|pitch_ramp|roll_ramp|box|wall|floor|all
 //          --count N --seed S --camera kinect|xtion|sr3000 --out DIR

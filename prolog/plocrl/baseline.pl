@@ -30,7 +30,7 @@
 /** <module> A non-relational baseline: an RBF SVM on a depth descriptor
 
 The report compares its relational learner with a non-relational one
-(Table 7.6, depth kernel descriptors of Bo et al.). Ours (issue 5 item 6)
+(Table 7.6, depth kernel descriptors of Bo et al.). Ours
 is an RBF SVM (OpenCV's cv::ml::SVM) on one descriptor per frame of the
 whole frame (cpp/core/descriptor.hpp): a 2-D histogram of normal
 directions, a histogram of the normals' angles to the dominant plane, the

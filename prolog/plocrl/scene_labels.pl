@@ -15,7 +15,7 @@
 /** <module> Scene labelling from annotations: point labels and boxes
 
 The regions of a scene that shows several objects, assigned to the
-annotated objects (issue 5 item 1, METHOD.md section 5):
+annotated objects:
 
   - labelled PCD scenes (modified OSD): a point's object is its `label`
     divided by 10 (labels 1..9 are the table, object 0; 20..29 the first

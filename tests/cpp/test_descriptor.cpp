@@ -1,4 +1,4 @@
-// The baseline's depth descriptor and SVM (issue 5 item 6): a synthetic
+// The baseline's depth descriptor and SVM: a synthetic
 // plane with a known normal and size, determinism on a real crop, and the
 // SVM on a separable toy problem.
 #include "descriptor.hpp"

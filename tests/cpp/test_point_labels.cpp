@@ -1,4 +1,4 @@
-// Regions assigned to annotated objects (issue 5 item 1): point labels of
+// Regions assigned to annotated objects: point labels of
 // the modified OSD scenes and the bounding boxes of UW RGB-D Scenes'
 // table_1, on hand-made regions and on real segmentations.
 #include "errors.hpp"

@@ -1,4 +1,4 @@
-// The scene simulator (issue 6): geometry of the rendered frames, the
+// The scene simulator: geometry of the rendered frames, the
 // sensor models' statistics, determinism, the dataset layout, and Hoover et
 // al.'s segmentation measures on hand-made label grids with known answers.
 #include "errors.hpp"

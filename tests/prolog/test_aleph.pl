@@ -1,4 +1,4 @@
-/*  Tests of the ILP engine in aleph/ (issue 4): each problem of
+/*  Tests of the ILP engine in aleph/: each problem of
     tests/prolog/aleph/<problem>/ is learned and the theory compared with
     the expected one, plus the engine's contracts (errors, no leaked
     state, output layout, write_rules, test/4).

@@ -6,7 +6,7 @@
 :- use_module(library(plocrl/experiment)).
 :- use_module(library(plocrl/support), [object_regions/3]).
 
-/** <module> The runner with background(drop) (issue 7, lever 1)
+/** <module> The runner with background(drop) (lever 1 of the ablation)
 
 The tiny real experiment of tests/prolog/fixtures_runner prepared with
 background(drop): each example's region set is exactly what

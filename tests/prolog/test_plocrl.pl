@@ -1,5 +1,5 @@
-% Tests of library(plocrl) on a real frame: the interactive session of
-% issue 3, the desk and the wall, every predicate for every region.
+% Tests of library(plocrl) on a real frame: the README's interactive
+% session, the desk and the wall, every predicate for every region.
 :- use_module(library(plunit)).
 :- use_module(library(plocrl)).
 :- use_module(plocrl/support).

@@ -132,7 +132,7 @@ test(recursive_stairs) :-
     assertion(Dets == [stairs/1, (=)/2, member/2, angle/3]),
     assertion(memberchk(commutative(angle/3), Ds)).
 
-% Issue 7's configurations extend configuration 5: each keeps every mode,
+% The ablation's configurations extend configuration 5: each keeps every mode,
 % determination and setting of config5.b and adds its own predicates, each
 % with a mode and a determination, loaded from the library that defines
 % them.

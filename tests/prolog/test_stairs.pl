@@ -5,7 +5,7 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/experiment)).
 
-/** <module> The stairs experiment on simulated frames (issue 6, report 6 and 7.3)
+/** <module> The stairs experiment on simulated frames (report 6 and 7.3)
 
 A small rescue-domain set made by plocrl-simulate (SR3000, seed 1, all six
 classes: 3 instance sets of 4 views each), automatic labelling, the
