@@ -1,4 +1,4 @@
-:- module(front_end, [front_end/5, front_end/6, checkout_root/1]).
+:- module(front_end, [front_end/5, front_end/6, script_run/6, checkout_root/1]).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(filesex)).
@@ -8,7 +8,8 @@
 /** <module> Running ./plocrl as a user does, for the end-to-end tests
 
 The checkout's front end, on the build whose foreign library is loaded
-(PLOCRL_BUILD_DIR), with PLOCRL_NO_BUILD so that a test never builds.
+(PLOCRL_BUILD_DIR), with PLOCRL_NO_BUILD so that a test never builds; or
+one of its scripts in a fresh swipl, as the front end starts it.
 */
 
 %!  checkout_root(-Root) is det.
@@ -37,17 +38,34 @@ front_end(Cwd, Args, Env, Status, Output, Errors) :-
     exclude([N=_]>>memberchk(N=_, Env), ['PLOCRL_NO_BUILD'='1', 'PLOCRL_BUILD_DIR'=Build],
             Defaults),
     append(Env, Defaults, Environment),
-    % stderr to a file: reading two pipes one after the other could block
+    run_capturing(Exe, Args, [cwd(Cwd), environment(Environment)], Status, Output, Errors).
+
+
+%!  script_run(+Cwd, +Script, +Args, -Status, -Output, -Errors) is det.
+%
+%   Runs the checkout's Script (such as 'experiments/learn.pl') with Args
+%   in a fresh swipl started in Cwd, with the checkout's libraries and the
+%   loaded build's foreign library, as the front end runs it.
+script_run(Cwd, Script, Args, Status, Output, Errors) :-
+    checkout_root(Root),
+    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
+    file_directory_name(Lib, LibDir),
+    directory_file_path(Root, prolog, PL), directory_file_path(Root, aleph, AL),
+    directory_file_path(Root, Script, ScriptFile),
+    format(atom(LP), 'library=~w', [PL]), format(atom(AP), 'library=~w', [AL]),
+    format(atom(FP), 'foreign=~w', [LibDir]),
+    append(['-p', LP, '-p', AP, '-p', FP, ScriptFile], Args, Argv),
+    run_capturing(path(swipl), Argv, [cwd(Cwd)], Status, Output, Errors).
+
+%   stderr through a file: reading two pipes one after the other could block
+run_capturing(Exe, Args, Options, Status, Output, Errors) :-
     tmp_file(plocrl_stderr, ErrFile),
+    append(Options, [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)], POs),
     setup_call_cleanup(
         open(ErrFile, write, ES),
-        ( process_create(Exe, Args,
-                         [ cwd(Cwd), stdin(null), stdout(pipe(Out)), stderr(stream(ES)),
-                           environment(Environment),
-                           process(Pid) ]),
+        ( process_create(Exe, Args, POs),
           read_string(Out, _, Output), close(Out),
           process_wait(Pid, exit(Status)) ),
         close(ES)),
     read_file_to_string(ErrFile, Errors, []),
     delete_file(ErrFile).
-

@@ -1,5 +1,6 @@
 :- module(test_classify, [test_classify/0]).
 :- use_module(library(plunit)).
+:- use_module(front_end, [script_run/6]).
 :- use_module(library(lists)).
 :- use_module(library(process)).
 :- use_module(library(readutil), [read_file_to_string/3]).
@@ -28,15 +29,7 @@ mug('data/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_15_depthcrop.png').
 % classify_front_end(+Args, -Status, -Output): experiments/classify.pl in a
 % fresh swipl, as the front end runs it.
 classify_front_end(Args, Status, Output) :-
-    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
-    file_directory_name(Lib, LibDir),
-    format(atom(FP), 'foreign=~w', [LibDir]),
-    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', FP, 'experiments/classify.pl'],
-           Args, Argv),
-    process_create(path(swipl), Argv,
-                   [stdin(null), stdout(pipe(Out)), stderr(null), process(Pid)]),
-    read_string(Out, _, Output), close(Out),
-    process_wait(Pid, exit(Status)).
+    script_run('.', 'experiments/classify.pl', Args, Status, Output, _).
 
 out_dir(Dir) :-
     tmp_file(classify, Dir),
@@ -327,21 +320,7 @@ test(front_end_lines, [setup(out_dir(D)), cleanup(remove_dir(D))]) :-
 % in a fresh swipl, as the front end runs it (stderr through a file:
 % reading two pipes one after the other could block).
 classify_cli(Args, Status, Output, Errors) :-
-    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
-    file_directory_name(Lib, LibDir),
-    format(atom(FP), 'foreign=~w', [LibDir]),
-    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', FP,
-            'experiments/classify.pl'], Args, Argv),
-    tmp_file(classify_stderr, ErrFile),
-    setup_call_cleanup(
-        open(ErrFile, write, ES),
-        ( process_create(path(swipl), Argv,
-                         [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)]),
-          read_string(Out, _, Output), close(Out),
-          process_wait(Pid, exit(Status)) ),
-        close(ES)),
-    read_file_to_string(ErrFile, Errors, []),
-    delete_file(ErrFile).
+    script_run('.', 'experiments/classify.pl', Args, Status, Output, Errors).
 
 % A theory whose one clause never fires, so that the output line gives the
 % frame's region count: "FILE: unknown (no clause fired on its N regions)".

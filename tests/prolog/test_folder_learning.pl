@@ -1,5 +1,6 @@
 :- module(test_folder_learning, [test_folder_learning/0]).
 :- use_module(library(plunit)).
+:- use_module(front_end, [script_run/6]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(option)).
@@ -92,27 +93,7 @@ write_text(Dir, Name, Text) :-
 %   learn(+Cwd, +Args, -Status, -Output, -Errors): experiments/learn.pl
 %   in a fresh swipl started in Cwd, as the front end runs it.
 learn(Cwd, Args, Status, Output, Errors) :-
-    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
-    file_directory_name(Lib, LibDir),
-    module_property(test_folder_learning, file(Here)),
-    file_directory_name(Here, T1), file_directory_name(T1, T2), file_directory_name(T2, Root),
-    directory_file_path(Root, prolog, PL), directory_file_path(Root, aleph, AL),
-    directory_file_path(Root, 'experiments/learn.pl', Script),
-    format(atom(LP), 'library=~w', [PL]), format(atom(AP), 'library=~w', [AL]),
-    format(atom(FP), 'foreign=~w', [LibDir]),
-    append(['-p', LP, '-p', AP, '-p', FP, Script], Args, Argv),
-    % stderr to a file: reading two pipes one after the other could block
-    tmp_file(plocrl_stderr, ErrFile),
-    setup_call_cleanup(
-        open(ErrFile, write, ES),
-        ( process_create(path(swipl), Argv,
-                         [cwd(Cwd), stdin(null), stdout(pipe(Out)), stderr(stream(ES)),
-                          process(Pid)]),
-          read_string(Out, _, Output), close(Out),
-          process_wait(Pid, exit(Status)) ),
-        close(ES)),
-    read_file_to_string(ErrFile, Errors, []),
-    delete_file(ErrFile).
+    script_run(Cwd, 'experiments/learn.pl', Args, Status, Output, Errors).
 
 read_summary(File, Rows) :-
     csv_read_file(File, Rows, [functor(row), convert(true)]).

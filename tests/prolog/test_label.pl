@@ -1,5 +1,6 @@
 :- module(test_label, [test_label/0]).
 :- use_module(library(plunit)).
+:- use_module(front_end, [script_run/6]).
 :- use_module(library(lists)).
 :- use_module(library(process)).
 :- use_module(library(readutil), [read_file_to_terms/3, read_stream_to_codes/2]).
@@ -40,21 +41,8 @@ label(Args, Input, Status, Output) :-
 % input, and stderr (through a file: reading two pipes one after the other
 % could block).
 label_errors(Args, Status, Output, Errors) :-
-    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
-    file_directory_name(Lib, LibDir),
-    append(['-p', 'library=prolog', '-p', 'library=aleph', '-p', foreign=LibDir,
-            'experiments/label.pl'], Args, Argv0),
-    maplist([A, T]>>( A = (K=V) -> format(atom(T), '~w=~w', [K, V]) ; T = A ), Argv0, Argv),
-    tmp_file(label_stderr, ErrFile),
-    setup_call_cleanup(
-        open(ErrFile, write, ES),
-        ( process_create(path(swipl), Argv,
-                         [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)]),
-          read_string(Out, _, Output), close(Out),
-          process_wait(Pid, exit(Status)) ),
-        close(ES)),
-    read_file_to_string(ErrFile, Errors, []),
-    delete_file(ErrFile).
+    maplist([A, T]>>( A = (K=V) -> format(atom(T), '~w=~w', [K, V]) ; T = A ), Args, Argv),
+    script_run('.', 'experiments/label.pl', Argv, Status, Output, Errors).
 
 % Root/<class>/<pdis>/ with real UW crops of the shared data (each with its
 % _loc.txt): balls 10 and 20, which keep no region with the planar base

@@ -1,5 +1,6 @@
 :- module(test_learn, [test_learn/0]).
 :- use_module(library(plunit)).
+:- use_module(front_end, [script_run/6]).
 :- use_module(library(lists)).
 :- use_module(library(process)).
 :- use_module(library(readutil), [read_file_to_terms/3, read_file_to_string/3]).
@@ -33,25 +34,7 @@ datasets_file(F) :-
 %   learn(+Args, -Status, -Output, -Errors): experiments/learn.pl in a
 %   fresh swipl, as the front end runs it.
 learn(Args, Status, Output, Errors) :-
-    absolute_file_name(foreign(plocrl4pl), Lib, [file_type(executable), access(read)]),
-    file_directory_name(Lib, LibDir),
-    here_dir(TD), file_directory_name(TD, T2), file_directory_name(T2, Root),
-    directory_file_path(Root, prolog, PL), directory_file_path(Root, aleph, AL),
-    directory_file_path(Root, 'experiments/learn.pl', Script),
-    format(atom(LP), 'library=~w', [PL]), format(atom(AP), 'library=~w', [AL]),
-    format(atom(FP), 'foreign=~w', [LibDir]),
-    append(['-p', LP, '-p', AP, '-p', FP, Script], Args, Argv),
-    % stderr to a file: reading two pipes one after the other could block
-    tmp_file(plocrl_stderr, ErrFile),
-    setup_call_cleanup(
-        open(ErrFile, write, ES),
-        ( process_create(path(swipl), Argv,
-                         [stdin(null), stdout(pipe(Out)), stderr(stream(ES)), process(Pid)]),
-          read_string(Out, _, Output), close(Out),
-          process_wait(Pid, exit(Status)) ),
-        close(ES)),
-    read_file_to_string(ErrFile, Errors, []),
-    delete_file(ErrFile).
+    script_run('.', 'experiments/learn.pl', Args, Status, Output, Errors).
 
 prepare(Out, Flags, Status, Errors) :-
     datasets_file(DF),
