@@ -33,6 +33,12 @@
             aleph_theory/1,         % -Theory
             aleph_clear/0,
             rule_cover/3,           % +Clause, -P, -N
+            aleph/0,                % the one-file module form
+            aleph_set/2,            % +Name, +Value
+            aleph_setting/2,        % ?Name, ?Value
+            begin_bg/0, end_bg/0,
+            begin_in_pos/0, end_in_pos/0,
+            begin_in_neg/0, end_in_neg/0,
             op(500, fy, #)          % constant places of modes, as in ALEPH
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
@@ -47,6 +53,7 @@
                            sat/1 as cover_sat, reduce/1 as cover_reduce,
                            theory_list/1, print_theory/0, rule_cover/3]).
 :- use_module(aleph_output).
+:- use_module(aleph_module_form).
 :- use_module(aleph_tree, [induce_tree/1 as tree_induce, tree_rules/2, tree_predict/3,
                            print_tree/1, tree_depth/2, tree_leaves/2, tree_rule_dists/2]).
 
