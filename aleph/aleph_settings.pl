@@ -13,8 +13,10 @@
 
 ALEPH's set/2 and setting/2 with ALEPH's defaults (ALEPH manual, "Setting
 parameters"). Settings live here, apart from the problem state, and are reset
-to the defaults by every read_all/1.  Settings the engine does not know are
-stored as given, so problem files written for other ALEPH versions load.
+to the defaults by every read_all/1. A setting the engine does not act on
+is stored as given, so problem files written for other ALEPH versions load,
+and set/2 says so with a warning (an ALEPH setting not implemented here, or
+a name ALEPH does not have).
 
 Settings are thread-local (each thread learns with its own); a thread starts
 with the defaults, installed on its first use of a setting.
@@ -47,6 +49,7 @@ default_setting(search, bf).
 default_setting(searchtime, inf).
 default_setting(verbose, 1).
 default_setting(prune_tree, false).
+default_setting(tree_type, classification).  % the only tree type here
 default_setting(confidence, 0.25).
 default_setting(mingain, 0.05).
 default_setting(lookahead, 1).
@@ -92,6 +95,7 @@ ensure_settings :-
 set(Name, Value) :-
     must_be(atom, Name),
     check_value(Name, Value),
+    note_unhonoured(Name, Value),
     ensure_settings,
     retractall(setting_(Name, _)),
     assertz(setting_(Name, Value)).
@@ -114,6 +118,51 @@ check_value(Name, V) :-
 check_value(confidence, V) :- !,
     (   number(V), V > 0, V < 1 -> true ; domain_error(confidence, V) ).
 check_value(_, _).
+
+%   A setting the engine does not act on is said, never silently kept: one
+%   of ALEPH's it does not implement (unless set to its default), or a
+%   name ALEPH does not know (a typo, another system's).
+note_unhonoured(Name, Value) :-
+    (   honoured(Name) -> true
+    ;   default_setting(Name, Value) -> true
+    ;   aleph_setting_name(Name)
+    ->  print_message(warning, aleph_setting(not_implemented, Name, Value))
+    ;   print_message(warning, aleph_setting(unknown, Name, Value))
+    ).
+
+%   The settings the engine acts on: ALEPH's and ours (the defaults above
+%   marked so).
+honoured(N) :-
+    memberchk(N, [caching, clauselength, depth, evalfn, goodfile, gsamplesize, i, m,
+                  minacc, minpos, minscore, nodes, noise, openlist, record, recordfile,
+                  search, searchtime, verbose, prune_tree, confidence, mingain,
+                  lookahead, dependent,
+                  proof_inferences, threads, maxbottom, inducetime, prefix_reuse,
+                  split_proofs, element_join, tree_depth, tree_solutions]).
+
+%   The settings of the ALEPH manual ("Setting parameters").
+aleph_setting_name(N) :-
+    memberchk(N, [abduce, best, cache_clauselength, caching, check_redundant, check_useless,
+                  classes, clauselength, clauselength_distribution, clauses, condition,
+                  confidence, construct_bottom, depth, dependent, evalfn, explore, good,
+                  goodfile, gsamplesize, i, interactive, language, lazy_negs,
+                  lazy_on_contradiction, lazy_on_cost, lookahead, m, max_abducibles,
+                  max_features, minacc, mingain, minpos, minposfrac, minscore, moves,
+                  newvars, nodes, noise, nreduce_bottom, openlist, optimise_clauses,
+                  permute_bottom, portray_examples, portray_hypothesis, portray_literals,
+                  portray_search, print, proof_strategy, prooftime, prune_tree, record,
+                  recordfile, refine, resample, rls_type, rulefile, samplesize,
+                  scs_percentile, scs_prob, scs_sample, search, searchtime, skolemvars,
+                  splitvars, stage, store_bottom, subsample, subsamplesize, temperature,
+                  test_neg, test_pos, threads, train_neg, train_pos, tree_type, tries,
+                  typeoverlap, uniform_sample, updateback, verbose, verbosity, version,
+                  walk]).
+
+:- multifile prolog:message//1.
+prolog:message(aleph_setting(not_implemented, N, V)) -->
+    [ 'set(~q, ~q): ALEPH\'s setting ~q is not implemented here and has no effect'-[N, V, N] ].
+prolog:message(aleph_setting(unknown, N, V)) -->
+    [ 'set(~q, ~q): ~q is not an ALEPH setting; kept, but nothing reads it'-[N, V, N] ].
 
 %!  setting(?Name, ?Value) is nondet.
 %
