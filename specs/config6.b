@@ -9,18 +9,21 @@
 % class(Class, RegionSet), one binary theory per class; the noise setting
 % is the experiment's.
 %
-% Bins or thresholds: chosen by a measured comparison on the demo
-% experiment (the embedded data in data/, 3 trials of the folder split,
-% nodes 1000, noise 10; not the uw-objects test splits), same build and
-% cache, one run each:
-%   ./plocrl learn --experiment demo --spec SPEC --out DIR --fresh
+% Bins or thresholds: chosen by a measured comparison on the embedded data
+% in data/ (the cover loop, 3 trials of the folder split, nodes 1000, noise
+% 10; not the uw-objects test splits), same build and cache, one run each,
+% made when a lazy threshold sat on a training positive's own value (the
+% engine now puts it at the margin, aleph/aleph_margin.pl; not measured
+% again here):
+%   ./plocrl learn --dataset uw_objects_embedded --spec SPEC --trials 3 \
+%                  --noise 10 --nodes 1000 --out DIR --fresh
 % gave, per trial, the multi-class accuracy (sum of TP over the test
 % positives), and over the 3 trials the pooled precision TP/(TP+FP), the
 % rules per trial and the process CPU time:
 %   config5 (no size):                71.01, 51.43, 68.12 (mean 63.5); 48.2%; 68 rules; 60 s
 %   bins (this file):                 82.61, 74.29, 91.30 (mean 82.7); 84.3%; 20 rules; 23 s
 %   lazy lteq/gteq (config6_lazy.b):  59.42, 42.86, 71.01 (mean 57.8); 50.6%; 35 rules; 51 s
-% so the bins are used. A lazy threshold is a value of a training positive,
+% so the bins are used. Such a threshold was a value of a training positive,
 % the extreme one that excludes the negatives (`rs_size2(A, B), lteq(B,
 % 0.264), gteq(B, 0.209)` for water_bottle), so it hugs the two or three
 % training PDIS of a class and misses test objects a few millimetres
