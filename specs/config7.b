@@ -9,10 +9,11 @@
 %   axis_angle(C, P, Bin)        cylinder axis against region P's normal,
 %                                the paper's angle bins
 %   rs_has_cylinder(S), rs_has_sphere(S)   some region of S does
-% Measured on the demo experiment (embedded data in data/, 3 trials of the
-% folder split, nodes 1000, noise 10; not the uw-objects test splits), same
-% build and cache, one run each:
-%   ./plocrl learn --experiment demo --spec SPEC --out DIR --fresh
+% Measured with the cover loop on the embedded data in data/ (3 trials of
+% the folder split, nodes 1000, noise 10; not the uw-objects test splits),
+% same build and cache, one run each:
+%   ./plocrl learn --dataset uw_objects_embedded --spec SPEC --trials 3 \
+%                  --noise 10 --nodes 1000 --out DIR --fresh
 %   config5: multi-class accuracy per trial 71.01, 51.43, 68.12 (mean 63.5),
 %            binary accuracy 82.5, 11.3 rules per theory
 %   config7: 72.46, 64.29, 81.16 (mean 72.6), binary 85.1, 8.0 rules;
