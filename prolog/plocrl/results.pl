@@ -83,7 +83,9 @@ result_file(Dir, Trial, Class, File) :-
 %   the trial folder when needed. An existing result for the same pair is
 %   replaced.
 %
-%   @error type_error(result, Result) unless it has that shape.
+%   @error type_error(result, Result) unless it has that shape, with counts
+%   that are non-negative integers, times that are numbers and a theory
+%   that is a list.
 result_save(Dir, Result) :-
     check_result(Result),
     Result = result(Trial, Class, _),
@@ -102,10 +104,27 @@ write_result(Result, S) :-
     format(S, '~q.~n', [Result]).
 
 check_result(R) :-
-    (   R = result(T, C, Ps), integer(T), T > 0, atom(C), is_list(Ps)
+    (   R = result(T, C, Ps), integer(T), T > 0, atom(C), is_list(Ps),
+        forall(member(P, Ps), valid_property(P))
     ->  true
     ;   type_error(result, R)
     ).
+
+%   The properties the tables read have the values they read: counts are
+%   non-negative integers, times numbers, a theory a list. Others pass.
+valid_property(P) :-
+    compound(P), compound_name_arity(P, K, 1), arg(1, P, V),
+    (   memberchk(K, [tp, fp, fn, tn, rules, train_pos, train_neg, test_pos, test_neg,
+                      ground_facts])
+    ->  integer(V), V >= 0
+    ;   memberchk(K, [learn_time, cpu_time, test_time, write_time, compression])
+    ->  number(V)
+    ;   memberchk(K, [theory, clause_stats])
+    ->  is_list(V)
+    ;   true
+    ).
+valid_property(P) :-
+    \+ ( compound(P), compound_name_arity(P, _, 1) ).   % not ours to judge
 
 %!  result_done(+Dir, +Trial, +Class) is semidet.
 %
@@ -128,7 +147,8 @@ result_load(Dir, Trial, Class, Result) :-
 %!  results_load(+Dir, -Results) is det.
 %
 %   All results saved under Dir, sorted by trial then class. A missing Dir
-%   gives []. Stray temporary files of a killed run are ignored.
+%   gives []. Stray temporary files of a killed run are ignored; a file
+%   that is no valid result is left out with a warning.
 results_load(Dir, Results) :-
     must_be(atom, Dir),
     (   exists_directory(Dir)
@@ -138,7 +158,7 @@ results_load(Dir, Results) :-
                   member(Name, Names),
                   file_name_extension(_, result, Name),
                   directory_file_path(TrialDir, Name, File),
-                  read_result_file(File, R),
+                  readable_result(File, R),
                   R = result(T, C, _), Key = T-C
                 ),
                 Keyed),
@@ -157,6 +177,15 @@ trial_dir(Dir, TrialDir) :-
     atom_number(N, _),
     directory_file_path(Dir, Name, TrialDir),
     exists_directory(TrialDir).
+
+%   A result file that does not read as a valid result (cut short by a
+%   full disk, edited by hand) is said and left out; result_done/3 is false
+%   for it, so the run that resumes the folder learns that job again.
+readable_result(File, R) :-
+    catch(read_result_file(File, R), E,
+          ( print_message(warning, format("~w is no valid result (~q): left out, its job is redone",
+                                          [File, E])),
+            fail )).
 
 read_result_file(File, R) :-
     setup_call_cleanup(open(File, read, S, [encoding(utf8)]),

@@ -54,6 +54,25 @@ test(bad_result, [setup(fresh_dir(D)), cleanup(remove_dir(D)),
                   error(type_error(result, result(0, ball, [])))]) :-
     result_save(D, result(0, ball, [])).
 
+test(bad_counts, [setup(fresh_dir(D)), cleanup(remove_dir(D)),
+                  error(type_error(result, result(1, ball, [tp(-1)])))]) :-
+    result_save(D, result(1, ball, [tp(-1)])).
+
+% A result file cut short, empty, or with a count that is no count is left
+% out with a warning and is not done: the resumed run redoes its job.
+test(bad_files_left_out_and_redone, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
+    result_save(D, result(1, ball, [tp(5), fp(1)])),
+    result_save(D, result(1, cereal_box, [tp(7)])),
+    result_save(D, result(1, coffee_mug, [tp(2)])),
+    result_file(D, 1, cereal_box, CF), result_file(D, 1, coffee_mug, MF),
+    setup_call_cleanup(open(CF, write, S1), format(S1, "result(1, cereal_box, [tp(7", []), close(S1)),
+    setup_call_cleanup(open(MF, write, S2), format(S2, "result(1, coffee_mug, [tp(x)]).~n", []), close(S2)),
+    with_output_to(string(_), results_load(D, Rs)),
+    assertion(Rs == [result(1, ball, [tp(5), fp(1)])]),
+    assertion(result_done(D, 1, ball)),
+    assertion(\+ result_done(D, 1, cereal_box)),
+    assertion(\+ result_done(D, 1, coffee_mug)).
+
 % Eight threads save the ten classes of one trial at once.
 test(concurrent_saves, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     numlist(1, 10, Ns),
