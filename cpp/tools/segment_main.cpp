@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -207,8 +208,26 @@ void segment_one(const std::string& file, const Arguments& args) {
 
 }  // namespace
 
+// Two input files whose scene id is the same would write the same output
+// files: that is an error before anything is written.
+bool ids_unique(const std::vector<std::string>& files) {
+  std::map<std::string, std::string> first;
+  bool ok = true;
+  for (const std::string& f : files) {
+    const std::string id = scene_id_from_path(f);
+    const auto [it, fresh] = first.emplace(id, f);
+    if (!fresh && std::filesystem::weakly_canonical(it->second) != std::filesystem::weakly_canonical(f)) {
+      std::cerr << "plocrl segment: " << it->second << " and " << f << " have the same scene id '" << id
+                << "' (their outputs would overwrite each other); segment them into different --out folders\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 int main(int argc, char** argv) {
   const Arguments args = parse_arguments(argc, argv);
+  if (!ids_unique(args.files)) return 2;
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
   if (!std::filesystem::is_directory(args.out_dir)) {

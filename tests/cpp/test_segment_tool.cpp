@@ -296,3 +296,23 @@ TEST_CASE("SegmentTool/ExplicitBaseWinsAndAnEmptyResultWarns") {
   const plocrl::SegmentationFile seg = plocrl::read_segmentation_file((out.path / "ball_1_1_10.seg").string());
   CHECK(seg.regions.empty());
 }
+
+// Two inputs with one scene id would overwrite each other's .seg and
+// picture: refused before anything is written.
+TEST_CASE("SegmentTool/SameSceneIdTwiceIsRefused") {
+  TempDir in, out;
+  fs::create_directories(in.path / "a");
+  fs::create_directories(in.path / "b");
+  for (const char* sub : {"a", "b"}) {
+    fs::copy_file(kCrop + "_depthcrop.png", in.path / sub / "ball_1_1_10_depthcrop.png");
+    fs::copy_file(kCrop + "_loc.txt", in.path / sub / "ball_1_1_10_loc.txt");
+  }
+  const fs::path target = out.path / "o";
+  const RunResult r = run_tool(quote((in.path / "a" / "ball_1_1_10_depthcrop.png").string()) + " " +
+                               quote((in.path / "b" / "ball_1_1_10_depthcrop.png").string()) + " --out " +
+                               quote(target.string()));
+  CAPTURE(r.output);
+  CHECK(r.status == 2);
+  CHECK(r.output.find("have the same scene id 'ball_1_1_10'") != std::string::npos);
+  CHECK(!fs::exists(target));
+}
