@@ -216,14 +216,16 @@ instantiate(cand(Lits, New, Kind), Value, Keep, Test, New1) :-
 %   MinPos examples.
 split_of(test, _, Outs, Classes, MinPos, Gain, true, Yes) :-
     findall(Id-C, member(Id-C-true, Outs), YesPairs),
-    split_gain(YesPairs, Outs, Classes, MinPos, Gain),
+    node_counts(Outs, Classes, N, All),
+    split_gain(YesPairs, N, All, Classes, MinPos, Gain),
     pairs_keys(YesPairs, Yes).
 split_of(consts(_), _, Outs, Classes, MinPos, Gain, Tuple, Yes) :-
     findall(T-(Id-C), ( member(Id-C-Ts, Outs), member(T, Ts) ), TPs),
     msort(TPs, Sorted),
     group_pairs_by_key(Sorted, Groups),
+    node_counts(Outs, Classes, N, All),       % once for all the tuples
     member(Tuple-YesPairs, Groups),
-    split_gain(YesPairs, Outs, Classes, MinPos, Gain),
+    split_gain(YesPairs, N, All, Classes, MinPos, Gain),
     pairs_keys(YesPairs, Yes).
 split_of(threshold(Lazy, In, K), M, Outs, Classes, MinPos, Gain, Value, Yes) :-
     direction(M, Lazy, In, K, Dir),
@@ -237,10 +239,7 @@ split_of(threshold(Lazy, In, K), M, Outs, Classes, MinPos, Gain, Value, Yes) :-
     ),
     class_counts(Outs, Classes, All),
     member(cut(A, B, YesCounts, YesPairs), Cuts),
-    sum_list(YesCounts, NY), NN is N - NY,
-    NY >= MinPos, NN >= MinPos,
-    maplist([X, Y, D]>>(D is X - Y), All, YesCounts, NoCounts),
-    gain(All, YesCounts, NoCounts, Gain),
+    branches_gain(N, All, YesCounts, MinPos, Gain),
     threshold_between(A, B, Value),
     pairs_keys(YesPairs, Yes).
 
@@ -277,12 +276,20 @@ class_counts(Pairs, Classes, Counts) :-
     zero_counts(Classes, Z),
     foldl(count_example(Classes), Pairs, Z, Counts).
 
-split_gain(YesPairs, Outs, Classes, MinPos, Gain) :-
-    length(YesPairs, NY), length(Outs, N), NN is N - NY,
-    NY >= MinPos, NN >= MinPos,
-    class_counts(Outs, Classes, All),
+node_counts(Outs, Classes, N, All) :-
+    length(Outs, N),
+    class_counts(Outs, Classes, All).
+
+split_gain(YesPairs, N, All, Classes, MinPos, Gain) :-
     zero_counts(Classes, Z),
     foldl(count_pair(Classes), YesPairs, Z, YesCounts),
+    branches_gain(N, All, YesCounts, MinPos, Gain).
+
+%   The gain of the split whose yes branch has YesCounts of the node's N
+%   examples (All per class); both branches keep MinPos examples.
+branches_gain(N, All, YesCounts, MinPos, Gain) :-
+    sum_list(YesCounts, NY), NN is N - NY,
+    NY >= MinPos, NN >= MinPos,
     maplist([X, Y, D]>>(D is X - Y), All, YesCounts, NoCounts),
     gain(All, YesCounts, NoCounts, Gain).
 

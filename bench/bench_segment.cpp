@@ -19,7 +19,7 @@
 // ms; normals + planes 31.6-39.2 -> 24.9-32.0 ms, against PCL's 42.8-51.4
 // in the same runs 0.66-0.79 -> 0.48-0.75. The 188x256 crop is unchanged
 // (3.7-3.8 vs PCL 4.4-4.9 ms; its growing, 1.9 ms, is slower than PCL's 1.4).
-// Then (issue #2's 10 ms target; same normals and regions bit for bit on
+// Then (the 10 ms target; same normals and regions bit for bit on
 // all 125 table_1 frames and 2051 crops): AVX2 builds of the normals
 // kernel (8-lane box sums and gated windows) and of growing's two passes,
 // picked at run time; Eigen's 3-vector calls written out in the crease

@@ -194,16 +194,13 @@ take_ident(_, []).
 %   calls load them (library(plocrl/experiment_baseline)).
 ablation_baseline(File, baseline(Out0, Name), RunOs, Results) :-
     project_path(Out0, Out),
-    directory_file_path(Out, 'done.pl', Done),
-    (   exists_file(Done)
-    ->  results_load(Out, Results)
-    ;   experiment_definition(File, Name, Exp),
-        ablation_baseline_run(Exp, Out, RunOs, Results)
-    ).
+    experiment_definition(File, Name, Exp),
+    ablation_baseline_run(Exp, Out, RunOs, Results).
 
 %!  ablation_baseline_run(+Experiment, +Out, +RunOptions, -Results) is det.
 %
 %   As ablation_baseline/4 for an experiment term and an absolute folder.
+%   A folder done before is only loaded (its experiment not prepared again).
 ablation_baseline_run(Exp, Out, RunOs, Results) :-
     directory_file_path(Out, 'done.pl', Done),
     (   exists_file(Done)
