@@ -10,7 +10,7 @@ protocol(uw, [ definitions('experiments/ablation.pl'),
                             'tree: + sizes and counts by thresholds (tree6)' - abl_uw_tree6,
                             'tree: + curved primitives (tree7)' - abl_uw_tree7,
                             'tree: + part predicates (tree9)' - abl_uw_tree9 ]),
-               rotations(3), seed(1000), margin(1.0),
+               rotations(6), seed(1000), margin(1.0),
                out('out/protocol/uw') ]).
 
 % The second round (experiments/PROTOCOL.md): the round-1 choice, tree6

@@ -2,6 +2,7 @@
           [ protocol_definitions/2,     % +File, -Protocols
             protocol_rotations/3,       % +Classes, +Options, -Rotations
             protocol_choose/3,          % +Scores, +Margin, -Chosen
+            protocol_pooled/4,          % +Rows, +Margin, -Means, -Chosen
             protocol_run/2,             % +File, +Options
             protocol_rows/3             % +File, +Protocol, -Rows
           ]).
@@ -38,6 +39,10 @@ alone; the best mean true multi-class accuracy there is chosen, an
 earlier candidate within Margin points of it winning (protocol_choose/3).
 The chosen one then runs on the held-out classes beside the SVM baseline
 on the same splits (the baseline also runs on the development classes).
+The product's configuration is chosen by the same rule on each
+candidate's development accuracy averaged over all rotations
+(protocol_pooled/4): a mean weighs every rotation's margin, where a vote
+of per-rotation winners would not.
 Each run is an ordinary resumable experiment in
 Dir/rotation_R/{dev,held}/Experiment; the candidates' datasets must be
 the same dataset.
@@ -84,6 +89,28 @@ protocol_choose(Scores, Margin, Chosen) :-
     max_member(Best, As),
     member(Chosen-A, Scores), number(A), A >= Best - Margin, !.
 
+%!  protocol_pooled(+Rows, +Margin, -Means, -Chosen) is semidet.
+%
+%   Means lists, in candidate order, Name-Mean for the mean development
+%   accuracy of each candidate over the rotations of Rows (protocol_rows/3)
+%   where it has a figure (`-` where it has none). A candidate missing in
+%   some rotation competes only when it has a figure in every one, so that
+%   no mean is taken over easier rotations alone. Chosen is the
+%   protocol_choose/3 of Means. Fails when no candidate has a figure in
+%   every rotation.
+protocol_pooled(Rows, Margin, Means, Chosen) :-
+    Rows = [row(_, _, _, Scores1, _, _, _, _, _)|_],
+    findall(C-Mean,
+            ( member(C-_, Scores1),
+              findall(A, ( member(row(_, _, _, Sc, _, _, _, _, _), Rows),
+                           memberchk(C-A, Sc) ), As),
+              (   forall(member(A, As), number(A)), As \== []
+              ->  sum_list(As, Sum), length(As, N), Mean is Sum / N
+              ;   Mean = '-'
+              ) ),
+            Means),
+    protocol_choose(Means, Margin, Chosen).
+
 %!  protocol_run(+File, +Options) is det.
 %
 %   Runs every protocol of File (only(Names) for some), each rotation's
@@ -103,7 +130,11 @@ protocol_run(File, Options) :-
     option(table_dir(TD0), Options, project('out/protocol')),
     resolve_path(TD0, '.', TD),
     make_directory_path(TD),
-    findall(N-Rows, ( member(protocol(N, _), Ps), protocol_rows(File, N, Rows) ), NRs),
+    findall(N-Margin-Rows,
+            ( member(protocol(N, POs), Ps),
+              option(margin(Margin), POs, 1.0),
+              protocol_rows(File, N, Rows) ),
+            NRs),
     directory_file_path(TD, 'protocol.md', MD),
     write_file_atomically(MD, protocol_markdown(NRs)),
     format("protocol tables: ~w~n", [MD]).
@@ -112,7 +143,15 @@ run_protocol(protocol(Name, Os), RunOs) :-
     protocol_setup(Os, Defs, Cands, Rotations, Margin),
     format("~n=== protocol ~w ===~n", [Name]),
     forall(member(Rot, Rotations),
-           run_rotation(Os, Defs, Cands, Margin, Rot, RunOs)).
+           run_rotation(Os, Defs, Cands, Margin, Rot, RunOs)),
+    findall(row(R, D, H, Sc, -, -, -, -, -),
+            ( member(rotation(R, D, H), Rotations),
+              dev_scores(Os, Defs, R, D, Cands, Sc) ),
+            Rows),
+    (   protocol_pooled(Rows, Margin, Means, Chosen)
+    ->  format("protocol ~w: chosen ~w (mean development scores ~w)~n", [Name, Chosen, Means])
+    ;   format("protocol ~w: no candidate has a figure in every rotation~n", [Name])
+    ).
 
 protocol_setup(Os, Defs, Cands, Rotations, Margin) :-
     option(definitions(D0), Os),
@@ -226,14 +265,27 @@ held_accuracy(Os, Defs, R, Held, Chosen, A) :-
 protocol_markdown(NRs, S) :-
     format(S, '## Leave-classes-out protocol~n~n', []),
     format(S, 'True multi-class accuracy in percent (mean over 10 trials of the folder split). The candidate is chosen on the development classes (experiments/PROTOCOL.md); the held-out classes took no part in the choice.~n~n', []),
-    forall(member(N-Rows, NRs),
+    forall(member(N-Margin-Rows, NRs),
            ( format(S, '### ~w~n~n', [N]),
              Header = ['Rotation', 'Development classes', 'Held-out classes',
                        'Development scores', 'Chosen', 'Chosen, development',
                        'Baseline, development', 'Chosen, held out', 'Baseline, held out'],
              maplist(markdown_row, Rows, TRows),
              format_table(S, markdown, Header, TRows),
-             nl(S) )).
+             nl(S),
+             pooled_markdown(S, Margin, Rows) )).
+
+%   The product's choice: every candidate's mean development accuracy
+%   over the rotations, and the one the rule takes.
+pooled_markdown(S, Margin, Rows) :-
+    (   Rows \== [], protocol_pooled(Rows, Margin, Means, Chosen)
+    ->  length(Rows, K),
+        format(S, 'Mean development accuracy over all rotations (~w): ', [K]),
+        findall(A, ( member(C-X, Means), fmt(X, FX), format(atom(A), '~w ~w', [C, FX]) ), As),
+        atomic_list_concat(As, '; ', AA),
+        format(S, '~w. Chosen: **~w**.~n~n', [AA, Chosen])
+    ;   true
+    ).
 
 markdown_row(row(R, Dev, Held, Scores, Chosen, CD, CH, BD, BH),
              [R, DevA, HeldA, ScA, Chosen, CD1, BD1, CH1, BH1]) :-

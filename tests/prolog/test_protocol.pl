@@ -50,6 +50,34 @@ test(candidates_without_a_figure_are_skipped) :-
     assertion(C == y),
     assertion(\+ protocol_choose([x-'-'], 1.0, _)).
 
+test(pooled_choice_weighs_every_rotation) :-
+    % y wins one rotation by 17 points and ties the others: a vote of
+    % per-rotation winners (x, x, y with the margin) would take x
+    Rows = [ row(1, _, _, [x-98.57, y-98.57], _, _, _, _, _),
+             row(2, _, _, [x-77.96, y-94.83], _, _, _, _, _),
+             row(3, _, _, [x-100.0, y-100.0], _, _, _, _, _) ],
+    protocol_pooled(Rows, 1.0, Means, C),
+    assertion(C == y),
+    Means = [x-MX, y-MY],
+    assertion(abs(MX - 92.1767) < 1.0e-3),
+    assertion(abs(MY - 97.8) < 1.0e-3).
+
+test(pooled_choice_prefers_the_earlier_within_the_margin) :-
+    Rows = [ row(1, _, _, [x-90.0, y-91.0], _, _, _, _, _),
+             row(2, _, _, [x-80.0, y-80.5], _, _, _, _, _) ],
+    protocol_pooled(Rows, 1.0, _, C),
+    assertion(C == x).
+
+test(pooled_choice_needs_a_figure_in_every_rotation) :-
+    % y's one figure is higher, but a mean over one easy rotation does
+    % not compete with x's mean over both
+    Rows = [ row(1, _, _, [x-90.0, y-99.0], _, _, _, _, _),
+             row(2, _, _, [x-80.0, y-'-'], _, _, _, _, _) ],
+    protocol_pooled(Rows, 1.0, Means, C),
+    assertion(Means == [x-85.0, y-'-']),
+    assertion(C == x),
+    assertion(\+ protocol_pooled([row(1, _, _, [x-'-'], _, _, _, _, _)], 1.0, _, _)).
+
 :- end_tests(protocol_rules).
 
 :- begin_tests(protocol_run).
@@ -92,6 +120,8 @@ test(small_protocol_on_real_frames,
     directory_file_path(Tables, 'protocol.md', MD),
     read_file_to_string(MD, Text, []),
     once(sub_string(Text, _, _, _, "| 1 |")),
+    once(sub_string(Text, _, _, _, "Mean development accuracy over all rotations (1)")),
+    once(sub_string(Log, _, _, _, "mean development scores")),
     once(sub_string(Log, _, _, _, "chosen")),
     assertion(\+ sub_string(Log, _, _, _, "FAILED")).
 
