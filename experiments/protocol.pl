@@ -13,10 +13,11 @@ protocol(uw, [ definitions('experiments/ablation.pl'),
                rotations(6), seed(1000), margin(1.0),
                out('out/protocol/uw') ]).
 
-% The second round (experiments/PROTOCOL.md): the round-1 choice, tree6
-% (chosen in rotations 1 and 3), on every 5th frame against every frame.
+% The second round (experiments/PROTOCOL.md): the round-1 choice, tree7
+% (the best mean development accuracy over the six rotations), on every
+% 5th frame against every frame.
 protocol(uw_data, [ definitions('experiments/ablation.pl'),
-                    candidates([ 'tree6, every 5th frame' - abl_uw_tree6,
-                                 'tree6, every frame' - abl_uw_tree6_every_frame ]),
-                    rotations(3), seed(1000), margin(1.0),
+                    candidates([ 'tree7, every 5th frame' - abl_uw_tree7,
+                                 'tree7, every frame' - abl_uw_tree7_every_frame ]),
+                    rotations(6), seed(1000), margin(1.0),
                     out('out/protocol/uw') ]).
