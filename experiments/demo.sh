@@ -3,7 +3,7 @@
 # the segmentation files and label pictures under out/demo/, prints a table of
 # regions per frame with timings and a summary per class; then runs the
 # folder-based split experiment with the recommended configuration, the
-# multi-class tree of specs/tree6.b (experiments/experiments.pl,
+# multi-class tree of specs/tree7.b (experiments/experiments.pl,
 # `demo`), prints each class's rules and the tables, and writes the HTML report.
 set -euo pipefail
 root="${PLOCRL_ROOT:?run through ./plocrl demo}"

@@ -5,12 +5,12 @@
 
 % The demo (`./plocrl demo`): the embedded uw-objects subset (data/, 208
 % frames, 6 classes x 3 PDIS) with the recommended configuration (below:
-% the multi-class tree of specs/tree6.b, C4.5's settings), 10 trials of
+% the multi-class tree of specs/tree7.b, C4.5's settings), 10 trials of
 % the folder-based split.
 experiment(demo,
            [ dataset(uw_objects_embedded),
              scene_options([min_region_base(10)]),
-             spec(tree6),
+             spec(tree7),
              learner(tree),
              split(folder),
              trials(10),
@@ -77,17 +77,19 @@ experiment(osd_kfold,
 
 % The recommended configuration: what `./plocrl learn --data DIR` runs on
 % any folder in the UW layout (DIR replaces this dataset's root; its
-% camera, crop, companions, file step and scene options stay). Change the
-% product's configuration here and nowhere else. It is the choice of the
+% camera, crop, companions and scene options stay). Change the product's
+% configuration here and nowhere else. It is the choice of the
 % leave-classes-out protocol (experiments/PROTOCOL.md, ./plocrl protocol):
 % the multi-class tree on configuration 5's tests with sizes and counts
-% compared by thresholds (specs/tree6.b), C4.5's settings (a branch keeps
-% 2 examples, pessimistic pruning at confidence 0.25, mingain 0.05 bits,
-% depth at most 6), every 5th frame, the folder split, 10 trials, seed 1.
+% compared by thresholds and the curved primitives (specs/tree7.b), C4.5's
+% settings (a branch keeps 2 examples, pessimistic pruning at confidence
+% 0.25, mingain 0.05 bits, depth at most 6), every frame of each instance
+% set, the folder split, 10 trials, seed 1.
 experiment(recommended,
            [ dataset(uw_objects),
+             dataset_options([file_step(1)]),
              scene_options([min_region_base(10)]),
-             spec(tree6),
+             spec(tree7),
              learner(tree),
              split(folder),
              trials(10),

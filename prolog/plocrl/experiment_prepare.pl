@@ -23,6 +23,7 @@
 :- autoload(library(pairs), [pairs_keys_values/3]).
 :- autoload(library(aggregate), [aggregate_all/3]).
 :- autoload(library(thread), [concurrent/3]).
+:- autoload(library(plocrl/curved), [curved_kind/2]).
 % loaded before the clauses are compiled, so that lambdas are expanded
 % at compile time and share their free variables with the clause
 :- use_module(library(yall)).
@@ -423,11 +424,16 @@ pair_region_in(Rs, R-_) :-
                  *     FEATURE PRECOMPUTATION   *
                  *******************************/
 
-%   Every region, pair and set feature the spec's determinations name, for
-%   every scene, on all threads: the search afterwards finds them cached.
+%   Every region, pair and set feature the spec's determinations name, and
+%   the per-scene summaries of the spec's libraries, for every scene, on
+%   all threads: the search afterwards finds them cached. Left to the
+%   search, the jobs that start together would each compute the same
+%   scenes' summaries (the curved fits of every frame, the largest part
+%   of a tree7 run on every frame).
 precompute_features(Spec, Labelled, Threads) :-
     spec_body_predicates(Spec, Preds),
-    findall(scene_features(Preds, Rs), member(scene(_, _, Rs), Labelled), Goals),
+    spec_libraries(Spec, Libs),
+    findall(scene_features(Preds, Libs, Rs), member(scene(_, _, Rs), Labelled), Goals),
     concurrent(Threads, Goals, []).
 
 %!  spec_libraries(+SpecFile, -Libraries) is det.
@@ -489,7 +495,8 @@ spec_body_predicates(Spec, Preds) :-
                    memberchk(P/A, Exports) ), Ps0),
     sort(Ps0, Preds).
 
-scene_features(Preds, Rs) :-
+scene_features(Preds, Libs, Rs) :-
+    forall(member(L, Libs), library_scene_summary(L, Rs)),
     findall(T, ( member(P/A, Preds), table_feature(P, T), table_arity(T, A) ), Ts0),
     sort(Ts0, Ts),
     (   Ts \== [], Rs \== [], warm_region_set(Rs, Ts)   % one foreign call
@@ -497,6 +504,13 @@ scene_features(Preds, Rs) :-
     ;   Rest = Preds
     ),
     forall(member(P/A, Rest), feature_calls(P, A, Rs)).
+
+%   A library whose predicates share one summary per scene: its first
+%   query on a region of the scene computes and caches it (an error there
+%   is the search's to raise, in its own job).
+library_scene_summary(library(plocrl/curved), [R|_]) :- !,
+    catch(ignore(curved_kind(R, _)), _, true).
+library_scene_summary(_, _).
 
 table_arity(region, 2).
 table_arity(pair, 3).
