@@ -9,6 +9,7 @@
             theory_list/1,          % -Theory
             print_theory/0,
             rule_cover/3,           % +Clause, -P, -N
+            rule_cover_bits/3,      % +Clause, -PosBits, -NegBits
             summary_rule_covers/1   % -Covers
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
@@ -24,6 +25,7 @@
 :- use_module(aleph_coverage).
 :- use_module(aleph_output).
 :- use_module(aleph_group_cache, [with_group_cache/2, group_cache/1]).
+:- use_module(aleph_group_proofs, [split_proving/0]).
 :- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1]).
 
 /** <module> The cover loop: induce/0 and induce_max/0
@@ -326,12 +328,16 @@ rule_cover(C, P, N) :-
     rule_cover_bits(C, PB, NB),
     bits_count(PB, P), bits_count(NB, N).
 
-%   The positives and negatives Clause covers, as bitsets (proved as the
-%   search proves clauses: candidate_covers/4).
+%!  rule_cover_bits(+Clause, -PosBits, -NegBits) is det.
+%
+%   The positives and negatives Clause covers, as bitsets, every example
+%   tested (proved as the search proves clauses:
+%   aleph_coverage:with_candidate_strategy/2).
 rule_cover_bits(C, PB, NB) :-
     all_bits(pos, PA), all_bits(neg, NA),
     bits_list(PA, PL), bits_list(NA, NL),
-    with_candidate(C, candidate_covers(PL, NL, PC, NC)),
+    with_candidate(C, with_candidate_strategy(S, ( clause_cover(S, pos, PL, inf, cover(PC, _, _)),
+                                                   clause_cover(S, neg, NL, inf, cover(NC, _, _)) ))),
     list_bits(PC, PB), list_bits(NC, NB).
 
 %!  print_theory is det.

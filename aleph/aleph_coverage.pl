@@ -8,18 +8,9 @@
             set_candidate/2,        % +Head, +Goals
             reset_negative_hits/0,
             negative_order/2,       % +Ids, -Ordered
-            covers/4,               % +Type, +Ids, +Max, -Cover
-            covers_split/6,         % +Type, +Ids, +K, +Max, +Components, -Cover
-            goal_components/3,      % +Head, +Goals, -Components
-            candidate_covers/4,     % +PosIds, +NegIds, -PosCovered, -NegCovered
-            split_proving/0,        % clauses are proved by goal groups
-            split_groups/2,         % +Components, -Groups
-            covers_groups/6,        % +Type, +Ids, +K, +Max, +Groups, -Cover
-            release_groups/1,       % +Groups
-            set_search_head/1,      % +Head
+            clause_cover/5,         % +Strategy, +Type, +Ids, +Max, -Cover
+            with_candidate_strategy/2, % -Strategy, :Goal
             limit_hits/1,           % -N
-            with_comp_cache/1,      % :Goal
-            prove_example/2,        % +Type, +Id
             theory_covers/1,        % +Example
             theory_bits/2,          % +Type, -Bits
             all_bits/2,             % +Type, -Bits
@@ -34,16 +25,14 @@
 % Every library predicate is imported, none autoloaded: an engine's first
 % autoload reads SWI-Prolog's library index, a few milliseconds of a
 % small problem's cold run.
-:- use_module(library(solution_sequences), [limit/2]).
-:- use_module(library(lists), [append/3, nth0/3]).
-:- use_module(library(apply), [maplist/3, foldl/4]).
+:- use_module(library(lists), [append/3]).
+:- use_module(library(apply), [foldl/4]).
 :- use_module(library(aggregate), [aggregate_all/3]).
-:- use_module(library(pairs), [pairs_values/2]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
-:- use_module(aleph_group_cache).
-:- use_module(aleph_join, []).
-:- use_module(aleph_native, [group_split/10, group_results_set/4, group_results_unary/3]).
+:- use_module(aleph_group_cache, [group_cache/1]).
+:- use_module(aleph_group_proofs, [goal_components/3, split_proving/0, with_goal_groups/3,
+                                   groups_cover/8]).
 :- use_module(aleph_proof_error, [proof_error/1]).
 
 /** <module> Coverage: which examples a clause proves
@@ -55,13 +44,17 @@ proof bounded by the `proof_inferences` setting. Literals of the target
 predicate are proved by rec_call/3: a positive example, or a clause of the theory so far or of the
 candidate itself, to the recursion depth of the `depth` setting.
 
-covers/4 stops as soon as the count passes a maximum (the noise bound for
-negatives) and returns the untested examples with the covered ones, so a
-refinement, whose cover is a subset, tests only those.
+clause_cover/5 is the one way a candidate is proved on a set of
+examples, with the strategy as its argument: `plain` (the whole body:
+the oracle) or by the candidate's goal groups (aleph_group_proofs, the
+search's way where split_proving/0 holds). It stops as soon as the count
+passes a maximum (the noise bound for negatives) and returns the untested
+examples with the covered ones, so a refinement, whose cover is a subset,
+tests only those.
 */
 
-:- meta_predicate with_candidate(+, 0), bounded_once(0), with_hypothesis(+, 0), with_comp_cache(0),
-                  theory_only(0).
+:- meta_predicate with_candidate(+, 0), with_candidate_strategy(-, 0), bounded_once(0),
+                  with_hypothesis(+, 0), theory_only(0).
 :- thread_local current_hypothesis/3, proving_theory_only/0.   % per learning thread
 
 %!  install_problem(+Module) is det.
@@ -159,7 +152,7 @@ install_added(K) :-
 
 %!  with_candidate(+Clause, :Goal) is semidet.
 %
-%   Runs Goal with Clause as the candidate that covers/4 proves. The
+%   Runs Goal with Clause as the candidate that clause_cover/5 proves. The
 %   candidate is held as its head and a list of module-qualified goals (in
 %   a backtrackable global variable, not copied), and proved by calling the
 %   goals in turn: no clause is asserted and erased for every clause the
@@ -184,7 +177,7 @@ with_candidate(C, Goal) :-
 %!  set_candidate(+Head, +Goals) is det.
 %
 %   Makes Head and Goals (module-qualified, not recursive) the candidate
-%   that covers/4 proves, until backtracking: the search's fast path for a
+%   that clause_cover/5 proves, until backtracking: the search's fast path for a
 %   clause it built itself.
 set_candidate(H, Gs) :-
     b_setval('$aleph_candidate', cand(H, Gs)).
@@ -225,344 +218,64 @@ bounded_once(G) :-
         R \== inference_limit_exceeded, !
     ).
 
-%!  covers(+Type, +Ids, +Max, -Cover) is det.
+%!  clause_cover(+Strategy, +Type, +Ids, +Max, -Cover) is det.
 %
-%   Cover = cover(Covered, Count, Rest): Covered are the examples of Ids (a
-%   sorted list) the candidate proves; testing stops once Count exceeds Max
-%   (an integer or inf), leaving the untested examples in Rest ([] when
-%   all were tested). Covered and Rest are sorted, and every Covered id is
-%   smaller than every Rest id.
+%   The examples of Ids (a sorted list of ids of Type) the candidate
+%   proves, as Cover = cover(Covered, Count, Rest): testing stops once
+%   Count exceeds Max (an integer or inf), leaving the untested examples
+%   in Rest ([] when all were tested). Covered and Rest are sorted, and
+%   every Covered id is smaller than every Rest id. The negatives covered
+%   add to the counts of reset_negative_hits/0. Strategy is how each
+%   example is proved, with the same result (within the proof bound):
+%
+%     - `plain`: the whole body, its goals called in turn, bounded by
+%       `proof_inferences`; for any clause (a recursive one too), and the
+%       oracle the other strategy is tested against;
+%     - groups(Groups, Known): by the goal groups of with_goal_groups/3
+%       (aleph_group_proofs), each group proved once per example and its
+%       result kept in the group cache; the first Known of Ids (an
+%       integer or all) are covered by the clause without the new
+%       literal, so only the new literal's group is proved on them. Only
+%       where split_proving/0 holds.
+clause_cover(Strategy, Type, Ids, Max, cover(Cov, Count, Rest)) :-
+    (   Max == inf -> Max1 = 0x7fffffffffff ; Max1 = Max ),
+    strategy_cover(Strategy, Type, Ids, Max1, Cov, Count, Rest),
+    (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
+    ->  count_hits(Cov, Hits)
+    ;   true
+    ).
 
-covers(Type, Ids, Max, cover(Cov, Count, Rest)) :-
+strategy_cover(plain, Type, Ids, Max, Cov, Count, Rest) :-
     examples_array(Type, Arr),
     setting(proof_inferences, L),
-    (   Max == inf -> Max1 = 0x7fffffffffff ; Max1 = Max ),
     b_getval('$aleph_candidate', cand(H, Gs)),
-    Prover = plain(H, Gs),
-    (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
-    ->  covers_(Ids, Prover, Arr, L, Max1, 0, Cov, Count, Rest),
-        count_hits(Cov, Hits)
-    ;   covers_(Ids, Prover, Arr, L, Max1, 0, Cov, Count, Rest)
-    ).
+    covers_(Ids, H, Gs, Arr, L, Max, 0, Cov, Count, Rest).
+strategy_cover(groups(Groups, Known), Type, Ids, Max, Cov, Count, Rest) :-
+    groups_cover(Groups, Known, Type, Ids, Max, Cov, Count, Rest).
 
-%!  covers_split(+Type, +Ids, +K, +Max, +Components, -Cover) is det.
+%!  with_candidate_strategy(-Strategy, :Goal) is semidet.
 %
-%   As covers/4 for the candidate whose goals are split into
-%   Components = comps(Comps, New) (aleph_refine:sb_components/5): each
-%   group is proved on its own, once, within the proof bound. The first K
-%   of Ids (K an integer or all) are known to be covered by the clause
-%   without the new literal, so only its group New is proved on them.
-%
-%   A group's result on an example does not depend on the clause around
-%   it, so it is kept, by the group up to renaming, in the group cache
-%   (aleph_group_cache): a group met again, in another clause, search,
-%   induce or problem of the same background, is not proved again on an
-%   example it was proved on. A proof that finished within the
-%   bound has the result the whole body's proof would have had; the two
-%   can differ only where the whole body's proof ran out of inferences
-%   (limit_hits/1 counts those of the groups).
-covers_split(Type, Ids, K, Max, Components, Cover) :-
-    split_groups(Components, Groups),
-    covers_groups(Type, Ids, K, Max, Groups, Cover),
-    release_groups(Groups).
-
-%!  goal_components(+Head, +Goals, -Components) is det.
-%
-%   Components = comps(Comps, []) as aleph_refine:sb_components/5 gives
-%   them for a clause the search made, for any clause (a theory's rule):
-%   Goals split into the groups that share no variable but Head's, each
-%   group in clause order, the groups in the order of their first goal;
-%   a goal with no variable of its own is a group alone.
-goal_components(H, Gs, comps(Comps, [])) :-
-    term_variables(H, HVs),
-    foldl(add_goal(HVs), Gs, 0-[], _-Groups0),
-    msort(Groups0, Groups),         % g(First, _, _): by first goal
-    maplist(group_goals, Groups, Comps).
-
-%   Groups g(First, Vars, IGoals), latest first: the groups Goal shares a
-%   variable with are merged with it.
-add_goal(HVs, G, I0-Gr0, I-Gr) :-
-    I is I0 + 1,
-    term_variables(G, Vs0),
-    exclude_vars(Vs0, HVs, Vs),
-    (   Vs == []
-    ->  Gr = [g(I, [], [I-G])|Gr0]
-    ;   merge_groups(Gr0, Vs, g(I, Vs, [I-G]), Merged, Rest),
-        Gr = [Merged|Rest]
-    ).
-
-merge_groups([], _, M, M, []).
-merge_groups([g(F, GVs, IGs)|Gr], Vs, M0, M, Rest) :-
-    (   member(V, Vs), var_in(V, GVs)
-    ->  M0 = g(F0, Vs0, IGs0),
-        F1 is min(F, F0),
-        append(GVs, Vs0, Vs1),
-        append(IGs, IGs0, IGs1),
-        merge_groups(Gr, Vs, g(F1, Vs1, IGs1), M, Rest)
-    ;   Rest = [g(F, GVs, IGs)|Rest1],
-        merge_groups(Gr, Vs, M0, M, Rest1)
-    ).
-
-exclude_vars([], _, []).
-exclude_vars([V|Vs], HVs, Out) :-
-    (   var_in(V, HVs) -> Out = Out1 ; Out = [V|Out1] ),
-    exclude_vars(Vs, HVs, Out1).
-
-var_in(V, [W|Ws]) :- ( V == W -> true ; var_in(V, Ws) ).
-
-group_goals(g(_, _, IGs), Gs) :-
-    keysort(IGs, Sorted),
-    pairs_values(Sorted, Gs).
-
-%!  candidate_covers(+PosIds, +NegIds, -PosCovered, -NegCovered) is det.
-%
-%   The examples of PosIds and of NegIds (sorted) the candidate covers,
-%   each one tested: by its goal groups (covers_groups/6, on the group
-%   cache's results, the records found once for both sets) when
-%   split_proving/0 and a group cache is active, else by the whole body
-%   (covers/4).
-candidate_covers(PL, NL, PC, NC) :-
+%   Goal with Strategy the way clause_cover/5 proves the candidate as a
+%   whole clause (no parent, so Known is 0): by its goal groups, on the
+%   group cache's results (the records found once for every call of
+%   Goal), when split_proving/0 and a group cache is active, else
+%   `plain`. The search proves clauses the same way.
+with_candidate_strategy(Strategy, Goal) :-
     (   split_proving,
         group_cache(_)
     ->  b_getval('$aleph_candidate', cand(H, Gs)),
         goal_components(H, Gs, Comps),
-        split_groups(Comps, Gr),
-        covers_groups(pos, PL, 0, inf, Gr, cover(PC, _, _)),
-        covers_groups(neg, NL, 0, inf, Gr, cover(NC, _, _)),
-        release_groups(Gr)
-    ;   covers(pos, PL, inf, cover(PC, _, _)),
-        covers(neg, NL, inf, cover(NC, _, _))
-    ).
-
-%!  split_proving is semidet.
-%
-%   The current problem's clauses are proved by their goal groups (the
-%   search's way, covers_split/6): split_proofs, a
-%   target that is not recursive, and the head bound to ground terms by
-%   every example.
-split_proving :-
-    setting(split_proofs, true),
-    \+ ( target(T), determination_(T, T) ),
-    forall(member(Ty, [pos, neg, rand]),
-           ( examples_array(Ty, A), ground(A) )).
-
-%!  split_groups(+Components, -Groups) is det.
-%
-%   The groups of the candidate's goals split into Components (as for
-%   covers_split/6) with their records in the group cache, for
-%   covers_groups/6 on each example set; release_groups/1 afterwards.
-split_groups(comps(Comps, New), groups(Recs, Hs, NewIx)) :-
-    b_getval('$aleph_candidate', cand(H, _)),
-    problem_module(M),
-    (   group_cache(XC) -> true ; throw(error(existence_error(group_cache, active), _)) ),
-    search_head_terms(H, HTs),
-    comp_records(Comps, M, HTs, XC, Recs, Hs),
-    new_index(Recs, New, 0, NewIx).
-
-%!  covers_groups(+Type, +Ids, +K, +Max, +Groups, -Cover) is det.
-%
-%   covers_split/6 with the groups of split_groups/2.
-covers_groups(Type, Ids, K, Max, groups(Recs, Hs, NewIx), cover(Cov, Count, Rest)) :-
-    examples_array(Type, Arr),
-    setting(proof_inferences, L),
-    (   Max == inf -> Max1 = 0x7fffffffffff ; Max1 = Max ),
-    (   K == all -> K1 = 0x7fffffffffff ; K1 = K ),
-    b_getval('$aleph_candidate', cand(H, _)),
-    group_cache(XC),
-    example_xids(XC, Type, XIds),
-    search_head_match(H, Type, Match),
-    group_results(XC, R),
-    W = walk(R, Hs, NewIx, Max1, XIds, Match, Recs, Arr, L, H),
-    (   Type == neg, nb_current('$aleph_neg_hits', Hits), Hits \== none
-    ->  walk(W, Ids, K1, 0, Cov, Count, Rest),
-        count_hits(Cov, Hits)
-    ;   walk(W, Ids, K1, 0, Cov, Count, Rest)
-    ).
-
-%!  release_groups(+Groups) is det.
-%
-%   The clauses compiled for the groups of split_groups/2 retracted.
-release_groups(groups(Recs, _, _)) :-
-    forall(( member(rec(_, _, b(_, Ref)), Recs), Ref = g(M, Id) ),
-           retractall(M:'$aleph_group'(Id, _))).
-
-%   The examples walked in C++ (aleph_native's group_split/10) over what
-%   each group is known to prove: the first K are covered by the parent,
-%   so only the new group must prove them; the others must match the head
-%   and be proved by every group. Where a group's result on an example is
-%   not known, the walk stops, the group is proved on it here (and its
-%   result kept), and the walk goes on from that example. Testing stops
-%   once the count exceeds Max.
-walk(W, Ids, K, N0, Cov, N, Rest) :-
-    W = walk(R, Hs, New, Max, XIds, Match, Recs, Arr, L, H),
-    group_split(R, Hs, New, Ids, K, Max, N0, XIds, Match, Result),
-    (   Result = done(Cov, N, Rest)
-    ->  true
-    ;   Result = unknown(G, I, XI, Cov, Tail, N1, K1, Is),
-        nth0(G, Recs, rec(Gs, Handle, B)),
-        arg(I, Arr, E),
-        (   record_proves(B, Handle, Gs, XI, E, L, H) -> P = true ; P = false ),
-        group_results_set(R, Handle, XI, P),
-        walk(W, Is, K1, N1, Tail, N, Rest)
-    ).
-
-%!  set_search_head(+Head) is det.
-%
-%   What covers_split/6 needs of the head of a search's clauses, found
-%   once when the search starts: every candidate has the bottom's head
-%   term itself (sb_candidate/5), so it is kept with that term (b_setval/2:
-%   no copy, so == tells the same head). That is the head's terms at its
-%   variable places (head_terms/2, the first part of a group's key) and,
-%   for each example set, which examples the head unifies with: `any`
-%   when it unifies with every one (most problems: class(ball, A) and
-%   examples class(ball, Set)), else m(F1, ..., Fn), Fi 1 when it
-%   unifies with example i, else 0.
-set_search_head(H) :-
-    head_terms(H, HTs),
-    findall(T-Match, ( member(T, [pos, neg, rand]), head_match(H, T, Match) ), Tests),
-    b_setval('$aleph_search_head', H-head(HTs, Tests)).
-
-head_match(H, Type, Match) :-
-    examples_array(Type, Arr),
-    (   \+ ( compound(Arr), arg(_, Arr, E), H \= E )     % no examples: e
-    ->  Match = any
-    ;   Arr =.. [_|Es],
-        maplist(unifies_flag(H), Es, Fs),
-        Match =.. [m|Fs]
-    ).
-
-unifies_flag(H, E, F) :- ( H \= E -> F = 0 ; F = 1 ).
-
-%   The head terms of H, and which examples of Type it unifies with
-%   (head_match/3): kept by set_search_head/1 for the search's head.
-search_head_terms(H, HTs) :-
-    (   nb_current('$aleph_search_head', H0-head(HTs0, _)), H0 == H
-    ->  HTs = HTs0
-    ;   head_terms(H, HTs)
-    ).
-
-search_head_match(H, Type, Match) :-
-    (   nb_current('$aleph_search_head', H0-head(_, Tests)), H0 == H
-    ->  memberchk(Type-Match, Tests)
-    ;   head_match(H, Type, Match)
-    ).
-
-%   Group B (goals Gs) proves example E (id XI in the group cache): by
-%   the element join (aleph_join) when it fits, else (or when the join
-%   leaves the example to Prolog) by a clause compiled for it (on its
-%   first proof, retracted by release_groups/1), not by calling its
-%   goals in turn.
-record_proves(B, Handle, Gs, XI, E, L, H) :-
-    group_prover(B, Handle, H, Gs, G),
-    prove_group(G, L, E, XI, B, H, Gs).
-
-%   A group's prover: its element join (aleph_join) when it fits and the
-%   `element_join` setting is true, else its compiled clause. The join of
-%   one variable with unary tests only is noted in the group's record
-%   (Handle), whose walk then decides the group from its tables.
-group_prover(B, Handle, H, Gs, P) :-
-    arg(1, B, P0),
-    (   P0 \== none
-    ->  P = P0
-    ;   setting(element_join, true),
-        aleph_state:problem_module(M),
-        group_cache(XC), arg(7, XC, Store),
-        aleph_join:plan(M, H, Gs, Store, Plan)
-    ->  nb_setarg(1, B, j(Plan)),
-        arg(1, B, P),               % the stored copy, read without copying
-        (   Plan = unary(_, _, Us)
-        ->  findall(Id, member(u(Id, _, _, _), Us), Ids),
-            group_results(XC, R),
-            group_results_unary(R, Handle, Ids)
-        ;   true
-        )
-    ;   group_goal(B, H, Gs, P)
-    ).
-
-%   The join decides, or leaves the example to the compiled clause (the
-%   list is not a ground proper list, a test raised an error, a table
-%   line or the join ran out of inferences).
-prove_group(j(Plan), L, E, XI, B, H, Gs) :- !,
-    aleph_join:join_proves(Plan, L, E, XI, R),
-    (   R == true -> true
-    ;   R == false -> fail
-    ;   compiled_goal(B, H, Gs, G),
-        proves_group(L, G, E)
-    ).
-prove_group(G, L, E, _, _, _, _) :-
-    proves_group(L, G, E).
-
-compiled_goal(B, H, Gs, G) :-
-    arg(2, B, G0),
-    (   G0 == none
-    ->  compile_group(H, Gs, G),
-        nb_setarg(2, B, G)
-    ;   G = G0
-    ).
-
-%   '$aleph_group'(Id, Example) :- Goals, in the problem module (each
-%   thread has its own; a temporary module cannot be referenced by a
-%   clause reference, so the clause is retracted by its Id).
-group_goal(B, H, Gs, G) :-
-    arg(1, B, G0),
-    (   G0 == none
-    ->  compile_group(H, Gs, G),
-        nb_setarg(1, B, G),
-        nb_setarg(2, B, G)
-    ;   G = G0
-    ).
-
-compile_group(H, Gs, g(M, Id)) :-
-    aleph_state:problem_module(M),
-    flag(aleph_group_id, Id, Id + 1),
-    list_conj_(M, Gs, Body),
-    assertz(M:('$aleph_group'(Id, H) :- Body)).
-
-%   The body in M: M's own goals unqualified (a clause may not name a
-%   temporary module).
-list_conj_(_, [], true).
-list_conj_(M, [G], U) :- !, unqualify(M, G, U).
-list_conj_(M, [G|Gs], (U, B)) :- unqualify(M, G, U), list_conj_(M, Gs, B).
-
-unqualify(M, Q, G) :-
-    (   Q = M1:G0, M1 == M -> G = G0 ; G = Q ).
-
-proves_group(inf, g(M, Id), E) :- !,
-    catch(M:'$aleph_group'(Id, E), Err, proof_error(Err)), !.
-proves_group(L, g(M, Id), E) :-
-    catch(call_with_inference_limit(M:'$aleph_group'(Id, E), L, R), Err, proof_error(Err)),
-    (   R == inference_limit_exceeded
-    ->  flag(aleph_limit_hits, C, C + 1), fail
-    ;   !
+        Strategy = groups(Groups, 0),
+        with_goal_groups(Comps, Groups, Goal)
+    ;   Strategy = plain,
+        once(Goal)
     ).
 
 %!  limit_hits(-N) is det.
 %
-%   Group proofs (covers_split/6) stopped by the proof bound so far, in
-%   this process.
+%   Proofs stopped by the proof bound so far, in this process (by either
+%   strategy of clause_cover/5).
 limit_hits(N) :- flag(aleph_limit_hits, N, N).
-
-%!  with_comp_cache(:Goal) is semidet.
-%
-%   Goal (a search) with a group cache: the induce's, or a fresh one.
-with_comp_cache(G) :-
-    with_group_cache(fresh, G).
-
-%   rec(Goals, Handle, b(Prover, Compiled)) per group, and the list of
-%   the Handles: Handle the group's record in the group cache's results
-%   (what it is known to prove, by example id); Prover its join plan
-%   j(Plan) or its compiled clause g(M, Id), Compiled the compiled clause
-%   (none until made), retracted by release_groups/1.
-comp_records([], _, _, _, [], []).
-comp_records([Gs|Cs], M, HTs, XC, [rec(Gs, H, b(none, none))|Rs], [H|Hs]) :-
-    group_key(M, HTs, Gs, Key),
-    group_handle(XC, Key, H),
-    comp_records(Cs, M, HTs, XC, Rs, Hs).
-
-%   The index (0 up) of the new literal's group New in Recs, -1 if none.
-new_index([], _, _, -1).
-new_index([rec(Gs, _, _)|Rs], New, I, Ix) :-
-    (   Gs == New -> Ix = I ; I1 is I + 1, new_index(Rs, New, I1, Ix) ).
 
 count_hits([], _).
 count_hits([I|Is], Hits) :-
@@ -572,7 +285,7 @@ count_hits([I|Is], Hits) :-
 %!  reset_negative_hits is det.
 %
 %   Starts counting, per negative example, the clauses found to cover it
-%   (covers/4 on negatives adds to the counts): the search tries the
+%   (clause_cover/5 on negatives adds to the counts): the search tries the
 %   negatives most often covered first, so a clause that covers one is
 %   stopped sooner (negative_order/2).
 reset_negative_hits :-
@@ -601,19 +314,19 @@ map_hits([I|Is], Hits, [K-I|Ks]) :-
 pairs_ids([], []).
 pairs_ids([_-I|Ps], [I|Is]) :- pairs_ids(Ps, Is).
 
-covers_([], _, _, _, _, N, [], N, []) :- !.
-covers_(Ids, _, _, _, Max, N, [], N, Ids) :-
+%   The plain proof of each example in turn (H and Gs the candidate's
+%   head and goals), every binding of a proof undone.
+covers_([], _, _, _, _, _, N, [], N, []) :- !.
+covers_(Ids, _, _, _, _, Max, N, [], N, Ids) :-
     N > Max, !.
-covers_([I|Is], Prover, Arr, L, Max, N0, Cov, N, Rest) :-
+covers_([I|Is], H, Gs, Arr, L, Max, N0, Cov, N, Rest) :-
     arg(I, Arr, E),
-    (   proves(Prover, L, I, E)
+    (   \+ \+ proves_(L, H, Gs, E)
     ->  Cov = [I|Cov1], N1 is N0 + 1
     ;   Cov = Cov1, N1 = N0
     ),
-    covers_(Is, Prover, Arr, L, Max, N1, Cov1, N, Rest).
+    covers_(Is, H, Gs, Arr, L, Max, N1, Cov1, N, Rest).
 
-proves(plain(H, Gs), L, _, E) :-
-    \+ \+ proves_(L, H, Gs, E).
 proves_(inf, H, Gs, E) :- !,
     H = E,
     catch(prove_goals(Gs), Err, proof_error(Err)), !.
@@ -627,15 +340,6 @@ proves_(L, H, Gs, E) :-
 
 member(X, [X|_]).
 member(X, [_|T]) :- member(X, T).
-
-%!  prove_example(+Type, +Id) is semidet.
-%
-%   The candidate proves example Id of Type.
-prove_example(Type, Id) :-
-    example(Type, Id, E),
-    setting(proof_inferences, L),
-    b_getval('$aleph_candidate', cand(H, Gs)),
-    proves(plain(H, Gs), L, Id, E).
 
 %!  theory_covers(+Example) is semidet.
 %

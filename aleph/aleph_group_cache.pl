@@ -23,17 +23,17 @@
 
 /** <module> The group cache: what each goal group proves, across problems
 
-covers_split/6 proves a clause as independent groups of goals; a group's
-result on an example depends only on the group, the background and the
-example's terms at the head's variable places (class(#c, +S): on S), not
-on the clause around it, the class or the other examples. So the results
-are kept per thread, by the group up to renaming (its goals with the
-problem module left out, and the head's variable terms) and by the
-example's head terms (mapped to an integer id, a bit of the result
-bitsets), across the searches of an induce and across the problems read
-after it from the same background file: the jobs of a learning run (one
-class against the others, trial after trial) meet the same region sets
-and many of the same groups again.
+The group proofs (aleph_group_proofs) prove a clause as independent
+groups of goals; a group's result on an example depends only on the
+group, the background and the example's terms at the head's variable
+places (class(#c, +S): on S), not on the clause around it, the class or
+the other examples. So the results are kept per thread, by the group up
+to renaming (its goals with the problem module left out, and the head's
+variable terms) and by the example's head terms (mapped to an integer
+id, a bit of the result bitsets), across the searches of an induce and
+across the problems read after it from the same background file: the
+jobs of a learning run (one class against the others, trial after trial)
+meet the same region sets and many of the same groups again.
 
 The cache also holds the element join's truth tables (aleph_join), by
 the same example ids. It is dropped when the background file (path,

@@ -18,9 +18,8 @@
 :- use_module(library(apply), [maplist/3]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
-:- use_module(aleph_coverage, [with_candidate/2, candidate_covers/4, all_bits/2, bits_list/2,
-                               install_theory/0, reset_negative_hits/0]).
-:- use_module(aleph_cover_loop, [induce/1 as cover_induce]).
+:- use_module(aleph_coverage, [bits_list/2, install_theory/0, reset_negative_hits/0]).
+:- use_module(aleph_cover_loop, [induce/1 as cover_induce, rule_cover_bits/3]).
 :- use_module(aleph_output, [say/2, pp_clause/1]).
 :- use_module(aleph_subproblem, [with_subproblem/5]).
 
@@ -78,9 +77,8 @@ clause_parts(H, H, true).
 %   The positives and negatives (example terms) Clause proves.
 proved(C, Ps, Ns) :-
     reset_negative_hits,                % sized for this problem's negatives
-    all_bits(pos, PA), all_bits(neg, NA),
-    bits_list(PA, PL), bits_list(NA, NL),
-    with_candidate(C, candidate_covers(PL, NL, PC, NC)),
+    rule_cover_bits(C, PB, NB),
+    bits_list(PB, PC), bits_list(NB, NC),
     findall(E, ( member(I, PC), example(pos, I, E) ), Ps),
     findall(E, ( member(I, NC), example(neg, I, E) ), Ns).
 

@@ -9,7 +9,6 @@
             cover_cache_slot/3,         % +Cache, +Slot, -Found
             cover_cache_put/3,          % +Cache, +Slot, +Entry
             cover_cache_entry/3,        % +Cache, +Slot, -Entry
-            cover_cache_size/2,         % +Cache, -Entries
             group_results_new/1,        % -Results
             group_results_free/1,       % +Results
             group_results_add/2,        % +Results, -Handle

@@ -133,8 +133,9 @@ sb_cover_lookup(sb(_, _, _, Index, _), Cache, Lits, Found) :-
 %!  sb_candidate(+SB, +Lits, +LazyConsts, -Head, -Goals) is det.
 %
 %   The clause Lits as a head and list of module-qualified goals, ready
-%   for covers/4 (not rewritten for recursion). They share the bottom's
-%   variables (no copy): covers/4 undoes every binding of a proof.
+%   for clause_cover/5 (not rewritten for recursion). They share the
+%   bottom's variables (no copy): clause_cover/5 undoes every binding of
+%   a proof.
 sb_candidate(sb(bottom(_, H, _, _, Arr), _, _, _, Goals), Lits, LCs, H, Gs) :-
     q_goals(Lits, Goals, Arr, LCs, Gs).
 

@@ -11,6 +11,8 @@
 :- use_module(aleph_state).
 :- use_module(aleph_refine).
 :- use_module(aleph_coverage).
+:- use_module(aleph_group_cache, [with_group_cache/2]).
+:- use_module(aleph_group_proofs, [split_proving/0, with_goal_groups/3, set_search_head/1]).
 :- use_module(aleph_evaluate).
 :- use_module(aleph_lazy).
 :- use_module(aleph_search_strategies, [strategy/1, run_strategy/4, language_search/5]).
@@ -34,7 +36,7 @@ expanded: negative_bound/2). Ver = ver(NK, PV):
 the first NK of NegBound are proved covered, and PosCover is proved
 (PV true) or only a bound (PV false, its positives were not tested), so
 a refinement proves only its new literal's group of goals there
-(covers_split/6).
+(clause_cover/5 by groups(Groups, Known)).
 
 Strategies (`search` setting): bf (by clause length, best score first
 within a length), df, heuristic (best first), ibs (iterative beam search,
@@ -47,7 +49,7 @@ the number of clauses evaluated: result(Best, Nodes).
 
 %!  search(+Bottom, +Space, -Result) is det.
 search(Bottom, Space, Result) :-
-    with_comp_cache(search_(Bottom, Space, Result)).
+    with_group_cache(fresh, search_(Bottom, Space, Result)).   % the induce's, or a fresh one
 
 search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(search, Strategy),
@@ -437,7 +439,7 @@ root_node(Ctx, State, P, N, R, Root) :-
 %   Scores one clause on the examples its parent covered; fails when the
 %   clause is pruned by a prune/1 declaration. The clause itself is built
 %   only when needed (prune/1, tracing, an acceptable clause, recursion):
-%   covers/5 proves its goals list. Parent is none for the root, else
+%   clause_cover/5 proves its goals list. Parent is none for the root, else
 %   par(NewId, Ver, Found, PN, L): the literal added, the parent's Ver,
 %   the cover cache's answer, the length of PosSet (the parent's
 %   positive count) and the clause's length, head included.
@@ -528,29 +530,32 @@ count_cache_hits(N) :-
 negatives_then(NC, NRest, NB) :-
     (   NRest == [] -> NB = NC ; append(NC, NRest, NB) ).
 
-%   As eval_cover/12 with the clause's goals split into independent
+%   As eval_cover/11 with the clause's goals split into independent
 %   groups; NK and PV say which of the parent's examples are proved
 %   covered by the parent (node/8's Ver).
 %   The groups' records are found once for the three sets.
 split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN) :-
-    split_groups(Comps, Gr),
-    covers_groups(neg, NSet, NK, NMax, Gr, cover(NC, NN, NRest)),
+    with_goal_groups(Comps, Gr,
+                     split_cover_(Gr, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet,
+                                  NC, NN, NRest, PC, PN, RN)).
+
+split_cover_(Gr, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN) :-
+    clause_cover(groups(Gr, NK), neg, NSet, NMax, cover(NC, NN, NRest)),
     (   ( NN =< NMax ; Exact == true )
     ->  ( PV == true -> K = all ; K = 0 ),
-        covers_groups(pos, PSet, K, inf, Gr, cover(PC, PN, _))
+        clause_cover(groups(Gr, K), pos, PSet, inf, cover(PC, PN, _))
     ;   PC = PSet, PN = PSetN
     ),
-    (   RSet == [] -> RN = 0 ; covers_groups(rand, RSet, 0, inf, Gr, cover(_, RN, _)) ),
-    release_groups(Gr).
+    (   RSet == [] -> RN = 0 ; clause_cover(groups(Gr, 0), rand, RSet, inf, cover(_, RN, _)) ).
 
 eval_cover(NSet, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN) :-
-    covers(neg, NSet, NMax, cover(NC, NN, NRest)),
+    clause_cover(plain, neg, NSet, NMax, cover(NC, NN, NRest)),
     (   ( NN =< NMax ; Exact == true )
-    ->  covers(pos, PSet, inf, cover(PC, PN, _))
+    ->  clause_cover(plain, pos, PSet, inf, cover(PC, PN, _))
     ;   % not acceptable: its positives are only needed as a bound
         PC = PSet, PN = PSetN
     ),
-    (   RSet == [] -> RN = 0 ; covers(rand, RSet, inf, cover(_, RN, _)) ).
+    (   RSet == [] -> RN = 0 ; clause_cover(plain, rand, RSet, inf, cover(_, RN, _)) ).
 
 %   The cover cache: a clause met again, within a search (the same clause
 %   up to variable renaming, from other bottom literals) or, with

@@ -2,8 +2,8 @@
 // What each goal group of the ILP engine's group cache (aleph/
 // aleph_group_cache.pl) is known to prove: per group record, two bitsets
 // over example ids (proved, not proved), and the walk over a clause's
-// examples that covers_split/6 makes with them. Pure C++, no Prolog: the
-// Prolog layer is pl_group_results.cpp.
+// examples that the group proofs (aleph/aleph_group_proofs.pl) make with
+// them. Pure C++, no Prolog: the Prolog layer is pl_group_results.cpp.
 //
 // Ours, not a library's: the walk runs for every clause the search proves,
 // over every example its parent covered, testing a bit of each group per
@@ -74,7 +74,7 @@ class GroupResults {
 };
 
 // Whether the clause whose groups have the records handles[0..n) covers
-// example xid, by covers_split/6's rules: when the parent clause covers it
+// example xid, by the group proofs' rules: when the parent clause covers it
 // (in_parent), only the new group handles[new_group] must prove it (it is
 // covered when new_group < 0); else every group must, tested in handle
 // order, the first that does not ending the test. A group's result is

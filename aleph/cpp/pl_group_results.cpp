@@ -1,6 +1,6 @@
 // aleph4pl's group results (group_results.hpp) as a blob, and the walk of
-// a clause's examples over them, for aleph/aleph_coverage.pl's
-// covers_split/6. Registered in module aleph_native; a results blob
+// a clause's examples over them, for aleph/aleph_group_proofs.pl's
+// groups_cover/8. Registered in module aleph_native; a results blob
 // belongs to the thread whose group cache made it.
 
 #define PROLOG_MODULE "aleph_native"

@@ -404,14 +404,6 @@ PREDICATE(cover_cache_entry, 3) {
   return PL_unify(PL_A3.C_, entry);
 }
 
-// cover_cache_size(+Cache, -Entries): the entries kept.
-PREDICATE(cover_cache_size, 2) {
-  const CoverCache& cache = cache_of(PL_A1.C_);
-  long n = 0;
-  for (record_t r : cache.entries) n += r != nullptr;
-  return PL_A2.unify_integer(n);
-}
-
 // aleph_native_objects(-Indexes, -Caches): the search indexes and cover
 // caches made and not yet freed.
 PREDICATE(aleph_native_objects, 2) {

@@ -1,5 +1,5 @@
 // The group cache's results (group_results.hpp): what a record knows, and
-// covers_split/6's rule for a clause of several groups on one example.
+// the group proofs' rule for a clause of several groups on one example.
 #include "group_results.hpp"
 
 #include <doctest/doctest.h>

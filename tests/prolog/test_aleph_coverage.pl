@@ -1,5 +1,6 @@
-/*  aleph_coverage: which examples a clause proves (covers/4 and its early
-    stop, candidate_covers/4, prove_example/2), recursion through the
+/*  aleph_coverage: which examples a clause proves (clause_cover/5 and its
+    early stop, by either strategy: the plain proof is the oracle the goal
+    groups are checked against; with_candidate_strategy/2), recursion through the
     positives and the theory (rec_call/3, rewrite_body/4, theory_covers/1,
     theory_only/1), goal groups, bitsets and the proof bound, on trains
     and member.
@@ -14,6 +15,8 @@
 :- use_module(library(aleph_settings), [set/2]).
 :- use_module(library(aleph_state), [problem_module/1, add_theory_clause/2, clear_theory/0]).
 :- use_module(library(aleph_coverage)).
+:- use_module(library(aleph_group_proofs), [goal_components/3, with_goal_groups/3]).
+:- use_module(library(aleph_group_cache), [with_group_cache/2]).
 :- use_module(aleph_fixtures).
 
 % The trains: east1..east5 positives 1-5, west6..west10 negatives 1-5.
@@ -23,65 +26,124 @@ short_closed((eastbound(A) :- has_car(A, B), short(B), closed(B))).
 
 all5([1, 2, 3, 4, 5]).
 
+whole_cover(S, Type, Ids, Cov) :-
+    clause_cover(S, Type, Ids, inf, cover(Cov, _, _)).
+
+% Clause (the candidate) proved by its goal groups, the group of its last
+% literal the new one, the first Known of Ids known covered without it.
+groups_cover_of(Clause, Type, Ids, Max, Known, Cover) :-
+    Clause = (H :- B),
+    problem_module(M),
+    body_list(B, M, Gs),
+    goal_components(H, Gs, comps(Comps, [])),
+    last(Gs, Last),
+    once(( member(New, Comps), member(G, New), G == Last )),
+    with_goal_groups(comps(Comps, New), Gr,
+                     clause_cover(groups(Gr, Known), Type, Ids, Max, Cover)).
+
+body_list((A, B), M, Gs) :- !, body_list(A, M, G0), body_list(B, M, G1), append(G0, G1, Gs).
+body_list(G, M, [M:G]).
+
+% The second and third clauses have two goal groups each.
+oracle_case(C, Type, Ids, Max) :-
+    member(C, [ (eastbound(A) :- has_car(A, B), long(B)),
+                (eastbound(A) :- has_car(A, B), short(B), has_car(A, D), closed(D)),
+                (eastbound(A) :- has_car(A, B), long(B), has_car(A, D), short(D)) ]),
+    member(Type, [pos, neg]),
+    member(Ids, [[1, 2, 3, 4, 5], [2, 4], [5]]),
+    member(Max, [inf, 1, 0]).
+
 :- begin_tests(aleph_coverage).
 
 test(covers_the_known_positives) :-
     read_fixture(trains),
     long_car(C), all5(Ids),
-    with_candidate(C, covers(pos, Ids, inf, Cov)),
+    with_candidate(C, clause_cover(plain, pos, Ids, inf, Cov)),
     assertion(Cov == cover([1, 3, 5], 3, [])).
 
 test(covers_every_negative) :-
     read_fixture(trains),
     long_car(C), all5(Ids),
-    with_candidate(C, covers(neg, Ids, inf, Cov)),
+    with_candidate(C, clause_cover(plain, neg, Ids, inf, Cov)),
     assertion(Cov == cover([1, 2, 3, 4, 5], 5, [])).
 
 test(the_trains_rule_covers_no_negative) :-
     read_fixture(trains),
     short_closed(C), all5(Ids),
-    with_candidate(C, ( covers(pos, Ids, inf, P), covers(neg, Ids, inf, N) )),
+    with_candidate(C, ( clause_cover(plain, pos, Ids, inf, P), clause_cover(plain, neg, Ids, inf, N) )),
     assertion(P == cover([1, 2, 3, 4, 5], 5, [])),
     assertion(N == cover([], 0, [])).
 
 test(stops_once_the_count_passes_max) :-
     read_fixture(trains),
     long_car(C), all5(Ids),
-    with_candidate(C, covers(neg, Ids, 1, Cov)),
+    with_candidate(C, clause_cover(plain, neg, Ids, 1, Cov)),
     % the second negative covered passes Max = 1: the rest are untested
     assertion(Cov == cover([1, 2], 2, [3, 4, 5])).
 
 test(covers_only_the_ids_given) :-
     read_fixture(trains),
     long_car(C),
-    with_candidate(C, covers(pos, [2, 3, 4], inf, Cov)),
+    with_candidate(C, clause_cover(plain, pos, [2, 3, 4], inf, Cov)),
     assertion(Cov == cover([3], 1, [])).
 
-test(candidate_covers_tests_every_example) :-
+test(candidate_strategy_tests_every_example) :-
     read_fixture(trains),
     long_car(C), all5(Ids),
-    with_candidate(C, candidate_covers(Ids, Ids, PC, NC)),
+    with_group_cache(fresh,
+        with_candidate(C, with_candidate_strategy(S, ( whole_cover(S, pos, Ids, PC),
+                                                       whole_cover(S, neg, Ids, NC) )))),
+    assertion(S = groups(_, 0)),
     assertion(PC == [1, 3, 5]),
     assertion(NC == [1, 2, 3, 4, 5]).
 
-test(candidate_covers_without_split_proofs) :-
+test(candidate_strategy_without_split_proofs) :-
     read_fixture(trains, [split_proofs=false]),
     long_car(C), all5(Ids),
-    with_candidate(C, candidate_covers(Ids, Ids, PC, NC)),
+    with_group_cache(fresh,
+        with_candidate(C, with_candidate_strategy(S, ( whole_cover(S, pos, Ids, PC),
+                                                       whole_cover(S, neg, Ids, NC) )))),
+    assertion(S == plain),
     assertion(PC == [1, 3, 5]),
     assertion(NC == [1, 2, 3, 4, 5]).
 
-test(prove_example) :-
+% The goal groups give the plain proof's cover, count and untested rest,
+% for every clause, set and bound.
+test(groups_agree_with_the_plain_proof, [forall(oracle_case(C, Type, Ids, Max))]) :-
     read_fixture(trains),
-    long_car(C),
-    with_candidate(C, ( assertion(prove_example(pos, 1)),
-                        assertion(\+ prove_example(pos, 2)),
-                        assertion(prove_example(neg, 4)) )).
+    with_group_cache(fresh,
+        with_candidate(C, ( clause_cover(plain, Type, Ids, Max, Plain),
+                            groups_cover_of(C, Type, Ids, Max, 0, Groups) ))),
+    assertion(Groups == Plain).
+
+% On the examples its parent covers, a refinement proves only the group
+% of its last literal: the same cover as the plain proof's, which proves
+% every literal (every eastbound train has a short car; the new group,
+% a long car, is in trains 1, 3 and 5 only).
+test(groups_prove_only_the_new_group_on_the_known) :-
+    read_fixture(trains),
+    all5(Ids),
+    Parent = (eastbound(A) :- has_car(A, B), short(B)),
+    Child = (eastbound(A1) :- has_car(A1, B1), short(B1), has_car(A1, D1), long(D1)),
+    with_group_cache(fresh,
+        ( with_candidate(Parent, clause_cover(plain, pos, Ids, inf, cover(PC, K, []))),
+          with_candidate(Child, ( clause_cover(plain, pos, PC, inf, Plain),
+                                  groups_cover_of(Child, pos, PC, inf, K, Known),
+                                  groups_cover_of(Child, pos, PC, inf, all, All) )) )),
+    assertion(K == 5),
+    assertion(Plain == cover([1, 3, 5], 3, [])),
+    assertion(Known == Plain),
+    assertion(All == Plain).
+
+test(groups_need_a_group_cache, [error(existence_error(group_cache, active), _)]) :-
+    read_fixture(trains),
+    long_car(C), all5(Ids),
+    with_candidate(C, groups_cover_of(C, pos, Ids, inf, 0, _)).
 
 test(a_fact_as_candidate) :-
     read_fixture(trains),
     all5(Ids),
-    with_candidate(eastbound(east2), covers(pos, Ids, inf, Cov)),
+    with_candidate(eastbound(east2), clause_cover(plain, pos, Ids, inf, Cov)),
     assertion(Cov == cover([2], 1, [])).
 
 test(goal_components_split_on_shared_variables) :-
@@ -147,11 +209,11 @@ test(recursive_candidate_uses_the_positives) :-
     read_fixture(member),
     clear_theory, install_theory,
     C = (member(X, L) :- L = [_|T], member(X, T)),
-    with_candidate(C, covers(pos, [2, 8], inf, C0)),
+    with_candidate(C, clause_cover(plain, pos, [2, 8], inf, C0)),
     assertion(C0 == cover([], 0, [])),
     add_theory_clause(member(Y, [Y|_]), l(1, 0, 1, 0)),
     install_theory,
-    with_candidate(C, covers(pos, [2, 8], inf, C1)),
+    with_candidate(C, clause_cover(plain, pos, [2, 8], inf, C1)),
     assertion(C1 == cover([2, 8], 2, [])).
 
 test(bounded_once_bounds_and_catches) :-

@@ -1,6 +1,6 @@
-/*  Split proofs and the group cache (aleph_coverage:covers_split/6,
-    aleph_group_cache): a clause proved as independent goal groups, a
-    refinement proving only its new group, results kept across clauses,
+/*  Split proofs and the group cache (aleph_group_proofs: the groups
+    strategy of aleph_coverage:clause_cover/5; aleph_group_cache): a
+    clause proved as independent goal groups, a refinement proving only its new group, results kept across clauses,
     induces and problems, must learn what the whole-body proofs learn:
     the same theories and the same number of clauses, on every fixture
     problem and on the bench's planes problem (clauselength 6).
@@ -121,7 +121,7 @@ test(goal_components, [true(Comps == [[m:member(A, S), m:member(B, S), m:angle(B
                                       [m:member(C, S), m:size(C, big)],
                                       [m:flat(S)],
                                       [m:p(D), m:q(E), m:r(D, E)]])]) :-
-    aleph_coverage:goal_components(
+    aleph_group_proofs:goal_components(
         class(c, S),
         [m:member(A, S), m:member(B, S), m:member(C, S), m:flat(S), m:angle(B, A, x),
          m:size(C, big), m:p(D), m:q(E), m:r(D, E)],
