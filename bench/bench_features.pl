@@ -129,12 +129,11 @@ bench_scene(Id) :-
 % foreign predicate it calls, 100000 calls each, minus the loop itself.
 bench_overhead(Id) :-
     segment(Id, [R|_]),
-    R = r(_, Num),
     obb_ratio12(R, Bin),
     Count = 100000,
     wall(forall(between(1, Count, _), true), TLoop),
     wall(forall(between(1, Count, _), obb_ratio12(R, Bin)), TPl),
-    wall(forall(between(1, Count, _), plocrl_native:region_bin_native(Id, Num, obb_ratio12, Bin)), TNat),
+    wall(forall(between(1, Count, _), plocrl_native:region_feature_bin_native(obb_ratio12, R, Bin)), TNat),
     TP is max(0, TPl - TLoop),
     TN is max(0, TNat - TLoop),
     row('obb_ratio12/2 cached call', Id, TP, Count, us),

@@ -29,7 +29,6 @@ namespace {
 // Every region feature: the binned ones first, in RegionBin's order, so
 // that RegionBin(int(f)) is f's bin for those.
 enum class RegionFeature { PLOCRL_REGION_BINNED(PLOCRL_FEATURE_NAME) PLOCRL_REGION_RAW(PLOCRL_FEATURE_NAME) };
-constexpr int region_binned_count = 0 PLOCRL_REGION_BINNED(PLOCRL_FEATURE_COUNT);
 enum class PairFeature { PLOCRL_PAIR_FEATURES(PLOCRL_FEATURE_NAME) };
 enum class SetFeature { PLOCRL_SET_FEATURES(PLOCRL_FEATURE_NAME) };
 
@@ -516,18 +515,6 @@ PREDICATE(pair_line_native, 6) {
       bits.push(a != b && pair_bin_code(scene, a, b, feature, code) && bin_atom(code) == bin.atom);
     });
     return bits.unify(PL_A6.C_);
-  });
-}
-
-// region_bin_native(+Id, +N, +Feature, -Bin)
-PREDICATE(region_bin_native, 4) {
-  return translate_errors([&] {
-    const RegionFeature feature = region_feature(PL_A3);
-    if (int(feature) >= region_binned_count)
-      throw std::invalid_argument("this region feature has a value but no bin");
-    const std::string id = atom_text(PL_A1);
-    auto scene = SceneCache::instance().get(id);
-    return bool(PL_unify_atom(PL_A4.C_, bin_atom(scene->region_bin(region_index(id, *scene, PL_A2), RegionBin(int(feature))))));
   });
 }
 

@@ -15,7 +15,6 @@
             pair_line_native/6,         % +Feature, +Fixed, +Side, +List, +Bin, -Bits
             remembered_scene_hits_native/1, % -Hits
             remembered_scene_hits_reset_native/0,
-            region_bin_native/4,        % +Id, +N, +Feature, -Bin
             region_value_native/4,      % +Id, +N, +Feature, -Value
             pair_bin_native/5,          % +Id, +N1, +N2, +Feature, -Bin
             pair_value_native/5,        % +Id, +N1, +N2, +Feature, -Value
@@ -118,7 +117,6 @@ Scene handles are blobs of type `plocrl_scene`, printed as
 %   cache_statistics_native/1 does not count (library(plocrl/cache) adds
 %   them to its `hits`).
 
-%!  region_bin_native(+Id, +N, +Feature, -Bin) is det.
 %!  region_value_native(+Id, +N, +Feature, -Value) is det.
 %!  pair_bin_native(+Id, +N1, +N2, +Feature, -Bin) is semidet.
 %!  pair_value_native(+Id, +N1, +N2, +Feature, -Value) is semidet.
