@@ -65,6 +65,8 @@
             aleph_clear/0,
             rule_cover/3,           % +Clause, -P, -N
             aleph_rule_covers/1,    % -Covers
+            aleph_run_summary/1,    % -Summary
+            aleph_join_stats/1,     % -Stats
             aleph_flush_caches/0,
             aleph/0,                % the one-file module form
             aleph_set/2,            % +Name, +Value
@@ -89,7 +91,8 @@
                            theory_list/1, print_theory/0, rule_cover/3,
                            summary_rule_covers/1]).
 :- use_module(aleph_output).
-:- use_module(aleph_group_cache, [free_cache/0]).
+:- use_module(aleph_group_cache, [free_cache/0, group_cache/1]).
+:- use_module(aleph_run_state, [with_aleph_run/2, in_aleph_run/0, last_run_summary/1]).
 :- use_module(aleph_bottom_cache, [free_bottoms/0]).
 :- use_module(aleph_module_form).
 :- use_module(aleph_theory_search, [induce_theory/1 as theory_induce]).
@@ -103,6 +106,7 @@
 :- use_module(aleph_tree, [induce_tree/1 as tree_induce, tree_rules/2, tree_predict/3,
                            print_tree/1, tree_depth/2, tree_leaves/2, tree_rule_dists/2]).
 :- use_module(aleph_theory_file, [write_theory_file/1]).
+:- use_module(aleph_join, [join_stats/1]).
 
 /** <module> ALEPH's commands, on our own ILP engine
 
@@ -220,6 +224,9 @@ induce_tree :-
     ),
     !.
 induce_tree(Tree) :-
+    with_aleph_run(tree, tree_theory(Tree)).
+
+tree_theory(Tree) :-
     tree_induce(Tree),
     tree_rule_dists(Tree, RuleDists),
     clear_theory,
@@ -282,6 +289,25 @@ aleph_theory(T) :- theory_list(T).
 %   [] before the first induce.
 aleph_rule_covers(Covers) :- summary_rule_covers(Covers).
 
+%!  aleph_run_summary(-Summary) is det.
+%
+%   The last run of this thread (an induce, induce_max, induce_cover,
+%   induce_tree, induce_incremental or reduce, and the commands built
+%   on them) as a list: kind(Kind) (`none` before any), settings(Pairs)
+%   as they were when it began, clauses_constructed(N),
+%   cover_cache_hits(H), limit_hits(L) (proofs stopped by
+%   `proof_inferences`), rule_covers(Covers) (as aleph_rule_covers/1)
+%   and cpu_time(Seconds). Proofs made since it ended (test/4) add to
+%   its counts; read_all/1 forgets it.
+aleph_run_summary(Summary) :- last_run_summary(Summary).
+
+%!  aleph_join_stats(-Stats) is det.
+%
+%   Stats = join(Proofs, Fallbacks, Tables, Rows): the element join's
+%   counts so far in this thread (aleph_join's join_stats/1), for a
+%   bench to compare before and after its jobs.
+aleph_join_stats(Stats) :- join_stats(Stats).
+
 %!  aleph_flush_caches is det.
 %
 %   The engine's one flush: frees this thread's caches that outlive a
@@ -291,7 +317,7 @@ aleph_rule_covers(Covers) :- summary_rule_covers(Covers).
 %   @error permission_error(flush, aleph_caches, running) inside a
 %   command (from a background predicate).
 aleph_flush_caches :-
-    (   nb_current('$aleph_group_cache', Active), Active \== none
+    (   ( in_aleph_run ; group_cache(_) )
     ->  permission_error(flush, aleph_caches, running)
     ;   free_cache,
         free_bottoms

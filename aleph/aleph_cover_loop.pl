@@ -24,7 +24,8 @@
 :- use_module(aleph_coverage).
 :- use_module(aleph_output).
 :- use_module(aleph_group_cache, [with_group_cache/2, group_cache/1]).
-:- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1]).
+:- use_module(aleph_run_state, [with_aleph_run/2, run_start_cputime/1, run_deadline/1,
+                                 set_run_rule_covers/1, run_rule_covers/1]).
 
 /** <module> The cover loop: induce/0 and induce_max/0
 
@@ -62,46 +63,32 @@ induce_max(Theory) :-
 induce_cover(Theory) :-
     run_induce(cover_all, Theory).
 
+%   The top of every cover loop: one run (aleph_run_state) with the
+%   thread's group cache and the record file, the loop, the summary.
 run_induce(Kind, Theory) :-
-    once(run_induce_(Kind, Theory)).
-
-run_induce_(Kind, Theory) :-
     problem_module(_),
-    clear_theory,
-    install_theory,
-    retractall(aleph_state:constructed_(_)),
-    nb_setval('$aleph_cache_hits', hits(0)),
-    nb_setval('$aleph_rule_covers', []),
-    reset_negative_hits,
-    statistics(cputime, T0),
-    nb_setval('$aleph_induce_start', T0),
-    setting(inducetime, IT),
-    get_time(W0),
-    (   IT == inf -> Deadline = inf ; Deadline is W0 + IT ),
-    setting(caching, Caching),
-    (   Caching == true -> cover_cache_create(Cache) ; Cache = none ),
-    setup_call_cleanup(
-        ( nb_setval('$aleph_induce_deadline', Deadline),
-          nb_setval('$aleph_cover_cache', Cache) ),
-        with_group_cache(shared, induce_recorded(Kind, T0)),
-        ( nb_setval('$aleph_induce_deadline', inf),
-          nb_setval('$aleph_cover_cache', none),
-          ( Cache == none -> true ; cover_cache_destroy(Cache) ) )),
+    with_aleph_run(Kind,
+                   with_group_cache(shared,
+                                    with_recording(induce_run(Kind)))),
     theory_list(Theory).
 
-induce_recorded(Kind, T0) :-
-    with_recording(
-        ( random_examples,
-          (   Kind == cover
-          ->  all_bits(pos, Pos), cover_loop(Pos)
-          ;   Kind == cover_all
-          ->  all_bits(pos, Pos), cover_all_loop(Pos, Pos)
-          ;   max_loop
-          ),
-          install_theory,
-          statistics(cputime, T1),
-          T is T1 - T0,
-          print_summary(T) )).
+induce_run(Kind) :-
+    prepare_induce,
+    induce_loop(Kind),
+    install_theory,
+    print_summary.
+
+%   An empty theory, installed; the negatives' cover counts afresh; the
+%   random examples of posonly.
+prepare_induce :-
+    clear_theory,
+    install_theory,
+    reset_negative_hits,
+    random_examples.
+
+induce_loop(cover) :- all_bits(pos, Pos), cover_loop(Pos).
+induce_loop(cover_all) :- all_bits(pos, Pos), cover_all_loop(Pos, Pos).
+induce_loop(max) :- max_loop.
 
 cover_loop(0) :- !.
 cover_loop(Remaining) :-
@@ -142,7 +129,7 @@ cover_all_loop(Seeds, Pos) :-
 %   As ALEPH: the time so far per positive covered, times those left.
 estimate_left(Left, Est) :-
     statistics(cputime, Now),
-    nb_getval('$aleph_induce_start', T0),
+    run_start_cputime(T0),
     all_bits(pos, All),
     bits_count(All, NA), bits_count(Left, NL),
     Done is NA - NL,
@@ -263,7 +250,7 @@ verbose(L) :- setting(verbose, V), V >= L.
 %   The `inducetime` bound of the current induce/induce_max has passed:
 %   no further search is started (and each search stops at it, search/3).
 induce_time_over :-
-    nb_current('$aleph_induce_deadline', D),
+    run_deadline(D),
     D \== inf,
     get_time(Now),
     Now >= D.
@@ -293,13 +280,12 @@ sat(N) :-
 %   Searches from the last bottom clause (sat/1) against all examples and
 %   returns the best clause (the example itself when none is acceptable).
 reduce(Clause) :-
-    once(reduce_(Clause)).
-
-reduce_(Clause) :-
     last_bottom(Bottom),
+    with_aleph_run(reduce, reduce_(Bottom, Clause)).
+
+reduce_(Bottom, Clause) :-
     Bottom = bottom(E, _, _, _, _),
     random_examples,
-    nb_setval('$aleph_cache_hits', hits(0)),
     reset_negative_hits,
     all_bits(pos, Pos), all_bits(neg, Neg), all_bits(rand, Rand),
     search(Bottom, space(Pos, Neg, Rand), result(Best, Nodes)),
@@ -346,7 +332,7 @@ print_theory(PB, NB) :-
     say("~n[theory]~n~n", []),
     findall(I-C, theory_clause(I, C, _), Rules),
     foldl(print_rule, Rules, Covers, 0-0, PB-NB),
-    nb_setval('$aleph_rule_covers', Covers).
+    set_run_rule_covers(Covers).
 
 print_rule(I-C, C-cover(P, N), PB0-NB0, PB-NB) :-
     rule_cover_bits(C, RP, RN),
@@ -362,13 +348,13 @@ print_rule(I-C, C-cover(P, N), PB0-NB0, PB-NB) :-
 %   in theory order: what rule_cover/3 gave then, without proving the
 %   rules again. [] before the first induce, and while one runs.
 summary_rule_covers(Covers) :-
-    (   nb_current('$aleph_rule_covers', Covers0) -> Covers = Covers0 ; Covers = [] ).
+    run_rule_covers(Covers).
 
 %   The training set's confusion matrix: the examples the theory covers
 %   are those some rule covers when the rules are proved by their goal
 %   groups (the group cache then knows most of them from the search), else
 %   the installed theory is proved on each example.
-print_summary(T) :-
+print_summary :-
     print_theory(RPB, RNB),
     (   split_proving, group_cache(_)
     ->  PB = RPB, NB = RNB
@@ -381,6 +367,9 @@ print_summary(T) :-
     write_cmatrix([TP, FP, FN, TN]),
     say("[Training set summary] [[~w,~w,~w,~w]]~n", [TP, FP, FN, TN]),
     clauses_constructed(NC),
+    run_start_cputime(T0),
+    statistics(cputime, T1),
+    T is T1 - T0,
     say("[time taken] [~4f]~n[total clauses constructed] [~w]~n", [T, NC]).
 
 %   posonly scores clauses against random examples drawn from the types

@@ -45,6 +45,7 @@
 :- use_module(aleph_join, []).
 :- use_module(aleph_native, [group_split/10, group_results_set/4, group_results_unary/3]).
 :- use_module(aleph_proof_error, [proof_error/1]).
+:- use_module(aleph_run_state, [run_count/2, run_statistic/2]).
 
 /** <module> Coverage: which examples a clause proves
 
@@ -532,15 +533,15 @@ proves_group(inf, g(M, Id), E) :- !,
 proves_group(L, g(M, Id), E) :-
     catch(call_with_inference_limit(M:'$aleph_group'(Id, E), L, R), Err, proof_error(Err)),
     (   R == inference_limit_exceeded
-    ->  flag(aleph_limit_hits, C, C + 1), fail
+    ->  run_count(limit_hits, 1), fail
     ;   !
     ).
 
 %!  limit_hits(-N) is det.
 %
-%   Group proofs (covers_split/6) stopped by the proof bound so far, in
-%   this process.
-limit_hits(N) :- flag(aleph_limit_hits, N, N).
+%   Proofs stopped by the proof bound (`proof_inferences`) in the
+%   current run of this thread, else in its last run (aleph_run_state).
+limit_hits(N) :- run_statistic(limit_hits, N).
 
 %!  with_comp_cache(:Goal) is semidet.
 %
@@ -621,7 +622,7 @@ proves_(L, H, Gs, E) :-
     H = E,
     catch(call_with_inference_limit(prove_goals(Gs), L, R), Err, proof_error(Err)),
     (   R == inference_limit_exceeded
-    ->  flag(aleph_limit_hits, C, C + 1), fail
+    ->  run_count(limit_hits, 1), fail
     ;   !
     ).
 

@@ -9,6 +9,7 @@
 :- use_module(aleph_coverage, [install_theory/0, theory_bits/2, theory_covers/1, all_bits/2, reset_negative_hits/0]).
 :- use_module(aleph_cover_loop, [learn_from/4, print_theory/0, theory_list/1, rule_cover/3]).
 :- use_module(aleph_output, [say/2, pp_clause/1]).
+:- use_module(aleph_run_state, [with_aleph_run/2]).
 :- use_module(aleph_library, [aleph_subsumes/2]).
 
 /** <module> induce_incremental: the cover loop driven by its user
@@ -50,16 +51,17 @@ The theory is printed at the end, as induce/0 prints it.
 %   Runs the steps above until the input ends; Theory is the theory.
 induce_incremental(Theory) :-
     problem_module(_),
+    with_aleph_run(incremental, session),
+    theory_list(Theory).
+
+session :-
     clear_theory,
     install_theory,
-    retractall(aleph_state:constructed_(_)),
-    nb_setval('$aleph_cache_hits', hits(0)),
     reset_negative_hits,
     (   example(pos, _, E0), \+ theory_covers(E0) -> Default = some(E0) ; Default = none ),
     examples(Default),
     install_theory,
-    print_theory,
-    theory_list(Theory).
+    print_theory.
 
 examples(Default) :-
     (   Default = some(D) -> say("[example] [default ~q]~n", [D]) ; say("[example] [default none]~n", []) ),

@@ -17,6 +17,7 @@
 :- use_module(aleph_clause_evalfns, [clause_evalfn/1, clause_score/6]).
 :- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_found/3, cover_store/3,
                                    cover_entry/3]).
+:- use_module(aleph_run_state, [run_deadline/1, run_cover_cache/1, run_count/2, run_statistic/2]).
 :- use_module(aleph_output, [report_good/2, report_best_so_far/2, report_node/2, reports_clauses/0]).
 
 /** <module> Search of the lattice between the empty clause and the bottom
@@ -66,7 +67,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     get_time(T0),
     setting(searchtime, ST),
     (   ST == inf -> Deadline0 = inf ; Deadline0 is T0 + ST ),
-    (   nb_current('$aleph_induce_deadline', ID) -> true ; ID = inf ),
+    run_deadline(ID),
     min_limit(Deadline0, ID, Deadline),
     (   target(Tg), determination_(Tg, Tg) -> Rec = true
     ;   split_proving
@@ -80,7 +81,6 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(verbose, V), ( V >= 3 -> Trace = true ; Trace = false ),
     keep_leaves(Strategy, Keep),
     (   \+ constraint_(_), \+ reports_clauses -> Quiet = true ; Quiet = false ),
-    (   nb_current('$aleph_cache_hits', hits(_)) -> true ; nb_setval('$aleph_cache_hits', hits(0)) ),
     Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
               fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace, Quiet), Cache),
     setup_call_cleanup(
@@ -98,10 +98,10 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
 
 %!  cover_cache_hits(-Hits) is det.
 %
-%   The clauses evaluated from the cover cache since the last induce,
-%   induce_max or reduce began (they count as constructed all the same).
+%   The clauses evaluated from the cover cache by the current run, else
+%   the last one (they count as constructed all the same).
 cover_cache_hits(N) :-
-    (   nb_current('$aleph_cache_hits', hits(N0)) -> N = N0 ; N = 0 ).
+    run_statistic(cover_cache_hits, N).
 
 %   The cover cache of this search: the induce's when `caching` is on
 %   (aleph_cover_loop keeps one per induce), else a fresh one of its own
@@ -109,7 +109,7 @@ cover_cache_hits(N) :-
 %   collection instead (it counts as one atom), it would stay in memory
 %   until thousands of them are: gigabytes over a learning run.
 cover_cache(Cache, Own) :-
-    (   nb_current('$aleph_cover_cache', C), C \== none
+    (   run_cover_cache(C), C \== none
     ->  Cache = C, Own = false
     ;   cover_cache_create(Cache), Own = true
     ).
@@ -507,8 +507,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Parent, Node) :-
     consider_best(Ctx, State, Node).
 
 %   One more clause (or N) evaluated by this search (st/3's count), one
-%   more (or N) from the cover cache since the induce began (hits(N),
-%   counted in place).
+%   more (or N) from the cover cache in the run's statistics.
 count_node(State) :-
     count_nodes(State, 1).
 
@@ -519,9 +518,7 @@ count_cache_hit :-
     count_cache_hits(1).
 
 count_cache_hits(N) :-
-    nb_getval('$aleph_cache_hits', HC),
-    arg(1, HC, Hits0), Hits is Hits0 + N,
-    nb_setarg(1, HC, Hits).
+    run_count(cover_cache_hits, N).
 
 %   The negative bound of a node proved here: the negatives it covers,
 %   then those left untested.

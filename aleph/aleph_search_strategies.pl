@@ -21,6 +21,7 @@
 :- use_module(aleph_lazy, [lazy_consts/8]).
 :- use_module(aleph_coverage, [bounded_once/1]).
 :- use_module(aleph_output, [report_good/2, with_recording/1]).
+:- use_module(aleph_run_state, [run_deadline/1]).
 
 /** <module> The searches beside bf, df, heuristic and ibs
 
@@ -615,7 +616,7 @@ ic_deadline(D) :-
     get_time(T0),
     setting(searchtime, ST),
     (   ST == inf -> D0 = inf ; D0 is T0 + ST ),
-    (   nb_current('$aleph_induce_deadline', ID) -> true ; ID = inf ),
+    run_deadline(ID),
     (   D0 == inf -> D = ID ; ID == inf -> D = D0 ; D is min(D0, ID) ).
 
 ic_test(M, MaxNodes, Head, b(Body, Vars), Next0 - Cs0, Next - Cs) :-

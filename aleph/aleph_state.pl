@@ -57,14 +57,13 @@ each learn their own problem at once.
 
 :- use_module(library(lists), [member/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
+:- use_module(aleph_run_state, [run_count/2, run_statistic/2, forget_last_run/0]).
 
 :- thread_local
     problem_module_/1, mode_/4, determination_/2, commutative_/1, lazy_/1,
     constraint_/1, background_library_/1, example_/3, example_count_/2, theory_/3,
-    reduced_/1, constructed_/1, examples_array_/2, exit_hook_/0,
+    reduced_/1, exit_hook_/0,
     good_/2, abducible_/1, positive_only_/1, result_/2.
-
-:- initialization(retractall(constructed_(_))).
 
 %!  problem_module(-Module) is det.
 %
@@ -114,7 +113,7 @@ clear_problem :-
     clear_theory,
     nb_setval('$aleph_last_bottom', none),
     retractall(reduced_(_)),
-    retractall(constructed_(_)),
+    forget_last_run,
     retractall(good_(_, _)),
     retractall(abducible_(_)),
     retractall(positive_only_(_)),
@@ -256,13 +255,10 @@ set_last_reduced(C) :- retractall(reduced_(_)), assertz(reduced_(C)).
 %!  count_clauses(+N) is det.
 %!  clauses_constructed(-N) is det.
 %
-%   The count of clauses constructed by the searches of one induce.
-count_clauses(N) :-
-    (   retract(constructed_(N0)) -> true ; N0 = 0 ),
-    N1 is N0 + N,
-    assertz(constructed_(N1)).
-clauses_constructed(N) :-
-    (   constructed_(N0) -> N = N0 ; N = 0 ).
+%   The count of clauses constructed by the searches of the current run,
+%   else of the last one (aleph_run_state).
+count_clauses(N) :- run_count(clauses_constructed, N).
+clauses_constructed(N) :- run_statistic(clauses_constructed, N).
 
 %!  add_good_clause(+Clause, +Label) is det.
 %!  good_clause(?Clause, ?Label) is nondet.

@@ -24,7 +24,6 @@
 :- use_module(library(filesex), [directory_file_path/3]).
 :- use_module(library(plocrl)).
 :- use_module(library(aleph)).
-:- use_module(library(aleph_join), [join_stats/1]).
 :- use_module(library(plocrl/experiment)).
 
 main(Argv) :-
@@ -56,9 +55,9 @@ main(Argv) :-
     format("trial ~w of ~w: ~w jobs; features computed first (~2f s CPU)~n~n",
            [Trial, Dir, Classes, WarmCpu]),
     maplist(job(Spec, TDir, false), Classes, Old),
-    join_stats(S0),
+    aleph_join_stats(S0),
     maplist(job(Spec, TDir, true), Classes, New),
-    join_stats(S1),
+    aleph_join_stats(S1),
     format("~w~t~14| ~t~w~26| ~t~w~38| ~t~w~46| ~t~w~56| ~w~n",
            [job, 'compiled (s)', 'join (s)', ratio, clauses, theory]),
     maplist(row, Classes, Old, New),
@@ -90,7 +89,8 @@ job(Spec, TDir, EJ, Class, r(Theory, Cpu, Clauses)) :-
                    aleph_induce([verbose=0, noise=10, element_join=EJ], Theory)),
     statistics(cputime, C1),
     Cpu is C1 - C0,
-    aleph_state:clauses_constructed(Clauses).
+    aleph_run_summary(Summary),
+    memberchk(clauses_constructed(Clauses), Summary).
 
 %   The features the spec names, for every region set of the trial.
 warm(TDir, Spec, Cpu) :-
