@@ -13,16 +13,17 @@
 :- use_module(aleph_settings, [setting/2]).
 :- use_module(aleph_native, [group_results_table/4, group_walk_decided/1]).
 
-%!  test_line(+Test, +Var, -Line) is semidet.
+%!  aleph:join_test_line(+Test, +Var, -Line) is semidet.
 %
-%   Hook for the background: call(Line, List, Bits), List a proper list,
+%   Hook for the background (in module aleph, with the engine's other
+%   hooks): call(Line, List, Bits), List a proper list,
 %   gives the bits line_bits/4 gives for Test with Var on each element of
 %   List (bit I set when Test holds with Var on the I-th element; the
 %   error the calls in turn would raise first), by a faster way, such as
 %   one foreign call. Test is qualified by the module that defines its
 %   predicate; Var and the test's other element variable (bound when the
 %   line is made) are its variables. Asked once per test of a plan.
-:- multifile test_line/3.
+:- multifile aleph:join_test_line/3.
 
 /** <module> The element join: a goal group proved over bitsets of list positions
 
@@ -45,11 +46,11 @@ constraint problem over the positions of its lists instead:
 - per example, each test has a truth table over the element positions,
   made by calling the test on the elements (the calls the Prolog proof
   makes, with the same constants; so the same truth), or by one call
-  where the background answers the hook test_line/3 with the same bits
-  and the same first error: a unary test one
-  bitset (bit I: the test holds of element I), a binary test t(X, Y) a
-  row per position of X (the positions J of Y with t(e_I, e_J)) and a
-  column per position of Y, each row and column made when first needed.
+  where the background answers the hook aleph:join_test_line/3 with the
+  same bits and the same first error: a unary test one bitset (bit I:
+  the test holds of element I), a binary test t(X, Y) a row per
+  position of X (the positions J of Y with t(e_I, e_J)) and a column
+  per position of Y, each row and column made when first needed.
   t(X, X) is a unary test (the diagonal);
 - the variables are chosen in clause order, each from its domain: its
   list's positions AND its unary tables AND, for each binary test with a
@@ -71,8 +72,8 @@ of the whole group), a table line made by calls in turn that needs
 more than `proof_inferences` inferences (a test that does not end on
 some element: the Prolog proof, bounded, may never call it there), and
 a join of three or more variables that needs more than
-`proof_inferences` in all (a line of test_line/3 is one foreign call,
-about one inference, so such joins are now decided more often where the
+`proof_inferences` in all (a line of aleph:join_test_line/3 is one
+foreign call, about one inference, so such joins are now decided more often where the
 Prolog proof would have run out: the first difference below). A join
 of one or two variables is otherwise polynomial (a line per
 position and test) and is not bounded as a whole. Two differences are
@@ -593,12 +594,12 @@ changed(T) :-
     (   arg(3, T, same) -> nb_setarg(3, T, changed) ; true ).
 
 %   How a line of a test is made: by a faster way the background offers
-%   through the hook test_line/3 (asked once, when the plan is made), else
-%   by calling the test on each element in turn.
+%   through the hook aleph:join_test_line/3 (asked once, when the plan is
+%   made), else by calling the test on each element in turn.
 line_maker(Q, V, Line) :-
     (   Q = M:G,
         (   predicate_property(Q, imported_from(DM)) -> true ; DM = M ),
-        catch(test_line(DM:G, V, Native), _, fail)
+        catch(aleph:join_test_line(DM:G, V, Native), _, fail)
     ->  Line = native(Native)
     ;   Line = calls(Q)
     ).

@@ -6,7 +6,7 @@
 
 The ILP engine's element join (aleph/aleph_join.pl) makes, per example,
 the truth of a test on every element of a region set: a line of bits.
-It asks the hook aleph_join:test_line/3 once per test of a plan for a
+It asks the hook aleph:join_test_line/3 once per test of a plan for a
 faster way than calling the test on each element in turn; this module
 answers it for the binned region and pair predicates of
 library(plocrl/features) with a bin constant, so that a line is one
@@ -15,12 +15,12 @@ The bits, and the first error in list order, are those the calls in
 turn give.
 */
 
-:- multifile aleph_join:test_line/3.
+:- multifile aleph:join_test_line/3.
 
-%   aleph_join:test_line(+Test, +Var, -Line): call(Line, List, Bits) gives
+%   aleph:join_test_line(+Test, +Var, -Line): call(Line, List, Bits) gives
 %   the line of Test (qualified by the module that defines its predicate)
 %   with Var on each element of List.
-aleph_join:test_line(plocrl_features:G, V, Line) :-
+aleph:join_test_line(plocrl_features:G, V, Line) :-
     compound(G),
     compound_name_arity(G, F, A),
     line(A, F, G, V, Line).

@@ -151,19 +151,19 @@ test(improper_lists_raise) :-
     assertion(E2 = error(type_error(list, _), _)).
 
 test(hook_offers_lines_for_binned_features) :-
-    aleph_join:test_line(plocrl_features:angle(X, Y, '0 ± 15'), Y, L1),
+    aleph:join_test_line(plocrl_features:angle(X, Y, '0 ± 15'), Y, L1),
     assertion(L1 == plocrl_feature_lines:pair_line(angle, X, 1, '0 ± 15')),
-    aleph_join:test_line(plocrl_features:angle(X, Y, '0 ± 15'), X, L2),
+    aleph:join_test_line(plocrl_features:angle(X, Y, '0 ± 15'), X, L2),
     assertion(L2 == plocrl_feature_lines:pair_line(angle, Y, 2, '0 ± 15')),
-    aleph_join:test_line(plocrl_features:ch_ratio(X, '2.0 ± 0.25'), X, L3),
+    aleph:join_test_line(plocrl_features:ch_ratio(X, '2.0 ± 0.25'), X, L3),
     assertion(L3 == plocrl_feature_lines:region_line(ch_ratio, '2.0 ± 0.25')).
 
 test(hook_declines_other_tests) :-
-    \+ aleph_join:test_line(plocrl_features:angle(X, X, '0 ± 15'), X, _),   % the diagonal
-    \+ aleph_join:test_line(plocrl_features:angle(X, _, _B), X, _),          % no bin constant
-    \+ aleph_join:test_line(plocrl_features:ch_ratio(_, '2.0 ± 0.25'), _, _), % not the variable's
-    \+ aleph_join:test_line(plocrl_features:n_of_parts(X, 3), X, _),
-    \+ aleph_join:test_line(user:angle(X, _, '0 ± 15'), X, _).               % another module's angle/3
+    \+ aleph:join_test_line(plocrl_features:angle(X, X, '0 ± 15'), X, _),   % the diagonal
+    \+ aleph:join_test_line(plocrl_features:angle(X, _, _B), X, _),          % no bin constant
+    \+ aleph:join_test_line(plocrl_features:ch_ratio(_, '2.0 ± 0.25'), _, _), % not the variable's
+    \+ aleph:join_test_line(plocrl_features:n_of_parts(X, 3), X, _),
+    \+ aleph:join_test_line(user:angle(X, _, '0 ± 15'), X, _).               % another module's angle/3
 
 % The join asks the hook with the module the test's predicate comes from:
 % a background that imports plocrl's angle/3 gets lines, one that defines
