@@ -121,7 +121,9 @@ settings, state (the problem), read (read_all), modes, bottom
 (evalfn), search (bf, df, heuristic, ibs; search_strategies: ar, ic,
 id, ils, rls, scs, false), cover_loop (induce,
 induce_max), output (ALEPH's layout). The state of a problem is engine-private and
-replaced whole by each read_all/1.
+replaced whole by each read_all/1; each command that learns is one run
+with a record of its own (aleph_run_state), summarised afterwards by
+aleph_run_summary/1.
 */
 
 %!  induce is det.
@@ -286,7 +288,8 @@ aleph_theory(T) :- theory_list(T).
 %   Clause-cover(P, N) for each rule of the theory as the last induce or
 %   induce_max of this thread printed it in its summary (P and N over all
 %   training examples), in theory order, without proving the rules again;
-%   [] before the first induce.
+%   [] before the first induce of the current problem (read_all/1 forgets
+%   the last run).
 aleph_rule_covers(Covers) :- summary_rule_covers(Covers).
 
 %!  aleph_run_summary(-Summary) is det.
@@ -314,8 +317,9 @@ aleph_join_stats(Stats) :- join_stats(Stats).
 %   command (the group results and join tables, the bottom clauses), so
 %   the next command computes everything afresh. Results do not change;
 %   only time does. A search's own caches are freed when it ends.
-%   @error permission_error(flush, aleph_caches, running) inside a
-%   command (from a background predicate).
+%   @error permission_error(flush, aleph_caches, running) inside a run
+%   or a search (from a background predicate, or a command typed in an
+%   induce_incremental session).
 aleph_flush_caches :-
     (   ( in_aleph_run ; group_cache(_) )
     ->  permission_error(flush, aleph_caches, running)

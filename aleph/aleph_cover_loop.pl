@@ -346,7 +346,8 @@ print_rule(I-C, C-cover(P, N), PB0-NB0, PB-NB) :-
 %   Clause-cover(P, N) for each rule of the theory as this thread last
 %   printed it (the summary of an induce or induce_max, print_theory/0),
 %   in theory order: what rule_cover/3 gave then, without proving the
-%   rules again. [] before the first induce, and while one runs.
+%   rules again. [] before the first induce of the current problem, and
+%   while one runs until its summary.
 summary_rule_covers(Covers) :-
     run_rule_covers(Covers).
 

@@ -137,6 +137,10 @@ test(an_inner_run_puts_the_outer_back) :-
     summary_value(kind, K), assertion(K == max),
     summary_value(clauses_constructed, NO), assertion(NO == 2).
 
+test(no_flush_inside_a_run, [error(permission_error(flush, aleph_caches, running))]) :-
+    read_fixture(trains),
+    with_aleph_run(tree, aleph_flush_caches).
+
 test(unknown_kind, [error(domain_error(aleph_run_kind, walk))]) :-
     with_aleph_run(walk, true).
 
