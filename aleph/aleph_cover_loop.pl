@@ -25,7 +25,7 @@
 :- use_module(aleph_output).
 :- use_module(aleph_group_cache, [with_group_cache/2, group_cache/1]).
 :- use_module(aleph_run_state, [with_aleph_run/2, run_start_cputime/1, run_deadline/1,
-                                 set_run_rule_covers/1, run_rule_covers/1]).
+                                 set_run_rule_covers/1, run_rule_covers/1, run_count/2]).
 
 /** <module> The cover loop: induce/0 and induce_max/0
 
@@ -176,11 +176,7 @@ learn_from(Seed, Pos, PC, Clause) :-
     sat_example(Seed, E, Bottom),
     all_bits(neg, Neg),
     all_bits(rand, Rand),
-    statistics(cputime, S0),
-    search(Bottom, space(Pos, Neg, Rand), result(Best, Nodes)),
-    statistics(cputime, S1),
-    count_clauses(Nodes),
-    ST is S1 - S0,
+    timed_search(Bottom, space(Pos, Neg, Rand), Best, Nodes, ST),
     (   verbose(1)
     ->  say("[clauses constructed] [~w]~n[search time] [~4f]~n", [Nodes, ST])
     ;   true
@@ -228,6 +224,17 @@ install_step(K0) :-
     ;   install_theory
     ).
 
+%   One search, counted in the run's statistics: its clauses, itself,
+%   its CPU time T.
+timed_search(Bottom, Space, Best, Nodes, T) :-
+    statistics(cputime, T0),
+    search(Bottom, Space, result(Best, Nodes)),
+    statistics(cputime, T1),
+    T is T1 - T0,
+    count_clauses(Nodes),
+    run_count(searches, 1),
+    run_count(search_cputime, T).
+
 %!  sat_example(+Id, +Example, -Bottom) is det.
 %
 %   Saturates Example (positive Id), tracing it at verbose 1.
@@ -237,6 +244,7 @@ sat_example(Id, E, Bottom) :-
     statistics(cputime, T1),
     set_last_bottom(Bottom),
     T is T1 - T0,
+    run_count(saturation_cputime, T),
     (   verbose(1)
     ->  bottom_size(Bottom, NL),
         say("[sat] [~w]~n[~q]~n~n[bottom clause]~n", [Id, E]),
@@ -288,8 +296,7 @@ reduce_(Bottom, Clause) :-
     random_examples,
     reset_negative_hits,
     all_bits(pos, Pos), all_bits(neg, Neg), all_bits(rand, Rand),
-    search(Bottom, space(Pos, Neg, Rand), result(Best, Nodes)),
-    count_clauses(Nodes),
+    timed_search(Bottom, space(Pos, Neg, Rand), Best, Nodes, _),
     say("[reduce]~n[clauses constructed] [~w]~n[best clause]~n", [Nodes]),
     (   Best = best(Clause, l(P, N, _, _), Score, _)
     ->  pp_clause(Clause),

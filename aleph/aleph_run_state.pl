@@ -12,6 +12,7 @@
             forget_last_run/0
           ]).
 :- use_module(library(error), [domain_error/2]).
+:- use_module(library(lists), [member/2, append/3]).
 :- use_module(aleph_settings, [setting/2]).
 :- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1]).
 
@@ -23,8 +24,9 @@ reduce. with_aleph_run/2 makes the run's record when it begins and
 releases it when it ends, whatever the run does: its settings as they
 were at the start, its limits (the `inducetime` deadline), its cover
 cache (`caching`), and its statistics (clauses constructed, cover cache
-hits, proofs stopped by the proof bound, the rules' covers its summary
-printed, its CPU time). The record is a term in a global variable,
+hits, proofs stopped by the proof bound, searches and the CPU time of
+saturation and search, the rules' covers its summary printed, the
+run's CPU time). The record is a term in a global variable,
 so each thread has its own, and a run begun inside another (the
 sub-problems of sphyp and abduction) has its own record, the outer one
 put back when it ends.
@@ -77,7 +79,7 @@ Per run (the record, here):
 | start CPU time | with_aleph_run/2 | the cover loop's estimate, the summary's time |
 | deadline (`inducetime`) | with_aleph_run/2 | the cover loop, every search |
 | cover cache (`caching`) | with_aleph_run/2, freed when it ends | every search |
-| clauses constructed | the cover loop, reduce (run_count/2) | the summary, last_run_summary/1 |
+| clauses constructed, searches, saturation and search CPU time | the cover loop, reduce (run_count/2) | the summary, last_run_summary/1 |
 | cover cache hits | the search (run_count/2) | last_run_summary/1 |
 | limit hits | the proofs stopped by `proof_inferences` | limit_hits/1, last_run_summary/1 |
 | rule covers | print_theory | aleph_rule_covers/1, write_rules/1 |
@@ -99,10 +101,20 @@ Per command or search (scoped by the command itself):
 :- meta_predicate with_aleph_run(+, 0).
 
 %   The record: run(Kind, Settings, StartCPU, Deadline, Cache,
-%   Constructed, CacheHits, LimitHits, RuleCovers, CPUTime).
+%   Constructed, CacheHits, LimitHits, RuleCovers, CPUTime, Searches,
+%   SaturationCPU, SearchCPU).
 counter_arg(clauses_constructed, 6).
 counter_arg(cover_cache_hits, 7).
 counter_arg(limit_hits, 8).
+counter_arg(searches, 11).
+counter_arg(saturation_cputime, 12).
+counter_arg(search_cputime, 13).
+
+counters([clauses_constructed, cover_cache_hits, limit_hits, searches,
+          saturation_cputime, search_cputime]).
+
+empty_record(Kind, Settings, T0, Deadline, Cache,
+             run(Kind, Settings, T0, Deadline, Cache, 0, 0, 0, [], 0.0, 0, 0.0, 0.0)).
 
 %   Which runs the `inducetime` bound and the shared cover cache apply
 %   to: the cover loops; a reduce, an incremental session or a tree has
@@ -137,7 +149,8 @@ run_begin(Kind, Outer) :-
     findall(N-V, setting(N, V), Settings),
     statistics(cputime, T0),
     run_limits(Bound, Deadline, Cache),
-    nb_setval('$aleph_run', run(Kind, Settings, T0, Deadline, Cache, 0, 0, 0, [], 0.0)).
+    empty_record(Kind, Settings, T0, Deadline, Cache, R),
+    nb_setval('$aleph_run', R).
 
 run_limits(unbounded, inf, none).
 run_limits(bounded, Deadline, Cache) :-
@@ -171,7 +184,8 @@ stats_record(R) :-
     ->  R = R0
     ;   nb_current('$aleph_last_run', R0), R0 \== none
     ->  R = R0
-    ;   nb_setval('$aleph_last_run', run(none, [], 0.0, inf, none, 0, 0, 0, [], 0.0)),
+    ;   empty_record(none, [], 0.0, inf, none, R0),
+        nb_setval('$aleph_last_run', R0),
         nb_getval('$aleph_last_run', R)
     ).
 
@@ -206,8 +220,10 @@ run_cover_cache(C) :-
 
 %!  run_count(+Counter, +N) is det.
 %
-%   Adds N to Counter (clauses_constructed, cover_cache_hits or
-%   limit_hits) of the current run, or between runs of the last one.
+%   Adds N to Counter of the current run, or between runs of the last
+%   one: clauses_constructed, cover_cache_hits, limit_hits, searches
+%   (of the cover loop and reduce), saturation_cputime, search_cputime
+%   (their CPU seconds).
 %   Counted in place (nb_setarg/3): it is called once per cache hit.
 %   @error domain_error(aleph_run_counter, Counter) for another.
 run_count(Counter, N) :-
@@ -245,18 +261,36 @@ run_rule_covers(Covers) :-
 %   The last run of this thread that ended, as a list: kind(Kind) (none
 %   before any run), settings(Pairs) as they were when it began,
 %   clauses_constructed(N), cover_cache_hits(H), limit_hits(L),
-%   rule_covers(Covers) and cpu_time(Seconds).
+%   searches(S), saturation_cputime(T1), search_cputime(T2),
+%   rule_covers(Covers) and cpu_time(Seconds) (the whole run's).
 last_run_summary(Summary) :-
     (   nb_current('$aleph_last_run', R), R \== none
     ->  true
-    ;   R = run(none, [], 0.0, inf, none, 0, 0, 0, [], 0.0)
+    ;   empty_record(none, [], 0.0, inf, none, R)
     ),
-    R = run(Kind, Settings, _, _, _, NC, CH, LH, Covers, T),
-    Summary = [kind(Kind), settings(Settings), clauses_constructed(NC),
-               cover_cache_hits(CH), limit_hits(LH), rule_covers(Covers), cpu_time(T)].
+    R = run(Kind, Settings, _, _, _, _, _, _, Covers, T, _, _, _),
+    counters(Cs),
+    findall(S, ( member(C, Cs), counter_arg(C, I), arg(I, R, V), S =.. [C, V] ), Stats),
+    append([kind(Kind), settings(Settings)|Stats], [rule_covers(Covers), cpu_time(T)], Summary).
 
 %!  forget_last_run is det.
 %
 %   Forgets the last run (a new problem starts with none).
 forget_last_run :-
     nb_setval('$aleph_last_run', none).
+
+/* A worked query, on the trains problem of the tests (the CPU times vary):
+
+   ?- read_all('tests/prolog/aleph/trains/trains'),
+      aleph_induce([verbose=0], _), aleph_run_summary(S),
+      forall(( member(X, S), X \= settings(_) ), print_message(informational, format("~q", [X]))).
+   %@ kind(cover)
+   %@ clauses_constructed(99)
+   %@ cover_cache_hits(52)
+   %@ limit_hits(0)
+   %@ searches(1)
+   %@ saturation_cputime(0.0009)
+   %@ search_cputime(0.0020)
+   %@ rule_covers([(eastbound(A):-has_car(A,B),short(B),closed(B))-cover(5,0)])
+   %@ cpu_time(0.0034)
+*/

@@ -17,7 +17,7 @@
 :- use_module(aleph_fixtures).
 
 %   aleph_induce/2 on trains after a fresh read_all: the theory and the
-%   run's summary, but its settings and CPU time.
+%   run's summary, but its settings and CPU times.
 trains_run(Theory-Stats) :-
     read_fixture(trains),
     quietly(aleph_induce([verbose=0], Theory)),
@@ -29,6 +29,8 @@ run_stats(Stats) :-
 
 varying(settings(_)).
 varying(cpu_time(_)).
+varying(saturation_cputime(_)).
+varying(search_cputime(_)).
 
 %   A reduce on trains whose proof bound stops some proofs: the bottom
 %   clause saturated with the default bound, the search with 5.
@@ -60,7 +62,8 @@ test(second_run_is_as_a_fresh_one) :-
     Second = [Rule]-Stats,
     assertion(Rule =@= (eastbound(A) :- has_car(A, B), short(B), closed(B))),
     assertion(memberchk(limit_hits(0), Stats)),
-    memberchk(clauses_constructed(N), Stats), assertion(N > 0).
+    memberchk(clauses_constructed(N), Stats), assertion(N > 0),
+    assertion(memberchk(searches(1), Stats)).       % one seed: its clause covers all 5
 
 test(two_runs_in_a_row_agree) :-
     trains_run(First),
