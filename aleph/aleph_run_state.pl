@@ -283,7 +283,7 @@ forget_last_run :-
 
    ?- read_all('tests/prolog/aleph/trains/trains'),
       aleph_induce([verbose=0], _), aleph_run_summary(S),
-      forall(( member(X, S), X \= settings(_) ), print_message(informational, format("~q", [X]))).
+      forall(( member(X, S), X \= settings(_) ), ( print(X), nl )).
    %@ kind(cover)
    %@ clauses_constructed(99)
    %@ cover_cache_hits(52)
