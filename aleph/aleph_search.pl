@@ -104,7 +104,7 @@ cover_cache_hits(N) :-
     run_statistic(cover_cache_hits, N).
 
 %   The cover cache of this search: the induce's when `caching` is on
-%   (aleph_cover_loop keeps one per induce), else a fresh one of its own
+%   (the run keeps one: aleph_run_state), else a fresh one of its own
 %   (Own true), destroyed when the search ends. Left to atom garbage
 %   collection instead (it counts as one atom), it would stay in memory
 %   until thousands of them are: gigabytes over a learning run.
