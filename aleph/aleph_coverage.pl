@@ -34,6 +34,7 @@
 :- use_module(aleph_group_proofs, [goal_components/3, split_proving/0, with_goal_groups/3,
                                    groups_cover/8]).
 :- use_module(aleph_proof_error, [proof_error/1]).
+:- use_module(aleph_run_state, [run_count/2, run_statistic/2]).
 
 /** <module> Coverage: which examples a clause proves
 
@@ -273,9 +274,10 @@ with_candidate_strategy(Strategy, Goal) :-
 
 %!  limit_hits(-N) is det.
 %
-%   Proofs stopped by the proof bound so far, in this process (by either
-%   strategy of clause_cover/5).
-limit_hits(N) :- flag(aleph_limit_hits, N, N).
+%   Proofs stopped by the proof bound (`proof_inferences`, by either
+%   strategy of clause_cover/5) in the current run of this thread, else
+%   in its last run (aleph_run_state).
+limit_hits(N) :- run_statistic(limit_hits, N).
 
 count_hits([], _).
 count_hits([I|Is], Hits) :-
@@ -334,7 +336,7 @@ proves_(L, H, Gs, E) :-
     H = E,
     catch(call_with_inference_limit(prove_goals(Gs), L, R), Err, proof_error(Err)),
     (   R == inference_limit_exceeded
-    ->  flag(aleph_limit_hits, C, C + 1), fail
+    ->  run_count(limit_hits, 1), fail
     ;   !
     ).
 

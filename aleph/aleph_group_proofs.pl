@@ -16,6 +16,7 @@
 :- use_module(aleph_join, []).
 :- use_module(aleph_native, [group_split/10, group_results_set/4, group_results_unary/3]).
 :- use_module(aleph_proof_error, [proof_error/1]).
+:- use_module(aleph_run_state, [run_count/2]).
 
 /** <module> Group proofs: a clause proved as independent goal groups
 
@@ -291,7 +292,7 @@ proves_group(inf, g(M, Id), E) :- !,
 proves_group(L, g(M, Id), E) :-
     catch(call_with_inference_limit(M:'$aleph_group'(Id, E), L, R), Err, proof_error(Err)),
     (   R == inference_limit_exceeded
-    ->  flag(aleph_limit_hits, C, C + 1), fail
+    ->  run_count(limit_hits, 1), fail
     ;   !
     ).
 
