@@ -11,12 +11,15 @@
 :- use_module(aleph_state).
 :- use_module(aleph_refine).
 :- use_module(aleph_coverage).
+:- use_module(aleph_group_cache, [with_group_cache/2]).
+:- use_module(aleph_group_proofs, [split_proving/0, with_goal_groups/3, set_search_head/1]).
 :- use_module(aleph_evaluate).
 :- use_module(aleph_lazy).
 :- use_module(aleph_search_strategies, [strategy/1, run_strategy/4, language_search/5]).
 :- use_module(aleph_clause_evalfns, [clause_evalfn/1, clause_score/6]).
 :- use_module(aleph_cover_cache, [cover_cache_create/1, cover_cache_destroy/1, cover_found/3, cover_store/3,
                                    cover_entry/3]).
+:- use_module(aleph_run_state, [run_deadline/1, run_cover_cache/1, run_count/2, run_statistic/2]).
 :- use_module(aleph_output, [report_good/2, report_best_so_far/2, report_node/2, reports_clauses/0]).
 
 /** <module> Search of the lattice between the empty clause and the bottom
@@ -34,7 +37,7 @@ expanded: negative_bound/2). Ver = ver(NK, PV):
 the first NK of NegBound are proved covered, and PosCover is proved
 (PV true) or only a bound (PV false, its positives were not tested), so
 a refinement proves only its new literal's group of goals there
-(covers_split/6).
+(clause_cover/5 by groups(Groups, Known)).
 
 Strategies (`search` setting): bf (by clause length, best score first
 within a length), df, heuristic (best first), ibs (iterative beam search,
@@ -47,7 +50,7 @@ the number of clauses evaluated: result(Best, Nodes).
 
 %!  search(+Bottom, +Space, -Result) is det.
 search(Bottom, Space, Result) :-
-    with_comp_cache(search_(Bottom, Space, Result)).
+    with_group_cache(fresh, search_(Bottom, Space, Result)).   % the induce's, or a fresh one
 
 search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(search, Strategy),
@@ -66,7 +69,7 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     get_time(T0),
     setting(searchtime, ST),
     (   ST == inf -> Deadline0 = inf ; Deadline0 is T0 + ST ),
-    (   nb_current('$aleph_induce_deadline', ID) -> true ; ID = inf ),
+    run_deadline(ID),
     min_limit(Deadline0, ID, Deadline),
     (   target(Tg), determination_(Tg, Tg) -> Rec = true
     ;   split_proving
@@ -80,7 +83,6 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
     setting(verbose, V), ( V >= 3 -> Trace = true ; Trace = false ),
     keep_leaves(Strategy, Keep),
     (   \+ constraint_(_), \+ reports_clauses -> Quiet = true ; Quiet = false ),
-    (   nb_current('$aleph_cache_hits', hits(_)) -> true ; nb_setval('$aleph_cache_hits', hits(0)) ),
     Ctx = ctx(Bottom, Ev, Prune, M, Deadline, Exact,
               fast(SB, Rec, NMax, Keep, CL, MaxNodes, Trace, Quiet), Cache),
     setup_call_cleanup(
@@ -98,18 +100,18 @@ search_(Bottom, Space0, result(Best, Nodes)) :-
 
 %!  cover_cache_hits(-Hits) is det.
 %
-%   The clauses evaluated from the cover cache since the last induce,
-%   induce_max or reduce began (they count as constructed all the same).
+%   The clauses evaluated from the cover cache by the current run, else
+%   the last one (they count as constructed all the same).
 cover_cache_hits(N) :-
-    (   nb_current('$aleph_cache_hits', hits(N0)) -> N = N0 ; N = 0 ).
+    run_statistic(cover_cache_hits, N).
 
 %   The cover cache of this search: the induce's when `caching` is on
-%   (aleph_cover_loop keeps one per induce), else a fresh one of its own
+%   (the run keeps one: aleph_run_state), else a fresh one of its own
 %   (Own true), destroyed when the search ends. Left to atom garbage
 %   collection instead (it counts as one atom), it would stay in memory
 %   until thousands of them are: gigabytes over a learning run.
 cover_cache(Cache, Own) :-
-    (   nb_current('$aleph_cover_cache', C), C \== none
+    (   run_cover_cache(C), C \== none
     ->  Cache = C, Own = false
     ;   cover_cache_create(Cache), Own = true
     ).
@@ -437,7 +439,7 @@ root_node(Ctx, State, P, N, R, Root) :-
 %   Scores one clause on the examples its parent covered; fails when the
 %   clause is pruned by a prune/1 declaration. The clause itself is built
 %   only when needed (prune/1, tracing, an acceptable clause, recursion):
-%   covers/5 proves its goals list. Parent is none for the root, else
+%   clause_cover/5 proves its goals list. Parent is none for the root, else
 %   par(NewId, Ver, Found, PN, L): the literal added, the parent's Ver,
 %   the cover cache's answer, the length of PosSet (the parent's
 %   positive count) and the clause's length, head included.
@@ -507,8 +509,7 @@ evaluate_node(Ctx, State, Lits, LC, Avail, PSet, NSet, RSet0, Parent, Node) :-
     consider_best(Ctx, State, Node).
 
 %   One more clause (or N) evaluated by this search (st/3's count), one
-%   more (or N) from the cover cache since the induce began (hits(N),
-%   counted in place).
+%   more (or N) from the cover cache in the run's statistics.
 count_node(State) :-
     count_nodes(State, 1).
 
@@ -519,38 +520,39 @@ count_cache_hit :-
     count_cache_hits(1).
 
 count_cache_hits(N) :-
-    nb_getval('$aleph_cache_hits', HC),
-    arg(1, HC, Hits0), Hits is Hits0 + N,
-    nb_setarg(1, HC, Hits).
+    run_count(cover_cache_hits, N).
 
 %   The negative bound of a node proved here: the negatives it covers,
 %   then those left untested.
 negatives_then(NC, NRest, NB) :-
     (   NRest == [] -> NB = NC ; append(NC, NRest, NB) ).
 
-%   As eval_cover/12 with the clause's goals split into independent
+%   As eval_cover/11 with the clause's goals split into independent
 %   groups; NK and PV say which of the parent's examples are proved
 %   covered by the parent (node/8's Ver).
 %   The groups' records are found once for the three sets.
 split_cover(Comps, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN) :-
-    split_groups(Comps, Gr),
-    covers_groups(neg, NSet, NK, NMax, Gr, cover(NC, NN, NRest)),
+    with_goal_groups(Comps, Gr,
+                     split_cover_(Gr, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet,
+                                  NC, NN, NRest, PC, PN, RN)).
+
+split_cover_(Gr, NSet, NK, PV, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN) :-
+    clause_cover(groups(Gr, NK), neg, NSet, NMax, cover(NC, NN, NRest)),
     (   ( NN =< NMax ; Exact == true )
     ->  ( PV == true -> K = all ; K = 0 ),
-        covers_groups(pos, PSet, K, inf, Gr, cover(PC, PN, _))
+        clause_cover(groups(Gr, K), pos, PSet, inf, cover(PC, PN, _))
     ;   PC = PSet, PN = PSetN
     ),
-    (   RSet == [] -> RN = 0 ; covers_groups(rand, RSet, 0, inf, Gr, cover(_, RN, _)) ),
-    release_groups(Gr).
+    (   RSet == [] -> RN = 0 ; clause_cover(groups(Gr, 0), rand, RSet, inf, cover(_, RN, _)) ).
 
 eval_cover(NSet, NMax, Exact, PSet-PSetN, RSet, NC, NN, NRest, PC, PN, RN) :-
-    covers(neg, NSet, NMax, cover(NC, NN, NRest)),
+    clause_cover(plain, neg, NSet, NMax, cover(NC, NN, NRest)),
     (   ( NN =< NMax ; Exact == true )
-    ->  covers(pos, PSet, inf, cover(PC, PN, _))
+    ->  clause_cover(plain, pos, PSet, inf, cover(PC, PN, _))
     ;   % not acceptable: its positives are only needed as a bound
         PC = PSet, PN = PSetN
     ),
-    (   RSet == [] -> RN = 0 ; covers(rand, RSet, inf, cover(_, RN, _)) ).
+    (   RSet == [] -> RN = 0 ; clause_cover(plain, rand, RSet, inf, cover(_, RN, _)) ).
 
 %   The cover cache: a clause met again, within a search (the same clause
 %   up to variable renaming, from other bottom literals) or, with

@@ -167,7 +167,6 @@ fast_hits_as_hit_node(Bottom, SB, Cache) :-
              Ctx = ctx(Bottom, Ev, false, M, inf, false,
                        fast(SB, split, NMax, all, 4, inf, false, true), Cache),
              PC = [1, 2, 3], P = p(PC, NB, ver(0, true), 3, 3, true),
-             nb_setval('$aleph_cache_hits', hits(0)),
              aleph_refine:sb_forget_seen(SB),
              aleph_refine:sb_children(SB, Cache, L1, A1, 4, Cs),
              aleph_refine:sb_forget_seen(SB),
