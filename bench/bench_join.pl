@@ -95,11 +95,12 @@ job(Spec, TDir, EJ, Class, r(Theory, Cpu, Clauses)) :-
 %   The features the spec names, for every region set of the trial.
 warm(TDir, Spec, Cpu) :-
     plocrl_experiment_prepare:spec_body_predicates(Spec, Preds),
+    plocrl_experiment_prepare:spec_libraries(Spec, Libs),
     format(atom(P), '~w/*/*.[fn]', [TDir]),
     expand_file_name(P, Files),
     statistics(cputime, C0),
     forall(( member(F, Files), file_terms(F, class(_, Rs)) ),
-           plocrl_experiment_prepare:scene_features(Preds, Rs)),
+           plocrl_experiment_prepare:scene_features(Preds, Libs, Rs)),
     statistics(cputime, C1),
     Cpu is C1 - C0.
 

@@ -13,7 +13,7 @@
             write_file_atomically_in/3, % +Dir, +Name, :Goal
             message_to_codes_/2,        % +Error, -Codes
             spec_body_predicates/2,     % +Spec, -Predicates
-            scene_features/2            % +Predicates, +RegionSets
+            scene_features/3            % +Predicates, +Libraries, +RegionSets
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2, type_error/2,
                              permission_error/3]).
