@@ -73,7 +73,7 @@ void check_ascii_points(const std::string& path, std::istream& in, const PcdLayo
 PcdLayout check_pcd_layout(const std::string& path) {
   require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open PCD file");
+  if (!in) throw InputError::unreadable(path, "cannot open PCD file");
   in.seekg(0, std::ios::end);
   const std::uint64_t file_size = std::uint64_t(in.tellg());
   in.seekg(0);

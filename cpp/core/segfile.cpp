@@ -145,7 +145,7 @@ SegmentationFile read_segmentation_file(const std::string& path) {
   require_regular_file(path);
   errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  if (!in) throw InputError::unreadable(path, std::string("cannot open: ") + std::strerror(errno));
   LineReader reader(in, path);
 
   SegmentationFile out;

@@ -20,9 +20,9 @@ void rethrow_as_prolog() {
     throw;
   } catch (const InputError& e) {
     const PlTerm file = text_atom(e.file());
-    if (e.reason() == "no such file")
+    if (e.kind() == InputError::Kind::missing)
       throw PlException(error_term(PlCompound("existence_error", PlTermv(PlTerm_atom("file"), file)), e.what()));
-    if (e.reason().rfind("cannot open", 0) == 0)
+    if (e.kind() == InputError::Kind::unreadable)
       throw PlException(error_term(
           PlCompound("permission_error", PlTermv(PlTerm_atom("open"), PlTerm_atom("source_sink"), file)), e.what()));
     throw PlException(error_term(PlCompound("domain_error", PlTermv(PlTerm_atom("scene_file"), file)), e.what()));

@@ -4,9 +4,9 @@
 // PlFail and PlException, so every predicate body runs inside
 // translate_errors(), which rethrows anything else as a PlException.
 //
-//   InputError "no such file"      existence_error(file, File)
-//   InputError "cannot open ..."   permission_error(open, source_sink, File)
-//   other InputError               domain_error(scene_file, File)
+//   InputError, kind missing       existence_error(file, File)
+//   InputError, kind unreadable    permission_error(open, source_sink, File)
+//   InputError, kind malformed     domain_error(scene_file, File)
 //   UnknownScene                   existence_error(scene, Id)
 //   UnknownRegion                  existence_error(region, r(Id, N))
 //   std::invalid_argument          domain_error(plocrl_parameters, Message)

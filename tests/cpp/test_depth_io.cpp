@@ -59,6 +59,12 @@ void check_input_error(F f, const std::string& file, const std::string& reason) 
     CAPTURE(what);
     CHECK(what.find(fs::path(file).filename().string()) != std::string::npos);
     CHECK(what.find(reason) != std::string::npos);
+    // the kind, which the foreign layer maps to an ISO error, agrees with
+    // the text a user reads
+    if (reason == "no such file")
+      CHECK(e.kind() == InputError::Kind::missing);
+    else
+      CHECK(e.kind() == InputError::Kind::malformed);
   }
 }
 
