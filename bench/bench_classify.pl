@@ -40,6 +40,7 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify), [classify_regions/4, classify_file/4]).
 :- use_module(library(plocrl/objects)).
+:- use_module(library(plocrl/objects_native), [frame_load_native/2]).   % timed apart
 :- use_module(library(plocrl/classifier)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(bench_theory, [bench_theory/5]).
@@ -111,7 +112,7 @@ take(N, L, T) :- length(L, Len), K is min(N, Len), length(T, K), append(T, _, L)
 % The stages of one frame, CPU and wall seconds.
 stages(Theory, SceneOptions, Kind, File, stages(Load, Seg, Objs, Feat, Dec)) :-
     t(( scene_open(File, S, SceneOptions), scene_id(S, Id), segment(Id, Rs) ), SegAll),
-    t(plocrl_objects_native:frame_load_native(Id, _), Load),
+    t(frame_load_native(Id, _), Load),
     minus(SegAll, Load, Seg),
     (   Kind == objects
     ->  t(( scene_objects(S, Os, []), object_crops(S, Os, Sets) ), Objs)

@@ -13,6 +13,7 @@
 %   swipl -p foreign=build/lib -p library=prolog -p library=aleph bench/bench_features.pl
 % Prints a table; it never passes or fails on time.
 :- use_module(library(plocrl)).
+:- use_module(library(plocrl/features_native), [region_feature_bin_native/3]).   % timed apart
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(filesex), [delete_directory_and_contents/1, copy_file/2,
@@ -133,7 +134,7 @@ bench_overhead(Id) :-
     Count = 100000,
     wall(forall(between(1, Count, _), true), TLoop),
     wall(forall(between(1, Count, _), obb_ratio12(R, Bin)), TPl),
-    wall(forall(between(1, Count, _), plocrl_native:region_feature_bin_native(obb_ratio12, R, Bin)), TNat),
+    wall(forall(between(1, Count, _), region_feature_bin_native(obb_ratio12, R, Bin)), TNat),
     TP is max(0, TPl - TLoop),
     TN is max(0, TNat - TLoop),
     row('obb_ratio12/2 cached call', Id, TP, Count, us),

@@ -43,6 +43,7 @@
 
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify)).
+:- use_module(library(plocrl/scenes_native), [scene_id_from_path_native/2]).
 :- use_module(library(plocrl/objects), [classify_objects/4, objects_picture/4]).
 :- use_module(library(plocrl/results), [write_file_atomically/2]).
 :- use_module(library(plocrl/classifier), [classifier_open/3, classify_frame/3]).
@@ -151,7 +152,7 @@ frame_line(File, false, [classified(object(_, Regions, _), Class, Clause, _, _)]
 % first: refused before anything is classified or written.
 distinct_pictures(Files) :-
     findall(Id-Abs, ( member(F, Files), absolute_file_name(F, Abs),
-                      plocrl_native:scene_id_from_path_native(Abs, Id) ), Pairs0),
+                      scene_id_from_path_native(Abs, Id) ), Pairs0),
     sort(Pairs0, Pairs),
     (   append(_, [Id-A, Id-B|_], Pairs)
     ->  format(string(M), "~w and ~w have the same scene id ~w: their pictures would overwrite each other (classify them in two runs, or use --no-picture)",

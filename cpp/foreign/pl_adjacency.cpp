@@ -1,8 +1,8 @@
 // Adjacency and edge convexity predicates of plocrl4pl: which regions of a
 // scene touch (adjacency.hpp) and whether the edge between two touching
 // planar regions is convex or concave (convexity.hpp), for
-// library(plocrl/adjacency). Registered in module plocrl_adjacency_native,
-// so that the library can call them whoever loaded plocrl4pl first.
+// library(plocrl/adjacency). Registered in module plocrl_adjacency_native
+// (adjacency_native.pl).
 //
 // Cache: the contacts need the label grid, which SceneData does not keep;
 // so the first query about a scene loads its frame again (scene_grid.hpp),

@@ -1,10 +1,7 @@
 // Foreign predicates of the non-relational baseline and of scene labelling
 // from annotations, used by library(plocrl/baseline)
-// and library(plocrl/scene_labels) through library(plocrl/baseline_native).
-//
-// They are registered in module plocrl_baseline_native by name (PROLOG_MODULE
-// below), not in whichever module happens to load plocrl4pl first, so they
-// never mix with library(plocrl/native)'s predicates.
+// and library(plocrl/scene_labels). Registered in module
+// plocrl_baseline_native (baseline_native.pl).
 
 #define PROLOG_MODULE "plocrl_baseline_native"
 

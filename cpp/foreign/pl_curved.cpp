@@ -1,7 +1,8 @@
 // Curved-primitive predicates of plocrl4pl (lever 3 of the ablation): whether a
 // region lies on a fitted cylinder or sphere, its radius, and the angle
 // between a cylinder's axis and another region's normal. The documented
-// predicates are in library(plocrl/curved).
+// predicates are in library(plocrl/curved). Registered in module
+// plocrl_curved_native (curved_native.pl).
 //
 // Cache: SceneData keeps a region's points but not the frame's normals or
 // the points no region took, which the smooth components need
@@ -10,6 +11,8 @@
 // options, and keeps only the fits and the region assignment here, per
 // scene id, tied to the SceneData it was made for: a flush, eviction or
 // re-registration makes a new SceneData and the next query recomputes.
+
+#define PROLOG_MODULE "plocrl_curved_native"
 
 // The core's headers first: SWI-cpp2.h defines macros (A1, ...) that
 // OpenCV's and Eigen's templates would meet otherwise.

@@ -2,6 +2,9 @@
 // region, pair or region-set feature, computed lazily by SceneData. The
 // documented predicates (angle/3, obb_ratio12/2, ...) are in
 // library(plocrl/features), which checks the argument types first.
+// Registered in module plocrl_features_native (features_native.pl).
+
+#define PROLOG_MODULE "plocrl_features_native"
 
 #include "errors_pl.hpp"
 #include "feature_table.hpp"
@@ -73,6 +76,20 @@ SetFeature set_feature(const PlTerm& t) {
   using F = SetFeature;
   static const AtomTable<F> table = atom_table<F>({PLOCRL_SET_FEATURES(PLOCRL_NAMED)});
   return lookup(t, table, "set_feature");
+}
+
+// A pair feature that has a bin (its table in feature_table.hpp is not
+// `none`): domain_error(binned_pair_feature, Name) for a raw-only one.
+PairFeature binned_pair_feature(const PlTerm& t) {
+  using F = PairFeature;
+  const F f = pair_feature(t);
+#define PLOCRL_PAIR_HAS_BIN(name, table)       \
+  case F::name:                                \
+    if (std::string(#table) != "none") return f; \
+    break;
+  switch (f) { PLOCRL_PAIR_FEATURES(PLOCRL_PAIR_HAS_BIN) }
+#undef PLOCRL_PAIR_HAS_BIN
+  throw PlDomainError("binned_pair_feature", t);
 }
 
 // The 0-based index of region number N of a loaded scene.
@@ -304,7 +321,7 @@ bool pair_bin_code(SceneData& scene, std::size_t a, std::size_t b, PairFeature f
     case F::rel_dif_nv_alpha: code = v.alpha_bin; return true;
     case F::rel_dif_nv_phi: code = v.phi_bin; return true;
     case F::rel_dif_nv_theta: code = v.theta_bin; return true;
-    default: throw std::invalid_argument("this pair feature has a value but no bin");
+    default: throw std::logic_error("pair_bin_code: a pair feature without a bin");  // binned_pair_feature/1 checked
   }
 }
 
@@ -336,7 +353,7 @@ PREDICATE(region_feature_bin_native, 3) {
 // regions of two scenes, a region with itself, a dropped relation.
 PREDICATE(pair_feature_bin_native, 4) {
   return translate_errors([&]() -> foreign_t {
-    const PairFeature feature = pair_feature(PL_A1);
+    const PairFeature feature = binned_pair_feature(PL_A1);
     const BinAtoms::Type& type = pair_bin_type(feature);
     atom_t id1, id2;
     long n1, n2;
@@ -469,7 +486,7 @@ PREDICATE(region_line_native, 4) {
 // the I-th element E.
 PREDICATE(pair_line_native, 6) {
   return translate_errors([&]() -> foreign_t {
-    const PairFeature feature = pair_feature(PL_A1);
+    const PairFeature feature = binned_pair_feature(PL_A1);
     const BinAtoms::Type& type = pair_bin_type(feature);
     const long side = integer_of(PL_A3);
     if (side != 1 && side != 2) throw PlDomainError("line_side", PL_A3);
@@ -532,7 +549,7 @@ PREDICATE(region_value_native, 4) {
 // for a directional relation dropped by the redundancy elimination.
 PREDICATE(pair_bin_native, 5) {
   return translate_errors([&]() -> foreign_t {
-    const PairFeature feature = pair_feature(PL_A4);
+    const PairFeature feature = binned_pair_feature(PL_A4);
     const PairQuery q = pair_query(PL_A1, PL_A2, PL_A3);
     BinCode code;
     return q.a != q.b && pair_bin_code(*q.scene, q.a, q.b, feature, code) && PL_unify_atom(PL_A5.C_, bin_atom(code));
@@ -583,7 +600,7 @@ PREDICATE(set_bin_native, 3) {
       case F::rs_obb_ratio12: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[0])));
       case F::rs_obb_ratio13: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[1])));
       case F::rs_obb_ratio23: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[2])));
-      default: throw std::invalid_argument("this set feature has a value but no bin");
+      default: throw PlDomainError("binned_set_feature", PL_A2);
     }
   });
 }

@@ -5,7 +5,10 @@
 //
 // Like render_scene_native, the frame is segmented again (the scene cache
 // keeps points, not grid pixels) and the region count is checked against
-// the cached segmentation's.
+// the cached segmentation's. Registered in module plocrl_grid_native
+// (grid_native.pl).
+
+#define PROLOG_MODULE "plocrl_grid_native"
 
 #include "errors_pl.hpp"
 #include "scene_cache.hpp"

@@ -5,7 +5,7 @@
 // not its pixels, so they are projected back through the scene's camera
 // model: a full frame's points land on their own pixels, a crop's (placed
 // by its _loc.txt) on the full-frame pixels they came from. Registered in
-// module plocrl_objects_native.
+// module plocrl_objects_native (objects_native.pl).
 
 #define PROLOG_MODULE "plocrl_objects_native"
 

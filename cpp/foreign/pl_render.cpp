@@ -7,6 +7,9 @@
 // not keep (it keeps points, for the features): the scene's frame is
 // segmented again with the same options, which gives the same regions, and
 // the region count is checked against the cached segmentation's.
+// Registered in module plocrl_render_native (render_native.pl).
+
+#define PROLOG_MODULE "plocrl_render_native"
 
 #include "errors_pl.hpp"
 #include "scene_cache.hpp"

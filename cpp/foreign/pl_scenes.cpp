@@ -1,5 +1,9 @@
 // Scene registry, loading and cache predicates of plocrl4pl (used by
-// library(plocrl/native); validation of options happens in Prolog).
+// library(plocrl/scenes) and library(plocrl/cache); validation of options
+// happens in Prolog). Registered in module plocrl_scenes_native, exported by
+// scenes_native.pl.
+
+#define PROLOG_MODULE "plocrl_scenes_native"
 
 #include "errors_pl.hpp"
 #include "scene_blob.hpp"

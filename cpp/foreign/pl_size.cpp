@@ -1,8 +1,7 @@
 // Size predicates of plocrl4pl (lever 2 of the ablation): a region's or region
 // set's OBB extents, area and region count (size_features.hpp), raw or
 // binned, for library(plocrl/size). Registered in module
-// plocrl_size_native (not in the module that loads the library), so that
-// library(plocrl/size) can call them whoever loaded plocrl4pl first.
+// plocrl_size_native (size_native.pl).
 //
 // Cache: the sizes of each loaded scene are kept beside it, keyed by its
 // SceneData and held only while the scene cache keeps that SceneData

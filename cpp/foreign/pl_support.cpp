@@ -2,7 +2,10 @@
 // region's role (object, support, background) and its relation to the
 // support plane, from classify_support (cpp/core/support.hpp), computed on
 // the first query about a scene and kept while the scene stays loaded.
-// The documented predicates are in library(plocrl/support).
+// The documented predicates are in library(plocrl/support). Registered in
+// module plocrl_support_native (support_native.pl).
+
+#define PROLOG_MODULE "plocrl_support_native"
 
 #include "errors_pl.hpp"
 #include "per_scene_table.hpp"

@@ -10,7 +10,11 @@
             adjacency_statistics/2      % -Computed, -Held
           ]).
 :- autoload(library(error), [domain_error/2, type_error/2]).
-:- use_module(native, []).   % loads plocrl4pl, whose adjacency_*_native/N live in plocrl_adjacency_native
+:- use_module(adjacency_native,
+              [ adjacency_contacts_native/3, adjacency_edge_native/3,
+                adjacency_neighbours_native/2, adjacency_shape_native/3,
+                adjacency_flush_native/0, adjacency_statistics_native/2
+              ]).
 
 /** <module> Adjacency and edge convexity: which parts touch, and how
 
@@ -53,7 +57,7 @@ domain_error(edge_kind, K) for a bound Kind that is not one.
 %   Region1 and Region2 are regions of one scene that touch. Commutative.
 
 adjacent(R1, R2) :-
-    plocrl_adjacency_native:adjacency_edge_native(R1, R2, _).
+    adjacency_edge_native(R1, R2, _).
 
 %!  convex(+Region1, +Region2) is semidet.
 %!  concave(+Region1, +Region2) is semidet.
@@ -62,9 +66,9 @@ adjacent(R1, R2) :-
 %   resp. concave. Commutative.
 
 convex(R1, R2) :-
-    plocrl_adjacency_native:adjacency_edge_native(R1, R2, convex).
+    adjacency_edge_native(R1, R2, convex).
 concave(R1, R2) :-
-    plocrl_adjacency_native:adjacency_edge_native(R1, R2, concave).
+    adjacency_edge_native(R1, R2, concave).
 
 %!  edge_kind(+Region1, +Region2, ?Kind) is semidet.
 %
@@ -84,7 +88,7 @@ edge_kind(R1, R2, Kind) :-
     ->  true
     ;   domain_error(edge_kind, Kind)
     ),
-    plocrl_adjacency_native:adjacency_edge_native(R1, R2, Kind).
+    adjacency_edge_native(R1, R2, Kind).
 
 %!  adjacent_regions(+Region, -Regions) is det.
 %
@@ -95,7 +99,7 @@ edge_kind(R1, R2, Kind) :-
 %   ==
 
 adjacent_regions(R, Rs) :-
-    plocrl_adjacency_native:adjacency_neighbours_native(R, Rs).
+    adjacency_neighbours_native(R, Rs).
 
 %!  adjacency_contacts(+Region1, +Region2, -Count) is semidet.
 %
@@ -104,7 +108,7 @@ adjacent_regions(R, Rs) :-
 %   one scene that do not touch.
 
 adjacency_contacts(R1, R2, N) :-
-    plocrl_adjacency_native:adjacency_contacts_native(R1, R2, N).
+    adjacency_contacts_native(R1, R2, N).
 
 %!  edge_elevation(+Region1, +Region2, -Degrees) is semidet.
 %
@@ -115,14 +119,14 @@ adjacency_contacts(R1, R2, N) :-
 %   regions that do not touch (adjacency_contacts/3 is 0).
 
 edge_elevation(R1, R2, E) :-
-    plocrl_adjacency_native:adjacency_shape_native(R1, R2, shape(E, _, _)).
+    adjacency_shape_native(R1, R2, shape(E, _, _)).
 
 %!  adjacency_flush is det.
 %
 %   Forgets every scene's adjacency table (tests call it in their setup).
 
 adjacency_flush :-
-    plocrl_adjacency_native:adjacency_flush_native.
+    adjacency_flush_native.
 
 %!  adjacency_statistics(-Computed, -Held) is det.
 %
@@ -130,7 +134,7 @@ adjacency_flush :-
 %   loaded; Held: tables kept now.
 
 adjacency_statistics(Computed, Held) :-
-    plocrl_adjacency_native:adjacency_statistics_native(Computed, Held).
+    adjacency_statistics_native(Computed, Held).
 
 %@ ?- scene_open('data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png',
 %@               _, [min_region_base(10)]),

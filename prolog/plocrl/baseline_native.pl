@@ -5,17 +5,13 @@
             region_objects_native/3,            % +Id, +Divisor, -Objects
             region_boxes_native/3               % +Id, +Boxes, -Owners
           ]).
-% library(plocrl/native) first: the foreign library must be loaded by that
-% module, whose predicates register in the loading module; ours name their
-% module (cpp/foreign/pl_baseline.cpp), so the second load below only
-% makes sure they are there.
-:- use_module(library(plocrl/native), []).
-:- use_foreign_library(foreign(plocrl4pl)).
+:- use_module(native, []).   % loads plocrl4pl
 
 /** <module> The baseline's and scene labelling's foreign predicates
 
-The predicates of cpp/foreign/pl_baseline.cpp, registered in this module.
-Nothing here validates its arguments beyond the types: use
+The predicates of cpp/foreign/pl_baseline.cpp, registered in this module
+by plocrl4pl (library(plocrl/native)). Nothing here validates its
+arguments beyond the types: use
 library(plocrl/baseline) and library(plocrl/scene_labels).
 */
 

@@ -12,13 +12,17 @@
           ]).
 :- autoload(library(error), [must_be/2]).
 :- autoload(library(lists), [member/2, selectchk/4]).
-:- use_module(native,
+:- use_module(scenes_native,
               [ cache_set_size_native/1, cache_flush_native/0,
                 cache_statistics_native/1, cache_reset_statistics_native/0,
                 cache_set_dir_native/1, cache_dir_native/1,
-                cache_clear_disk_native/1,
-                remembered_scene_hits_native/1, remembered_scene_hits_reset_native/0
+                cache_clear_disk_native/1
               ]).
+:- use_module(features_native,
+              [remembered_scene_hits_native/1, remembered_scene_hits_reset_native/0]).
+:- use_module(support_native, [support_cache_flush_native/0]).
+:- use_module(curved_native, [curved_flush_native/0]).
+:- use_module(adjacency_native, [adjacency_flush_native/0]).
 
 /** <module> Cache: the scene caches, visible and flushable
 
@@ -60,9 +64,9 @@ plocrl_set_cache_size(Scenes) :-
 
 plocrl_flush_cache :-
     cache_flush_native,
-    plocrl_native:support_cache_flush_native,
-    plocrl_native:curved_flush_native,
-    plocrl_adjacency_native:adjacency_flush_native,
+    support_cache_flush_native,
+    curved_flush_native,
+    adjacency_flush_native,
     forall(clause(flush_hook, Body), once(Body)).
 
 %!  plocrl_cache_statistics(-Stats) is det.

@@ -15,7 +15,13 @@
 :- autoload(library(error), [domain_error/2, must_be/2]).
 :- autoload(library(lists), [member/2]).
 :- use_module(features, [angle_bin/1]).
-:- use_module(native, []).   % loads plocrl4pl, whose curved_*_native/N live in plocrl_native
+:- use_module(curved_native,
+              [ curved_kind_native/2, curved_radius_bin_native/2,
+                curved_radius_bins_native/1, curved_value_native/3,
+                curved_axis_angle_native/3, curved_axis_angle_bin_native/3,
+                curved_set_has_native/2, curved_flush_native/0,
+                curved_statistics_native/2
+              ]).
 
 /** <module> Curved primitives: cylinders and spheres under the planar regions
 
@@ -47,8 +53,8 @@ domain_error(anglebin, B) for a bound last argument that is no bin.
 %
 %   Region lies on a surface fitted and named a cylinder, resp. a sphere.
 
-cylinder(R) :- plocrl_native:curved_kind_native(R, cylinder).
-sphere(R)   :- plocrl_native:curved_kind_native(R, sphere).
+cylinder(R) :- curved_kind_native(R, cylinder).
+sphere(R)   :- curved_kind_native(R, sphere).
 
 %!  radius(+Region, ?Bin) is semidet.
 %
@@ -56,7 +62,7 @@ sphere(R)   :- plocrl_native:curved_kind_native(R, sphere).
 %   fails for a region on neither.
 
 radius(R, Bin) :-
-    (   plocrl_native:curved_radius_bin_native(R, Bin)
+    (   curved_radius_bin_native(R, Bin)
     ->  true
     ;   check_bin_(radius_bin, Bin)
     ).
@@ -70,7 +76,7 @@ radius(R, Bin) :-
 %   the table.
 
 axis_angle(C, P, Bin) :-
-    (   plocrl_native:curved_axis_angle_bin_native(C, P, Bin)
+    (   curved_axis_angle_bin_native(C, P, Bin)
     ->  true
     ;   check_bin_(anglebin, Bin)
     ).
@@ -81,15 +87,15 @@ axis_angle(C, P, Bin) :-
 %   Some region of RegionSet lies on a cylinder, resp. a sphere (one
 %   literal where `member(A, S), cylinder(A)` takes two).
 
-rs_has_cylinder(S) :- plocrl_native:curved_set_has_native(S, cylinder).
-rs_has_sphere(S)   :- plocrl_native:curved_set_has_native(S, sphere).
+rs_has_cylinder(S) :- curved_set_has_native(S, cylinder).
+rs_has_sphere(S)   :- curved_set_has_native(S, sphere).
 
 %!  curved_kind(+Region, -Kind) is det.
 %
 %   Kind is `cylinder`, `sphere`, `plane` or `none` (no fitted surface,
 %   or one the rule does not name).
 
-curved_kind(R, Kind) :- plocrl_native:curved_kind_native(R, Kind).
+curved_kind(R, Kind) :- curved_kind_native(R, Kind).
 
 %!  curved_value(+Region, +Name, -Value) is semidet.
 %
@@ -100,20 +106,20 @@ curved_kind(R, Kind) :- plocrl_native:curved_kind_native(R, Kind).
 
 curved_value(R, Name, Value) :-
     must_be(atom, Name),
-    plocrl_native:curved_value_native(R, Name, Value).
+    curved_value_native(R, Name, Value).
 
 %!  axis_angle_value(+Cylinder, +Plane, -Degrees) is semidet.
 %
 %   The angle of axis_angle/3 in degrees.
 
-axis_angle_value(C, P, Degrees) :- plocrl_native:curved_axis_angle_native(C, P, Degrees).
+axis_angle_value(C, P, Degrees) :- curved_axis_angle_native(C, P, Degrees).
 
 %!  radius_bin(?Bin) is nondet.
 %
 %   Bin is a radius bin, smallest first.
 
 radius_bin(Bin) :-
-    plocrl_native:curved_radius_bins_native(Bins),
+    curved_radius_bins_native(Bins),
     member(Bin, Bins).
 
 %!  curved_flush is det.
@@ -122,8 +128,8 @@ radius_bin(Bin) :-
 %   Drop every scene's curved summary; Computed scenes were fitted since
 %   the library was loaded, Cached summaries are held now.
 
-curved_flush :- plocrl_native:curved_flush_native.
-curved_statistics(Computed, Cached) :- plocrl_native:curved_statistics_native(Computed, Cached).
+curved_flush :- curved_flush_native.
+curved_statistics(Computed, Cached) :- curved_statistics_native(Computed, Cached).
 
 check_bin_(_, Bin) :- var(Bin), !, fail.
 check_bin_(radius_bin, Bin) :- !,

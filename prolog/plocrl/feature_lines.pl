@@ -1,5 +1,5 @@
 :- module(plocrl_feature_lines, []).
-:- use_module(native, [region_line_native/4, pair_line_native/6]).
+:- use_module(features_native, [region_line_native/4, pair_line_native/6]).
 :- use_module(features, [table_feature/2]).
 
 /** <module> Feature lines: the binned feature tests over a whole list at once

@@ -41,13 +41,13 @@
             [must_be/2, domain_error/2, type_error/2]).
 :- autoload(library(lists), [member/2]).
 :- use_module(scenes, [region_ref/3]).
-:- use_module(native,
+:- use_module(features_native,
               [ region_feature_bin_native/3, region_value_native/4,
                 pair_feature_bin_native/4, pair_value_native/5,
                 set_bin_native/3, set_value_native/3, region_set_warm_native/3,
-                angle_bin_names_native/1, ratio_bin_names_native/1,
                 feature_table_native/1
               ]).
+:- use_module(scenes_native, [angle_bin_names_native/1, ratio_bin_names_native/1]).
 
 /** <module> Features: the paper's background predicates, computed lazily
 

@@ -12,7 +12,12 @@
 :- autoload(library(apply), [include/3, maplist/3, maplist/4, foldl/4]).
 :- autoload(library(option), [option/3]).
 :- use_module(library(plocrl), [scene_id/2, segment/2]).
-:- use_module(library(plocrl/native), []).   % loads plocrl4pl
+:- use_module(objects_native,
+              [ scene_region_boxes_native/2, scene_objects_native/3,
+                scene_crop_regions_native/3
+              ]).
+:- use_module(render_native, [render_objects_native/4]).
+:- use_module(support_native, [support_scene_native/2]).
 :- use_module(library(plocrl/classify), [classify_regions/4]).
 
 /** <module> Objects of a cluttered scene: what stands on the support, split by touch
@@ -87,9 +92,9 @@ scene_objects(Scene, Objects, Options) :-
     ->  true
     ;   domain_error(object_options, Options)
     ),
-    plocrl_native:support_scene_native(Id, support_scene(Seed, _, _, _, _)),
+    support_scene_native(Id, support_scene(Seed, _, _, _, _)),
     (   Seed =:= 0 -> existence_error(support_plane, Id) ; true ),
-    plocrl_objects_native:scene_objects_native(
+    scene_objects_native(
         Id, params(MinH, MaxH, 0.03, Contact, MaxE, MinA), Found),
     foldl(number_object(Id), Found, Objects, 1, _).
 
@@ -158,7 +163,7 @@ object_crops(Scene, Objects, Sets) :-
 % (a region of the object sticking out of the box is still in its crop).
 crops(Id, Objects, Crops) :-
     findall(B, member(object(_, _, B), Objects), Boxes),
-    plocrl_objects_native:scene_crop_regions_native(Id, Boxes, Inside),
+    scene_crop_regions_native(Id, Boxes, Inside),
     maplist(crop_set(Id), Objects, Inside, Crops).
 
 crop_set(Id, object(_, Own, _), Ns, Regions) :-
@@ -178,7 +183,7 @@ decision_option(none(_)).
 
 scene_region_boxes(Scene, Boxes) :-
     scene_id(Scene, Id),
-    plocrl_objects_native:scene_region_boxes_native(Id, Boxes).
+    scene_region_boxes_native(Id, Boxes).
 
 %!  box_iou(+Box1, +Box2, -IoU) is det.
 %
@@ -213,7 +218,7 @@ objects_picture(Scene, Labelled, Caption, File) :-
     must_be(atom, File),
     scene_id(Scene, Id),
     maplist(picture_object, Labelled, Os),
-    plocrl_native:render_objects_native(Id, Os, Caption, File).
+    render_objects_native(Id, Os, Caption, File).
 
 picture_object(object(_, Regions, _)-Label, object(Ns, Label)) :-
     findall(N, member(r(_, N), Regions), Ns).

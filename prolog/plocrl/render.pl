@@ -8,7 +8,8 @@
 :- autoload(library(option), [option/3]).
 :- autoload(library(apply), [maplist/2]).
 :- use_module(library(plocrl), [scene_id/2, scene_region_count/2]).
-:- use_module(library(plocrl/native), []).   % loads plocrl4pl
+:- use_module(render_native, [render_scene_native/6]).
+:- use_module(grid_native, [scene_grid_native/6]).
 :- use_module(library(plocrl/input_file), [must_be_regular_file/1]).
 
 /** <module> Pictures of a segmentation, with regions highlighted
@@ -21,8 +22,9 @@ projected back onto the depth grid (cpp/core/render_overlay.hpp); optionally
 a caption below it (cpp/core/render_caption.hpp) and a width limit. Used
 by library(plocrl/classify) and library(plocrl/report).
 
-The foreign predicate lives in plocrl4pl.so (cpp/foreign/pl_render.cpp),
-which library(plocrl/native) loads; it is called there by its module.
+The foreign predicates are those of cpp/foreign/pl_render.cpp and
+pl_grid.cpp, imported from library(plocrl/render_native) and
+library(plocrl/grid_native).
 */
 
 %!  scene_picture(+Scene, +File, +Options) is det.
@@ -64,7 +66,7 @@ scene_picture(Scene, File, Options) :-
     option(max_width(MaxWidth), Options, 0),
     must_be(nonneg, MaxWidth),
     highlight_numbers(H, Id, Ns),
-    plocrl_native:render_scene_native(Id, Ns, Outline, Caption, MaxWidth, File).
+    render_scene_native(Id, Ns, Outline, Caption, MaxWidth, File).
 
 highlight_numbers(all, _, []) :- !.
 highlight_numbers(H, Id, Ns) :-
@@ -103,7 +105,7 @@ region_number_(R, Id, _) :-
 scene_grid(Scene, DepthFile, grid(W, H, S, Runs)) :-
     must_be(atom, DepthFile),
     scene_id(Scene, Id),
-    plocrl_native:scene_grid_native(Id, DepthFile, W, H, S, Runs).
+    scene_grid_native(Id, DepthFile, W, H, S, Runs).
 
 %!  png_size(+File, -Width, -Height) is semidet.
 %

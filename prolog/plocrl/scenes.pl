@@ -20,7 +20,7 @@
 :- autoload(library(lists), [member/2, clumped/2]).
 :- autoload(library(option), [option/2]).
 :- use_module(input_file, [must_be_regular_file/1]).
-:- use_module(native,
+:- use_module(scenes_native,
               [ scene_register_native/3, scene_forget_native/1,
                 scene_spec_native/3, scene_ids_native/1, scene_load_native/2,
                 scene_registered_native/1,

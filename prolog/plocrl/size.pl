@@ -34,7 +34,11 @@
             size_statistics/2           % -RegionsComputed, -SetsComputed
           ]).
 :- autoload(library(error), [must_be/2]).
-:- use_module(library(plocrl/native), []).   % loads plocrl4pl
+:- use_module(size_native,
+              [ size_region_native/3, size_region_bin_native/3,
+                size_set_native/3, size_set_bin_native/3,
+                size_bin_names_native/2, size_statistics_native/2
+              ]).
 
 /** <module> Size: absolute extents and areas of regions and region sets
 
@@ -97,7 +101,7 @@ fails. region_extent/3 and rs_extent/3 raise domain_error(region_size, W)
 %   ==
 
 region_extent(R, Which, V) :-
-    plocrl_size_native:size_region_native(Which, R, V).
+    size_region_native(Which, R, V).
 
 %!  region_size1(+Region, -Metres) is det.
 %!  region_size2(+Region, -Metres) is det.
@@ -106,10 +110,10 @@ region_extent(R, Which, V) :-
 %
 %   The region's OBB extents d1, d2, d3 and its area.
 
-region_size1(R, V) :- plocrl_size_native:size_region_native(d1, R, V).
-region_size2(R, V) :- plocrl_size_native:size_region_native(d2, R, V).
-region_size3(R, V) :- plocrl_size_native:size_region_native(d3, R, V).
-region_area(R, V)  :- plocrl_size_native:size_region_native(area, R, V).
+region_size1(R, V) :- size_region_native(d1, R, V).
+region_size2(R, V) :- size_region_native(d2, R, V).
+region_size3(R, V) :- size_region_native(d3, R, V).
+region_area(R, V)  :- size_region_native(area, R, V).
 
 		 /*******************************
 		 *          REGION SETS         *
@@ -123,7 +127,7 @@ region_area(R, V)  :- plocrl_size_native:size_region_native(area, R, V).
 %   set that mixes scenes.
 
 rs_extent(Set, Which, V) :-
-    plocrl_size_native:size_set_native(Which, Set, V).
+    size_set_native(Which, Set, V).
 
 %!  rs_size1(+RegionSet, -Metres) is semidet.
 %!  rs_size2(+RegionSet, -Metres) is semidet.
@@ -131,11 +135,11 @@ rs_extent(Set, Which, V) :-
 %!  rs_area(+RegionSet, -SquareMetres) is semidet.
 %!  rs_regions(+RegionSet, -Count) is semidet.
 
-rs_size1(Set, V)   :- plocrl_size_native:size_set_native(d1, Set, V).
-rs_size2(Set, V)   :- plocrl_size_native:size_set_native(d2, Set, V).
-rs_size3(Set, V)   :- plocrl_size_native:size_set_native(d3, Set, V).
-rs_area(Set, V)    :- plocrl_size_native:size_set_native(area, Set, V).
-rs_regions(Set, V) :- plocrl_size_native:size_set_native(count, Set, V).
+rs_size1(Set, V)   :- size_set_native(d1, Set, V).
+rs_size2(Set, V)   :- size_set_native(d2, Set, V).
+rs_size3(Set, V)   :- size_set_native(d3, Set, V).
+rs_area(Set, V)    :- size_set_native(area, Set, V).
+rs_regions(Set, V) :- size_set_native(count, Set, V).
 
 		 /*******************************
 		 *             BINS             *
@@ -153,14 +157,14 @@ rs_regions(Set, V) :- plocrl_size_native:size_set_native(count, Set, V).
 %   Bin is the size bin (area bin) of the corresponding value, computed
 %   from the unrounded value.
 
-region_size1_bin(R, B) :- plocrl_size_native:size_region_bin_native(d1, R, B).
-region_size2_bin(R, B) :- plocrl_size_native:size_region_bin_native(d2, R, B).
-region_size3_bin(R, B) :- plocrl_size_native:size_region_bin_native(d3, R, B).
-region_area_bin(R, B)  :- plocrl_size_native:size_region_bin_native(area, R, B).
-rs_size1_bin(S, B)     :- plocrl_size_native:size_set_bin_native(d1, S, B).
-rs_size2_bin(S, B)     :- plocrl_size_native:size_set_bin_native(d2, S, B).
-rs_size3_bin(S, B)     :- plocrl_size_native:size_set_bin_native(d3, S, B).
-rs_area_bin(S, B)      :- plocrl_size_native:size_set_bin_native(area, S, B).
+region_size1_bin(R, B) :- size_region_bin_native(d1, R, B).
+region_size2_bin(R, B) :- size_region_bin_native(d2, R, B).
+region_size3_bin(R, B) :- size_region_bin_native(d3, R, B).
+region_area_bin(R, B)  :- size_region_bin_native(area, R, B).
+rs_size1_bin(S, B)     :- size_set_bin_native(d1, S, B).
+rs_size2_bin(S, B)     :- size_set_bin_native(d2, S, B).
+rs_size3_bin(S, B)     :- size_set_bin_native(d3, S, B).
+rs_area_bin(S, B)      :- size_set_bin_native(area, S, B).
 
 		 /*******************************
 		 *          THRESHOLDS          *
@@ -196,7 +200,7 @@ gteq(X, Y) :-
 %   Bin is one of the 12 length bins, resp. area bins, smallest first.
 
 term_expansion(size_bin_facts_, Facts) :-
-    plocrl_size_native:size_bin_names_native(Ls, As),
+    size_bin_names_native(Ls, As),
     findall(F, ( member(L, Ls), F = size_bin(L)
                ; member(A, As), F = area_bin(A) ), Facts).
 
@@ -219,4 +223,4 @@ count(X) :- integer(X), X >= 0.
 %   loaded, over all scenes (memory cache misses of this module).
 
 size_statistics(R, S) :-
-    plocrl_size_native:size_statistics_native(R, S).
+    size_statistics_native(R, S).

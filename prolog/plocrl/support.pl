@@ -18,7 +18,11 @@
 :- autoload(library(lists), [member/2, nth1/3]).
 :- use_module(scenes, [region_ref/3]).
 :- use_module(features, [anglebin/1]).
-:- use_module(native, []).
+:- use_module(support_native,
+              [ support_role_native/2, support_roles_native/2,
+                support_value_native/3, support_scene_native/2,
+                support_cache_flush_native/0, support_cache_statistics_native/2
+              ]).
 
 /** <module> Support and background: the object apart from the table and the wall
 
@@ -59,7 +63,7 @@ existence_error(region, r(Id, N)), and the file errors of loading.
 %   Role is `object`, `support` or `background`.
 
 region_role(R, Role) :-
-    plocrl_native:support_role_native(R, Role0),
+    support_role_native(R, Role0),
     Role = Role0.
 
 %!  support(+Region) is semidet.
@@ -69,9 +73,9 @@ region_role(R, Role) :-
 %   True if Region's role is `support`, `background`, resp. `object`.
 %   One foreign call each (the learner asks them on every example).
 
-support(R) :- plocrl_native:support_role_native(R, support).
-background(R) :- plocrl_native:support_role_native(R, background).
-object_region(R) :- plocrl_native:support_role_native(R, object).
+support(R) :- support_role_native(R, support).
+background(R) :- support_role_native(R, background).
+object_region(R) :- support_role_native(R, object).
 
 %!  object_regions(+SceneId, +Regions, -ObjectRegions) is det.
 %
@@ -92,7 +96,7 @@ object_regions(Id, Regions, Objects) :-
     maplist(region_of_scene(Id), Regions),
     (   Regions == []
     ->  Objects = []
-    ;   plocrl_native:support_roles_native(Id, Roles),
+    ;   support_roles_native(Id, Roles),
         include(has_role(Roles, object), Regions, Objects0),
         (   Objects0 \== []
         ->  Objects = Objects0
@@ -115,7 +119,7 @@ region_of_scene(Id, R) :-
 has_role(Roles, Role, r(Id, N)) :-
     (   nth1(N, Roles, Role0)
     ->  Role0 == Role
-    ;   plocrl_native:support_role_native(r(Id, N), _)   % raises existence_error
+    ;   support_role_native(r(Id, N), _)   % raises existence_error
     ).
 
 		 /*******************************
@@ -128,7 +132,7 @@ has_role(Roles, Role, r(Id, N)) :-
 %   (positive on the object's side). Fails if the scene has no support.
 
 support_height(R, H) :-
-    plocrl_native:support_value_native(R, mass_height, H).
+    support_value_native(R, mass_height, H).
 
 %!  on_support(+Region) is semidet.
 %
@@ -138,8 +142,8 @@ support_height(R, H) :-
 %   cpp/core/support.hpp). Fails if the scene has no support.
 
 on_support(R) :-
-    plocrl_native:support_role_native(R, object),
-    plocrl_native:support_value_native(R, base_height, H),
+    support_role_native(R, object),
+    support_value_native(R, base_height, H),
     abs(H) =< 0.02.
 
 %!  height_above_support(+Region, ?Bin) is semidet.
@@ -216,7 +220,7 @@ angle_to_support(R, Bin) :-
     ->  true
     ;   domain_error(anglebin, Bin)
     ),
-    plocrl_native:support_value_native(R, angle, A),
+    support_value_native(R, angle, A),
     angle_bin_of(A, Bin0),
     Bin = Bin0.
 
@@ -245,8 +249,8 @@ angle_bin_of(A, Bin) :-
 
 support_scene(Id, Info) :-
     must_be(atom, Id),
-    plocrl_native:support_scene_native(Id, support_scene(Seed, Up, D, Core, depth(Near, Far))),
-    plocrl_native:support_roles_native(Id, Roles),
+    support_scene_native(Id, support_scene(Seed, Up, D, Core, depth(Near, Far))),
+    support_roles_native(Id, Roles),
     Info = support{seed:Seed, up:Up, offset:D, core:Core, object_depth:Near-Far, roles:Roles}.
 
 %!  support_flush is det.
@@ -254,7 +258,7 @@ support_scene(Id, Info) :-
 %   Forgets every scene's classification (tests call it in their setup).
 
 support_flush :-
-    plocrl_native:support_cache_flush_native.
+    support_cache_flush_native.
 
 %!  support_statistics(-Computed, -Held) is det.
 %
@@ -262,7 +266,7 @@ support_flush :-
 %   classifications kept now.
 
 support_statistics(Computed, Held) :-
-    plocrl_native:support_cache_statistics_native(Computed, Held).
+    support_cache_statistics_native(Computed, Held).
 
 %@ ?- scene_open('../shared/data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_11_depthcrop.png',
 %@               _, [camera(kinect), min_region_base(10)]),
