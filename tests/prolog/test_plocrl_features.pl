@@ -4,6 +4,8 @@
 :- use_module(library(plocrl)).
 :- use_module(plocrl/support).
 :- use_module(library(plocrl/features), [warm_region_set/2]).
+:- use_module(library(plocrl/features_native),
+              [pair_feature_bin_native/4, pair_line_native/6, set_bin_native/3]).
 
 test_plocrl_features :-
     run_tests([plocrl_modes, plocrl_errors, plocrl_lazy]).
@@ -213,6 +215,19 @@ test(unknown_direction, [error(domain_error(direction, up))]) :-
 test(unknown_raw_feature, [error(domain_error(region_feature, colour))]) :-
     open_table(60, Id),
     region_feature(r(Id, 1), colour, _).
+
+% The bin of a feature that has a raw value only: the error names it.
+test(bin_of_a_raw_pair_feature, [error(domain_error(binned_pair_feature, distance))]) :-
+    open_table(60, Id),
+    pair_feature_bin_native(distance, r(Id, 1), r(Id, 2), _).
+
+test(line_of_a_raw_pair_feature, [error(domain_error(binned_pair_feature, distance))]) :-
+    open_table(60, Id),
+    pair_line_native(distance, r(Id, 1), 1, [r(Id, 2)], '0 ± 15', _).
+
+test(bin_of_a_raw_set_feature, [error(domain_error(binned_set_feature, rs_obb_d1))]) :-
+    open_table(60, Id),
+    set_bin_native([r(Id, 1), r(Id, 2)], rs_obb_d1, _).
 
 test(empty_region_set, [error(domain_error(non_empty_list, []))]) :-
     rs_obb_ratio12([], _).
