@@ -15,13 +15,15 @@ here validates its arguments beyond the types: use
 library(plocrl/adjacency).
 */
 
-%!  adjacency_contacts_native(+Region1, +Region2, -Count) is det.
+%!  adjacency_contacts_native(+Region1, +Region2, -Count) is semidet.
 %!  adjacency_edge_native(+Region1, +Region2, ?Kind) is semidet.
 %!  adjacency_neighbours_native(+Region, -Regions) is det.
 %
 %   The contacts of the pair (boundary pixels touching the other region,
 %   both ways; 0 for none); the pair is adjacent and its edge is Kind
 %   (`convex`, `concave` or `neither`); the regions adjacent to Region.
+%   The pair versions fail for regions of two scenes and a region with
+%   itself.
 
 %!  adjacency_shape_native(+Region1, +Region2, -Shape) is semidet.
 %
