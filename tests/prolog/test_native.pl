@@ -72,7 +72,7 @@ prolog_source(File) :-
 
 test(every_foreign_file_has_its_module, [nondet]) :-
     findall(X, foreign_file(X, _), Xs),
-    length(Xs, N), assertion(N >= 10),   % the glob sees the files
+    length(Xs, Count), assertion(Count >= 10),   % the glob sees the files
     forall(foreign_file(X, File),
            ( registrations(File, Module, Indicators),
              atomic_list_concat([plocrl_, X, '_native'], Expected),
