@@ -24,6 +24,7 @@
 :- autoload(library(aggregate), [aggregate_all/3]).
 :- autoload(library(thread), [concurrent/3]).
 :- autoload(library(plocrl/curved), [curved_kind/2]).
+:- autoload(library(plocrl/support), [object_regions/3]).
 % loaded before the clauses are compiled, so that lambdas are expanded
 % at compile time and share their free variables with the clause
 :- use_module(library(yall)).
@@ -278,16 +279,15 @@ usable_scenes(Listed, Segmentations, Out, Manifest, Scenes, Segmented, Skipped) 
     ).
 
 %   background(drop): each scene's regions without its support and far
-%   background (library(plocrl/support), loaded only when asked for).
+%   background (library(plocrl/support), autoloaded when asked for).
 background_regions(keep, Scenes, _, Scenes) :- !.
 background_regions(drop, Scenes, Threads, Kept) :-
-    use_module(library(plocrl/support), [object_regions/3]),
     findall(object_scene(S, _), member(S, Scenes), Goals),
     concurrent(Threads, Goals, []),
     findall(K, member(object_scene(_, K), Goals), Kept).
 
 object_scene(scene(Id, C, Rs), scene(Id, C, Os)) :-
-    plocrl_support:object_regions(Id, Rs, Os).
+    object_regions(Id, Rs, Os).
 
 check_settings(validate(Cs)) :- !, check_candidates(Cs).
 check_settings(validate(Cs, Os)) :- !, check_candidates(Cs), must_be(list, Os).
