@@ -1,5 +1,5 @@
 % The ablation (`./plocrl ablation [--only uw|osd]`,
-% library(plocrl/ablation)): each lever alone on top of configuration 5,
+% experiments/lib/ablation.pl): each lever alone on top of configuration 5,
 % then all together, on uw-objects and on the osd boxes against cylinders,
 % beside the non-relational baseline on the same splits. Every entry is an
 % ordinary experiment, so `./plocrl learn --experiments

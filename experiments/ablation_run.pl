@@ -1,5 +1,5 @@
 % ./plocrl ablation [--only uw|osd] [--threads N] [--tables-only]: the
-% ablation (experiments/ablation.pl, library(plocrl/ablation)). Runs every
+% ablation (experiments/ablation.pl, experiments/lib/ablation.pl). Runs every
 % variant and baseline not complete yet (each resumable), skips those whose
 % spec or library is not there yet, then writes the tables to out/ablation/
 % (ablation.md, GROUP.md, GROUP.csv, GROUP_classes.csv). With --slurm the
@@ -9,7 +9,7 @@
 :- use_module(library(main)).
 :- use_module(library(option)).
 :- use_module(library(plocrl)).
-:- use_module(library(plocrl/ablation)).
+:- use_module(plocrl_experiments(ablation)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
 :- use_module(library(plocrl/experiment), [experiment_definition/3]).

@@ -1,5 +1,5 @@
 % The leave-classes-out development protocol (`./plocrl protocol`,
-% library(plocrl/protocol); the rule and the order of events in
+% experiments/lib/protocol.pl; the rule and the order of events in
 % experiments/PROTOCOL.md). The candidates are experiments of
 % experiments/ablation.pl, simplest first; each rotation runs them on its
 % development classes, chooses by the rule, and runs the chosen one on

@@ -1,11 +1,11 @@
 % ./plocrl protocol [--only NAME] [--threads N] [--tables-only]: the
 % leave-classes-out protocol (experiments/protocol.pl,
-% library(plocrl/protocol)). Every run is resumable; the tables go to
+% experiments/lib/protocol.pl). Every run is resumable; the tables go to
 % out/protocol/protocol.md.
 :- use_module(library(main)).
 :- use_module(library(option)).
 :- use_module(library(plocrl)).
-:- use_module(library(plocrl/protocol)).
+:- use_module(plocrl_experiments(protocol)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
 

@@ -8,8 +8,7 @@
             baseline_trial/3,           % +TrainScenes, +TestScenes, -Predictions
             baseline_trial/5,           % +TrainScenes, +TestScenes, +Options, -Predictions, -Info
             baseline_run/3,             % +ScenesOrDataset, +Trials, -Results
-            baseline_run/4,             % +ScenesOrDataset, +Trials, +Options, -Results
-            baseline_evaluate/3         % +Dataset, +Options, -Evaluation
+            baseline_run/4              % +ScenesOrDataset, +Trials, +Options, -Results
           ]).
 :- autoload(library(error), [must_be/2, type_error/2, domain_error/2, existence_error/2]).
 :- autoload(library(lists), [member/2, nth0/3, nth1/3, append/2, append/3]).
@@ -20,9 +19,7 @@
 :- autoload(library(thread), [concurrent_maplist/3]).
 :- autoload(library(assoc), [list_to_assoc/2, get_assoc/3]).
 :- autoload(library(plocrl), [scene_open/3, scene_register/3, scene_id/2, scene_registered/3]).
-:- autoload(library(plocrl/dataset), [dataset_scenes/2, class_pdis/2]).
-:- autoload(library(plocrl/split), [folder_split/4, folder_split_trials/3, kfold_split/5]).
-:- autoload(library(plocrl/metrics), [multiclass_accuracy/3, class_summary/3]).
+:- autoload(library(plocrl/dataset), [dataset_scenes/2]).
 :- autoload(library(plocrl/baseline_native),
             [ baseline_descriptor_native/2, baseline_descriptor_names_native/1,
               svm_classify_native/7 ]).
@@ -48,7 +45,10 @@ Properties)` with tp, fp, fn, tn of the one-against-the-rest reading of
 the multi-class predictions, so library(plocrl/metrics) applies as it is:
 multiclass_accuracy/3 gives the true multi-class accuracy (each test frame
 has exactly one predicted class). The SVM has no rules: rules(0) and
-compression(0).
+compression(0). `./plocrl learn --data` runs it beside the learner
+(library(plocrl/experiment_baseline)); the baseline alone on a whole
+dataset with its accuracy and timings is experiment scaffolding,
+plocrl_experiments(baseline_evaluation).
 */
 
 %!  scene_descriptor(+SceneOrFile, +Options, -Vector) is det.
@@ -324,51 +324,5 @@ count_runs([X|Xs], [X-N|Rest]) :-
 take_same(X, [Y|Ys], N0, N, Tail) :- Y == X, !, N1 is N0 + 1, take_same(X, Ys, N1, N, Tail).
 take_same(_, Tail, N, N, Tail).
 
-%!  baseline_evaluate(+Dataset, +Options, -Evaluation) is det.
-%
-%   Runs the baseline on a dataset(Name, Options) term with the runner's
-%   split: the random folder-based split (trials(N), default 10; seed(S),
-%   default 1; drawn by library(plocrl/split) exactly as the runner draws
-%   it, and read from / saved to split_file(File) when given, so that the
-%   baseline and the learner share one split file), or split(kfold(K)).
-%   Evaluation is evaluation(Results, MultiClass, PerTrial, PerClass,
-%   Times): Results as baseline_run/4, MultiClass pm(Mean, Std) (fractions),
-%   PerTrial Trial-Accuracy, PerClass Class-Summary (class_summary/3),
-%   Times [descriptors(S), trials(S), total(S)] wall seconds. Other options
-%   go to baseline_run/4 (threads(N), grid(Cs, Gs), folds(F)).
-baseline_evaluate(Dataset, Options, evaluation(Results, MultiClass, PerTrial, PerClass, Times)) :-
-    must_be(list, Options),
-    get_time(T0),
-    dataset_scenes(Dataset, Scenes),
-    option(seed(Seed), Options, 1),
-    option(split(Split), Options, folder),
-    (   Split == folder
-    ->  option(trials(NT), Options, 10),
-        class_pdis(Scenes, CP),
-        (   option(split_file(File), Options)
-        ->  folder_split(File, CP, [seed(Seed), trials(NT)], Trials)
-        ;   folder_split_trials(CP, [seed(Seed), trials(NT)], Trials)
-        ),
-        RunOs = Options
-    ;   Split = kfold(K)
-    ->  findall(Id-C, member(scene(Id, _, C, _, _), Scenes), IC),
-        kfold_split(IC, K, [seed(Seed)], PdisOf, Trials),
-        RunOs = [pdis_of(PdisOf)|Options]
-    ;   domain_error(split, Split)
-    ),
-    baseline_run(Scenes, Trials, [descriptor_time(DT)|RunOs], Results),
-    get_time(T1),
-    multiclass_accuracy(Results, PerTrial, MultiClass),
-    findall(C, member(scene(_, _, C, _, _), Scenes), Cs0),
-    sort(Cs0, Classes),
-    findall(C-S, ( member(C, Classes), class_summary(Results, C, S) ), PerClass),
-    Total is T1 - T0,
-    TrialTime is Total - DT,
-    Times = [descriptors(DT), trials(TrialTime), total(Total)].
-
 %@ ?- svm_classify([[0,0],[0,1],[5,5],[5,6]], [a,a,b,b], [[0,0.5],[5,5.5]], P).
 %@ P = [a, b].
-%@ ?- dataset('experiments/datasets.pl', uw_objects, D),
-%@    baseline_evaluate(D, [trials(10), seed(1)], evaluation(_, Acc, _, _, Times)).
-%@ Acc = pm(0.9369038884812912, 0.05289255587622861),
-%@ Times = [descriptors(3.23), trials(4.62), total(7.85)].   % seconds, 2 cores

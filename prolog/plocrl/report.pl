@@ -288,7 +288,7 @@ colour_file(File, Src) :-
 
 %   An ablation variant's folder is AblDir/Group/Variant and `./plocrl
 %   ablation` writes the group's table to AblDir/Group.md
-%   (library(plocrl/ablation)): the page shows that table, so a variant
+%   (experiments/lib/ablation.pl): the page shows that table, so a variant
 %   is seen beside the others and the baseline. `none` elsewhere.
 ablation_table_file(Dir, Ablation) :-
     file_directory_name(Dir, GroupDir),

@@ -8,10 +8,11 @@
 :- use_module(library(plocrl/split)).
 :- use_module(library(plocrl/metrics)).
 :- use_module(library(plocrl/baseline)).
+:- use_module(plocrl_experiments(baseline_evaluation)).
 :- use_module(library(plocrl/scene_labels)).
 :- use_module(library(plocrl/labelling)).
 
-/** <module> Tests of library(plocrl/baseline) and library(plocrl/scene_labels)
+/** <module> Tests of library(plocrl/baseline), its evaluation (plocrl_experiments(baseline_evaluation)) and library(plocrl/scene_labels)
 
 The SVM on a toy problem with a known answer; the descriptor of a real
 crop; the baseline on the embedded uw-objects subset (three classes,

@@ -1,4 +1,4 @@
-/*  Tests of the leave-classes-out protocol (library(plocrl/protocol)):
+/*  Tests of the leave-classes-out protocol (plocrl_experiments(protocol)):
     the rotations are a deterministic halving of whatever classes there
     are, the choice rule prefers the earlier candidate within the margin,
     and a small protocol on real frames of the embedded data
@@ -11,7 +11,8 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
-:- use_module(library(plocrl/protocol)).
+:- use_module(library(plocrl)).            % declares plocrl_experiments
+:- use_module(plocrl_experiments(protocol)).
 :- use_module(library(plocrl/results), [results_load/2]).
 
 :- begin_tests(protocol_rules).

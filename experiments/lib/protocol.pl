@@ -16,7 +16,7 @@
 :- autoload(library(plocrl/dataset), [dataset_classes/2, resolve_path/3]).
 :- autoload(library(plocrl/split), [seeded_shuffle/3]).
 :- autoload(library(plocrl/results), [results_load/2, write_file_atomically/2]).
-:- autoload(library(plocrl/ablation),
+:- autoload(plocrl_experiments(ablation),
             [ ablation_baseline_run/4, ablation_true_accuracy/4 ]).
 :- autoload(library(plocrl/metrics), [format_table/4]).
 % loaded before the clauses are compiled, so that lambdas are expanded
@@ -46,6 +46,11 @@ of per-rotation winners would not.
 Each run is an ordinary resumable experiment in
 Dir/rotation_R/{dev,held}/Experiment; the candidates' datasets must be
 the same dataset.
+
+Experiment scaffolding, not library(plocrl): load it as
+`use_module(plocrl_experiments(protocol))` once library(plocrl) (which
+declares that path) is loaded; `./plocrl protocol` runs it
+(experiments/protocol_run.pl).
 */
 
 %!  protocol_definitions(+File, -Protocols) is det.

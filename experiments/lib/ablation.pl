@@ -54,6 +54,11 @@ theory and the learning time (CPU seconds of the engine, the inner
 validation included). Tables: Dir/Group.md and Dir/Group.csv (per class:
 Dir/Group_classes.csv), and Dir/ablation.md with every group, the section
 the experiment report links to.
+
+Experiment scaffolding, not library(plocrl): load it as
+`use_module(plocrl_experiments(ablation))` once library(plocrl) (which
+declares that path) is loaded; `./plocrl ablation` runs it
+(experiments/ablation_run.pl).
 */
 
 %!  ablation_groups(+File, -Groups) is det.
