@@ -16,8 +16,10 @@ temporary pack folder: that runs the pack's CMake build (PLOCRL_PACK:
 the foreign libraries only, into the pack's lib/<arch>). Another fresh
 swipl then attaches the pack folder and, with nothing else on its paths,
 loads library(plocrl) and library(aleph) and runs a query on a real
-uw-objects crop. The folders are made inside the build folder, so that a
-compiler cache sees the same relative paths as the build's own.
+uw-objects crop, then loads the experiment scaffolding by its path
+(plocrl_experiments(protocol)) and applies the protocol's choice rule.
+The folders are made inside the build folder, so that a compiler cache
+sees the same relative paths as the build's own.
 */
 
 test_pack :-
@@ -105,16 +107,21 @@ test(install_and_query) :-
     % a fresh swipl with only the pack folder: a real crop, its regions, a bin
     directory_file_path(Root, 'data/uw-objects/ball/ball_1/ball_1_1_15_depthcrop.png', Crop),
     format(atom(Query),
-           "attach_packs(~q, []), use_module(library(plocrl)), use_module(library(aleph)), scene_open(~q, S, []), scene_region_count(S, N), obb_ratio12(r(ball_1_1_15, 1), B), module_property(plocrl, file(F)), format('~~w|~~w|~~w~~n', [N, B, F]), aleph_set(i, 2), aleph_setting(i, I), format('i=~~w~~n', [I])",
+           "attach_packs(~q, []), use_module(library(plocrl)), use_module(library(aleph)), scene_open(~q, S, []), scene_region_count(S, N), obb_ratio12(r(ball_1_1_15, 1), B), module_property(plocrl, file(F)), format('~~w|~~w|~~w~~n', [N, B, F]), aleph_set(i, 2), aleph_setting(i, I), format('i=~~w~~n', [I]), use_module(plocrl_experiments(protocol)), protocol_choose([x-89.5, y-90.0, z-85.0], 1.0, C), module_property(plocrl_protocol, file(PF)), format('~~w|~~w~~n', [C, PF])",
            [Packs, Crop]),
     swipl(['-q', '-g', Query, '-t', halt], Top, S2, O2),
     (   S2 == exit(0) -> true ; format(user_error, "~s~n", [O2]), fail ),
-    split_string(O2, "\n", " ", [Line, ILine|_]),
+    split_string(O2, "\n", " ", [Line, ILine, PLine|_]),
     split_string(Line, "|", "", [NS, Bin, File]),
     number_string(N, NS),
     assertion(N > 1),
     assertion(sub_string(Bin, _, _, _, "0.25")),
     assertion(sub_string(File, 0, _, _, Packs)),
-    assertion(ILine == "i=2").
+    assertion(ILine == "i=2"),
+    % the experiment scaffolding loads from the pack too, by its path
+    split_string(PLine, "|", "", [Chosen, PFile]),
+    assertion(Chosen == "x"),
+    assertion(sub_string(PFile, 0, _, _, Packs)),
+    assertion(sub_string(PFile, _, _, 0, "/experiments/lib/protocol.pl")).
 
 :- end_tests(pack).
