@@ -5,6 +5,7 @@
 :- use_module(library(main)).
 :- use_module(library(option)).
 :- use_module(library(plocrl)).
+:- use_module(library(plocrl/experiments_path)).
 :- use_module(plocrl_experiments(protocol)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).

@@ -63,7 +63,6 @@
 :- use_module(plocrl/export).
 :- use_module(plocrl/cache).
 :- use_module(plocrl/theory_description, []).  % what a written theory records (the engine's hook)
-:- autoload(library(filesex), [directory_file_path/3]).
 
 /** <module> plocrl: plane-based object categorisation in Prolog
 
@@ -75,9 +74,7 @@ a features.b file (library(plocrl/export)); the caches behind them are
 in library(plocrl/cache).
 
 Load it with `use_module(library(plocrl))` with the foreign library on
-the `foreign` search path, as `./plocrl shell` does. It also declares the
-path `plocrl_experiments` of the experiment scaffolding (experiments/lib:
-the ablation, the protocol, the baseline's evaluation).
+the `foreign` search path, as `./plocrl shell` does.
 */
 
 %@ ?- scene_open('data/uw-scenes/table_1/table_1_60_depth.png', S,
@@ -90,15 +87,3 @@ the ablation, the protocol, the baseline's evaluation).
 %@ Rs = [r(table_1_60, 1), r(table_1_60, 2), r(table_1_60, 3)|...],
 %@ R = r(table_1_60, 2),
 %@ B = '6.0 ± 0.25' .
-
-% The experiment scaffolding (the ablation, the leave-classes-out
-% protocol, the baseline's evaluation on a dataset) is no part of the
-% library: it lives with the experiments, in experiments/lib beside
-% prolog/, and loads as plocrl_experiments(Name) wherever library(plocrl)
-% loads from (the checkout, its tests and benches, an installed pack).
-:- multifile user:file_search_path/2.
-user:file_search_path(plocrl_experiments, Dir) :-
-    module_property(plocrl, file(F)),
-    file_directory_name(F, Prolog),
-    file_directory_name(Prolog, Root),
-    directory_file_path(Root, 'experiments/lib', Dir).

@@ -56,8 +56,9 @@ Dir/Group_classes.csv), and Dir/ablation.md with every group, the section
 the experiment report links to.
 
 Experiment scaffolding, not library(plocrl): load it as
-`use_module(plocrl_experiments(ablation))` once library(plocrl) (which
-declares that path) is loaded; `./plocrl ablation` runs it
+`use_module(plocrl_experiments(ablation))` once
+library(plocrl/experiments_path) (which declares that path) is loaded;
+`./plocrl ablation` runs it
 (experiments/ablation_run.pl).
 */
 

@@ -17,7 +17,7 @@ the experiment's view of it: the baseline by itself on a whole dataset,
 split as the runner splits, with its accuracy and timings. Experiment
 scaffolding, not library(plocrl): load it as
 `use_module(plocrl_experiments(baseline_evaluation))` once
-library(plocrl) (which declares that path) is loaded.
+library(plocrl/experiments_path) (which declares that path) is loaded.
 */
 
 %!  baseline_evaluate(+Dataset, +Options, -Evaluation) is det.

@@ -48,8 +48,9 @@ Dir/rotation_R/{dev,held}/Experiment; the candidates' datasets must be
 the same dataset.
 
 Experiment scaffolding, not library(plocrl): load it as
-`use_module(plocrl_experiments(protocol))` once library(plocrl) (which
-declares that path) is loaded; `./plocrl protocol` runs it
+`use_module(plocrl_experiments(protocol))` once
+library(plocrl/experiments_path) (which declares that path) is loaded;
+`./plocrl protocol` runs it
 (experiments/protocol_run.pl).
 */
 

@@ -5,7 +5,7 @@
 :- use_module(library(filesex)).
 :- use_module(library(readutil)).
 :- use_module(library(csv)).
-:- use_module(library(plocrl)).            % declares plocrl_experiments
+:- use_module(library(plocrl/experiments_path)).
 :- use_module(plocrl_experiments(ablation)).
 :- use_module(library(plocrl/experiment)).
 :- use_module(library(plocrl/metrics), [multiclass_accuracy/3, class_summary/3]).

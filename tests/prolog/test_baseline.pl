@@ -8,6 +8,7 @@
 :- use_module(library(plocrl/split)).
 :- use_module(library(plocrl/metrics)).
 :- use_module(library(plocrl/baseline)).
+:- use_module(library(plocrl/experiments_path)).
 :- use_module(plocrl_experiments(baseline_evaluation)).
 :- use_module(library(plocrl/scene_labels)).
 :- use_module(library(plocrl/labelling)).

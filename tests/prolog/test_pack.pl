@@ -107,7 +107,7 @@ test(install_and_query) :-
     % a fresh swipl with only the pack folder: a real crop, its regions, a bin
     directory_file_path(Root, 'data/uw-objects/ball/ball_1/ball_1_1_15_depthcrop.png', Crop),
     format(atom(Query),
-           "attach_packs(~q, []), use_module(library(plocrl)), use_module(library(aleph)), scene_open(~q, S, []), scene_region_count(S, N), obb_ratio12(r(ball_1_1_15, 1), B), module_property(plocrl, file(F)), format('~~w|~~w|~~w~~n', [N, B, F]), aleph_set(i, 2), aleph_setting(i, I), format('i=~~w~~n', [I]), use_module(plocrl_experiments(protocol)), protocol_choose([x-89.5, y-90.0, z-85.0], 1.0, C), module_property(plocrl_protocol, file(PF)), format('~~w|~~w~~n', [C, PF])",
+           "attach_packs(~q, []), use_module(library(plocrl)), use_module(library(aleph)), scene_open(~q, S, []), scene_region_count(S, N), obb_ratio12(r(ball_1_1_15, 1), B), module_property(plocrl, file(F)), format('~~w|~~w|~~w~~n', [N, B, F]), aleph_set(i, 2), aleph_setting(i, I), format('i=~~w~~n', [I]), use_module(library(plocrl/experiments_path)), use_module(plocrl_experiments(protocol)), protocol_choose([x-89.5, y-90.0, z-85.0], 1.0, C), module_property(plocrl_protocol, file(PF)), format('~~w|~~w~~n', [C, PF])",
            [Packs, Crop]),
     swipl(['-q', '-g', Query, '-t', halt], Top, S2, O2),
     (   S2 == exit(0) -> true ; format(user_error, "~s~n", [O2]), fail ),

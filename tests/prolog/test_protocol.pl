@@ -11,7 +11,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
-:- use_module(library(plocrl)).            % declares plocrl_experiments
+:- use_module(library(plocrl/experiments_path)).
 :- use_module(plocrl_experiments(protocol)).
 :- use_module(library(plocrl/results), [results_load/2]).
 
