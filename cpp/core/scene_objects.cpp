@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <tuple>
@@ -62,10 +63,21 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     above[i] = support.roles[i] == RegionRole::object && support.mass_height[i] >= params.min_height &&
                support.mass_height[i] <= params.max_height && support.base_height[i] >= -params.below;
 
-  // The grid of the regions above, their points at their own pixels.
+  // The grid of the regions above, their points at their own pixels,
+  // framed by `reach` pixels of outside on every side so that the scans
+  // below look at fixed offsets without bounds tests. Only labelled
+  // pixels' points are read, so the points are left uninitialised.
+  constexpr AdjacencyParams ap;
+  constexpr int reach = ap.gap + 1;
+  static_assert(reach + reach * (2 * reach + 1) <= 32, "the contact window is one 32-bit mask");
+  constexpr int unlabelled = -1, outside = -2;
   const int w = (camera.width + params.xstep - 1) / params.xstep, h = (camera.height + params.ystep - 1) / params.ystep;
-  OrganizedCloud grid(w, h);
-  std::vector<int> labels(grid.size(), -1);
+  const int pw = w + 2 * reach;
+  const std::size_t cells = std::size_t(pw) * std::size_t(h + 2 * reach);
+  const auto cell = [&](int col, int row) { return std::size_t(row + reach) * std::size_t(pw) + std::size_t(col + reach); };
+  std::vector<int> labels(cells, outside);
+  for (int row = 0; row < h; ++row) std::fill_n(labels.begin() + std::ptrdiff_t(cell(0, row)), w, unlabelled);
+  const std::unique_ptr<Point[]> points(new Point[cells]);
   for (std::size_t i = 0; i < n; ++i) {
     if (!above[i]) continue;
     for (const Point& p : *regions[i]) {
@@ -73,11 +85,30 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
       const long col = std::lround((p.x() * camera.fx / p.z() + camera.cx - 1) / params.xstep);
       const long row = std::lround((p.y() * camera.fy / p.z() + camera.cy - 1) / params.ystep);
       if (col < 0 || row < 0 || col >= w || row >= h) continue;
-      const int k = grid.index(int(col), int(row));
-      if (labels[std::size_t(k)] >= 0) continue;  // two points on one pixel: the first keeps it
-      labels[std::size_t(k)] = int(i);
-      grid.points[std::size_t(k)] = p;
+      const std::size_t k = cell(int(col), int(row));
+      if (labels[k] >= 0) continue;  // two points on one pixel: the first keeps it
+      labels[k] = int(i);
+      points[k] = p;
     }
+  }
+  // Boundary pixels: a labelled pixel with a differently labelled (or
+  // unlabelled) 8-neighbour inside the frame. Listed in row order, each
+  // with its number in that list (-1: not a boundary pixel).
+  std::vector<int> boundary_number(cells, -1);
+  std::vector<std::size_t> boundary;
+  {
+    const std::ptrdiff_t ring[8] = {-pw - 1, -pw, -pw + 1, -1, 1, pw - 1, pw, pw + 1};
+    for (int row = 0; row < h; ++row)
+      for (std::size_t k = cell(0, row), end = k + std::size_t(w); k < end; ++k) {
+        const int a = labels[k];
+        if (a < 0) continue;
+        bool edge = false;
+        for (std::ptrdiff_t d : ring) {
+          const int b = labels[std::size_t(std::ptrdiff_t(k) + d)];
+          edge |= b != a && b != outside;
+        }
+        if (edge) boundary_number[k] = int(boundary.size()), boundary.push_back(k);
+      }
   }
   // Contacts, as adjacency.hpp counts them: a boundary pixel of region a
   // with a pixel of region b within gap + 1 pixels, close in depth, counts
@@ -85,28 +116,18 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
   // adjacent. Only the counts are kept (adjacency.hpp also gathers the
   // edge's pixels, for convexity). Each pair of boundary pixels within
   // reach is looked at once, from the first in row order (half the window
-  // of adjacency.hpp's scan), and counts for both: an inner pixel of a
-  // within reach of b has a boundary pixel of a nearer still.
-  const AdjacencyParams ap;
-  const int reach = ap.gap + 1;
-  std::vector<unsigned char> boundary(grid.size(), 0);
-  for (int row = 0; row < h; ++row)
-    for (int col = 0; col < w; ++col) {
-      const int k = grid.index(col, row), a = labels[std::size_t(k)];
-      if (a < 0) continue;
-      bool edge = false;
-      for (int dr = -1; dr <= 1 && !edge; ++dr)
-        for (int dc = -1; dc <= 1 && !edge; ++dc) {
-          const int r = row + dr, c = col + dc;
-          edge = r >= 0 && r < h && c >= 0 && c < w && labels[std::size_t(grid.index(c, r))] != a;
-        }
-      boundary[std::size_t(k)] = edge;
-    }
+  // of adjacency.hpp's scan: the rest of its row, then the rows below),
+  // and counts for both: an inner pixel of a within reach of b has a
+  // boundary pixel of a nearer still.
+  std::vector<std::ptrdiff_t> window;
+  for (int dc = 1; dc <= reach; ++dc) window.push_back(dc);
+  for (int dr = 1; dr <= reach; ++dr)
+    for (int dc = -reach; dc <= reach; ++dc) window.push_back(std::ptrdiff_t(dr) * pw + dc);
   // The other regions each boundary pixel touches so far (a pixel touches
   // more than four only in a thicket of tiny regions; past four it counts
   // each touch again, which adds contacts only where there are many).
   constexpr int slots = 4;
-  std::vector<std::array<int, slots>> marks(grid.size());
+  std::vector<std::array<int, slots>> marks(boundary.size(), std::array<int, slots>{});
   auto touched = [&](int k, int b) {
     for (int x : marks[std::size_t(k)])
       if (x == b + 1) return true;
@@ -123,24 +144,47 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
   std::iota(parent.begin(), parent.end(), 0);
   std::unordered_map<std::uint64_t, std::size_t> contacts;
   contacts.reserve(4096);
+  // true when the pair is joined by this contact
   auto count = [&](int a, int b, std::uint64_t key) {
-    if (++contacts[key] == ap.min_contacts) parent[std::size_t(find_root(parent, a))] = find_root(parent, b);
+    if (++contacts[key] != ap.min_contacts) return false;
+    parent[std::size_t(find_root(parent, a))] = find_root(parent, b);
+    return true;
   };
-  for (int row = 0; row < h; ++row)
-    for (int col = 0; col < w; ++col) {
-      const int k = grid.index(col, row), a = labels[std::size_t(k)];
-      if (a < 0 || !boundary[std::size_t(k)]) continue;
-      const Point& p = grid.points[std::size_t(k)];
-      for (int r = row; r <= std::min(h - 1, row + reach); ++r)
-        for (int c = r == row ? col + 1 : std::max(0, col - reach); c <= std::min(w - 1, col + reach); ++c) {
-          const int m = grid.index(c, r), b = labels[std::size_t(m)];
-          if (b < 0 || b == a || find_root(parent, a) == find_root(parent, b)) continue;
-          const Point& q = grid.points[std::size_t(m)];
-          const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
-          if (!touched(k, b) && depth_close(p, q, ap)) touch(k, b), count(a, b, key);
-          if (boundary[std::size_t(m)] && !touched(m, a) && depth_close(q, p, ap)) touch(m, a), count(a, b, key);
-        }
+  for (std::size_t s = 0; s < boundary.size(); ++s) {
+    const std::size_t k = boundary[s];
+    const int a = labels[k];
+    // The window's pixels of other regions, one bit each in window
+    // order, found without a branch per pixel: most are a's or nobody's.
+    std::uint32_t others = 0;
+    {
+      const int* row = labels.data() + k + 1;
+      for (int j = 0; j < reach; ++j) others |= std::uint32_t((row[j] >= 0) & (row[j] != a)) << j;
+      for (int dr = 1; dr <= reach; ++dr) {
+        row = labels.data() + k + std::size_t(dr) * std::size_t(pw) - reach;
+        const int first = reach + (dr - 1) * (2 * reach + 1);
+        for (int j = 0; j < 2 * reach + 1; ++j) others |= std::uint32_t((row[j] >= 0) & (row[j] != a)) << (first + j);
+      }
     }
+    if (others == 0) continue;
+    const Point& p = points[k];
+    // a's group, and whether the last other region looked at is in it,
+    // until a join changes the groups
+    int root_a = find_root(parent, a), last_b = -1;
+    bool last_joined = false;
+    for (; others != 0; others &= others - 1) {
+      const std::size_t m = std::size_t(std::ptrdiff_t(k) + window[std::size_t(__builtin_ctz(others))]);
+      const int b = labels[m];
+      if (b != last_b) last_b = b, last_joined = find_root(parent, b) == root_a;
+      if (last_joined) continue;
+      const Point& q = points[m];
+      const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
+      const int sm = boundary_number[m];
+      bool joined = false;
+      if (!touched(int(s), b) && depth_close(p, q, ap)) touch(int(s), b), joined |= count(a, b, key);
+      if (sm >= 0 && !touched(sm, a) && depth_close(q, p, ap)) touch(sm, a), joined |= count(a, b, key);
+      if (joined) root_a = find_root(parent, a), last_b = -1;
+    }
+  }
 
   std::vector<std::vector<int>> groups(n);
   for (std::size_t i = 0; i < n; ++i)
