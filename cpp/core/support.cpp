@@ -125,40 +125,71 @@ Candidate evaluate_candidate(const std::vector<RegionView>& regions, const std::
   return c;
 }
 
-double quantile(std::vector<double> v, double q) {
+// The q-quantile of v (reordered; nearest rank).
+double quantile(std::vector<double>& v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
   return v[k];
 }
 
-double median_depth(const RegionView& r) {
-  std::vector<double> z(r.count);
-  for (std::size_t i = 0; i < r.count; ++i) z[i] = r.points[i].z();
-  return quantile(std::move(z), 0.5);
+// The median depth of a region; buffer is scratch.
+double median_depth(const RegionView& r, std::vector<double>& buffer) {
+  buffer.resize(r.count);
+  for (std::size_t i = 0; i < r.count; ++i) buffer[i] = r.points[i].z();
+  return quantile(buffer, 0.5);
+}
+
+// A region's extent in image directions (x/z, y/z) and in depth, over its
+// points: infinite (empty) for a region without points. A test "any
+// point past a line" or "every point inside a rectangle" is a test of
+// this rectangle, so the background step reads each point once here.
+struct ViewExtent {
+  double u0 = std::numeric_limits<double>::infinity(), u1 = -u0, v0 = u0, v1 = -u0, z0 = u0, z1 = -u0;
+};
+
+ViewExtent view_extent(const RegionView& r) {
+  ViewExtent e;
+  for (std::size_t i = 0; i < r.count; ++i) {
+    const Point& q = r.points[i];
+    const double u = q.x() / q.z(), v = q.y() / q.z();
+    e.u0 = std::min(e.u0, u), e.u1 = std::max(e.u1, u), e.v0 = std::min(e.v0, v), e.v1 = std::max(e.v1, v);
+    e.z0 = std::min(e.z0, double(q.z())), e.z1 = std::max(e.z1, double(q.z()));
+  }
+  return e;
 }
 
 // Step 4: background regions among the non-support ones.
 void find_background(const std::vector<RegionView>& regions, const SupportParams& p, SupportScene& out) {
+  std::vector<ViewExtent> extents(regions.size());
+  for (std::size_t j = 0; j < regions.size(); ++j) extents[j] = view_extent(regions[j]);
   // The view's bounding rectangle in image directions, over all points.
   double u0 = std::numeric_limits<double>::infinity(), u1 = -u0, v0 = u0, v1 = -u0;
-  for (const RegionView& r : regions)
-    for (std::size_t i = 0; i < r.count; ++i) {
-      const Point& q = r.points[i];
-      const double u = q.x() / q.z(), v = q.y() / q.z();
-      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
-    }
+  for (const ViewExtent& e : extents)
+    u0 = std::min(u0, e.u0), u1 = std::max(u1, e.u1), v0 = std::min(v0, e.v0), v1 = std::max(v1, e.v1);
   const double cu0 = u0 + (u1 - u0) / 3, cu1 = u1 - (u1 - u0) / 3, cv0 = v0 + (v1 - v0) / 3, cv1 = v1 - (v1 - v0) / 3;
-  std::size_t best = 0;
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (std::size_t j = 0; j < regions.size(); ++j)
+    if (out.roles[j] == RegionRole::object) zmin = std::min(zmin, extents[j].z0), zmax = std::max(zmax, extents[j].z1);
+  // The points of each object region in the middle third, and the depth
+  // histogram of them all (1 cm bins: a few Kinect depth steps at 1 m).
+  constexpr double bin = 0.01;
+  const bool any_points = zmin <= zmax;
+  const std::size_t bins = any_points ? std::size_t((zmax - zmin) / bin) + 1 : 0;
+  std::vector<std::size_t> histogram(bins, 0);
+  std::size_t best = 0;
   for (std::size_t j = 0; j < regions.size(); ++j) {
     if (out.roles[j] != RegionRole::object) continue;
+    const ViewExtent& e = extents[j];
+    const bool may_be_central = e.u1 >= cu0 && e.u0 <= cu1 && e.v1 >= cv0 && e.v0 <= cv1;
     std::size_t central = 0;
     for (std::size_t i = 0; i < regions[j].count; ++i) {
       const Point& q = regions[j].points[i];
-      const double u = q.x() / q.z(), v = q.y() / q.z();
-      if (u >= cu0 && u <= cu1 && v >= cv0 && v <= cv1) ++central;
-      zmin = std::min(zmin, double(q.z())), zmax = std::max(zmax, double(q.z()));
+      if (may_be_central) {
+        const double u = q.x() / q.z(), v = q.y() / q.z();
+        if (u >= cu0 && u <= cu1 && v >= cv0 && v <= cv1) ++central;
+      }
+      ++histogram[std::min(bins - 1, std::size_t((q.z() - zmin) / bin))];
     }
     if (central > best) best = central, out.core = int(j);
   }
@@ -172,16 +203,13 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
     out.object_near = out.object_far = std::numeric_limits<double>::quiet_NaN();
     return;
   }
-  constexpr double bin = 0.01;  // 1 cm: a few Kinect depth steps at 1 m
-  const std::size_t bins = std::size_t((zmax - zmin) / bin) + 1;
-  std::vector<std::size_t> histogram(bins, 0);
-  for (std::size_t j = 0; j < regions.size(); ++j) {
-    if (out.roles[j] != RegionRole::object) continue;
-    for (std::size_t i = 0; i < regions[j].count; ++i)
-      ++histogram[std::min(bins - 1, std::size_t((regions[j].points[i].z() - zmin) / bin))];
-  }
   const std::size_t gap_bins = std::max<std::size_t>(1, std::size_t(std::lround(p.depth_gap / bin)));
-  const double core_z = median_depth(regions[std::size_t(out.core)]);
+  std::vector<double> buffer;
+  // Each object region's median depth (the core's among them).
+  std::vector<double> depth(regions.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t j = 0; j < regions.size(); ++j)
+    if (out.roles[j] == RegionRole::object && regions[j].count > 0) depth[j] = median_depth(regions[j], buffer);
+  const double core_z = depth[std::size_t(out.core)];
   const std::size_t start = std::min(bins - 1, std::size_t((core_z - zmin) / bin));
   std::size_t hi = start, lo = start;
   for (std::size_t k = start, empty = 0; k < bins && empty < gap_bins; ++k) {
@@ -193,37 +221,23 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
   out.object_near = zmin + double(lo) * bin;
   out.object_far = zmin + double(hi + 1) * bin;
   const double bu = p.border_band * (u1 - u0), bv = p.border_band * (v1 - v0);
-  const auto at_border = [&](const RegionView& r) {
-    for (std::size_t i = 0; i < r.count; ++i) {
-      const double u = r.points[i].x() / r.points[i].z(), v = r.points[i].y() / r.points[i].z();
-      if (u <= u0 + bu || u >= u1 - bu || v <= v0 + bv || v >= v1 - bv) return true;
-    }
-    return false;
+  const auto at_border = [&](const ViewExtent& e) {
+    return e.u0 <= u0 + bu || e.u1 >= u1 - bu || e.v0 <= v0 + bv || e.v1 >= v1 - bv;
   };
   // The object's outline: the image rectangle of the regions within its
   // depth interval.
-  std::vector<double> depth(regions.size(), std::numeric_limits<double>::quiet_NaN());
   double ou0 = std::numeric_limits<double>::infinity(), ou1 = -ou0, ov0 = ou0, ov1 = -ou0;
   for (std::size_t j = 0; j < regions.size(); ++j) {
-    if (out.roles[j] != RegionRole::object || regions[j].count == 0) continue;
-    depth[j] = median_depth(regions[j]);
-    if (depth[j] > out.object_far) continue;
-    for (std::size_t i = 0; i < regions[j].count; ++i) {
-      const double u = regions[j].points[i].x() / regions[j].points[i].z(),
-                   v = regions[j].points[i].y() / regions[j].points[i].z();
-      ou0 = std::min(ou0, u), ou1 = std::max(ou1, u), ov0 = std::min(ov0, v), ov1 = std::max(ov1, v);
-    }
+    if (out.roles[j] != RegionRole::object || regions[j].count == 0 || depth[j] > out.object_far) continue;
+    const ViewExtent& e = extents[j];
+    ou0 = std::min(ou0, e.u0), ou1 = std::max(ou1, e.u1), ov0 = std::min(ov0, e.v0), ov1 = std::max(ov1, e.v1);
   }
-  const auto inside_outline = [&](const RegionView& r) {
-    for (std::size_t i = 0; i < r.count; ++i) {
-      const double u = r.points[i].x() / r.points[i].z(), v = r.points[i].y() / r.points[i].z();
-      if (u < ou0 || u > ou1 || v < ov0 || v > ov1) return false;
-    }
-    return true;
+  const auto inside_outline = [&](const ViewExtent& e) {
+    return !(e.u0 < ou0 || e.u1 > ou1 || e.v0 < ov0 || e.v1 > ov1);
   };
   for (std::size_t j = 0; j < regions.size(); ++j)
     if (out.roles[j] == RegionRole::object && depth[j] > out.object_far &&
-        (at_border(regions[j]) || !inside_outline(regions[j])))
+        (at_border(extents[j]) || !inside_outline(extents[j])))
       out.roles[j] = RegionRole::background;
 }
 
@@ -287,12 +301,13 @@ SupportScene classify_support(const std::vector<RegionView>& regions, const Supp
     out.up = best.plane.up.cast<float>();
     out.offset = best.plane.offset;
     for (int j : best.members) out.roles[std::size_t(j)] = RegionRole::support;
+    std::vector<double> h;
     for (std::size_t j = 0; j < regions.size(); ++j) {
       if (regions[j].count == 0) continue;
       out.mass_height[j] = best.plane.height(masses[j]);
-      std::vector<double> h(regions[j].count);
+      h.resize(regions[j].count);
       for (std::size_t i = 0; i < regions[j].count; ++i) h[i] = best.plane.height(regions[j].points[i]);
-      out.base_height[j] = quantile(std::move(h), 0.02);
+      out.base_height[j] = quantile(h, 0.02);
     }
   }
   find_background(regions, p, out);
