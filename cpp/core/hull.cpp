@@ -17,16 +17,18 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-bool lexicographic_less(const Vec2& a, const Vec2& b) {
-  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-}
+// A function object, not a function: std::sort inlines it (through a
+// function pointer every comparison is a call, a quarter of a hull's time).
+struct LexicographicLess {
+  bool operator()(const Vec2& a, const Vec2& b) const { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
+};
 
 }  // namespace
 
 std::vector<Vec2> convex_hull_2d(std::vector<Vec2> points) {
   for (const Vec2& p : points)
     if (!p.allFinite()) throw std::invalid_argument("convex_hull_2d: non-finite point");
-  std::sort(points.begin(), points.end(), lexicographic_less);
+  std::sort(points.begin(), points.end(), LexicographicLess());
   points.erase(std::unique(points.begin(), points.end()), points.end());
   const std::size_t n = points.size();
   if (n < 3) return points;

@@ -28,6 +28,16 @@ bool depth_close(const Point& p, const Point& q, const AdjacencyParams& ap) {
   return excess * excess <= float(ap.max_slope * ap.max_slope) * (dx * dx + dy * dy);
 }
 
+// std::lround for |x| < 2^52 without the library call (a fifth of the
+// grid's time): x minus its truncation is exact there.
+long round_half_away(double x) {
+  long r = long(x);
+  const double f = x - double(r);
+  if (f >= 0.5) ++r;
+  else if (f <= -0.5) --r;
+  return r;
+}
+
 int find_root(std::vector<int>& parent, int i) {
   while (parent[std::size_t(i)] != i) i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
   return i;
@@ -82,8 +92,10 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     if (!above[i]) continue;
     for (const Point& p : *regions[i]) {
       if (!(p.z() > 0)) continue;
-      const long col = std::lround((p.x() * camera.fx / p.z() + camera.cx - 1) / params.xstep);
-      const long row = std::lround((p.y() * camera.fy / p.z() + camera.cy - 1) / params.ystep);
+      const double u = (p.x() * camera.fx / p.z() + camera.cx - 1) / params.xstep;
+      const double v = (p.y() * camera.fy / p.z() + camera.cy - 1) / params.ystep;
+      if (!(u > -1 && u < w + 1 && v > -1 && v < h + 1)) continue;  // off the grid (or not a number)
+      const long col = round_half_away(u), row = round_half_away(v);
       if (col < 0 || row < 0 || col >= w || row >= h) continue;
       const std::size_t k = cell(int(col), int(row));
       if (labels[k] >= 0) continue;  // two points on one pixel: the first keeps it

@@ -301,13 +301,27 @@ SupportScene classify_support(const std::vector<RegionView>& regions, const Supp
     out.up = best.plane.up.cast<float>();
     out.offset = best.plane.offset;
     for (int j : best.members) out.roles[std::size_t(j)] = RegionRole::support;
-    std::vector<double> h;
+    // The base height is the 2 % quantile (nearest rank, as quantile()):
+    // the k-th smallest height, kept with the k smaller ones in a max-heap
+    // as the points go by (most are above the heap's top and cost one
+    // comparison), not sorted into place.
+    std::vector<double> lowest;
     for (std::size_t j = 0; j < regions.size(); ++j) {
-      if (regions[j].count == 0) continue;
+      const std::size_t count = regions[j].count;
+      if (count == 0) continue;
       out.mass_height[j] = best.plane.height(masses[j]);
-      h.resize(regions[j].count);
-      for (std::size_t i = 0; i < regions[j].count; ++i) h[i] = best.plane.height(regions[j].points[i]);
-      out.base_height[j] = quantile(h, 0.02);
+      const std::size_t k = std::min(count - 1, std::size_t(0.02 * double(count - 1) + 0.5));
+      lowest.clear();
+      for (std::size_t i = 0; i <= k; ++i) lowest.push_back(best.plane.height(regions[j].points[i]));
+      std::make_heap(lowest.begin(), lowest.end());
+      for (std::size_t i = k + 1; i < count; ++i) {
+        const double h = best.plane.height(regions[j].points[i]);
+        if (!(h < lowest.front())) continue;
+        std::pop_heap(lowest.begin(), lowest.end());
+        lowest.back() = h;
+        std::push_heap(lowest.begin(), lowest.end());
+      }
+      out.base_height[j] = lowest.front();
     }
   }
   find_background(regions, p, out);
