@@ -17,6 +17,10 @@
       - objects (full frames): the support plane, the regions above it,
         their contacts and groups, the boxes (scene_objects/3), and each
         object's crop, the region set decided on (object_crop_regions/3);
+        split into its two parts: support (the support and background
+        roles, library(plocrl/support)'s support_scene/2, which
+        scene_objects/3 asks for first) and the rest (contacts, groups,
+        boxes, crops);
       - features: the first decision on each object computes the
         features its clauses touch (lazily); the second decision on the
         same objects finds them computed; features = first - second;
@@ -40,6 +44,7 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify), [classify_regions/4, classify_file/4]).
 :- use_module(library(plocrl/objects)).
+:- use_module(library(plocrl/support), [support_scene/2]).
 :- use_module(library(plocrl/classifier)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(bench_theory, [bench_theory/5]).
@@ -109,13 +114,15 @@ interleave(Lists, All) :-
 take(N, L, T) :- length(L, Len), K is min(N, Len), length(T, K), append(T, _, L).
 
 % The stages of one frame, CPU and wall seconds.
-stages(Theory, SceneOptions, Kind, File, stages(Load, Seg, Objs, Feat, Dec)) :-
+stages(Theory, SceneOptions, Kind, File, stages(Load, Seg, Objs, Feat, Dec, Sup, Groups)) :-
     t(( scene_open(File, S, SceneOptions), scene_id(S, Id), segment(Id, Rs) ), SegAll),
     t(plocrl_objects_native:frame_load_native(Id, _), Load),
     minus(SegAll, Load, Seg),
     (   Kind == objects
-    ->  t(( scene_objects(S, Os, []), object_crops(S, Os, Sets) ), Objs)
-    ;   Objs = 0-0, Sets = [Rs]
+    ->  t(support_scene(Id, _), Sup),
+        t(( scene_objects(S, Os, []), object_crops(S, Os, Sets) ), Groups),
+        plus_pairs(Sup, Groups, Objs)
+    ;   Objs = 0-0, Sets = [Rs], Sup = 0-0, Groups = 0-0
     ),
     t(decide_all(Sets, Theory), First),
     t(decide_all(Sets, Theory), Dec),
@@ -142,6 +149,8 @@ t(G, Cpu-Wall) :-
 
 minus(C1-W1, C2-W2, C-W) :- C is max(0, C1 - C2), W is max(0, W1 - W2).
 
+plus_pairs(C1-W1, C2-W2, C-W) :- C is C1 + C2, W is W1 + W2.
+
 median(Xs, M) :- msort(Xs, S), length(S, N), N > 0, K is N // 2, nth0(K, S, M).
 
 medians(Pairs, Cpu, Wall) :-
@@ -154,12 +163,14 @@ stage_column(I, Stages, Pairs) :-
 table(Full, Crop, FullCalls, CropCalls, Baseline) :-
     format("median per frame, ms (CPU / wall)~n~n", []),
     format("| stage | 640x480 frame, objects | crop, one object |~n|---|---|---|~n", []),
-    forall(nth1(I, [load, segmentation, objects, features, decision], Name),
-           ( stage_column(I, Full, FP), stage_column(I, Crop, CP),
+    forall(nth1(I, [load, segmentation, objects, '- support', '- contacts, groups, boxes, crops',
+                    features, decision], Name),
+           ( nth1(I, [1, 2, 3, 6, 7, 4, 5], Arg),
+             stage_column(Arg, Full, FP), stage_column(Arg, Crop, CP),
              medians(FP, FC, FW), medians(CP, CC, CW),
              format("| ~w | ~1f / ~1f | ~1f / ~1f |~n", [Name, FC*1000, FW*1000, CC*1000, CW*1000]) )),
-    maplist([stages(A, B, C, D, E), T]>>sum_pairs([A, B, C, D, E], T), Full, FullSums),
-    maplist([stages(A, B, C, D, E), T]>>sum_pairs([A, B, C, D, E], T), Crop, CropSums),
+    maplist([stages(A, B, C, D, E, _, _), T]>>sum_pairs([A, B, C, D, E], T), Full, FullSums),
+    maplist([stages(A, B, C, D, E, _, _), T]>>sum_pairs([A, B, C, D, E], T), Crop, CropSums),
     medians(FullSums, FSC, FSW), medians(CropSums, CSC, CSW),
     format("| sum of the stages | ~1f / ~1f | ~1f / ~1f |~n", [FSC*1000, FSW*1000, CSC*1000, CSW*1000]),
     medians(FullCalls, FCC, FCW), medians(CropCalls, CCC, CCW),

@@ -31,11 +31,9 @@ bool depth_close(const Point& p, const Point& q, const AdjacencyParams& ap) {
 // std::lround for |x| < 2^52 without the library call (a fifth of the
 // grid's time): x minus its truncation is exact there.
 long round_half_away(double x) {
-  long r = long(x);
+  const long r = long(x);
   const double f = x - double(r);
-  if (f >= 0.5) ++r;
-  else if (f <= -0.5) --r;
-  return r;
+  return r + long(f >= 0.5) - long(f <= -0.5);  // no branch: the halves come at random
 }
 
 int find_root(std::vector<int>& parent, int i) {
@@ -216,21 +214,36 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     if (!(lowest <= params.contact) || points < 3) continue;
     // The extent first (one OBB of all the points), then the regions'
     // hull areas, largest regions first, only until they reach min_area.
-    SetSize size;
-    try {
-      size = set_size(parts, std::vector<RegionSize>(parts.size()));
-    } catch (const std::invalid_argument&) {
-      continue;  // too few points for an OBB: not an object
-    }
-    if (size.extents[0] > params.max_extent) continue;
-    std::sort(parts.begin(), parts.end(), [](const auto* a, const auto* b) { return a->size() > b->size(); });
+    // A group of one region (most of them: speckle on the table) has its
+    // OBB and area from one region_size: the set's OBB is its region's,
+    // and region_size fails exactly where that OBB does (too few or
+    // non-finite points).
     double area = 0;
-    for (const auto* part : parts) {
-      if (area >= params.min_area) break;
-      if (part->size() >= 3) try {
-          area += region_size(*part).area;
-        } catch (const std::invalid_argument&) {
-        }
+    if (parts.size() == 1) {
+      RegionSize one;
+      try {
+        one = region_size(*parts[0]);
+      } catch (const std::invalid_argument&) {
+        continue;  // too few points for an OBB: not an object
+      }
+      if (one.extents[0] > params.max_extent) continue;
+      if (!(area >= params.min_area)) area = one.area;
+    } else {
+      SetSize size;
+      try {
+        size = set_size(parts, std::vector<RegionSize>(parts.size()));
+      } catch (const std::invalid_argument&) {
+        continue;  // too few points for an OBB: not an object
+      }
+      if (size.extents[0] > params.max_extent) continue;
+      std::sort(parts.begin(), parts.end(), [](const auto* a, const auto* b) { return a->size() > b->size(); });
+      for (const auto* part : parts) {
+        if (area >= params.min_area) break;
+        if (part->size() >= 3) try {
+            area += region_size(*part).area;
+          } catch (const std::invalid_argument&) {
+          }
+      }
     }
     if (area < params.min_area) continue;
     SceneObject o{g, 0, 0, 0, 0};

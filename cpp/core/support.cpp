@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -125,19 +126,39 @@ Candidate evaluate_candidate(const std::vector<RegionView>& regions, const std::
   return c;
 }
 
-// The q-quantile of v (reordered; nearest rank).
-double quantile(std::vector<double>& v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+// The q-quantile of v (reordered; nearest rank), as std::nth_element finds
+// it. A low quantile of many values is selected among the values up to a
+// bound read off a sample of v, once at least k + 1 values are found under
+// it (else among all): the k-th smallest is among them, and the pass that
+// gathers them costs less than selecting among all of v. few is scratch.
+double quantile(std::vector<double>& v, double q, std::vector<double>& few) {
+  const std::size_t n = v.size();
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t k = std::min(n - 1, std::size_t(q * double(n - 1) + 0.5));
+  constexpr std::size_t samples = 128;
+  if (n >= 4 * samples && k < n / 16) {
+    std::array<double, samples> sample;
+    for (std::size_t i = 0; i < samples; ++i) sample[i] = v[i * n / samples];
+    const std::size_t rank = std::min(samples - 1, 2 * ((k + 1) * samples / n) + 4);  // twice k's share, and some
+    std::nth_element(sample.begin(), sample.begin() + std::ptrdiff_t(rank), sample.end());
+    const double bound = sample[rank];
+    few.clear();
+    for (double x : v)
+      if (x <= bound) few.push_back(x);
+    if (few.size() > k) {
+      std::nth_element(few.begin(), few.begin() + std::ptrdiff_t(k), few.end());
+      return few[k];
+    }
+  }
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
   return v[k];
 }
 
 // The median depth of a region; buffer is scratch.
-double median_depth(const RegionView& r, std::vector<double>& buffer) {
+double median_depth(const RegionView& r, std::vector<double>& buffer, std::vector<double>& few) {
   buffer.resize(r.count);
   for (std::size_t i = 0; i < r.count; ++i) buffer[i] = r.points[i].z();
-  return quantile(buffer, 0.5);
+  return quantile(buffer, 0.5, few);
 }
 
 // A region's extent in image directions (x/z, y/z) and in depth, over its
@@ -204,11 +225,11 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
     return;
   }
   const std::size_t gap_bins = std::max<std::size_t>(1, std::size_t(std::lround(p.depth_gap / bin)));
-  std::vector<double> buffer;
+  std::vector<double> buffer, few;
   // Each object region's median depth (the core's among them).
   std::vector<double> depth(regions.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t j = 0; j < regions.size(); ++j)
-    if (out.roles[j] == RegionRole::object && regions[j].count > 0) depth[j] = median_depth(regions[j], buffer);
+    if (out.roles[j] == RegionRole::object && regions[j].count > 0) depth[j] = median_depth(regions[j], buffer, few);
   const double core_z = depth[std::size_t(out.core)];
   const std::size_t start = std::min(bins - 1, std::size_t((core_z - zmin) / bin));
   std::size_t hi = start, lo = start;
@@ -301,27 +322,13 @@ SupportScene classify_support(const std::vector<RegionView>& regions, const Supp
     out.up = best.plane.up.cast<float>();
     out.offset = best.plane.offset;
     for (int j : best.members) out.roles[std::size_t(j)] = RegionRole::support;
-    // The base height is the 2 % quantile (nearest rank, as quantile()):
-    // the k-th smallest height, kept with the k smaller ones in a max-heap
-    // as the points go by (most are above the heap's top and cost one
-    // comparison), not sorted into place.
-    std::vector<double> lowest;
+    std::vector<double> h, few;
     for (std::size_t j = 0; j < regions.size(); ++j) {
-      const std::size_t count = regions[j].count;
-      if (count == 0) continue;
+      if (regions[j].count == 0) continue;
       out.mass_height[j] = best.plane.height(masses[j]);
-      const std::size_t k = std::min(count - 1, std::size_t(0.02 * double(count - 1) + 0.5));
-      lowest.clear();
-      for (std::size_t i = 0; i <= k; ++i) lowest.push_back(best.plane.height(regions[j].points[i]));
-      std::make_heap(lowest.begin(), lowest.end());
-      for (std::size_t i = k + 1; i < count; ++i) {
-        const double h = best.plane.height(regions[j].points[i]);
-        if (!(h < lowest.front())) continue;
-        std::pop_heap(lowest.begin(), lowest.end());
-        lowest.back() = h;
-        std::push_heap(lowest.begin(), lowest.end());
-      }
-      out.base_height[j] = lowest.front();
+      h.resize(regions[j].count);
+      for (std::size_t i = 0; i < regions[j].count; ++i) h[i] = best.plane.height(regions[j].points[i]);
+      out.base_height[j] = quantile(h, 0.02, few);
     }
   }
   find_background(regions, p, out);
