@@ -60,7 +60,7 @@ bool image_box(const std::vector<Point>& points, const CameraModel& camera, int&
 
 std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<Point>*>& regions,
                                             const SupportScene& support, const CameraModel& camera,
-                                            const ObjectParams& params) {
+                                            const ObjectParams& params, const RegionSizeOf& sizes) {
   if (support.roles.size() != regions.size())
     throw std::invalid_argument("find_scene_objects: the support is of another scene");
   if (params.xstep < 1 || params.ystep < 1) throw std::invalid_argument("find_scene_objects: step < 1");
@@ -129,7 +129,7 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
   // of adjacency.hpp's scan: the rest of its row, then the rows below),
   // and counts for both: an inner pixel of a within reach of b has a
   // boundary pixel of a nearer still.
-  std::vector<std::ptrdiff_t> window;
+  std::vector<std::ptrdiff_t> window;  // the offsets, in row order
   for (int dc = 1; dc <= reach; ++dc) window.push_back(dc);
   for (int dr = 1; dr <= reach; ++dr)
     for (int dc = -reach; dc <= reach; ++dc) window.push_back(std::ptrdiff_t(dr) * pw + dc);
@@ -160,39 +160,43 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     parent[std::size_t(find_root(parent, a))] = find_root(parent, b);
     return true;
   };
+  // The window of pixel k as a mask, one bit per pixel in window order,
+  // set where keep(label) holds; no branch per pixel.
+  const auto window_mask = [&](std::size_t k, auto keep) {
+    std::uint32_t mask = 0;
+    const int* row = labels.data() + k + 1;
+    for (int j = 0; j < reach; ++j) mask |= std::uint32_t(keep(row[j])) << j;
+    for (int dr = 1; dr <= reach; ++dr) {
+      row = labels.data() + k + std::size_t(dr) * std::size_t(pw) - reach;
+      const int first = reach + (dr - 1) * (2 * reach + 1);
+      for (int j = 0; j < 2 * reach + 1; ++j) mask |= std::uint32_t(keep(row[j])) << (first + j);
+    }
+    return mask;
+  };
   for (std::size_t s = 0; s < boundary.size(); ++s) {
     const std::size_t k = boundary[s];
     const int a = labels[k];
-    // The window's pixels of other regions, one bit each in window
-    // order, found without a branch per pixel: most are a's or nobody's.
-    std::uint32_t others = 0;
-    {
-      const int* row = labels.data() + k + 1;
-      for (int j = 0; j < reach; ++j) others |= std::uint32_t((row[j] >= 0) & (row[j] != a)) << j;
-      for (int dr = 1; dr <= reach; ++dr) {
-        row = labels.data() + k + std::size_t(dr) * std::size_t(pw) - reach;
-        const int first = reach + (dr - 1) * (2 * reach + 1);
-        for (int j = 0; j < 2 * reach + 1; ++j) others |= std::uint32_t((row[j] >= 0) & (row[j] != a)) << (first + j);
-      }
-    }
+    // The window's pixels of other regions (most are a's or nobody's).
+    std::uint32_t others = window_mask(k, [a](int b) { return (b >= 0) & (b != a); });
     if (others == 0) continue;
     const Point& p = points[k];
-    // a's group, and whether the last other region looked at is in it,
-    // until a join changes the groups
-    int root_a = find_root(parent, a), last_b = -1;
-    bool last_joined = false;
-    for (; others != 0; others &= others - 1) {
+    int root_a = find_root(parent, a);
+    while (others != 0) {
       const std::size_t m = std::size_t(std::ptrdiff_t(k) + window[std::size_t(__builtin_ctz(others))]);
       const int b = labels[m];
-      if (b != last_b) last_b = b, last_joined = find_root(parent, b) == root_a;
-      if (last_joined) continue;
+      if (find_root(parent, b) == root_a) {
+        // in a's group, and groups only grow: none of b's pixels here counts
+        others &= ~window_mask(k, [b](int c) { return c == b; });
+        continue;
+      }
+      others &= others - 1;
       const Point& q = points[m];
       const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
       const int sm = boundary_number[m];
       bool joined = false;
       if (!touched(int(s), b) && depth_close(p, q, ap)) touch(int(s), b), joined |= count(a, b, key);
       if (sm >= 0 && !touched(sm, a) && depth_close(q, p, ap)) touch(sm, a), joined |= count(a, b, key);
-      if (joined) root_a = find_root(parent, a), last_b = -1;
+      if (joined) root_a = find_root(parent, a);
     }
   }
 
@@ -218,11 +222,14 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     // OBB and area from one region_size: the set's OBB is its region's,
     // and region_size fails exactly where that OBB does (too few or
     // non-finite points).
+    const auto size_of = [&](int i) {
+      return sizes ? sizes(std::size_t(i)) : region_size(*regions[std::size_t(i)]);
+    };
     double area = 0;
-    if (parts.size() == 1) {
+    if (g.size() == 1) {
       RegionSize one;
       try {
-        one = region_size(*parts[0]);
+        one = size_of(g[0]);
       } catch (const std::invalid_argument&) {
         continue;  // too few points for an OBB: not an object
       }
@@ -236,11 +243,16 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
         continue;  // too few points for an OBB: not an object
       }
       if (size.extents[0] > params.max_extent) continue;
-      std::sort(parts.begin(), parts.end(), [](const auto* a, const auto* b) { return a->size() > b->size(); });
-      for (const auto* part : parts) {
+      // std::sort, as on the points' vectors before: the same comparisons,
+      // so the same order of equal sizes and the same sum
+      std::vector<int> largest = g;
+      std::sort(largest.begin(), largest.end(), [&](int a, int b) {
+        return regions[std::size_t(a)]->size() > regions[std::size_t(b)]->size();
+      });
+      for (int i : largest) {
         if (area >= params.min_area) break;
-        if (part->size() >= 3) try {
-            area += region_size(*part).area;
+        if (regions[std::size_t(i)]->size() >= 3) try {
+            area += size_of(i).area;
           } catch (const std::invalid_argument&) {
           }
       }

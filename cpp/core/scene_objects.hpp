@@ -9,8 +9,10 @@
 
 #include "camera.hpp"
 #include "cloud.hpp"
+#include "size_features.hpp"
 #include "support.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace plocrl {
@@ -37,12 +39,19 @@ struct SceneObject {
 bool image_box(const std::vector<Point>& points, const CameraModel& camera, int& top, int& bottom, int& left,
                int& right);
 
+// region_size (size_features.hpp) of region i: the objects' extents and
+// areas ask for it, so a caller that keeps region sizes (the scene cache)
+// lends them and they are computed once for the objects and the features.
+using RegionSizeOf = std::function<RegionSize(std::size_t i)>;
+
 // regions: each region's points; support: classify_support of them (no
-// support: no objects). Sorted by left edge, then top, bottom, right.
-// Throws std::invalid_argument for a support of another region count or a
+// support: no objects); sizes: by default region_size of the region's
+// points. Sorted by left edge, then top, bottom, right. Throws
+// std::invalid_argument for a support of another region count or a
 // step < 1.
 std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<Point>*>& regions,
                                             const SupportScene& support, const CameraModel& camera,
-                                            const ObjectParams& params = ObjectParams());
+                                            const ObjectParams& params = ObjectParams(),
+                                            const RegionSizeOf& sizes = nullptr);
 
 }  // namespace plocrl

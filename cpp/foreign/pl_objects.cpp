@@ -17,6 +17,7 @@
 #include "region_term.hpp"
 #include "scene_cache.hpp"
 #include "scene_spec.hpp"
+#include "size_table.hpp"
 #include "support_table.hpp"
 #include "terms_pl.hpp"
 
@@ -89,7 +90,9 @@ PREDICATE(scene_objects_native, 3) {
     std::shared_ptr<const SupportScene> support = scene_support_of(scene);
     std::vector<const std::vector<Point>*> regions;
     for (std::size_t i = 0; i < scene->region_count(); ++i) regions.push_back(&scene->region_data(i).points);
-    const std::vector<SceneObject> objects = find_scene_objects(regions, *support, cam, p);
+    // the region sizes from the scene's size cache: the crops' rs_area sums them again
+    const std::vector<SceneObject> objects =
+        find_scene_objects(regions, *support, cam, p, [&](std::size_t i) { return scene_region_size(scene, i); });
     PlTerm_tail list(PL_A3);
     for (const SceneObject& o : objects) {
       PlTerm_var numbers;

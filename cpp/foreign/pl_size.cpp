@@ -16,6 +16,7 @@
 #include "terms_pl.hpp"
 #include "remembered_scene.hpp"
 #include "scene_cache.hpp"
+#include "size_table.hpp"
 
 #include "size_features.hpp"
 
@@ -26,6 +27,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -93,6 +95,15 @@ const RegionSize& region_size_of(const SceneRef& s, std::size_t i) {
   });
   return s.sizes->regions[i];
 }
+
+}  // namespace
+
+const RegionSize& plocrl::foreign::scene_region_size(const std::shared_ptr<SceneData>& scene, std::size_t i) {
+  if (i >= scene->region_count()) throw std::out_of_range("scene_region_size: no such region");
+  return region_size_of({scene, sizes_of_scene(scene)}, i);
+}
+
+namespace {
 
 SetSize set_size_of(const SceneRef& s, const std::vector<std::size_t>& indices) {
   {
