@@ -43,19 +43,69 @@ int find_root(std::vector<int>& parent, int i) {
 
 }  // namespace
 
+namespace {
+
+// The image box of points [from, to) grown from t, b, l, r (the extremes
+// of the projections so far, unrounded).
+void grow_box(const Point* from, const Point* to, const CameraModel& camera, double& t, double& b, double& l,
+              double& r) {
+  for (const Point* p = from; p != to; ++p) {
+    if (!(p->z() > 0)) continue;
+    const double u = p->x() * camera.fx / p->z() + camera.cx, v = p->y() * camera.fy / p->z() + camera.cy;
+    l = std::min(l, u), r = std::max(r, u), t = std::min(t, v), b = std::max(b, v);
+  }
+}
+
+// The extremes rounded to pixels and clamped to the frame; false when
+// there are none (no point in front of the camera).
+bool rounded_box(double t, double b, double l, double r, const CameraModel& camera, ImageBox& box) {
+  if (!std::isfinite(t)) return false;
+  auto clamp = [](double x, int hi) { return int(std::clamp(std::lround(x), 1L, long(hi))); };
+  box = {clamp(t, camera.height), clamp(b, camera.height), clamp(l, camera.width), clamp(r, camera.width)};
+  return true;
+}
+
+bool inside(const ImageBox& x, const ImageBox& box) {
+  return x.top >= box.top && x.bottom <= box.bottom && x.left >= box.left && x.right <= box.right;
+}
+
+}  // namespace
+
 bool image_box(const std::vector<Point>& points, const CameraModel& camera, int& top, int& bottom, int& left,
                int& right) {
   double t = std::numeric_limits<double>::infinity(), l = t, b = -t, r = -t;
-  for (const Point& p : points) {
-    if (!(p.z() > 0)) continue;
-    const double u = p.x() * camera.fx / p.z() + camera.cx, v = p.y() * camera.fy / p.z() + camera.cy;
-    l = std::min(l, u), r = std::max(r, u), t = std::min(t, v), b = std::max(b, v);
-  }
-  if (!std::isfinite(t)) return false;
-  auto clamp = [](double x, int hi) { return int(std::clamp(std::lround(x), 1L, long(hi))); };
-  top = clamp(t, camera.height), bottom = clamp(b, camera.height);
-  left = clamp(l, camera.width), right = clamp(r, camera.width);
+  grow_box(points.data(), points.data() + points.size(), camera, t, b, l, r);
+  ImageBox box;
+  if (!rounded_box(t, b, l, r, camera, box)) return false;
+  top = box.top, bottom = box.bottom, left = box.left, right = box.right;
   return true;
+}
+
+std::vector<std::vector<int>> regions_in_boxes(const std::vector<const std::vector<Point>*>& regions,
+                                               const CameraModel& camera, const std::vector<ImageBox>& boxes) {
+  std::vector<std::vector<int>> out(boxes.size());
+  std::vector<std::size_t> holding;  // the boxes that hold the region's box so far
+  constexpr std::size_t chunk = 64;  // points between two looks at the box so far
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const std::vector<Point>& points = *regions[i];
+    holding.resize(boxes.size());
+    std::iota(holding.begin(), holding.end(), std::size_t(0));
+    double t = std::numeric_limits<double>::infinity(), l = t, b = -t, r = -t;
+    ImageBox so_far;
+    // Rounding and clamping keep order, so the box so far lies inside the
+    // final one: a box that does not hold it will not hold the final one.
+    for (std::size_t from = 0; from < points.size() && !holding.empty(); from += chunk) {
+      const std::size_t to = std::min(points.size(), from + chunk);
+      grow_box(points.data() + from, points.data() + to, camera, t, b, l, r);
+      if (!rounded_box(t, b, l, r, camera, so_far)) continue;
+      holding.erase(std::remove_if(holding.begin(), holding.end(),
+                                   [&](std::size_t k) { return !inside(so_far, boxes[k]); }),
+                    holding.end());
+    }
+    if (!std::isfinite(t)) continue;  // no point in front of the camera: in no crop
+    for (std::size_t k : holding) out[k].push_back(int(i));
+  }
+  return out;
 }
 
 std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<Point>*>& regions,

@@ -44,6 +44,19 @@ bool image_box(const std::vector<Point>& points, const CameraModel& camera, int&
 // lends them and they are computed once for the objects and the features.
 using RegionSizeOf = std::function<RegionSize(std::size_t i)>;
 
+// A box on the full frame, 1-based inclusive pixels, as image_box gives it.
+struct ImageBox {
+  int top, bottom, left, right;
+};
+
+// For each of boxes, the indices (increasing) of the regions whose image
+// box lies inside it: what a crop of that box holds. As image_box of each
+// region tested against each box, but a region whose box, grown point by
+// point, already sticks out of every box is dropped without projecting
+// the rest of its points (most of a frame's regions are in no crop).
+std::vector<std::vector<int>> regions_in_boxes(const std::vector<const std::vector<Point>*>& regions,
+                                               const CameraModel& camera, const std::vector<ImageBox>& boxes);
+
 // regions: each region's points; support: classify_support of them (no
 // support: no objects); sizes: by default region_size of the region's
 // points. Sorted by left edge, then top, bottom, right. Throws

@@ -226,11 +226,7 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
   }
   const std::size_t gap_bins = std::max<std::size_t>(1, std::size_t(std::lround(p.depth_gap / bin)));
   std::vector<double> buffer, few;
-  // Each object region's median depth (the core's among them).
-  std::vector<double> depth(regions.size(), std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t j = 0; j < regions.size(); ++j)
-    if (out.roles[j] == RegionRole::object && regions[j].count > 0) depth[j] = median_depth(regions[j], buffer, few);
-  const double core_z = depth[std::size_t(out.core)];
+  const double core_z = median_depth(regions[std::size_t(out.core)], buffer, few);
   const std::size_t start = std::min(bins - 1, std::size_t((core_z - zmin) / bin));
   std::size_t hi = start, lo = start;
   for (std::size_t k = start, empty = 0; k < bins && empty < gap_bins; ++k) {
@@ -245,11 +241,29 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
   const auto at_border = [&](const ViewExtent& e) {
     return e.u0 <= u0 + bu || e.u1 >= u1 - bu || e.v0 <= v0 + bv || e.v1 >= v1 - bv;
   };
+  // Which object regions' median depths lie beyond the interval. The
+  // median (quantile()'s nearest rank k) is beyond far exactly when at
+  // most k of the depths are not: counted, not selected, and only for a
+  // region whose depths straddle far.
+  std::vector<char> beyond(regions.size(), 0);
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    const std::size_t count = regions[j].count;
+    if (out.roles[j] != RegionRole::object || count == 0) continue;
+    const double far = out.object_far;
+    if (extents[j].z0 > far || extents[j].z1 <= far) {
+      beyond[j] = extents[j].z0 > far;
+      continue;
+    }
+    const std::size_t k = std::min(count - 1, std::size_t(0.5 * double(count - 1) + 0.5));
+    std::size_t near = 0;
+    for (std::size_t i = 0; i < count; ++i) near += double(regions[j].points[i].z()) <= far;
+    beyond[j] = near <= k;
+  }
   // The object's outline: the image rectangle of the regions within its
   // depth interval.
   double ou0 = std::numeric_limits<double>::infinity(), ou1 = -ou0, ov0 = ou0, ov1 = -ou0;
   for (std::size_t j = 0; j < regions.size(); ++j) {
-    if (out.roles[j] != RegionRole::object || regions[j].count == 0 || depth[j] > out.object_far) continue;
+    if (out.roles[j] != RegionRole::object || regions[j].count == 0 || beyond[j]) continue;
     const ViewExtent& e = extents[j];
     ou0 = std::min(ou0, e.u0), ou1 = std::max(ou1, e.u1), ov0 = std::min(ov0, e.v0), ov1 = std::max(ov1, e.v1);
   }
@@ -257,7 +271,7 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
     return !(e.u0 < ou0 || e.u1 > ou1 || e.v0 < ov0 || e.v1 > ov1);
   };
   for (std::size_t j = 0; j < regions.size(); ++j)
-    if (out.roles[j] == RegionRole::object && depth[j] > out.object_far &&
+    if (out.roles[j] == RegionRole::object && beyond[j] &&
         (at_border(extents[j]) || !inside_outline(extents[j])))
       out.roles[j] = RegionRole::background;
 }

@@ -23,6 +23,8 @@
 
 #include <SWI-cpp2.h>
 
+#include <algorithm>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -126,29 +128,35 @@ PREDICATE(frame_load_native, 2) {
 // scene_crop_regions_native(+Id, +Boxes, -Crops): for each box(Top, Bottom,
 // Left, Right) of Boxes, the numbers of scene Id's regions whose image box
 // lies inside it (a region without a point in front of the camera in none),
-// increasing: what a crop of that box would hold.
+// increasing: what a crop of that box would hold (regions_in_boxes).
 PREDICATE(scene_crop_regions_native, 3) {
   return translate_errors([&]() -> foreign_t {
     const std::string id = scene_atom(PL_A1);
     std::shared_ptr<SceneData> scene = SceneCache::instance().get(id);
     const CameraModel cam = camera_by_name(SceneCache::instance().spec(id).options.camera.value_or("kinect"));
-    struct Box { int t, b, l, r; bool any; };
-    std::vector<Box> boxes(scene->region_count());
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-      Box& x = boxes[i];
-      x.any = image_box(scene->region_data(i).points, cam, x.t, x.b, x.l, x.r);
-    }
     require_acyclic(PL_A2.C_);
-    PlTerm_tail in(PL_A2), out(PL_A3);
-    PlTerm_var box;
-    while (in.next(box)) {
-      if (!box.is_compound() || box.name() != PlAtom("box") || box.arity() != 4) throw PlTypeError("box", box);
-      const long t = integer_of(box[1]), b = integer_of(box[2]), l = integer_of(box[3]), r = integer_of(box[4]);
+    std::vector<ImageBox> boxes;
+    {
+      PlTerm_tail in(PL_A2);
+      PlTerm_var box;
+      while (in.next(box)) {
+        if (!box.is_compound() || box.name() != PlAtom("box") || box.arity() != 4) throw PlTypeError("box", box);
+        // clamped to int: the regions' boxes lie on the frame, so every comparison stays as it was
+        const auto bound = [&](std::size_t i) {
+          return int(std::clamp(integer_of(box[i]), long(std::numeric_limits<int>::min()),
+                                long(std::numeric_limits<int>::max())));
+        };
+        boxes.push_back({bound(1), bound(2), bound(3), bound(4)});
+      }
+    }
+    std::vector<const std::vector<Point>*> regions;
+    for (std::size_t i = 0; i < scene->region_count(); ++i) regions.push_back(&scene->region_data(i).points);
+    const std::vector<std::vector<int>> inside = regions_in_boxes(regions, cam, boxes);
+    PlTerm_tail out(PL_A3);
+    for (const std::vector<int>& crop : inside) {
       PlTerm_var numbers;
       PlTerm_tail ns(numbers);
-      for (std::size_t i = 0; i < boxes.size(); ++i) {
-        const Box& x = boxes[i];
-        if (!x.any || x.t < t || x.b > b || x.l < l || x.r > r) continue;
+      for (int i : crop) {
         PlTerm_var n;
         PlCheck(n.unify_integer(long(i + 1)));
         if (!ns.append(n)) return false;

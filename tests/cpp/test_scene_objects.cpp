@@ -106,3 +106,34 @@ TEST_CASE("SceneObjects/ImageBoxOfProjectedPointsClampedToTheFrame") {
   CHECK(r == 10);
   CHECK_FALSE(image_box({}, cam, t, b, l, r));
 }
+
+TEST_CASE("SceneObjects/RegionsInBoxesAsTheirImageBoxesSay") {
+  const CameraModel cam = camera_by_name("kinect");
+  Scene s = desk();
+  // a region whose first few hundred points lie inside the mug's box and
+  // whose last row leaves it: dropped only once that row is projected
+  std::vector<Point> late = patch(300, 340, 210, 240, 1.0);
+  for (const Point& p : patch(300, 380, 241, 241, 1.0)) late.push_back(p);
+  s.add(late, RegionRole::object, 0.05, 0.0);
+  s.add({}, RegionRole::object, 0.05, 0.0);  // no points: in no crop
+  const std::vector<ImageBox> boxes = {{201, 250, 101, 200}, {190, 260, 290, 360}, {190, 260, 290, 400},
+                                       {1, 480, 1, 640}, {300, 200, 1, 640}};
+  const std::vector<std::vector<int>> got = regions_in_boxes(s.views(), cam, boxes);
+  REQUIRE(got.size() == boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    std::vector<int> expected;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      int t, b, l, r;
+      if (image_box(s.points[i], cam, t, b, l, r) && t >= boxes[k].top && b <= boxes[k].bottom &&
+          l >= boxes[k].left && r <= boxes[k].right)
+        expected.push_back(int(i));
+    }
+    CHECK(got[k] == expected);
+  }
+  CHECK(got[0] == std::vector<int>{1, 2});     // the box's two faces
+  CHECK(got[1] == std::vector<int>{3});        // the mug; the late region sticks out at its last row
+  CHECK(got[2] == std::vector<int>{3, 9});     // a box wide enough for it
+  CHECK(got[3].size() == 10);                  // the whole frame: every region with points
+  CHECK(got[4].empty());                       // an empty box
+  CHECK(regions_in_boxes(s.views(), cam, {}).empty());
+}
