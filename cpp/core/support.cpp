@@ -338,10 +338,35 @@ SupportScene classify_support(const std::vector<RegionView>& regions, const Supp
     for (int j : best.members) out.roles[std::size_t(j)] = RegionRole::support;
     std::vector<double> h, few;
     for (std::size_t j = 0; j < regions.size(); ++j) {
-      if (regions[j].count == 0) continue;
+      const std::size_t count = regions[j].count;
+      if (count == 0) continue;
       out.mass_height[j] = best.plane.height(masses[j]);
-      h.resize(regions[j].count);
-      for (std::size_t i = 0; i < regions[j].count; ++i) h[i] = best.plane.height(regions[j].points[i]);
+      // The 2 % quantile as quantile() takes it (nearest rank k). For a
+      // small region (k < 16: most of a frame's regions) the k + 1 lowest
+      // heights are kept in order as the points go by, which costs less
+      // than a selection per region.
+      const std::size_t k = std::min(count - 1, std::size_t(0.02 * double(count - 1) + 0.5));
+      constexpr std::size_t kept = 16;
+      if (k < kept) {
+        std::array<double, kept> lowest;
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < count; ++i) {
+          const double x = best.plane.height(regions[j].points[i]);
+          if (m <= k) {
+            std::size_t at = m++;
+            for (; at > 0 && lowest[at - 1] > x; --at) lowest[at] = lowest[at - 1];
+            lowest[at] = x;
+          } else if (x < lowest[k]) {
+            std::size_t at = k;
+            for (; at > 0 && lowest[at - 1] > x; --at) lowest[at] = lowest[at - 1];
+            lowest[at] = x;
+          }
+        }
+        out.base_height[j] = lowest[k];
+        continue;
+      }
+      h.resize(count);
+      for (std::size_t i = 0; i < count; ++i) h[i] = best.plane.height(regions[j].points[i]);
       out.base_height[j] = quantile(h, 0.02, few);
     }
   }
