@@ -14,6 +14,10 @@
 #include <unordered_map>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace plocrl {
 
 namespace {
@@ -34,6 +38,54 @@ long round_half_away(double x) {
   const long r = long(x);
   const double f = x - double(r);
   return r + long(f >= 0.5) - long(f <= -0.5);  // no branch: the halves come at random
+}
+
+// Four labels at once, one bit each (SSE2, which every x86-64 has; else
+// one by one). others4: a region's and not a's. equal4: b's. edges4: a
+// region's, with one of its eight neighbours (ring: their offsets)
+// another region's or nobody's, the outside of the frame not counting.
+unsigned others4(const int* labels, int a) {
+#if defined(__SSE2__)
+  const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(labels));
+  const __m128i not_other = _mm_or_si128(_mm_cmpeq_epi32(v, _mm_set1_epi32(a)), _mm_cmplt_epi32(v, _mm_setzero_si128()));
+  return ~unsigned(_mm_movemask_ps(_mm_castsi128_ps(not_other))) & 15u;
+#else
+  unsigned m = 0;
+  for (int j = 0; j < 4; ++j) m |= unsigned((labels[j] >= 0) & (labels[j] != a)) << j;
+  return m;
+#endif
+}
+
+unsigned equal4(const int* labels, int b) {
+#if defined(__SSE2__)
+  const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(labels));
+  return unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, _mm_set1_epi32(b)))));
+#else
+  unsigned m = 0;
+  for (int j = 0; j < 4; ++j) m |= unsigned(labels[j] == b) << j;
+  return m;
+#endif
+}
+
+unsigned edges4(const int* labels, const std::ptrdiff_t (&ring)[8], int outside) {
+#if defined(__SSE2__)
+  const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(labels)), out = _mm_set1_epi32(outside);
+  __m128i inner = _mm_set1_epi32(-1);  // every neighbour so far the pixel's own or the outside
+  for (std::ptrdiff_t d : ring) {
+    const __m128i nb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(labels + d));
+    inner = _mm_and_si128(inner, _mm_or_si128(_mm_cmpeq_epi32(nb, c), _mm_cmpeq_epi32(nb, out)));
+  }
+  const __m128i labelled = _mm_cmpgt_epi32(c, _mm_set1_epi32(-1));
+  return unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_andnot_si128(inner, labelled))));
+#else
+  unsigned m = 0;
+  for (int j = 0; j < 4; ++j) {
+    bool edge = false;
+    for (std::ptrdiff_t d : ring) edge |= labels[j + d] != labels[j] && labels[j + d] != outside;
+    m |= unsigned(labels[j] >= 0 && edge) << j;
+  }
+  return m;
+#endif
 }
 
 int find_root(std::vector<int>& parent, int i) {
@@ -127,7 +179,7 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
   // pixels' points are read, so the points are left uninitialised.
   constexpr AdjacencyParams ap;
   constexpr int reach = ap.gap + 1;
-  static_assert(reach + reach * (2 * reach + 1) <= 32, "the contact window is one 32-bit mask");
+  static_assert(reach == 3, "the contact window is read in blocks of four labels, into one 32-bit mask");
   constexpr int unlabelled = -1, outside = -2;
   const int w = (camera.width + params.xstep - 1) / params.xstep, h = (camera.height + params.ystep - 1) / params.ystep;
   const int pw = w + 2 * reach;
@@ -158,17 +210,13 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
   std::vector<std::size_t> boundary;
   {
     const std::ptrdiff_t ring[8] = {-pw - 1, -pw, -pw + 1, -1, 1, pw - 1, pw, pw + 1};
+    // four pixels at a time: past a row's end lies its outside (reach >= 3 cells)
     for (int row = 0; row < h; ++row)
-      for (std::size_t k = cell(0, row), end = k + std::size_t(w); k < end; ++k) {
-        const int a = labels[k];
-        if (a < 0) continue;
-        bool edge = false;
-        for (std::ptrdiff_t d : ring) {
-          const int b = labels[std::size_t(std::ptrdiff_t(k) + d)];
-          edge |= b != a && b != outside;
+      for (std::size_t k = cell(0, row), end = k + std::size_t(w); k < end; k += 4)
+        for (unsigned e = edges4(labels.data() + k, ring, outside); e != 0; e &= e - 1) {
+          const std::size_t m = k + std::size_t(__builtin_ctz(e));
+          boundary_number[m] = int(boundary.size()), boundary.push_back(m);
         }
-        if (edge) boundary_number[k] = int(boundary.size()), boundary.push_back(k);
-      }
   }
   // Contacts, as adjacency.hpp counts them: a boundary pixel of region a
   // with a pixel of region b within gap + 1 pixels, close in depth, counts
@@ -211,15 +259,14 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     return true;
   };
   // The window of pixel k as a mask, one bit per pixel in window order,
-  // set where keep(label) holds; no branch per pixel.
-  const auto window_mask = [&](std::size_t k, auto keep) {
-    std::uint32_t mask = 0;
-    const int* row = labels.data() + k + 1;
-    for (int j = 0; j < reach; ++j) mask |= std::uint32_t(keep(row[j])) << j;
+  // set where keep4 (others4, equal4) says, four labels at a time: the
+  // rest of k's row, then each row below in two blocks (columns -3..0 and
+  // 0..3, column 0 read twice).
+  const auto window_mask = [&](std::size_t k, auto keep4) {
+    std::uint32_t mask = keep4(labels.data() + k + 1) & 7u;
     for (int dr = 1; dr <= reach; ++dr) {
-      row = labels.data() + k + std::size_t(dr) * std::size_t(pw) - reach;
-      const int first = reach + (dr - 1) * (2 * reach + 1);
-      for (int j = 0; j < 2 * reach + 1; ++j) mask |= std::uint32_t(keep(row[j])) << (first + j);
+      const int* row = labels.data() + k + std::size_t(dr) * std::size_t(pw);
+      mask |= (keep4(row - 3) | keep4(row) << 3) << (reach + (dr - 1) * (2 * reach + 1));
     }
     return mask;
   };
@@ -227,7 +274,7 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     const std::size_t k = boundary[s];
     const int a = labels[k];
     // The window's pixels of other regions (most are a's or nobody's).
-    std::uint32_t others = window_mask(k, [a](int b) { return (b >= 0) & (b != a); });
+    std::uint32_t others = window_mask(k, [a](const int* l) { return others4(l, a); });
     if (others == 0) continue;
     const Point& p = points[k];
     int root_a = find_root(parent, a);
@@ -236,7 +283,7 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
       const int b = labels[m];
       if (find_root(parent, b) == root_a) {
         // in a's group, and groups only grow: none of b's pixels here counts
-        others &= ~window_mask(k, [b](int c) { return c == b; });
+        others &= ~window_mask(k, [b](const int* l) { return equal4(l, b); });
         continue;
       }
       others &= others - 1;
