@@ -21,8 +21,9 @@
 :- use_module(library(plocrl/theory_description), [theory_description/3]).
 :- use_module(library(plocrl/input_file), [must_be_regular_file/1]).
 :- use_module(library(plocrl/decision),
-              [clause_prefix/6, clause_body_length/2, decision_choose/3,
+              [clause_prefix/6, clause_held/5, clause_body_length/2, decision_choose/3,
                decision_rule/1, decision_default_rule/1]).
+:- use_module(library(plocrl/proof_timer), [in_proof_timer/2]).
 
 /** <module> Classify a depth frame with learned theories, and explain why
 
@@ -502,8 +503,23 @@ classify_regions_(Regions, Theory0, Options,
     decision_default_rule(Default),
     option(none(Rule), Options, Default),
     (   decision_rule(Rule) -> true ; domain_error(decision_rule, Rule) ),
-    maplist(candidate(M, Regions, Limit), Rules, Cands, Proofs),
-    findall(I-C, member(cand(C, I, H, H, _), Cands), FiredList),
+    % one alarm for the set's proofs (library(plocrl/proof_timer))
+    in_proof_timer(Limit, decide(M, Rules, Regions, Limit, Rule, Cands, I, How, Proof)),
+    findall(J-C, member(cand(C, J, H, H, _), Cands), FiredList),
+    (   How == none
+    ->  Class = unknown, Clause = none, Bindings = [], Q = unknown
+    ;   memberchk(rule(I, Class, Clause0, Names0, Cover), Rules),
+        named_proof(Clause0, Names0, Regions, Proof, Clause, Bindings),
+        quality(Cover, Q)
+    ).
+
+% How far each clause's body holds (Cands), the clause chosen (I, How),
+% and its proof: a copy of it with the bindings of its longest proved
+% prefix, made by proving that clause once more (decision's
+% clause_prefix/6), not by copying every clause, its region set
+% included, at each deeper prefix.
+decide(M, Rules, Regions, Limit, Rule, Cands, I, How, Proof) :-
+    maplist(candidate(M, Regions, Limit), Rules, Cands),
     decision_choose(Cands, Rule, Choice),
     (   Choice = fired(cand(_, I, _, _, _))
     ->  How = fired
@@ -512,19 +528,14 @@ classify_regions_(Regions, Theory0, Options,
     ;   How = none
     ),
     (   How == none
-    ->  Class = unknown, Clause = none, Bindings = [], Q = unknown
-    ;   memberchk(rule(I, Class, Clause0, Names0, Cover), Rules),
-        memberchk(I-Proof, Proofs),
-        named_proof(Clause0, Names0, Regions, Proof, Clause, Bindings),
-        quality(Cover, Q)
+    ->  Proof = none
+    ;   memberchk(rule(I, _, Clause, _, _), Rules),
+        clause_prefix(M, Clause, Regions, Limit, _, Proof)
     ).
 
-% One proof per clause: how far its body holds, and a copy of the clause
-% with the bindings of that proof (decision's clause_prefix/6).
-candidate(M, Regions, Limit, rule(I, Class, Clause, _, Cover),
-          cand(Class, I, Held, Len, Cover), I-Proof) :-
+candidate(M, Regions, Limit, rule(I, Class, Clause, _, Cover), cand(Class, I, Held, Len, Cover)) :-
     clause_body_length(Clause, Len),
-    clause_prefix(M, Clause, Regions, Limit, Held, Proof).
+    clause_held(M, Clause, Regions, Limit, Held).
 
 % The clause with its variables named as in the file, and the bindings
 % its proof made to them (the region set itself and unbound ones left out).
@@ -533,9 +544,11 @@ named_proof(Clause0, Names0, Regions, Proof, Named, Bindings) :-
     Clause = Proof,
     findall(N=V, ( member(N=V, Names), nonvar(V), V \== Regions ), Bindings),
     copy_term(Clause0-Names0, Named-NamesN),
-    maplist([N=V]>>(V = '$VAR'(N)), NamesN),
+    maplist(name_variable, NamesN),
     term_variables(Named, Left),            % variables the file left unnamed
     maplist(=('$VAR'('_')), Left).
+
+name_variable(N = '$VAR'(N)).
 
 quality(cover(P, N), cover(P, N, L)) :- laplace(P, N, L).
 quality(unknown, unknown).

@@ -6,6 +6,7 @@
             decisions_decided/3,        % +Decisions, +Rule, -Decided
             decision_tables/3,          % +Results, +Decisions, -Tables
             clause_prefix/6,            % +Module, +Clause, +Set, +Limit, -Held, -Bindings
+            clause_held/5,              % +Module, +Clause, +Set, +Limit, -Held
             clause_body_length/2,       % +Clause, -Length
             decision_choose/3,          % +Candidates, +Rule, -Choice
             decision_rule/1,            % ?Rule
@@ -145,8 +146,11 @@ clause_body_length(Clause, Length) :-
 clause_prefix(M, Clause, Set, Limit, Held, Bindings) :-
     clause_prefix(M, Clause, Set, Limit, keep, Held, Bindings).
 
+%!  clause_held(+Module, +Clause, +Set, +Limit, -Held) is det.
+%
 %   Held as clause_prefix/6 gives it, without the bindings (a decision
-%   needs only Held: no copy of the clause at each deeper prefix).
+%   needs only Held: no copy of the clause, its region set included, at
+%   each deeper prefix).
 clause_held(M, Clause, Set, Limit, Held) :-
     clause_prefix(M, Clause, Set, Limit, nokeep, Held, _).
 

@@ -14,6 +14,7 @@
 :- use_module(library(plocrl), [scene_id/2, segment/2]).
 :- use_module(library(plocrl/native), []).   % loads plocrl4pl
 :- use_module(library(plocrl/classify), [classify_regions/4]).
+:- use_module(library(plocrl/proof_timer), [in_proof_timer/2]).
 
 /** <module> Objects of a cluttered scene: what stands on the support, split by touch
 
@@ -127,7 +128,10 @@ classify_objects(Scene, Theory, Options, Classified) :-
         crops(Id, Objects, Sets)
     ;   findall(Rs, member(object(_, Rs, _), Objects), Sets)
     ),
-    maplist(classify_object(Theory, Options), Objects, Sets, Classified).
+    % one alarm for all the objects' proofs (library(plocrl/proof_timer)),
+    % each proof limited as classify_regions/4 limits it
+    option(time_limit(Limit), Options, 10),
+    in_proof_timer(Limit, maplist(classify_object(Theory, Options), Objects, Sets, Classified)).
 
 classify_object(Theory, Options, Object, Regions, classified(Object, Class, Clause, Bindings, Q)) :-
     include(decision_option, Options, DOs),

@@ -1,5 +1,6 @@
 :- module(plocrl_proof_timer,
           [ with_proof_timer/2,     % +Limit, :Goal
+            in_proof_timer/2,       % +Limit, :Goal
             timed_proof/2           % +Limit, :Goal
           ]).
 :- autoload(library(time), [alarm/4, install_alarm/2, uninstall_alarm/1, remove_alarm/1,
@@ -31,6 +32,7 @@ limit, or outside a batch, timed_proof/2 is call_with_time_limit/2.
 
 :- meta_predicate
     with_proof_timer(+, 0),
+    in_proof_timer(+, 0),
     timed_proof(+, 0).
 
 %!  with_proof_timer(+Limit, :Goal) is semidet.
@@ -54,6 +56,20 @@ with_proof_timer(Limit, Goal) :-
         once(Goal),
         ( nb_setval(plocrl_proof_timer, none),
           remove_alarm(Id) )).
+
+%!  in_proof_timer(+Limit, :Goal) is semidet.
+%
+%   with_proof_timer(Limit, Goal), or once(Goal) within a batch already:
+%   its proofs keep that batch's alarm (or make their own, for another
+%   limit). For a library's few proofs that a caller may or may not run
+%   in a batch of its own (library(plocrl/classify)'s decision on one
+%   region set: a clause's proof with an alarm of its own cost a fifth of
+%   the decision).
+in_proof_timer(Limit, Goal) :-
+    (   nb_current(plocrl_proof_timer, timer(_, _))
+    ->  once(Goal)
+    ;   with_proof_timer(Limit, Goal)
+    ).
 
 %!  timed_proof(+Limit, :Goal) is semidet.
 %

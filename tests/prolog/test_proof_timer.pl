@@ -76,4 +76,19 @@ test(batch_ends_clean) :-
     with_proof_timer(1, outcome(1, true, O)),
     assertion(O == ok).
 
+test(in_proof_timer_makes_a_batch_or_joins_one) :-
+    aggregate_all(count, current_alarm(_, _:_, _, _), Before),
+    in_proof_timer(10, timed_proof(10, aggregate_all(count, current_alarm(_, _:_, _, _), Alone))),
+    with_proof_timer(10,
+                     in_proof_timer(10, ( timed_proof(10, aggregate_all(count, current_alarm(_, _:_, _, _), Within)),
+                                          outcome(0.2, busy(0.4), O) ))),
+    aggregate_all(count, current_alarm(_, _:_, _, _), After),
+    assertion(Alone =:= Before + 1),        % a batch of its own: one alarm
+    assertion(Within =:= Before + 1),       % the caller's batch, no nesting error
+    assertion(O == timeout),                % another limit within it: its own alarm
+    assertion(After =:= Before).
+
+test(in_proof_timer_bad_limit, [error(domain_error(positive_time_limit, -1))]) :-
+    in_proof_timer(-1, true).
+
 :- end_tests(plocrl_proof_timer).
