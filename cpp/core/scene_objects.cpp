@@ -192,8 +192,11 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
     if (!above[i]) continue;
     for (const Point& p : *regions[i]) {
       if (!(p.z() > 0)) continue;
-      const double u = (p.x() * camera.fx / p.z() + camera.cx - 1) / params.xstep;
-      const double v = (p.y() * camera.fy / p.z() + camera.cy - 1) / params.ystep;
+      // (a step of 1 divides by nothing: x / 1.0 is x, and the division is
+      // half the projection's time)
+      double u = p.x() * camera.fx / p.z() + camera.cx - 1, v = p.y() * camera.fy / p.z() + camera.cy - 1;
+      if (params.xstep != 1) u /= params.xstep;
+      if (params.ystep != 1) v /= params.ystep;
       if (!(u > -1 && u < w + 1 && v > -1 && v < h + 1)) continue;  // off the grid (or not a number)
       const long col = round_half_away(u), row = round_half_away(v);
       if (col < 0 || row < 0 || col >= w || row >= h) continue;

@@ -8,6 +8,10 @@
 #include <limits>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace plocrl {
 
 namespace {
@@ -171,7 +175,27 @@ struct ViewExtent {
 
 ViewExtent view_extent(const RegionView& r) {
   ViewExtent e;
-  for (std::size_t i = 0; i < r.count; ++i) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // Two points at a time: the divisions are most of the cost, and a packed
+  // division rounds as a scalar one. min_pd(x, m) is x < m ? x : m, as
+  // std::min(m, x) below (a NaN is passed over alike), and the minimum of
+  // the two lanes' minima is that of all.
+  if (r.count >= 2) {
+    __m128d u0 = _mm_set1_pd(e.u0), u1 = _mm_set1_pd(e.u1), v0 = u0, v1 = u1, z0 = u0, z1 = u1;
+    for (; i + 2 <= r.count; i += 2) {
+      const Point &a = r.points[i], &b = r.points[i + 1];
+      const __m128d z = _mm_set_pd(b.z(), a.z());
+      const __m128d u = _mm_div_pd(_mm_set_pd(b.x(), a.x()), z), v = _mm_div_pd(_mm_set_pd(b.y(), a.y()), z);
+      u0 = _mm_min_pd(u, u0), u1 = _mm_max_pd(u, u1), v0 = _mm_min_pd(v, v0), v1 = _mm_max_pd(v, v1);
+      z0 = _mm_min_pd(z, z0), z1 = _mm_max_pd(z, z1);
+    }
+    const auto lo = [](__m128d m) { return std::min(_mm_cvtsd_f64(m), _mm_cvtsd_f64(_mm_unpackhi_pd(m, m))); };
+    const auto hi = [](__m128d m) { return std::max(_mm_cvtsd_f64(m), _mm_cvtsd_f64(_mm_unpackhi_pd(m, m))); };
+    e.u0 = lo(u0), e.u1 = hi(u1), e.v0 = lo(v0), e.v1 = hi(v1), e.z0 = lo(z0), e.z1 = hi(z1);
+  }
+#endif
+  for (; i < r.count; ++i) {
     const Point& q = r.points[i];
     const double u = q.x() / q.z(), v = q.y() / q.z();
     e.u0 = std::min(e.u0, u), e.u1 = std::max(e.u1, u), e.v0 = std::min(e.v0, v), e.v1 = std::max(e.v1, v);
