@@ -88,6 +88,21 @@ unsigned edges4(const int* labels, const std::ptrdiff_t (&ring)[8], int outside)
 #endif
 }
 
+// True when the points' OBB (of any axes) surely has no extent over
+// limit: their axis-aligned box's diagonal, which no extent of the points
+// passes, is under it by more than the OBB's rounding. False for a
+// non-finite point (the OBB then fails, as it should).
+bool surely_within(const std::vector<const std::vector<Point>*>& parts, double limit) {
+  Point lo = Point::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
+  bool finite = true;
+  for (const auto* part : parts)
+    for (const Point& p : *part) {
+      finite &= p.allFinite();
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    }
+  return finite && (hi - lo).cast<double>().norm() * (1 + 1e-4) < limit;
+}
+
 int find_root(std::vector<int>& parent, int i) {
   while (parent[std::size_t(i)] != i) i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
   return i;
@@ -188,22 +203,43 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
   std::vector<int> labels(cells, outside);
   for (int row = 0; row < h; ++row) std::fill_n(labels.begin() + std::ptrdiff_t(cell(0, row)), w, unlabelled);
   const std::unique_ptr<Point[]> points(new Point[cells]);
+  // Point p of region i at u, v (its projection, columns and rows from 0,
+  // before the step) on the grid, unless the pixel is taken.
+  const auto place = [&](std::size_t i, const Point& p, double u, double v) {
+    if (!(p.z() > 0)) return;
+    // (a step of 1 divides by nothing: x / 1.0 is x)
+    if (params.xstep != 1) u /= params.xstep;
+    if (params.ystep != 1) v /= params.ystep;
+    if (!(u > -1 && u < w + 1 && v > -1 && v < h + 1)) return;  // off the grid (or not a number)
+    const long col = round_half_away(u), row = round_half_away(v);
+    if (col < 0 || row < 0 || col >= w || row >= h) return;
+    const std::size_t k = cell(int(col), int(row));
+    if (labels[k] >= 0) return;  // two points on one pixel: the first keeps it
+    labels[k] = int(i);
+    points[k] = p;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     if (!above[i]) continue;
-    for (const Point& p : *regions[i]) {
-      if (!(p.z() > 0)) continue;
-      // (a step of 1 divides by nothing: x / 1.0 is x, and the division is
-      // half the projection's time)
-      double u = p.x() * camera.fx / p.z() + camera.cx - 1, v = p.y() * camera.fy / p.z() + camera.cy - 1;
-      if (params.xstep != 1) u /= params.xstep;
-      if (params.ystep != 1) v /= params.ystep;
-      if (!(u > -1 && u < w + 1 && v > -1 && v < h + 1)) continue;  // off the grid (or not a number)
-      const long col = round_half_away(u), row = round_half_away(v);
-      if (col < 0 || row < 0 || col >= w || row >= h) continue;
-      const std::size_t k = cell(int(col), int(row));
-      if (labels[k] >= 0) continue;  // two points on one pixel: the first keeps it
-      labels[k] = int(i);
-      points[k] = p;
+    const std::vector<Point>& ps = *regions[i];
+    std::size_t j = 0;
+#if defined(__SSE2__)
+    // two projections at a time (the divisions are most of it; packed
+    // operations round as scalar ones, in the same order)
+    const __m128d fx = _mm_set1_pd(camera.fx), fy = _mm_set1_pd(camera.fy), cx = _mm_set1_pd(camera.cx),
+                  cy = _mm_set1_pd(camera.cy), one = _mm_set1_pd(1.0);
+    for (; j + 2 <= ps.size(); j += 2) {
+      const Point &a = ps[j], &b = ps[j + 1];
+      const __m128d z = _mm_set_pd(b.z(), a.z());
+      alignas(16) double u[2], v[2];
+      _mm_store_pd(u, _mm_sub_pd(_mm_add_pd(_mm_div_pd(_mm_mul_pd(_mm_set_pd(b.x(), a.x()), fx), z), cx), one));
+      _mm_store_pd(v, _mm_sub_pd(_mm_add_pd(_mm_div_pd(_mm_mul_pd(_mm_set_pd(b.y(), a.y()), fy), z), cy), one));
+      place(i, a, u[0], v[0]);
+      place(i, b, u[1], v[1]);
+    }
+#endif
+    for (; j < ps.size(); ++j) {
+      const Point& p = ps[j];
+      place(i, p, p.x() * camera.fx / p.z() + camera.cx - 1, p.y() * camera.fy / p.z() + camera.cy - 1);
     }
   }
   // Boundary pixels: a labelled pixel with a differently labelled (or
@@ -335,7 +371,7 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
       }
       if (one.extents[0] > params.max_extent) continue;
       if (!(area >= params.min_area)) area = one.area;
-    } else {
+    } else if (!surely_within(parts, params.max_extent)) {
       SetSize size;
       try {
         size = set_size(parts, std::vector<RegionSize>(parts.size()));
@@ -343,6 +379,8 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
         continue;  // too few points for an OBB: not an object
       }
       if (size.extents[0] > params.max_extent) continue;
+    }
+    if (g.size() > 1) {
       // std::sort, as on the points' vectors before: the same comparisons,
       // so the same order of equal sizes and the same sum
       std::vector<int> largest = g;

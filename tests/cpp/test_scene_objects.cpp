@@ -3,6 +3,7 @@
 // taken, which are joined, and the boxes they get.
 #include "camera.hpp"
 #include "scene_objects.hpp"
+#include "size_features.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>
@@ -136,4 +137,27 @@ TEST_CASE("SceneObjects/RegionsInBoxesAsTheirImageBoxesSay") {
   CHECK(got[3].size() == 10);                  // the whole frame: every region with points
   CHECK(got[4].empty());                       // an empty box
   CHECK(regions_in_boxes(s.views(), cam, {}).empty());
+}
+
+TEST_CASE("SceneObjects/ExtentBetweenTheOBBsAndTheAxisAlignedDiagonal") {
+  // the box's two faces: a limit between their OBB's extent and their
+  // axis-aligned box's diagonal (no extent passes that) is decided by the
+  // OBB, as a limit under the extent is
+  const Scene s = desk();
+  const double extent = set_size({&s.points[1], &s.points[2]}).extents[0];
+  Point lo = Point::Constant(1e9f), hi = -lo;
+  for (int i : {1, 2})
+    for (const Point& q : s.points[std::size_t(i)]) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  const double diagonal = (hi - lo).cast<double>().norm();
+  REQUIRE(diagonal > extent * 1.01);
+  const auto has_box = [&](double limit) {
+    ObjectParams p;
+    p.max_extent = limit;
+    for (const SceneObject& o : find_scene_objects(s.views(), s.support, camera_by_name("kinect"), p))
+      if (o.regions == std::vector<int>{1, 2}) return true;
+    return false;
+  };
+  CHECK(has_box((extent + diagonal) / 2));
+  CHECK(has_box(diagonal * 1.01));
+  CHECK_FALSE(has_box(extent * 0.99));
 }
