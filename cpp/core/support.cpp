@@ -3,9 +3,14 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace plocrl {
 
@@ -125,40 +130,111 @@ Candidate evaluate_candidate(const std::vector<RegionView>& regions, const std::
   return c;
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+// The q-quantile of v (reordered; nearest rank), as std::nth_element finds
+// it. A low quantile of many values is selected among the values up to a
+// bound read off a sample of v, once at least k + 1 values are found under
+// it (else among all): the k-th smallest is among them, and the pass that
+// gathers them costs less than selecting among all of v. few is scratch.
+double quantile(std::vector<double>& v, double q, std::vector<double>& few) {
+  const std::size_t n = v.size();
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t k = std::min(n - 1, std::size_t(q * double(n - 1) + 0.5));
+  constexpr std::size_t samples = 128;
+  if (n >= 4 * samples && k < n / 16) {
+    std::array<double, samples> sample;
+    for (std::size_t i = 0; i < samples; ++i) sample[i] = v[i * n / samples];
+    const std::size_t rank = std::min(samples - 1, 2 * ((k + 1) * samples / n) + 4);  // twice k's share, and some
+    std::nth_element(sample.begin(), sample.begin() + std::ptrdiff_t(rank), sample.end());
+    const double bound = sample[rank];
+    few.clear();
+    for (double x : v)
+      if (x <= bound) few.push_back(x);
+    if (few.size() > k) {
+      std::nth_element(few.begin(), few.begin() + std::ptrdiff_t(k), few.end());
+      return few[k];
+    }
+  }
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
   return v[k];
 }
 
-double median_depth(const RegionView& r) {
-  std::vector<double> z(r.count);
-  for (std::size_t i = 0; i < r.count; ++i) z[i] = r.points[i].z();
-  return quantile(std::move(z), 0.5);
+// The median depth of a region; buffer is scratch.
+double median_depth(const RegionView& r, std::vector<double>& buffer, std::vector<double>& few) {
+  buffer.resize(r.count);
+  for (std::size_t i = 0; i < r.count; ++i) buffer[i] = r.points[i].z();
+  return quantile(buffer, 0.5, few);
+}
+
+// A region's extent in image directions (x/z, y/z) and in depth, over its
+// points: infinite (empty) for a region without points. A test "any
+// point past a line" or "every point inside a rectangle" is a test of
+// this rectangle, so the background step reads each point once here.
+struct ViewExtent {
+  double u0 = std::numeric_limits<double>::infinity(), u1 = -u0, v0 = u0, v1 = -u0, z0 = u0, z1 = -u0;
+};
+
+ViewExtent view_extent(const RegionView& r) {
+  ViewExtent e;
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // Two points at a time: the divisions are most of the cost, and a packed
+  // division rounds as a scalar one. min_pd(x, m) is x < m ? x : m, as
+  // std::min(m, x) below (a NaN is passed over alike), and the minimum of
+  // the two lanes' minima is that of all.
+  if (r.count >= 2) {
+    __m128d u0 = _mm_set1_pd(e.u0), u1 = _mm_set1_pd(e.u1), v0 = u0, v1 = u1, z0 = u0, z1 = u1;
+    for (; i + 2 <= r.count; i += 2) {
+      const Point &a = r.points[i], &b = r.points[i + 1];
+      const __m128d z = _mm_set_pd(b.z(), a.z());
+      const __m128d u = _mm_div_pd(_mm_set_pd(b.x(), a.x()), z), v = _mm_div_pd(_mm_set_pd(b.y(), a.y()), z);
+      u0 = _mm_min_pd(u, u0), u1 = _mm_max_pd(u, u1), v0 = _mm_min_pd(v, v0), v1 = _mm_max_pd(v, v1);
+      z0 = _mm_min_pd(z, z0), z1 = _mm_max_pd(z, z1);
+    }
+    const auto lo = [](__m128d m) { return std::min(_mm_cvtsd_f64(m), _mm_cvtsd_f64(_mm_unpackhi_pd(m, m))); };
+    const auto hi = [](__m128d m) { return std::max(_mm_cvtsd_f64(m), _mm_cvtsd_f64(_mm_unpackhi_pd(m, m))); };
+    e.u0 = lo(u0), e.u1 = hi(u1), e.v0 = lo(v0), e.v1 = hi(v1), e.z0 = lo(z0), e.z1 = hi(z1);
+  }
+#endif
+  for (; i < r.count; ++i) {
+    const Point& q = r.points[i];
+    const double u = q.x() / q.z(), v = q.y() / q.z();
+    e.u0 = std::min(e.u0, u), e.u1 = std::max(e.u1, u), e.v0 = std::min(e.v0, v), e.v1 = std::max(e.v1, v);
+    e.z0 = std::min(e.z0, double(q.z())), e.z1 = std::max(e.z1, double(q.z()));
+  }
+  return e;
 }
 
 // Step 4: background regions among the non-support ones.
 void find_background(const std::vector<RegionView>& regions, const SupportParams& p, SupportScene& out) {
+  std::vector<ViewExtent> extents(regions.size());
+  for (std::size_t j = 0; j < regions.size(); ++j) extents[j] = view_extent(regions[j]);
   // The view's bounding rectangle in image directions, over all points.
   double u0 = std::numeric_limits<double>::infinity(), u1 = -u0, v0 = u0, v1 = -u0;
-  for (const RegionView& r : regions)
-    for (std::size_t i = 0; i < r.count; ++i) {
-      const Point& q = r.points[i];
-      const double u = q.x() / q.z(), v = q.y() / q.z();
-      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
-    }
+  for (const ViewExtent& e : extents)
+    u0 = std::min(u0, e.u0), u1 = std::max(u1, e.u1), v0 = std::min(v0, e.v0), v1 = std::max(v1, e.v1);
   const double cu0 = u0 + (u1 - u0) / 3, cu1 = u1 - (u1 - u0) / 3, cv0 = v0 + (v1 - v0) / 3, cv1 = v1 - (v1 - v0) / 3;
-  std::size_t best = 0;
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (std::size_t j = 0; j < regions.size(); ++j)
+    if (out.roles[j] == RegionRole::object) zmin = std::min(zmin, extents[j].z0), zmax = std::max(zmax, extents[j].z1);
+  // The points of each object region in the middle third, and the depth
+  // histogram of them all (1 cm bins: a few Kinect depth steps at 1 m).
+  constexpr double bin = 0.01;
+  const bool any_points = zmin <= zmax;
+  const std::size_t bins = any_points ? std::size_t((zmax - zmin) / bin) + 1 : 0;
+  std::vector<std::size_t> histogram(bins, 0);
+  std::size_t best = 0;
   for (std::size_t j = 0; j < regions.size(); ++j) {
     if (out.roles[j] != RegionRole::object) continue;
+    const ViewExtent& e = extents[j];
+    const bool may_be_central = e.u1 >= cu0 && e.u0 <= cu1 && e.v1 >= cv0 && e.v0 <= cv1;
     std::size_t central = 0;
     for (std::size_t i = 0; i < regions[j].count; ++i) {
       const Point& q = regions[j].points[i];
-      const double u = q.x() / q.z(), v = q.y() / q.z();
-      if (u >= cu0 && u <= cu1 && v >= cv0 && v <= cv1) ++central;
-      zmin = std::min(zmin, double(q.z())), zmax = std::max(zmax, double(q.z()));
+      if (may_be_central) {
+        const double u = q.x() / q.z(), v = q.y() / q.z();
+        if (u >= cu0 && u <= cu1 && v >= cv0 && v <= cv1) ++central;
+      }
+      ++histogram[std::min(bins - 1, std::size_t((q.z() - zmin) / bin))];
     }
     if (central > best) best = central, out.core = int(j);
   }
@@ -172,16 +248,9 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
     out.object_near = out.object_far = std::numeric_limits<double>::quiet_NaN();
     return;
   }
-  constexpr double bin = 0.01;  // 1 cm: a few Kinect depth steps at 1 m
-  const std::size_t bins = std::size_t((zmax - zmin) / bin) + 1;
-  std::vector<std::size_t> histogram(bins, 0);
-  for (std::size_t j = 0; j < regions.size(); ++j) {
-    if (out.roles[j] != RegionRole::object) continue;
-    for (std::size_t i = 0; i < regions[j].count; ++i)
-      ++histogram[std::min(bins - 1, std::size_t((regions[j].points[i].z() - zmin) / bin))];
-  }
   const std::size_t gap_bins = std::max<std::size_t>(1, std::size_t(std::lround(p.depth_gap / bin)));
-  const double core_z = median_depth(regions[std::size_t(out.core)]);
+  std::vector<double> buffer, few;
+  const double core_z = median_depth(regions[std::size_t(out.core)], buffer, few);
   const std::size_t start = std::min(bins - 1, std::size_t((core_z - zmin) / bin));
   std::size_t hi = start, lo = start;
   for (std::size_t k = start, empty = 0; k < bins && empty < gap_bins; ++k) {
@@ -193,37 +262,41 @@ void find_background(const std::vector<RegionView>& regions, const SupportParams
   out.object_near = zmin + double(lo) * bin;
   out.object_far = zmin + double(hi + 1) * bin;
   const double bu = p.border_band * (u1 - u0), bv = p.border_band * (v1 - v0);
-  const auto at_border = [&](const RegionView& r) {
-    for (std::size_t i = 0; i < r.count; ++i) {
-      const double u = r.points[i].x() / r.points[i].z(), v = r.points[i].y() / r.points[i].z();
-      if (u <= u0 + bu || u >= u1 - bu || v <= v0 + bv || v >= v1 - bv) return true;
-    }
-    return false;
+  const auto at_border = [&](const ViewExtent& e) {
+    return e.u0 <= u0 + bu || e.u1 >= u1 - bu || e.v0 <= v0 + bv || e.v1 >= v1 - bv;
   };
+  // Which object regions' median depths lie beyond the interval. The
+  // median (quantile()'s nearest rank k) is beyond far exactly when at
+  // most k of the depths are not: counted, not selected, and only for a
+  // region whose depths straddle far.
+  std::vector<char> beyond(regions.size(), 0);
+  for (std::size_t j = 0; j < regions.size(); ++j) {
+    const std::size_t count = regions[j].count;
+    if (out.roles[j] != RegionRole::object || count == 0) continue;
+    const double far = out.object_far;
+    if (extents[j].z0 > far || extents[j].z1 <= far) {
+      beyond[j] = extents[j].z0 > far;
+      continue;
+    }
+    const std::size_t k = std::min(count - 1, std::size_t(0.5 * double(count - 1) + 0.5));
+    std::size_t near = 0;
+    for (std::size_t i = 0; i < count; ++i) near += double(regions[j].points[i].z()) <= far;
+    beyond[j] = near <= k;
+  }
   // The object's outline: the image rectangle of the regions within its
   // depth interval.
-  std::vector<double> depth(regions.size(), std::numeric_limits<double>::quiet_NaN());
   double ou0 = std::numeric_limits<double>::infinity(), ou1 = -ou0, ov0 = ou0, ov1 = -ou0;
   for (std::size_t j = 0; j < regions.size(); ++j) {
-    if (out.roles[j] != RegionRole::object || regions[j].count == 0) continue;
-    depth[j] = median_depth(regions[j]);
-    if (depth[j] > out.object_far) continue;
-    for (std::size_t i = 0; i < regions[j].count; ++i) {
-      const double u = regions[j].points[i].x() / regions[j].points[i].z(),
-                   v = regions[j].points[i].y() / regions[j].points[i].z();
-      ou0 = std::min(ou0, u), ou1 = std::max(ou1, u), ov0 = std::min(ov0, v), ov1 = std::max(ov1, v);
-    }
+    if (out.roles[j] != RegionRole::object || regions[j].count == 0 || beyond[j]) continue;
+    const ViewExtent& e = extents[j];
+    ou0 = std::min(ou0, e.u0), ou1 = std::max(ou1, e.u1), ov0 = std::min(ov0, e.v0), ov1 = std::max(ov1, e.v1);
   }
-  const auto inside_outline = [&](const RegionView& r) {
-    for (std::size_t i = 0; i < r.count; ++i) {
-      const double u = r.points[i].x() / r.points[i].z(), v = r.points[i].y() / r.points[i].z();
-      if (u < ou0 || u > ou1 || v < ov0 || v > ov1) return false;
-    }
-    return true;
+  const auto inside_outline = [&](const ViewExtent& e) {
+    return !(e.u0 < ou0 || e.u1 > ou1 || e.v0 < ov0 || e.v1 > ov1);
   };
   for (std::size_t j = 0; j < regions.size(); ++j)
-    if (out.roles[j] == RegionRole::object && depth[j] > out.object_far &&
-        (at_border(regions[j]) || !inside_outline(regions[j])))
+    if (out.roles[j] == RegionRole::object && beyond[j] &&
+        (at_border(extents[j]) || !inside_outline(extents[j])))
       out.roles[j] = RegionRole::background;
 }
 
@@ -287,12 +360,38 @@ SupportScene classify_support(const std::vector<RegionView>& regions, const Supp
     out.up = best.plane.up.cast<float>();
     out.offset = best.plane.offset;
     for (int j : best.members) out.roles[std::size_t(j)] = RegionRole::support;
+    std::vector<double> h, few;
     for (std::size_t j = 0; j < regions.size(); ++j) {
-      if (regions[j].count == 0) continue;
+      const std::size_t count = regions[j].count;
+      if (count == 0) continue;
       out.mass_height[j] = best.plane.height(masses[j]);
-      std::vector<double> h(regions[j].count);
-      for (std::size_t i = 0; i < regions[j].count; ++i) h[i] = best.plane.height(regions[j].points[i]);
-      out.base_height[j] = quantile(std::move(h), 0.02);
+      // The 2 % quantile as quantile() takes it (nearest rank k). For a
+      // small region (k < 16: most of a frame's regions) the k + 1 lowest
+      // heights are kept in order as the points go by, which costs less
+      // than a selection per region.
+      const std::size_t k = std::min(count - 1, std::size_t(0.02 * double(count - 1) + 0.5));
+      constexpr std::size_t kept = 16;
+      if (k < kept) {
+        std::array<double, kept> lowest;
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < count; ++i) {
+          const double x = best.plane.height(regions[j].points[i]);
+          if (m <= k) {
+            std::size_t at = m++;
+            for (; at > 0 && lowest[at - 1] > x; --at) lowest[at] = lowest[at - 1];
+            lowest[at] = x;
+          } else if (x < lowest[k]) {
+            std::size_t at = k;
+            for (; at > 0 && lowest[at - 1] > x; --at) lowest[at] = lowest[at - 1];
+            lowest[at] = x;
+          }
+        }
+        out.base_height[j] = lowest[k];
+        continue;
+      }
+      h.resize(count);
+      for (std::size_t i = 0; i < count; ++i) h[i] = best.plane.height(regions[j].points[i]);
+      out.base_height[j] = quantile(h, 0.02, few);
     }
   }
   find_background(regions, p, out);
