@@ -302,6 +302,13 @@ SurfaceFit fit_surface(const std::vector<Point>& points, const std::vector<Point
   if (points.size() < std::max<std::size_t>(params.min_points, 5)) return out;
   out.plane = fit_plane(points);
   out.noise = params.noise_factor * kinect_axial_noise(out.plane.centroid.z());
+  // A plane down to the noise is a plane whatever the curved fits say, so
+  // they are not made (most of a full frame's surfaces: walls, table,
+  // floor, box faces).
+  if (out.plane.rms <= out.noise) {
+    out.kind = SurfaceKind::plane;
+    return out;
+  }
   out.sphere = fit_sphere(points);
   out.cylinder = fit_cylinder(points, normals);
   // Trimmed refits (ours): a component often holds its curved face and a
@@ -331,10 +338,6 @@ SurfaceFit fit_surface(const std::vector<Point>& points, const std::vector<Point
     if (!refit) break;
     out.sphere = refit;
     out.sphere_inliers = double(p2.size()) / double(points.size());
-  }
-  if (out.plane.rms <= out.noise) {
-    out.kind = SurfaceKind::plane;
-    return out;
   }
   const double curved_bound = params.max_curved_rms_factor * out.noise;
   const auto in_radius = [&](double r) { return r >= params.min_radius && r <= params.max_radius; };

@@ -132,7 +132,8 @@ struct SurfaceFit {
 
 // Fits the plane, sphere and cylinder and applies the rule:
 //   none      fewer than min_points points (no fits);
-//   plane     plane RMS <= noise (the sensor noise bound above);
+//   plane     plane RMS <= noise (the sensor noise bound above; no sphere
+//             or cylinder is fitted then);
 //   a curved fit is valid when its radius is in [min_radius, max_radius],
 //             its coverage at least the minimum, its RMS <=
 //             max_curved_rms_factor * noise, and plane RMS >= curved_gain
