@@ -19,8 +19,13 @@ endforeach()
 # and what it needs, compiled in (they use no SWI-Prolog).
 target_sources(bench_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/cpp/foreign/disk_cache.cpp
+  ${PROJECT_SOURCE_DIR}/cpp/foreign/curved_summary.cpp
   ${PROJECT_SOURCE_DIR}/cpp/foreign/content_hash.cpp
   ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_spec.cpp
   ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_data.cpp)
 target_include_directories(bench_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign)
 target_link_libraries(bench_fuzz PRIVATE ${CMAKE_DL_LIBS})
+
+# bench curved takes a scene's options as the foreign library does.
+target_sources(bench_curved PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_spec.cpp)
+target_include_directories(bench_curved PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign)

@@ -1,6 +1,7 @@
 #include "disk_cache.hpp"
 
 #include "atomic_file.hpp"
+#include "curved_summary.hpp"
 #include "content_hash.hpp"
 #include "input_file.hpp"
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char magic[] = "PLOCRLSEG\1";  // 10 bytes without the terminator
+const char magic[] = "PLOCRLSEG\2";  // 10 bytes without the terminator
 constexpr std::size_t magic_size = sizeof magic - 1;
 
 bool exists(const std::string& path) {
@@ -77,6 +78,12 @@ std::string default_cache_dir() {
 }
 
 DiskRead read_disk_cache(const std::string& dir, const DiskKey& key, std::vector<RegionData>& regions) {
+  std::optional<CurvedSummary> curved;
+  return read_disk_cache(dir, key, regions, curved);
+}
+
+DiskRead read_disk_cache(const std::string& dir, const DiskKey& key, std::vector<RegionData>& regions,
+                         std::optional<CurvedSummary>& curved) {
   const std::string path = dir + "/" + key.file_name;
   if (!exists(path)) return DiskRead::missing;
   std::string bytes;
@@ -107,12 +114,22 @@ DiskRead read_disk_cache(const std::string& dir, const DiskKey& key, std::vector
     for (Point& p : region.points) r.get_point(p);
     out.push_back(std::move(region));
   }
-  if (r.pos != bytes.size() - sizeof stored) return DiskRead::corrupt;
+  const std::size_t end = bytes.size() - sizeof stored;
+  std::uint8_t has_curved = 0;
+  if (!r.get(has_curved) || has_curved > 1) return DiskRead::corrupt;
+  std::optional<CurvedSummary> summary;
+  if (has_curved == 1 && !read_curved_summary(bytes, r.pos, end, out.size(), summary.emplace()))
+    return DiskRead::corrupt;
+  if (r.pos != end) return DiskRead::corrupt;
   regions = std::move(out);
+  curved = std::move(summary);
   return DiskRead::hit;
 }
 
-bool write_disk_cache(const std::string& dir, const DiskKey& key, const std::vector<RegionData>& regions) {
+bool write_disk_cache(const std::string& dir, const DiskKey& key, const std::vector<RegionData>& regions,
+                      const CurvedSummary* curved) {
+  if (curved && (curved->region_surface.size() != regions.size() || curved->region_normals.size() != regions.size()))
+    return false;
   std::string out(magic, magic_size);
   put(out, std::uint64_t(key.text.size()));
   out += key.text;
@@ -123,6 +140,8 @@ bool write_disk_cache(const std::string& dir, const DiskKey& key, const std::vec
     put(out, std::uint64_t(region.points.size()));
     for (const Point& p : region.points) put_point(out, p);
   }
+  put(out, std::uint8_t(curved ? 1 : 0));
+  if (curved) append_curved_summary(out, *curved);
   put(out, fnv1a(out.data(), out.size()));
   try {
     fs::create_directories(dir);

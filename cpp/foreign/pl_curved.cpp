@@ -5,11 +5,14 @@
 //
 // Cache: SceneData keeps a region's points but not the frame's normals or
 // the points no region took, which the smooth components need
-// (curved_surfaces.hpp). So the first curved query on a scene loads its
-// file once more (scene_grid.hpp) and estimates its normals with the same
-// options, and keeps only the fits and the region assignment here, per
-// scene id, tied to the SceneData it was made for: a flush, eviction or
-// re-registration makes a new SceneData and the next query recomputes.
+// (curved_surfaces.hpp). So the first curved query on a scene whose disk
+// cache file holds no curved summary loads its file once more
+// (scene_grid.hpp), estimates its normals with the same options, fits, and
+// writes the summary into the scene's disk cache file (curved_summary.hpp),
+// so that the next process, or this one after a flush, reads it with the
+// segmentation. Here only the summary is kept, per scene id, tied to the
+// SceneData it was made for: a flush, eviction or re-registration makes a
+// new SceneData and the next query takes its stored summary or recomputes.
 
 // The core's headers first: SWI-cpp2.h defines macros (A1, ...) that
 // OpenCV's and Eigen's templates would meet otherwise.
@@ -19,6 +22,7 @@
 #include "normals.hpp"
 #include "segment.hpp"
 
+#include "curved_summary.hpp"
 #include "errors_pl.hpp"
 #include "region_term.hpp"
 #include "remembered_scene.hpp"
@@ -41,14 +45,6 @@ using namespace plocrl::foreign;
 
 namespace {
 
-// What the predicates need of a CurvedScene (the component indices are
-// dropped: a crop's largest component holds up to 40 000 of them).
-struct CurvedSummary {
-  std::vector<SurfaceFit> fits;
-  std::vector<int> region_surface;  // per region, index into fits or -1
-  std::vector<Point> region_normals;
-};
-
 struct Entry {
   std::weak_ptr<SceneData> data;
   std::shared_ptr<const CurvedSummary> summary;
@@ -63,19 +59,13 @@ std::atomic<long> scenes_computed{0};
 std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneData& data) {
   const SceneGrid grid = scene_grid(id, data);
   const CoreOptions& options = grid.options;
-  const OrganizedCloud& cloud = grid.cloud;
-  const std::vector<Region>& regions = grid.regions;
-  const std::vector<Point> normals = estimate_normals(cloud, options.normals);
+  const std::vector<Point> normals = estimate_normals(grid.cloud, options.normals);
   SegmentParams params = options.params;
   params.camera_density = options.frame.camera.density;
   params.xstep = options.frame.xstep;
   params.ystep = options.frame.ystep;
-  const double delta = effective_distance_threshold(cloud, params);
-  CurvedScene scene = curved_scene(cloud, normals, regions, delta);
-  auto out = std::make_shared<CurvedSummary>();
-  for (CurvedSurface& s : scene.surfaces) out->fits.push_back(std::move(s.fit));
-  out->region_surface = std::move(scene.region_surface);
-  for (const Region& r : regions) out->region_normals.push_back(r.normal);
+  const double delta = effective_distance_threshold(grid.cloud, params);
+  auto out = std::make_shared<const CurvedSummary>(curved_summary(grid.cloud, normals, grid.regions, delta));
   ++scenes_computed;
   return out;
 }
@@ -95,7 +85,11 @@ std::shared_ptr<const CurvedSummary> summary_of(atom_t id_atom) {
     if (it != cache.end() && it->second.data.lock() == data) summary = it->second.summary;
   }
   if (!summary) {
-    summary = compute(id, *data);
+    summary = data->stored_curved();
+    if (!summary) {
+      summary = compute(id, *data);
+      SceneCache::instance().store_curved(id, *data, *summary);
+    }
     std::lock_guard<std::mutex> lock(cache_mutex);
     cache[id] = Entry{data, summary};
   }

@@ -234,6 +234,8 @@ PREDICATE(cache_statistics_native, 1) {
     item("disk_write_failures", s.disk_write_failures);
     item("loads", s.segmentations);
     item("evictions", s.evictions);
+    item("curved_disk_hits", s.curved_disk_hits);
+    item("curved_writes", s.curved_writes);
     item("regions_computed", s.regions_computed);
     item("pairs_computed", s.pairs_computed);
     item("directional_computed", s.directional_computed);

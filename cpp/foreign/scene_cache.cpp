@@ -1,5 +1,6 @@
 #include "scene_cache.hpp"
 
+#include "curved_summary.hpp"
 #include "disk_cache.hpp"
 #include "scene_errors.hpp"
 #include "pipeline.hpp"
@@ -120,7 +121,7 @@ std::shared_ptr<SceneData> SceneCache::get(const std::string& id) {
   }
   ++memory_misses_;
   try {
-    slot->data = load(slot->spec);
+    slot->data = load(*slot);
   } catch (...) {
     // A scene that cannot be loaded takes no room in the cache; the next
     // query tries again and raises the same error.
@@ -132,17 +133,28 @@ std::shared_ptr<SceneData> SceneCache::get(const std::string& id) {
   return slot->data;
 }
 
-std::shared_ptr<SceneData> SceneCache::load(const SceneSpec& spec) {
+std::shared_ptr<SceneData> SceneCache::load(Slot& slot) {
+  const SceneSpec& spec = slot.spec;
   const CoreOptions options = core_options(spec);
   const std::string dir = disk_dir();
   DiskKey key;
   std::vector<RegionData> regions;
   if (!dir.empty()) {
     key = disk_key(spec, options);
-    switch (read_disk_cache(dir, key, regions)) {
-      case DiskRead::hit:
+    slot.disk_dir = dir;
+    slot.key_text = key.text;
+    slot.key_file = key.file_name;
+    std::optional<CurvedSummary> curved;
+    switch (read_disk_cache(dir, key, regions, curved)) {
+      case DiskRead::hit: {
         ++disk_hits_;
-        return std::make_shared<SceneData>(std::move(regions), counters_);
+        std::shared_ptr<const CurvedSummary> stored;
+        if (curved) {
+          ++curved_disk_hits_;
+          stored = std::make_shared<const CurvedSummary>(std::move(*curved));
+        }
+        return std::make_shared<SceneData>(std::move(regions), counters_, std::move(stored));
+      }
       case DiskRead::missing:
         ++disk_misses_;
         break;
@@ -163,6 +175,30 @@ std::shared_ptr<SceneData> SceneCache::load(const SceneSpec& spec) {
       ++disk_write_failures_;
   }
   return std::make_shared<SceneData>(std::move(regions), counters_);
+}
+
+void SceneCache::store_curved(const std::string& id, const SceneData& data, const CurvedSummary& summary) {
+  std::shared_ptr<Slot> slot;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = memory_.find(id);
+    if (it == memory_.end()) return;
+    slot = it->second;
+  }
+  DiskKey key;
+  std::string dir;
+  {
+    std::lock_guard<std::mutex> load_lock(slot->load_mutex);
+    if (slot->data.get() != &data || slot->disk_dir.empty()) return;
+    dir = slot->disk_dir;
+    key.text = slot->key_text;
+    key.file_name = slot->key_file;
+  }
+  std::lock_guard<std::mutex> lock(disk_write_mutex_);
+  if (write_disk_cache(dir, key, data.regions(), &summary))
+    ++curved_writes_;
+  else
+    ++disk_write_failures_;
 }
 
 void SceneCache::set_capacity(std::size_t scenes) {
@@ -210,6 +246,8 @@ CacheStatistics SceneCache::statistics() const {
   s.disk_write_failures = disk_write_failures_;
   s.segmentations = segmentations_;
   s.evictions = evictions_;
+  s.curved_disk_hits = curved_disk_hits_;
+  s.curved_writes = curved_writes_;
   s.regions_computed = counters_.regions;
   s.pairs_computed = counters_.pairs;
   s.directional_computed = counters_.directional;
@@ -220,7 +258,7 @@ CacheStatistics SceneCache::statistics() const {
 
 void SceneCache::reset_statistics() {
   for (auto* c : {&memory_hits_, &memory_misses_, &disk_hits_, &disk_misses_, &disk_corrupt_, &disk_writes_,
-                  &disk_write_failures_, &segmentations_, &evictions_})
+                  &disk_write_failures_, &segmentations_, &evictions_, &curved_disk_hits_, &curved_writes_})
     *c = 0;
   counters_.regions = 0;
   counters_.pairs = 0;

@@ -27,6 +27,9 @@ struct CacheStatistics {
   long memory_hits = 0, memory_misses = 0;  // get() found the scene loaded / had to load it
   long disk_hits = 0, disk_misses = 0, disk_corrupt = 0, disk_writes = 0, disk_write_failures = 0;
   long segmentations = 0, evictions = 0;
+  // disk hits that held the scene's curved summary; files written again
+  // with one (store_curved)
+  long curved_disk_hits = 0, curved_writes = 0;
   long regions_computed = 0, pairs_computed = 0, directional_computed = 0, sets_computed = 0;
   double segment_ms = 0;  // total wall time spent segmenting
 };
@@ -49,6 +52,12 @@ class SceneCache {
   // Throws UnknownScene, InputError, std::invalid_argument.
   std::shared_ptr<SceneData> get(const std::string& id);
 
+  // Writes the scene's disk cache file again with its curved summary, if
+  // data is still the scene's loaded segmentation (not one of a scene
+  // since re-registered or evicted) and the disk cache is on; a failed
+  // write only costs time. summary has one entry per region of data.
+  void store_curved(const std::string& id, const SceneData& data, const CurvedSummary& summary);
+
   void set_capacity(std::size_t scenes);  // >= 1; evicts at once
   void flush();                           // memory only
   void set_disk_dir(const std::string& dir);  // "" turns the disk cache off
@@ -65,9 +74,12 @@ class SceneCache {
     std::list<std::string>::iterator lru_position;  // in lru_, while in memory_
     std::mutex load_mutex;
     std::shared_ptr<SceneData> data;
+    // where data was read or written on disk ("" dir: nowhere); set with data
+    std::string disk_dir;
+    std::string key_text, key_file;
   };
   void drop_locked(const std::string& id);
-  std::shared_ptr<SceneData> load(const SceneSpec& spec);
+  std::shared_ptr<SceneData> load(Slot& slot);
   void evict_locked(const std::string& keep);
 
   mutable std::mutex mutex_;
@@ -84,7 +96,8 @@ class SceneCache {
 
   FeatureCounters counters_;
   std::atomic<long> memory_hits_{0}, memory_misses_{0}, disk_hits_{0}, disk_misses_{0}, disk_corrupt_{0},
-      disk_writes_{0}, disk_write_failures_{0}, segmentations_{0}, evictions_{0};
+      disk_writes_{0}, disk_write_failures_{0}, segmentations_{0}, evictions_{0}, curved_disk_hits_{0},
+      curved_writes_{0};
   std::atomic<long long> segment_us_{0};
 };
 

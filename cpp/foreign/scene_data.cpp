@@ -36,9 +36,11 @@ BinCode bin_code(const std::string& name) {
   return it->second;
 }
 
-SceneData::SceneData(std::vector<RegionData> regions, FeatureCounters& counters)
+SceneData::SceneData(std::vector<RegionData> regions, FeatureCounters& counters,
+                     std::shared_ptr<const CurvedSummary> stored_curved)
     : regions_(std::move(regions)),
       counters_(counters),
+      stored_curved_(std::move(stored_curved)),
       region_once_(new std::once_flag[regions_.size()]),
       region_features_(regions_.size()),
       region_bins_(regions_.size()) {}

@@ -32,6 +32,8 @@ struct RegionData {
   Point normal = Point::Zero();
 };
 
+struct CurvedSummary;  // curved_summary.hpp
+
 // How many features were computed, over all scenes (tests use it to check
 // that computation is lazy).
 struct FeatureCounters {
@@ -65,13 +67,20 @@ constexpr std::size_t region_bin_count = 0 PLOCRL_REGION_BINNED(PLOCRL_FEATURE_C
 
 class SceneData {
  public:
-  SceneData(std::vector<RegionData> regions, FeatureCounters& counters);
+  // stored_curved: the scene's curved summary as its disk cache file held
+  // it, or null.
+  SceneData(std::vector<RegionData> regions, FeatureCounters& counters,
+            std::shared_ptr<const CurvedSummary> stored_curved = nullptr);
   ~SceneData();
   SceneData(const SceneData&) = delete;
   SceneData& operator=(const SceneData&) = delete;
 
   std::size_t region_count() const { return regions_.size(); }
   const RegionData& region_data(std::size_t i) const { return regions_.at(i); }
+  const std::vector<RegionData>& regions() const { return regions_; }
+  // The curved summary read with the regions from disk, or null; it never
+  // changes (library(plocrl/curved) keeps what it computes itself).
+  const std::shared_ptr<const CurvedSummary>& stored_curved() const { return stored_curved_; }
 
   // 0-based indices; throw std::out_of_range past region_count().
   const RegionFeatures& region(std::size_t i);
@@ -104,6 +113,7 @@ class SceneData {
 
   std::vector<RegionData> regions_;
   FeatureCounters& counters_;
+  std::shared_ptr<const CurvedSummary> stored_curved_;
 
   std::unique_ptr<std::once_flag[]> region_once_;
   std::vector<RegionFeatures> region_features_;

@@ -77,6 +77,9 @@ plocrl_flush_cache :-
 %       disk_write_failures: the disk cache
 %     - loads: segmentations run; segment_ms: their total wall time
 %     - evictions: scenes evicted from memory
+%     - curved_disk_hits, curved_writes: disk hits that held the scene's
+%       curved summary (library(plocrl/curved)), files written again with
+%       one
 %     - regions_computed, pairs_computed, directional_computed,
 %       sets_computed: features computed (regions, unordered pairs,
 %       per-scene directional tables, region sets)

@@ -97,10 +97,87 @@ test(computed_once_per_scene) :-
     curved_flush,
     curved_statistics(_, Cached),
     assertion(Cached =:= 0),
-    plocrl_flush_cache,          % a new segmentation in memory: fitted again
+    plocrl_flush_cache,          % read again from disk, with its summary
     forall(member(R, Rs), ignore(cylinder(R))),
     curved_statistics(C2, _),
-    assertion(C2 =:= C1 + 1).
+    assertion(C2 =:= C1),
+    plocrl_disable_disk_cache,   % a new segmentation in memory: fitted again
+    call_cleanup(( plocrl_flush_cache,
+                   forall(member(R, Rs), ignore(cylinder(R))) ),
+                 use_temp_cache(_)),
+    curved_statistics(C3, _),
+    assertion(C3 =:= C1 + 1).
+
+% Everything the predicates give of each region and pair of a scene.
+answers(Id, Answers) :-
+    regions(Id, Rs),
+    findall(R-K-Vs, ( member(R, Rs), curved_kind(R, K),
+                      findall(N=V, ( member(N, [plane_rms, radius, rms, coverage, length,
+                                                axis_x, axis_y, axis_z]),
+                                     curved_value(R, N, V) ), Vs) ), Regions),
+    findall(C-P-D, ( member(C, Rs), member(P, Rs), axis_angle_value(C, P, D) ), Angles),
+    Answers = Regions-Angles.
+
+cache_stat(Name, Value) :-
+    plocrl_cache_statistics(Stats),
+    Stat =.. [Name, Value],
+    memberchk(Stat, Stats).
+
+% The scene's summary fitted afresh, with nothing of it on disk.
+fresh_answers(Id, Answers) :-
+    plocrl_clear_disk_cache,
+    plocrl_flush_cache,
+    curved_flush,
+    curved_statistics(C0, _),
+    answers(Id, Answers),
+    curved_statistics(C1, _),
+    assertion(C1 =:= C0 + 1).
+
+test(summary_read_back_from_disk) :-
+    crop('water_bottle/water_bottle_2/water_bottle_2_1_105', Id),
+    cache_stat(curved_writes, W0),
+    fresh_answers(Id, Fresh),
+    cache_stat(curved_writes, W1),
+    assertion(W1 =:= W0 + 1),
+    Fresh = Regions-Angles,
+    assertion(memberchk(_-cylinder-_, Regions)),
+    assertion(Angles \== []),
+    plocrl_flush_cache,
+    curved_flush,
+    curved_statistics(C0, _),
+    cache_stat(curved_disk_hits, H0),
+    answers(Id, Read),
+    curved_statistics(C1, _),
+    cache_stat(curved_disk_hits, H1),
+    assertion(C1 =:= C0),          % not fitted again
+    assertion(H1 =:= H0 + 1),
+    assertion(Read == Fresh).      % floats bit for bit
+
+test(truncated_cache_file_is_recomputed) :-
+    crop('ball/ball_1/ball_1_1_15', Id),
+    fresh_answers(Id, Fresh),
+    use_temp_cache(Dir),
+    directory_files(Dir, Names),
+    include([N]>>file_name_extension(_, plseg, N), Names, [File]),
+    directory_file_path(Dir, File, Path),
+    read_file_to_codes(Path, Codes, [type(binary)]),
+    length(Codes, Size),
+    Half is Size // 2,
+    length(Prefix, Half),
+    append(Prefix, _, Codes),
+    setup_call_cleanup(open(Path, write, Out, [type(binary)]),
+                       format(Out, '~s', [Prefix]),
+                       close(Out)),
+    plocrl_flush_cache,
+    curved_flush,
+    cache_stat(disk_corrupt, K0),
+    curved_statistics(C0, _),
+    answers(Id, Again),
+    cache_stat(disk_corrupt, K1),
+    curved_statistics(C1, _),
+    assertion(K1 =:= K0 + 1),
+    assertion(C1 =:= C0 + 1),      % fitted again
+    assertion(Again == Fresh).
 
 test(unbound_region, [error(instantiation_error)]) :-
     cylinder(_).

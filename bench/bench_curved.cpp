@@ -1,0 +1,143 @@
+// Curved summary benchmark: where the time of one scene's curved summary
+// (pl_curved.cpp's compute: frame load, normals, smooth components, fits,
+// region assignment) goes, stage by stage, on real uw-objects crops, each
+// stage timed alone in this thread's CPU time (the machine is shared).
+// The fits are split into the first plane, sphere and cylinder fits and
+// the trimmed refits (fit_surface's total minus the three first fits).
+// Each stage's output is checked against curved_scene() on the same input,
+// so a stage that skips work never counts. Never fails on time.
+//
+// Usage: bench_curved [EVERY]   every EVERY-th crop of uw-objects in name
+// order (default 20: 103 of the 2051 crops); `./plocrl bench curved`.
+// The current figures are in bench/RESULTS.md.
+#include "curved_fit.hpp"
+#include "curved_surfaces.hpp"
+#include "frame.hpp"
+#include "normals.hpp"
+#include "pipeline.hpp"
+#include "segment.hpp"
+
+#include "scene_spec.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace plocrl;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kData = PLOCRL_SHARED_DATA;
+
+double thread_cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
+// Runs f and adds its CPU time to total.
+template <class F>
+auto timed(double& total, F&& f) {
+  const double c0 = thread_cpu_ms();
+  auto result = f();
+  total += thread_cpu_ms() - c0;
+  return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int every = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  std::vector<std::string> crops;
+  const fs::path root = fs::path(kData) / "uw-objects";
+  if (!fs::is_directory(root)) {
+    std::fprintf(stderr, "bench curved: %s is missing\n", root.c_str());
+    return 1;
+  }
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 14 && name.compare(name.size() - 14, 14, "_depthcrop.png") == 0) crops.push_back(e.path().string());
+  }
+  std::sort(crops.begin(), crops.end());
+  double load = 0, normals_ms = 0, segment = 0, delta_ms = 0, components = 0, sort_ms = 0, plane = 0, sphere = 0,
+         cylinder = 0, surface = 0, assign = 0, whole = 0;
+  std::size_t scenes = 0, fitted = 0, mismatches = 0;
+  for (std::size_t k = 0; k < crops.size(); k += std::size_t(every)) {
+    foreign::SceneSpec spec;
+    spec.id = "bench";
+    spec.file = crops[k];
+    spec.options.min_region_base = 10;  // the experiments' scene option
+    const foreign::CoreOptions options = foreign::core_options(spec);
+    // The regions are the segmentation's (cached in a learning run, so
+    // not part of the summary's cost; timed for scale).
+    const std::vector<Region> regions = timed(segment, [&] {
+      return segment_file(spec.file, options.frame, options.normals, options.params).regions;
+    });
+    const OrganizedCloud cloud = timed(load, [&] { return load_frame(spec.file, options.frame); });
+    const std::vector<Point> normals = timed(normals_ms, [&] { return estimate_normals(cloud, options.normals); });
+    SegmentParams params = options.params;
+    params.camera_density = options.frame.camera.density;
+    params.xstep = options.frame.xstep;
+    params.ystep = options.frame.ystep;
+    const double delta = timed(delta_ms, [&] { return effective_distance_threshold(cloud, params); });
+    const CurvedSceneParams cp;
+    std::vector<std::vector<int>> comps =
+        timed(components, [&] { return smooth_components(cloud, normals, delta, cp.max_step_deg); });
+    timed(sort_ms, [&] {
+      std::stable_sort(comps.begin(), comps.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+      return 0;
+    });
+    std::vector<SurfaceFit> fits;
+    for (const auto& members : comps) {
+      if (members.size() < cp.min_component_points) break;
+      const std::size_t step = (members.size() + cp.max_fit_points - 1) / cp.max_fit_points;
+      std::vector<Point> pts, nrm;
+      for (std::size_t i = 0; i < members.size(); i += step)
+        pts.push_back(cloud.points[std::size_t(members[i])]), nrm.push_back(normals[std::size_t(members[i])]);
+      timed(plane, [&] { return fit_plane(pts); });
+      timed(sphere, [&] { return fit_sphere(pts); });
+      timed(cylinder, [&] { return fit_cylinder(pts, nrm); });
+      fits.push_back(timed(surface, [&] { return fit_surface(pts, nrm, cp.fit); }));
+      ++fitted;
+    }
+    // The assignment: curved_scene's whole cost minus its parts above.
+    const CurvedScene scene = timed(whole, [&] { return curved_scene(cloud, normals, regions, delta, cp); });
+    bool same = scene.surfaces.size() == fits.size();
+    for (std::size_t i = 0; same && i < fits.size(); ++i)
+      same = scene.surfaces[i].fit.kind == fits[i].kind && scene.surfaces[i].fit.plane.rms == fits[i].plane.rms;
+    if (!same) ++mismatches;
+    ++scenes;
+  }
+  assign = whole - components - sort_ms - surface;
+  const double refits = surface - plane - sphere - cylinder;
+  const double summary = load + normals_ms + delta_ms + whole;
+  const double n = double(scenes);
+  std::printf("bench curved: %zu uw-objects crops (every %d-th of %zu), %zu fitted components; ms CPU per crop\n",
+              scenes, every, crops.size(), fitted);
+  std::printf("  %-34s %8.2f  (segmentation, cached in a run: for scale)\n", "segment_file", segment / n);
+  const struct { const char* name; double ms; } rows[] = {
+      {"frame load (load_frame)", load},
+      {"normals (estimate_normals)", normals_ms},
+      {"distance threshold", delta_ms},
+      {"smooth components", components},
+      {"sort components", sort_ms},
+      {"fit: plane (first fit)", plane},
+      {"fit: sphere (first fit)", sphere},
+      {"fit: cylinder (first fit)", cylinder},
+      {"fit: trimmed refits and rule", refits},
+      {"region assignment and copies", assign},
+  };
+  for (const auto& r : rows) std::printf("  %-34s %8.2f  %5.1f %%\n", r.name, r.ms / n, 100 * r.ms / summary);
+  std::printf("  %-34s %8.2f\n", "summary (load + normals + scene)", summary / n);
+  if (mismatches) {
+    std::printf("bench curved: %zu scenes' stage-by-stage fits differ from curved_scene's\n", mismatches);
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,54 @@
+#pragma once
+// What library(plocrl/curved) keeps of a scene's curved surfaces
+// (curved_surfaces.hpp): the fits, which fit each region lies on, and the
+// regions' normals; the components' grid indices are dropped (a crop's
+// largest component holds up to 40 000 of them).
+//
+// It is stored in the scene's disk cache file beside the segmentation
+// (disk_cache.hpp), so that a warm run reads it instead of loading the
+// frame again, estimating its normals and fitting (about 30 ms CPU a
+// uw-objects crop, `./plocrl bench curved`). Doubles and floats are stored
+// bit for bit: a summary read back equals the one computed, field by field.
+//
+// Encoding (native byte order, appended to the cache file's bytes):
+//   u64 fit count, then per fit:
+//     u8 kind, f64 x 3 plane centroid, f64 x 3 plane normal, f64 plane rms,
+//     u8 has sphere [f64 x 3 centre, f64 radius, rms, coverage],
+//     u8 has cylinder [f64 x 3 axis, f64 x 3 point, f64 radius, rms,
+//                      coverage, length, normal_flatness],
+//     f64 noise, cylinder_inliers, sphere_inliers
+//   u64 region count, i32 surface per region (-1 or < fit count),
+//   f32 x 3 normal per region
+
+#include "cloud.hpp"
+#include "curved_fit.hpp"
+#include "region.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace plocrl::foreign {
+
+struct CurvedSummary {
+  std::vector<SurfaceFit> fits;
+  std::vector<int> region_surface;  // per region, index into fits or -1
+  std::vector<Point> region_normals;
+};
+
+// The summary of curved_scene(cloud, normals, regions, delta) with its
+// default parameters.
+CurvedSummary curved_summary(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                             const std::vector<Region>& regions, double delta);
+
+// Appends the encoding above to out.
+void append_curved_summary(std::string& out, const CurvedSummary& summary);
+
+// Decodes a summary from bytes[pos, end) into out and advances pos; false
+// (out and pos unspecified) for truncated bytes, a kind out of range, a
+// flag other than 0 or 1, a region count other than region_count or a
+// surface index out of range. Never throws for bad bytes.
+bool read_curved_summary(const std::string& bytes, std::size_t& pos, std::size_t end, std::size_t region_count,
+                         CurvedSummary& out);
+
+}  // namespace plocrl::foreign

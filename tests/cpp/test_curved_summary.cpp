@@ -1,0 +1,229 @@
+// The curved summary in the disk cache file (cpp/foreign/curved_summary.hpp,
+// disk_cache.hpp): computed on real uw-objects crops, stored, read back
+// equal in every field, bit for bit; a file cut short, a flipped byte or
+// the previous format is refused, never misread.
+#include "content_hash.hpp"
+#include "curved_summary.hpp"
+#include "disk_cache.hpp"
+#include "scene_spec.hpp"
+
+#include "pipeline.hpp"
+#include "segment.hpp"
+
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+using namespace plocrl;
+using namespace plocrl::foreign;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kObjects = std::string(PLOCRL_SHARED_DATA) + "/uw-objects/";
+
+struct Computed {
+  std::vector<RegionData> regions;
+  CurvedSummary summary;
+};
+
+// As library(plocrl/curved) computes it: the crop segmented under the
+// experiments' options, its normals, the segmentation's distance threshold.
+Computed compute(const std::string& crop) {
+  SceneSpec spec;
+  spec.id = "test";
+  spec.file = kObjects + crop + "_depthcrop.png";
+  spec.options.min_region_base = 10;
+  const CoreOptions options = core_options(spec);
+  const Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
+  SegmentParams params = options.params;
+  params.camera_density = options.frame.camera.density;
+  params.xstep = options.frame.xstep;
+  params.ystep = options.frame.ystep;
+  Computed out;
+  for (const Region& r : seg.regions) out.regions.push_back({region_points(seg.cloud, r), r.mass, r.normal});
+  out.summary = curved_summary(seg.cloud, seg.normals, seg.regions,
+                               effective_distance_threshold(seg.cloud, params));
+  return out;
+}
+
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool same_vector(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
+}
+
+void check_same(const CurvedSummary& a, const CurvedSummary& b) {
+  REQUIRE(a.fits.size() == b.fits.size());
+  for (std::size_t i = 0; i < a.fits.size(); ++i) {
+    const SurfaceFit &f = a.fits[i], &g = b.fits[i];
+    CHECK(f.kind == g.kind);
+    CHECK(same_vector(f.plane.centroid, g.plane.centroid));
+    CHECK(same_vector(f.plane.normal, g.plane.normal));
+    CHECK(same_bits(f.plane.rms, g.plane.rms));
+    REQUIRE(f.sphere.has_value() == g.sphere.has_value());
+    if (f.sphere) {
+      CHECK(same_vector(f.sphere->centre, g.sphere->centre));
+      CHECK(same_bits(f.sphere->radius, g.sphere->radius));
+      CHECK(same_bits(f.sphere->rms, g.sphere->rms));
+      CHECK(same_bits(f.sphere->coverage_deg, g.sphere->coverage_deg));
+    }
+    REQUIRE(f.cylinder.has_value() == g.cylinder.has_value());
+    if (f.cylinder) {
+      CHECK(same_vector(f.cylinder->axis, g.cylinder->axis));
+      CHECK(same_vector(f.cylinder->point, g.cylinder->point));
+      CHECK(same_bits(f.cylinder->radius, g.cylinder->radius));
+      CHECK(same_bits(f.cylinder->rms, g.cylinder->rms));
+      CHECK(same_bits(f.cylinder->coverage_deg, g.cylinder->coverage_deg));
+      CHECK(same_bits(f.cylinder->length, g.cylinder->length));
+      CHECK(same_bits(f.cylinder->normal_flatness, g.cylinder->normal_flatness));
+    }
+    CHECK(same_bits(f.noise, g.noise));
+    CHECK(same_bits(f.cylinder_inliers, g.cylinder_inliers));
+    CHECK(same_bits(f.sphere_inliers, g.sphere_inliers));
+  }
+  CHECK(a.region_surface == b.region_surface);
+  REQUIRE(a.region_normals.size() == b.region_normals.size());
+  for (std::size_t i = 0; i < a.region_normals.size(); ++i)
+    for (int k = 0; k < 3; ++k) CHECK(same_bits(a.region_normals[i][k], b.region_normals[i][k]));
+}
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("plocrl_curved_summary_" + std::to_string(getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void write_bytes(const fs::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+}  // namespace
+
+TEST_CASE("CurvedSummary/StoredAndReadBackBitForBit") {
+  TempDir dir;
+  DiskKey key{"curved summary test key", "scene.plseg"};
+  // a bottle (cylinders) and a ball (spheres): both optional fits stored
+  for (const char* crop : {"water_bottle/water_bottle_2/water_bottle_2_1_105", "ball/ball_1/ball_1_1_15"}) {
+    CAPTURE(crop);
+    const Computed c = compute(crop);
+    REQUIRE(c.summary.fits.size() >= 1);
+    REQUIRE(c.summary.region_surface.size() == c.regions.size());
+    REQUIRE(write_disk_cache(dir.path.string(), key, c.regions, &c.summary));
+    std::vector<RegionData> regions;
+    std::optional<CurvedSummary> read;
+    REQUIRE(read_disk_cache(dir.path.string(), key, regions, read) == DiskRead::hit);
+    REQUIRE(read.has_value());
+    REQUIRE(regions.size() == c.regions.size());
+    check_same(c.summary, *read);
+    // and a fresh computation gives the very same summary again
+    check_same(compute(crop).summary, *read);
+  }
+  // named kinds survive (the fits are not all planes)
+  const Computed ball = compute("ball/ball_1/ball_1_1_15");
+  bool sphere = false;
+  for (const SurfaceFit& f : ball.summary.fits) sphere = sphere || f.kind == SurfaceKind::sphere;
+  CHECK(sphere);
+}
+
+TEST_CASE("CurvedSummary/FileWithoutSummaryAndBadFiles") {
+  TempDir dir;
+  DiskKey key{"curved summary test key", "scene.plseg"};
+  const Computed c = compute("coffee_mug/coffee_mug_1/coffee_mug_1_1_15");
+  const fs::path file = dir.path / key.file_name;
+
+  // the segmentation alone: a hit without a summary
+  REQUIRE(write_disk_cache(dir.path.string(), key, c.regions));
+  std::vector<RegionData> regions;
+  std::optional<CurvedSummary> read = c.summary;
+  REQUIRE(read_disk_cache(dir.path.string(), key, regions, read) == DiskRead::hit);
+  CHECK(!read.has_value());
+  CHECK(regions.size() == c.regions.size());
+
+  // a summary of another region count is not written
+  CurvedSummary short_summary = c.summary;
+  short_summary.region_surface.pop_back();
+  CHECK(!write_disk_cache(dir.path.string(), key, c.regions, &short_summary));
+
+  REQUIRE(write_disk_cache(dir.path.string(), key, c.regions, &c.summary));
+  const std::string good = read_bytes(file);
+  auto refused = [&](const std::string& bytes) {
+    write_bytes(file, bytes);
+    std::vector<RegionData> r = {RegionData{}};
+    std::optional<CurvedSummary> s;
+    const DiskRead result = read_disk_cache(dir.path.string(), key, r, s);
+    // nothing is given out of a refused file
+    return result == DiskRead::corrupt && r.size() == 1 && !s.has_value();
+  };
+  // cut anywhere in the summary, or anywhere at all
+  for (std::size_t cut : {good.size() - 1, good.size() - 9, good.size() - 100, good.size() / 2, std::size_t(12)})
+    CHECK(refused(good.substr(0, cut)));
+  // a flipped byte in the summary
+  std::string flipped = good;
+  flipped[good.size() - 40] ^= 0x10;
+  CHECK(refused(flipped));
+  // the previous format version: recomputed, never read as this one
+  // (checksum made right, so that the version byte itself refuses it)
+  std::string old = good;
+  old[9] = '\1';
+  const std::uint64_t sum = fnv1a(old.data(), old.size() - 8);
+  std::memcpy(old.data() + old.size() - 8, &sum, 8);
+  CHECK(refused(old));
+  write_bytes(file, good);
+  CHECK(read_disk_cache(dir.path.string(), key, regions, read) == DiskRead::hit);
+  CHECK(read.has_value());
+}
+
+TEST_CASE("CurvedSummary/DecoderChecksIndicesAndFlags") {
+  // Re-summed bytes reach the decoder itself: a surface index out of
+  // range, a kind out of range or a bad flag is refused.
+  const Computed c = compute("water_bottle/water_bottle_2/water_bottle_2_1_105");
+  std::string bytes;
+  append_curved_summary(bytes, c.summary);
+  std::size_t pos = 0;
+  CurvedSummary out;
+  REQUIRE(read_curved_summary(bytes, pos, bytes.size(), c.regions.size(), out));
+  CHECK(pos == bytes.size());
+  pos = 0;
+  CHECK(!read_curved_summary(bytes, pos, bytes.size(), c.regions.size() + 1, out));
+
+  CurvedSummary bad = c.summary;
+  bad.region_surface[0] = int(bad.fits.size());
+  std::string b1;
+  append_curved_summary(b1, bad);
+  pos = 0;
+  CHECK(!read_curved_summary(b1, pos, b1.size(), c.regions.size(), out));
+
+  std::string b2 = bytes;
+  b2[8] = 7;  // the first fit's kind
+  pos = 0;
+  CHECK(!read_curved_summary(b2, pos, b2.size(), c.regions.size(), out));
+
+  std::string b3 = bytes;
+  b3[8 + 1 + 56] = 2;  // the first fit's sphere flag
+  pos = 0;
+  CHECK(!read_curved_summary(b3, pos, b3.size(), c.regions.size(), out));
+
+  for (std::size_t cut = 0; cut < bytes.size(); cut += 97) {
+    pos = 0;
+    CHECK(!read_curved_summary(bytes, pos, cut, c.regions.size(), out));
+  }
+}
