@@ -5,7 +5,10 @@
 // The fits are split into the first plane, sphere and cylinder fits and
 // the trimmed refits (fit_surface's total minus the three first fits).
 // Each stage's output is checked against curved_scene() on the same input,
-// so a stage that skips work never counts. Never fails on time.
+// so a stage that skips work never counts. The fits are also made with
+// refits every round (CurvedParams::stop_at_fixed_point false, the
+// baseline) and compared field by field, bit for bit, with the default's,
+// which stops when a round keeps the last fit's points. Never fails on time.
 //
 // Usage: bench_curved [EVERY]   every EVERY-th crop of uw-objects in name
 // order (default 20: 103 of the 2051 crops); `./plocrl bench curved`.
@@ -22,6 +25,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <functional>
@@ -50,6 +54,29 @@ auto timed(double& total, F&& f) {
   return result;
 }
 
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool same_fit(const SurfaceFit& f, const SurfaceFit& g) {
+  bool same = f.kind == g.kind && same_bits(f.plane.centroid, g.plane.centroid) &&
+              same_bits(f.plane.normal, g.plane.normal) && same_bits(f.plane.rms, g.plane.rms) &&
+              same_bits(f.noise, g.noise) && same_bits(f.cylinder_inliers, g.cylinder_inliers) &&
+              same_bits(f.sphere_inliers, g.sphere_inliers) && f.sphere.has_value() == g.sphere.has_value() &&
+              f.cylinder.has_value() == g.cylinder.has_value();
+  if (same && f.sphere)
+    same = same_bits(f.sphere->centre, g.sphere->centre) && same_bits(f.sphere->radius, g.sphere->radius) &&
+           same_bits(f.sphere->rms, g.sphere->rms) && same_bits(f.sphere->coverage_deg, g.sphere->coverage_deg);
+  if (same && f.cylinder)
+    same = same_bits(f.cylinder->axis, g.cylinder->axis) && same_bits(f.cylinder->point, g.cylinder->point) &&
+           same_bits(f.cylinder->radius, g.cylinder->radius) && same_bits(f.cylinder->rms, g.cylinder->rms) &&
+           same_bits(f.cylinder->coverage_deg, g.cylinder->coverage_deg) &&
+           same_bits(f.cylinder->length, g.cylinder->length) &&
+           same_bits(f.cylinder->normal_flatness, g.cylinder->normal_flatness);
+  return same;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,8 +93,8 @@ int main(int argc, char** argv) {
   }
   std::sort(crops.begin(), crops.end());
   double load = 0, normals_ms = 0, segment = 0, delta_ms = 0, components = 0, sort_ms = 0, plane = 0, sphere = 0,
-         cylinder = 0, surface = 0, assign = 0, whole = 0;
-  std::size_t scenes = 0, fitted = 0, mismatches = 0;
+         cylinder = 0, surface = 0, assign = 0, whole = 0, every_round = 0;
+  std::size_t scenes = 0, fitted = 0, mismatches = 0, baseline_differs = 0;
   for (std::size_t k = 0; k < crops.size(); k += std::size_t(every)) {
     foreign::SceneSpec spec;
     spec.id = "bench";
@@ -104,6 +131,10 @@ int main(int argc, char** argv) {
       timed(sphere, [&] { return fit_sphere(pts); });
       timed(cylinder, [&] { return fit_cylinder(pts, nrm); });
       fits.push_back(timed(surface, [&] { return fit_surface(pts, nrm, cp.fit); }));
+      CurvedParams baseline = cp.fit;
+      baseline.stop_at_fixed_point = false;
+      const SurfaceFit refit_all = timed(every_round, [&] { return fit_surface(pts, nrm, baseline); });
+      if (!same_fit(refit_all, fits.back())) ++baseline_differs;
       ++fitted;
     }
     // The assignment: curved_scene's whole cost minus its parts above.
@@ -135,6 +166,10 @@ int main(int argc, char** argv) {
   };
   for (const auto& r : rows) std::printf("  %-34s %8.2f  %5.1f %%\n", r.name, r.ms / n, 100 * r.ms / summary);
   std::printf("  %-34s %8.2f\n", "summary (load + normals + scene)", summary / n);
+  std::printf("fit_surface, ms CPU per crop: %.2f stopping at a fixed point, %.2f refitting every round "
+              "(baseline), ratio %.2f; fits bit for bit the same: %zu of %zu\n",
+              surface / n, every_round / n, surface / every_round, fitted - baseline_differs, fitted);
+  if (baseline_differs) return 1;
   if (mismatches) {
     std::printf("bench curved: %zu scenes' stage-by-stage fits differ from curved_scene's\n", mismatches);
     return 1;

@@ -309,28 +309,39 @@ SurfaceFit fit_surface(const std::vector<Point>& points, const std::vector<Point
   // through normals smoothed across the contact); refit on the points
   // within the noise bound of the last fit while they are at least half.
   const double trim = params.trim_factor * params.noise_factor * kinect_axial_noise(out.plane.centroid.z());
+  // fitted[i]: point i is among those the last fit was made on
+  std::vector<char> fitted(points.size(), 1), keep(points.size());
   for (int round = 0; round < params.trim_rounds && out.cylinder; ++round) {
     std::vector<Point> p2, n2;
     const Eigen::Vector3d a = out.cylinder->axis, c = out.cylinder->point;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double r = (points[i].cast<double>() - c).cross(a).norm() - out.cylinder->radius;
-      if (std::abs(r) <= trim) p2.push_back(points[i]), n2.push_back(normals[i]);
+      keep[i] = std::abs(r) <= trim;
+      if (keep[i]) p2.push_back(points[i]), n2.push_back(normals[i]);
     }
     if (p2.size() < points.size() / 2 || p2.size() < 5) break;
+    if (params.stop_at_fixed_point && keep == fitted) break;
     std::optional<CylinderFit> refit = fit_cylinder(p2, n2);
     if (!refit) break;
     out.cylinder = refit;
     out.cylinder_inliers = double(p2.size()) / double(points.size());
+    fitted.swap(keep);
   }
+  std::fill(fitted.begin(), fitted.end(), 1);
   for (int round = 0; round < params.trim_rounds && out.sphere; ++round) {
     std::vector<Point> p2;
-    for (const Point& p : points)
-      if (std::abs((p.cast<double>() - out.sphere->centre).norm() - out.sphere->radius) <= trim) p2.push_back(p);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Point& p = points[i];
+      keep[i] = std::abs((p.cast<double>() - out.sphere->centre).norm() - out.sphere->radius) <= trim;
+      if (keep[i]) p2.push_back(p);
+    }
     if (p2.size() < points.size() / 2 || p2.size() < 4) break;
+    if (params.stop_at_fixed_point && keep == fitted) break;
     std::optional<SphereFit> refit = fit_sphere(p2);
     if (!refit) break;
     out.sphere = refit;
     out.sphere_inliers = double(p2.size()) / double(points.size());
+    fitted.swap(keep);
   }
   if (out.plane.rms <= out.noise) {
     out.kind = SurfaceKind::plane;

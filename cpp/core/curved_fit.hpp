@@ -115,6 +115,12 @@ struct CurvedParams {
   // cereal_box unchanged.
   int trim_rounds = 6;
   double trim_factor = 1.5;
+  // Stop the refits when a round keeps the very points the last fit was
+  // made on: the fit is a function of its points, so that refit and every
+  // round after it would give the last fit again, bit for bit. False
+  // refits every round (the baseline of `./plocrl bench curved`, which
+  // checks that both give the same fits).
+  bool stop_at_fixed_point = true;
 };
 
 // sigma(z) of CurvedParams, metres.
