@@ -9,7 +9,7 @@
 // cloud written as ascii, binary and binary_compressed PCD, and its
 // segmentation as a .seg file; the labelled cloud osd/learn/learn0.pcd for
 // the point-label reader of labelled scenes; the crop's disk cache file
-// (cpp/foreign/disk_cache.cpp, compiled in). Mutations: flipped bits, overwritten bytes,
+// with its curved summary (cpp/foreign/disk_cache.cpp, compiled in). Mutations: flipped bits, overwritten bytes,
 // truncation, inserted or deleted bytes, and for text a number of the header
 // replaced by an extreme (0, -1, 2^31, 2^32 - 1, 10^11, nan) or a line
 // dropped or doubled. Target: 0 crashes, 0 hangs, 0 blow-ups for plocrl.
@@ -209,7 +209,13 @@ int main(int argc, char** argv) {
   for (const Region& r : seg.regions) cached.push_back({region_points(seg.cloud, r), r.mass, r.normal});
   const fs::path cache_dir = dir / "cache";
   fs::create_directories(cache_dir);
-  if (!foreign::write_disk_cache(cache_dir.string(), key, cached)) {
+  SegmentParams curved_params = params;  // the threshold as library(plocrl/curved) takes it
+  curved_params.camera_density = fo.camera.density;
+  curved_params.xstep = fo.xstep;
+  curved_params.ystep = fo.ystep;
+  const foreign::CurvedSummary curved = foreign::curved_summary(
+      seg.cloud, seg.normals, seg.regions, effective_distance_threshold(seg.cloud, curved_params));
+  if (!foreign::write_disk_cache(cache_dir.string(), key, cached, &curved)) {
     std::fprintf(stderr, "bench fuzz: cannot write the seed cache file\n");
     return 1;
   }
