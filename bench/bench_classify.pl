@@ -1,4 +1,4 @@
-/*  ./plocrl bench classify [--frames N]
+/*  ./plocrl bench classify [--frames N] [--theory DIR]
 
     What a resident classifier (library(plocrl/classifier)) costs per
     frame, split into its stages, for a 640x480 desk frame of
@@ -7,7 +7,8 @@
 
     The theory: trial 1 of the recommended experiment on uw-objects, as
     `./plocrl bench scenes` learns it (bench/bench_theory.pl, out/bench/
-    scenes), compiled once. The disk cache is off and every frame is a
+    scenes), or the trial folder or .result DIR (--theory), compiled once
+    with the scene options it was learned under. The disk cache is off and every frame is a
     new scene, as a camera's frames are. Per frame, in one thread:
 
       - load: the frame read and back-projected (frame_load_native, the
@@ -42,7 +43,7 @@
 :- use_module(library(yall)).
 :- use_module(library(option)).
 :- use_module(library(plocrl)).
-:- use_module(library(plocrl/classify), [classify_regions/4, classify_file/4]).
+:- use_module(library(plocrl/classify), [classify_regions/4, classify_file/4, load_theory/2, theory_scene_options/2]).
 :- use_module(library(plocrl/objects)).
 :- use_module(library(plocrl/objects_native), [frame_load_native/2]).   % timed apart
 :- use_module(library(plocrl/support), [support_scene/2]).
@@ -52,16 +53,21 @@
 
 main(Argv) :-
     (   memberchk('--help', Argv) ; memberchk('-h', Argv) ), !,
-    format("usage: ./plocrl bench classify [--frames N]~n", []).
+    format("usage: ./plocrl bench classify [--frames N] [--theory DIR]~n", []).
 main(Argv) :-
-    (   Argv = ['--frames', X], atom_number(X, NF), integer(NF), NF > 0 -> true
-    ;   Argv == [] -> NF = 24
-    ;   format(user_error, "bench classify: usage: ./plocrl bench classify [--frames N]~n", []), halt(2)
+    (   bench_options(Argv, 24-recommended, NF-Which) -> true
+    ;   format(user_error, "bench classify: usage: ./plocrl bench classify [--frames N] [--theory DIR]~n", []),
+        halt(2)
     ),
     resolve_path(shared('data/uw-objects'), '.', Objects),
     resolve_path(shared('data/uw-scenes/table_1'), '.', Scenes),
-    resolve_path(project('out/bench/scenes'), '.', Out),
-    bench_theory(Objects, Out, _, Theory, SceneOptions),
+    (   Which == recommended
+    ->  resolve_path(project('out/bench/scenes'), '.', Out),
+        bench_theory(Objects, Out, _, Theory, SceneOptions)
+    ;   load_theory(Which, Theory),
+        theory_scene_options(Which, SceneOptions),
+        format("theory: ~w~nscene options of the theory: ~q~n", [Which, SceneOptions])
+    ),
     plocrl_disable_disk_cache,
     full_frames(Scenes, NF, Fulls),
     crops(Objects, NF, Crops),
@@ -74,6 +80,14 @@ main(Argv) :-
     maplist(full_frame(Theory, SceneOptions, C), Fulls, FullStages, FullCalls, Baseline),
     maplist(crop_frame(Theory, SceneOptions, CC), Crops, CropStages, CropCalls),
     table(FullStages, CropStages, FullCalls, CropCalls, Baseline).
+
+bench_options([], O, O).
+bench_options(['--frames', X|T], _-W, O) :-
+    atom_number(X, N), integer(N), N > 0,
+    bench_options(T, N-W, O).
+bench_options(['--theory', D|T], N-_, O) :-
+    absolute_file_name(D, A),
+    bench_options(T, N-A, O).
 
 full_frame(Theory, SceneOptions, C, File, Stages, Call, Base) :-
     stages(Theory, SceneOptions, objects, File, Stages),
