@@ -42,8 +42,8 @@ std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, con
   return out;
 }
 
-CurvedScene curved_scene(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                         const std::vector<Region>& regions, double delta, const CurvedSceneParams& params) {
+CurvedScene curved_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                              const std::vector<Region>& regions, double delta, const CurvedSceneParams& params) {
   std::vector<std::vector<int>> components = smooth_components(cloud, normals, delta, params.max_step_deg);
   std::stable_sort(components.begin(), components.end(),
                    [](const auto& a, const auto& b) { return a.size() > b.size(); });
@@ -51,20 +51,8 @@ CurvedScene curved_scene(const OrganizedCloud& cloud, const std::vector<Point>& 
   std::vector<int> surface_of(cloud.size(), -1);
   for (auto& members : components) {
     if (members.size() < params.min_component_points) break;
+    for (int i : members) surface_of[std::size_t(i)] = int(out.surfaces.size());
     CurvedSurface s;
-    std::vector<Point> points, point_normals;
-    const std::size_t cap = std::max<std::size_t>(params.max_fit_points, 1);
-    const std::size_t step = (members.size() + cap - 1) / cap;
-    points.reserve(members.size() / step + 1);
-    point_normals.reserve(members.size() / step + 1);
-    for (std::size_t k = 0; k < members.size(); ++k) {
-      const std::size_t i = std::size_t(members[k]);
-      surface_of[i] = int(out.surfaces.size());
-      if (k % step != 0) continue;
-      points.push_back(cloud.points[i]);
-      point_normals.push_back(normals[i]);
-    }
-    s.fit = fit_surface(points, point_normals, params.fit);
     s.indices = std::move(members);
     out.surfaces.push_back(std::move(s));
   }
@@ -82,6 +70,31 @@ CurvedScene curved_scene(const OrganizedCloud& cloud, const std::vector<Point>& 
     for (std::size_t s = 0; s < votes.size(); ++s)
       if (votes[s] > best_votes) best = int(s), best_votes = votes[s];
     out.region_surface.push_back(best);
+  }
+  return out;
+}
+
+ComponentSample component_sample(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                 const std::vector<int>& members, const CurvedSceneParams& params) {
+  ComponentSample out;
+  const std::size_t cap = std::max<std::size_t>(params.max_fit_points, 1);
+  const std::size_t step = std::max<std::size_t>((members.size() + cap - 1) / cap, 1);
+  out.points.reserve(members.size() / step + 1);
+  out.normals.reserve(members.size() / step + 1);
+  for (std::size_t k = 0; k < members.size(); k += step) {
+    const std::size_t i = std::size_t(members[k]);
+    out.points.push_back(cloud.points[i]);
+    out.normals.push_back(normals[i]);
+  }
+  return out;
+}
+
+CurvedScene curved_scene(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                         const std::vector<Region>& regions, double delta, const CurvedSceneParams& params) {
+  CurvedScene out = curved_components(cloud, normals, regions, delta, params);
+  for (CurvedSurface& s : out.surfaces) {
+    const ComponentSample sample = component_sample(cloud, normals, s.indices, params);
+    s.fit = fit_surface(sample.points, sample.normals, params.fit);
   }
   return out;
 }

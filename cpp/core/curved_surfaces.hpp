@@ -76,7 +76,22 @@ struct CurvedScene {
 std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                                 double delta, double max_step_deg);
 
-// Components, fits and the region assignment; delta as for smooth_components.
+// The components of at least min_component_points, largest first, and the
+// region assignment, without fits; delta as for smooth_components.
+CurvedScene curved_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                              const std::vector<Region>& regions, double delta,
+                              const CurvedSceneParams& params = CurvedSceneParams());
+
+// The points a component is fitted on: every k-th of its members, k the
+// smallest step that leaves at most max_fit_points, with their normals.
+struct ComponentSample {
+  std::vector<Point> points, normals;
+};
+ComponentSample component_sample(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                 const std::vector<int>& members, const CurvedSceneParams& params);
+
+// curved_components with every surface fitted on its component_sample
+// (fit_surface); delta as for smooth_components.
 CurvedScene curved_scene(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                          const std::vector<Region>& regions, double delta,
                          const CurvedSceneParams& params = CurvedSceneParams());

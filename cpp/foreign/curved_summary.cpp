@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <utility>
 
 namespace plocrl::foreign {
@@ -79,7 +80,35 @@ CurvedSummary curved_summary(const OrganizedCloud& cloud, const std::vector<Poin
   return out;
 }
 
+LazyFits::LazyFits(std::vector<ComponentSample> samples)
+    : samples_(std::move(samples)), fits_(samples_.size()), once_(new std::once_flag[samples_.size()]) {}
+
+const SurfaceFit& LazyFits::get(std::size_t s) {
+  std::call_once(once_[s], [&] {
+    ComponentSample& sample = samples_[s];
+    fits_[s] = fit_surface(sample.points, sample.normals, CurvedSceneParams().fit);
+    sample = ComponentSample();
+  });
+  return fits_[s];
+}
+
+CurvedSummary curved_summary_lazy(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                  const std::vector<Region>& regions, double delta) {
+  const CurvedSceneParams params;
+  CurvedScene scene = curved_components(cloud, normals, regions, delta, params);
+  std::vector<ComponentSample> samples;
+  samples.reserve(scene.surfaces.size());
+  for (const CurvedSurface& s : scene.surfaces) samples.push_back(component_sample(cloud, normals, s.indices, params));
+  CurvedSummary out;
+  out.lazy = std::make_shared<LazyFits>(std::move(samples));
+  out.region_surface = std::move(scene.region_surface);
+  out.region_normals.reserve(regions.size());
+  for (const Region& r : regions) out.region_normals.push_back(r.normal);
+  return out;
+}
+
 void append_curved_summary(std::string& out, const CurvedSummary& summary) {
+  if (summary.lazy) throw std::logic_error("append_curved_summary: a lazy summary's fits are not all made");
   put(out, std::uint64_t(summary.fits.size()));
   for (const SurfaceFit& f : summary.fits) {
     put(out, std::uint8_t(f.kind));

@@ -24,16 +24,39 @@
 #include "curved_fit.hpp"
 #include "region.hpp"
 
+#include "curved_surfaces.hpp"
+
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace plocrl::foreign {
 
+// A summary's fits made on first use: each component's sample kept until
+// its fit is asked for, then fitted once (std::call_once: the predicates
+// run on many threads) and dropped.
+class LazyFits {
+ public:
+  explicit LazyFits(std::vector<ComponentSample> samples);
+  const SurfaceFit& get(std::size_t s);
+  std::size_t size() const { return fits_.size(); }
+
+ private:
+  std::vector<ComponentSample> samples_;
+  std::vector<SurfaceFit> fits_;
+  std::unique_ptr<std::once_flag[]> once_;
+};
+
 struct CurvedSummary {
-  std::vector<SurfaceFit> fits;
-  std::vector<int> region_surface;  // per region, index into fits or -1
+  std::vector<SurfaceFit> fits;     // empty in a lazy summary
+  std::vector<int> region_surface;  // per region, index into the fits or -1
   std::vector<Point> region_normals;
+  std::shared_ptr<LazyFits> lazy;   // set in a lazy summary
+
+  // Fit s (s < the fit count), made now in a lazy summary if not yet.
+  const SurfaceFit& fit(std::size_t s) const { return lazy ? lazy->get(s) : fits[s]; }
 };
 
 // The summary of curved_scene(cloud, normals, regions, delta) with its
@@ -41,7 +64,16 @@ struct CurvedSummary {
 CurvedSummary curved_summary(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                              const std::vector<Region>& regions, double delta);
 
-// Appends the encoding above to out.
+// The same summary with its fits made as they are asked for: a scene that
+// lives for one frame (a classifier's, with the disk cache off) fits the
+// components under the regions its theory asks about, not every smooth
+// component of the frame (on a full desk frame, most of 150-370 ms). Each
+// fit equals curved_summary's bit for bit.
+CurvedSummary curved_summary_lazy(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                  const std::vector<Region>& regions, double delta);
+
+// Appends the encoding above to out. Throws std::logic_error for a lazy
+// summary (its fits are not all made).
 void append_curved_summary(std::string& out, const CurvedSummary& summary);
 
 // Decodes a summary from bytes[pos, end) into out and advances pos; false

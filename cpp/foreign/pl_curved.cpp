@@ -11,7 +11,9 @@
 // (scene_grid.hpp), estimates its normals with the same options, fits, and
 // writes the summary into the scene's disk cache file (curved_summary.hpp),
 // so that the next process, or this one after a flush, reads it with the
-// segmentation. Here only the summary is kept, per scene id, tied to the
+// segmentation. A scene with no disk cache file (the disk cache off, as for
+// a classifier's frames) gets a lazy summary instead: its components are
+// fitted as queries reach them, with the same fits. Here only the summary is kept, per scene id, tied to the
 // SceneData it was made for: a flush, eviction or re-registration makes a
 // new SceneData and the next query takes its stored summary or recomputes.
 
@@ -59,7 +61,7 @@ std::atomic<long> scenes_computed{0};
 
 // The frame's grid and each cached region's place in it (scene_grid.hpp),
 // then its normals estimated with the scene's options.
-std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneData& data) {
+std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneData& data, bool lazy) {
   const SceneGrid grid = scene_grid(id, data);
   const CoreOptions& options = grid.options;
   const std::vector<Point> normals = estimate_normals(grid.cloud, options.normals);
@@ -68,7 +70,8 @@ std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneD
   params.xstep = options.frame.xstep;
   params.ystep = options.frame.ystep;
   const double delta = effective_distance_threshold(grid.cloud, params);
-  auto out = std::make_shared<const CurvedSummary>(curved_summary(grid.cloud, normals, grid.regions, delta));
+  auto out = std::make_shared<const CurvedSummary>(lazy ? curved_summary_lazy(grid.cloud, normals, grid.regions, delta)
+                                                        : curved_summary(grid.cloud, normals, grid.regions, delta));
   ++scenes_computed;
   return out;
 }
@@ -90,8 +93,12 @@ std::shared_ptr<const CurvedSummary> summary_of(atom_t id_atom) {
   if (!summary) {
     summary = data->stored_curved();
     if (!summary) {
-      summary = compute(id, *data);
-      SceneCache::instance().store_curved(id, *data, *summary);
+      // A summary that goes to the scene's disk cache file is made whole;
+      // one that lives only in memory fits its components as asked.
+      SceneCache& scenes = SceneCache::instance();
+      const bool stored = scenes.disk_backed(id, *data);
+      summary = compute(id, *data, !stored);
+      if (stored) scenes.store_curved(id, *data, *summary);
     }
     std::lock_guard<std::mutex> lock(cache_mutex);
     cache[id] = Entry{data, summary};
@@ -106,7 +113,7 @@ struct RegionQuery {
   atom_t id;
   const SurfaceFit* fit() const {
     const int s = summary->region_surface[index];
-    return s < 0 ? nullptr : &summary->fits[std::size_t(s)];
+    return s < 0 ? nullptr : &summary->fit(std::size_t(s));
   }
 };
 

@@ -201,6 +201,18 @@ void SceneCache::store_curved(const std::string& id, const SceneData& data, cons
     ++disk_write_failures_;
 }
 
+bool SceneCache::disk_backed(const std::string& id, const SceneData& data) {
+  std::shared_ptr<Slot> slot;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = memory_.find(id);
+    if (it == memory_.end()) return false;
+    slot = it->second;
+  }
+  std::lock_guard<std::mutex> load_lock(slot->load_mutex);
+  return slot->data.get() == &data && !slot->disk_dir.empty();
+}
+
 void SceneCache::set_capacity(std::size_t scenes) {
   if (scenes < 1) throw std::invalid_argument("the cache must hold at least one scene");
   std::lock_guard<std::mutex> lock(mutex_);

@@ -57,6 +57,9 @@ class SceneCache {
   // since re-registered or evicted) and the disk cache is on; a failed
   // write only costs time. summary has one entry per region of data.
   void store_curved(const std::string& id, const SceneData& data, const CurvedSummary& summary);
+  // Whether store_curved would write: the scene is still data and was read
+  // from or written to a disk cache folder.
+  bool disk_backed(const std::string& id, const SceneData& data);
 
   void set_capacity(std::size_t scenes);  // >= 1; evicts at once
   void flush();                           // memory only

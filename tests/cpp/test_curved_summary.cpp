@@ -18,7 +18,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace plocrl;
@@ -34,12 +36,13 @@ struct Computed {
   CurvedSummary summary;
 };
 
-// As library(plocrl/curved) computes it: the crop segmented under the
-// experiments' options, its normals, the segmentation's distance threshold.
-Computed compute(const std::string& crop) {
+// As library(plocrl/curved) computes it: the frame segmented under the
+// experiments' options, its normals, the segmentation's distance threshold;
+// whole, or lazy (curved_summary_lazy).
+Computed compute_file(const std::string& file, bool lazy = false) {
   SceneSpec spec;
   spec.id = "test";
-  spec.file = kObjects + crop + "_depthcrop.png";
+  spec.file = file;
   spec.options.min_region_base = 10;
   const CoreOptions options = core_options(spec);
   const Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
@@ -49,10 +52,15 @@ Computed compute(const std::string& crop) {
   params.ystep = options.frame.ystep;
   Computed out;
   for (const Region& r : seg.regions) out.regions.push_back({region_points(seg.cloud, r), r.mass, r.normal});
-  out.summary = curved_summary(seg.cloud, seg.normals, seg.regions,
-                               effective_distance_threshold(seg.cloud, params));
+  const double delta = effective_distance_threshold(seg.cloud, params);
+  out.summary = lazy ? curved_summary_lazy(seg.cloud, seg.normals, seg.regions, delta)
+                     : curved_summary(seg.cloud, seg.normals, seg.regions, delta);
   return out;
 }
+
+Computed compute(const std::string& crop) { return compute_file(kObjects + crop + "_depthcrop.png"); }
+
+std::size_t fit_count(const CurvedSummary& s) { return s.lazy ? s.lazy->size() : s.fits.size(); }
 
 template <class T>
 bool same_bits(const T& a, const T& b) {
@@ -64,9 +72,9 @@ bool same_vector(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 void check_same(const CurvedSummary& a, const CurvedSummary& b) {
-  REQUIRE(a.fits.size() == b.fits.size());
-  for (std::size_t i = 0; i < a.fits.size(); ++i) {
-    const SurfaceFit &f = a.fits[i], &g = b.fits[i];
+  REQUIRE(fit_count(a) == fit_count(b));
+  for (std::size_t i = 0; i < fit_count(a); ++i) {
+    const SurfaceFit &f = a.fit(i), &g = b.fit(i);
     CHECK(f.kind == g.kind);
     CHECK(same_vector(f.plane.centroid, g.plane.centroid));
     CHECK(same_vector(f.plane.normal, g.plane.normal));
@@ -225,5 +233,29 @@ TEST_CASE("CurvedSummary/DecoderChecksIndicesAndFlags") {
   for (std::size_t cut = 0; cut < bytes.size(); cut += 97) {
     pos = 0;
     CHECK(!read_curved_summary(bytes, pos, cut, c.regions.size(), out));
+  }
+}
+
+TEST_CASE("CurvedSummary/LazyFitsEqualTheWholeSummary") {
+  // a crop and a full desk frame: every fit a lazy summary makes when asked
+  // is the whole summary's, bit for bit, whichever thread asks first
+  for (const std::string file : {kObjects + "ball/ball_1/ball_1_1_15_depthcrop.png",
+                                 std::string(PLOCRL_SHARED_DATA) + "/uw-scenes/table_1/table_1_60_depth.png"}) {
+    CAPTURE(file);
+    const Computed whole = compute_file(file);
+    const Computed lazy = compute_file(file, true);
+    REQUIRE(lazy.summary.lazy);
+    CHECK(lazy.summary.fits.empty());
+    REQUIRE(fit_count(lazy.summary) == whole.summary.fits.size());
+    REQUIRE(fit_count(lazy.summary) >= 1);
+    // one thread asks from the last fit down, another from the first up
+    std::thread down([&] {
+      for (std::size_t i = fit_count(lazy.summary); i-- > 0;) lazy.summary.fit(i);
+    });
+    for (std::size_t i = 0; i < fit_count(lazy.summary); ++i) lazy.summary.fit(i);
+    down.join();
+    check_same(whole.summary, lazy.summary);
+    std::string bytes;
+    CHECK_THROWS_AS(append_curved_summary(bytes, lazy.summary), std::logic_error);
   }
 }

@@ -179,6 +179,38 @@ test(truncated_cache_file_is_recomputed) :-
     assertion(C1 =:= C0 + 1),      % fitted again
     assertion(Again == Fresh).
 
+% With the disk cache off (a classifier's frames), the summary is made
+% lazily: its components are fitted as queries reach them. Every answer is
+% the one of the whole summary, on a crop and on a full desk frame.
+lazy_answers(Path, Answers) :-
+    plocrl_disable_disk_cache,
+    call_cleanup(( plocrl_flush_cache, curved_flush,
+                   scene_register(lazy_scene, Path, [camera(kinect), min_region_base(10)]),
+                   answers(lazy_scene, Answers) ),
+                 ( scene_unregister(lazy_scene), use_temp_cache(_) )).
+
+whole_answers(Path, Answers) :-
+    plocrl_clear_disk_cache, plocrl_flush_cache, curved_flush,
+    scene_register(whole_scene, Path, [camera(kinect), min_region_base(10)]),
+    call_cleanup(answers(whole_scene, Answers), scene_unregister(whole_scene)).
+
+renamed(From-To, R0-K-Vs, R-K-Vs) :- rename_region(From-To, R0, R).
+renamed_angle(From-To, C0-P0-D, C-P-D) :-
+    rename_region(From-To, C0, C), rename_region(From-To, P0, P).
+rename_region(From-To, r(From, N), r(To, N)).
+
+test(lazy_summary_answers_as_the_whole_one) :-
+    object_frame('coffee_mug/coffee_mug_1/coffee_mug_1_1_15', Crop),
+    table_frame(60, Desk),
+    forall(member(Path, [Crop, Desk]),
+           ( lazy_answers(Path, LR-LA),
+             whole_answers(Path, WR0-WA0),
+             maplist(renamed(whole_scene-lazy_scene), WR0, WR),
+             maplist(renamed_angle(whole_scene-lazy_scene), WA0, WA),
+             assertion(LR == WR),
+             assertion(LA == WA) )),
+    assertion(memberchk(_-cylinder-_, LR)).
+
 test(unbound_region, [error(instantiation_error)]) :-
     cylinder(_).
 
