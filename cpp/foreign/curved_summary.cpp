@@ -96,9 +96,14 @@ CurvedSummary curved_summary_lazy(const OrganizedCloud& cloud, const std::vector
                                   const std::vector<Region>& regions, double delta) {
   const CurvedSceneParams params;
   CurvedScene scene = curved_components(cloud, normals, regions, delta, params);
-  std::vector<ComponentSample> samples;
-  samples.reserve(scene.surfaces.size());
-  for (const CurvedSurface& s : scene.surfaces) samples.push_back(component_sample(cloud, normals, s.indices, params));
+  // Only a component some region lies on can be asked for: the others
+  // keep no sample (and, asked anyway, would fit an empty one: kind none).
+  std::vector<char> reached(scene.surfaces.size(), 0);
+  for (int s : scene.region_surface)
+    if (s >= 0) reached[std::size_t(s)] = 1;
+  std::vector<ComponentSample> samples(scene.surfaces.size());
+  for (std::size_t k = 0; k < scene.surfaces.size(); ++k)
+    if (reached[k]) samples[k] = component_sample(cloud, normals, scene.surfaces[k].indices, params);
   CurvedSummary out;
   out.lazy = std::make_shared<LazyFits>(std::move(samples));
   out.region_surface = std::move(scene.region_surface);

@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -71,10 +72,8 @@ bool same_vector(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
 }
 
-void check_same(const CurvedSummary& a, const CurvedSummary& b) {
-  REQUIRE(fit_count(a) == fit_count(b));
-  for (std::size_t i = 0; i < fit_count(a); ++i) {
-    const SurfaceFit &f = a.fit(i), &g = b.fit(i);
+void check_same_fit(const SurfaceFit& f, const SurfaceFit& g) {
+  {
     CHECK(f.kind == g.kind);
     CHECK(same_vector(f.plane.centroid, g.plane.centroid));
     CHECK(same_vector(f.plane.normal, g.plane.normal));
@@ -100,6 +99,16 @@ void check_same(const CurvedSummary& a, const CurvedSummary& b) {
     CHECK(same_bits(f.cylinder_inliers, g.cylinder_inliers));
     CHECK(same_bits(f.sphere_inliers, g.sphere_inliers));
   }
+}
+
+// Every fit a region lies on (all of them, unless a lazy summary left out
+// the components no region lies on), the assignment and the normals.
+void check_same(const CurvedSummary& a, const CurvedSummary& b) {
+  REQUIRE(fit_count(a) == fit_count(b));
+  for (std::size_t i = 0; i < fit_count(a); ++i)
+    if (!(a.lazy || b.lazy) ||
+        std::find(a.region_surface.begin(), a.region_surface.end(), int(i)) != a.region_surface.end())
+      check_same_fit(a.fit(i), b.fit(i));
   CHECK(a.region_surface == b.region_surface);
   REQUIRE(a.region_normals.size() == b.region_normals.size());
   for (std::size_t i = 0; i < a.region_normals.size(); ++i)
