@@ -9,7 +9,7 @@
 // failed, 2 on a usage error.
 
 #include "camera.hpp"
-#include "cli_number.hpp"
+#include "cli_usage.hpp"
 #include "errors.hpp"
 #include "input_defaults.hpp"
 #include "pipeline.hpp"
@@ -63,56 +63,37 @@ void print_usage(std::ostream& out) {
          "  --help, -h  this text\n";
 }
 
-[[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "plocrl segment: " << message << "\n";
-  print_usage(std::cerr);
-  std::exit(2);
-}
-
-double parse_number(const std::string& option, const std::string& text) {
-  if (const auto value = parse_cli_number(text)) return *value;
-  usage_error(option + " needs a number, not '" + text + "'");
-}
+const ToolUsage usage("segment", print_usage);
 
 Arguments parse_arguments(int argc, char** argv) {
   Arguments args;
-  // help wins wherever it stands, before any other argument is checked
+  usage.exit_on_help(argc, argv);
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      print_usage(std::cout);
-      std::exit(0);
-    }
-  }
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(arg + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&] { return usage.value(argc, argv, i); };
     if (arg == "--camera") {
       try {
         args.frame.camera = camera_by_name(value());
       } catch (const std::invalid_argument& e) {
-        usage_error(e.what());
+        usage.error(e.what());
       }
     } else if (arg == "--angle") {
-      args.params.angle_threshold_deg = parse_number(arg, value());
+      args.params.angle_threshold_deg = usage.number(arg, value());
       if (!(args.params.angle_threshold_deg > 0 && args.params.angle_threshold_deg < 180))
-        usage_error("--angle must lie in (0, 180) degrees");
+        usage.error("--angle must lie in (0, 180) degrees");
     } else if (arg == "--no-distance-threshold") {
       args.params.use_distance_threshold = false;
     } else if (arg == "--min-region-base") {
-      args.params.min_region_size_base = parse_number(arg, value());
+      args.params.min_region_size_base = usage.number(arg, value());
       args.min_region_base_given = true;
-      if (args.params.min_region_size_base < 0) usage_error("--min-region-base must not be negative");
+      if (args.params.min_region_size_base < 0) usage.error("--min-region-base must not be negative");
     } else if (arg == "--step") {
-      const double step = parse_number(arg, value());
-      if (step < 1 || step != int(step)) usage_error("--step must be a positive integer");
+      const double step = usage.number(arg, value());
+      if (step < 1 || step != int(step)) usage.error("--step must be a positive integer");
       args.frame.xstep = args.frame.ystep = int(step);
     } else if (arg == "--max-range") {
-      args.frame.max_range = parse_number(arg, value());
-      if (!(args.frame.max_range > 0)) usage_error("--max-range must be positive");
+      args.frame.max_range = usage.number(arg, value());
+      if (!(args.frame.max_range > 0)) usage.error("--max-range must be positive");
     } else if (arg == "--smooth") {
       args.normals.smoothing = true;
     } else if (arg == "--loc") {
@@ -122,23 +103,23 @@ Arguments parse_arguments(int argc, char** argv) {
     } else if (arg == "--preset") {
       args.preset = value();
     } else if (arg == "--normal-radius") {
-      const double r = parse_number(arg, value());
-      if (r < 1 || r > 15 || r != int(r)) usage_error("--normal-radius must be an integer in 1..15");
+      const double r = usage.number(arg, value());
+      if (r < 1 || r > 15 || r != int(r)) usage.error("--normal-radius must be an integer in 1..15");
       args.normal_radius = int(r);
     } else if (arg == "--distance-factor") {
-      args.distance_factor = parse_number(arg, value());
-      if (!(args.distance_factor > 0)) usage_error("--distance-factor must be positive");
+      args.distance_factor = usage.number(arg, value());
+      if (!(args.distance_factor > 0)) usage.error("--distance-factor must be positive");
     } else if (arg == "--pcd") {
       args.write_pcd = true;
     } else if (arg == "--out") {
       args.out_dir = value();
     } else if (arg.rfind("--", 0) == 0) {
-      usage_error("unknown option " + arg);
+      usage.error("unknown option " + arg);
     } else {
       args.files.push_back(arg);
     }
   }
-  if (args.files.empty()) usage_error("no input file");
+  if (args.files.empty()) usage.error("no input file");
   try {
     const SegmentationSettings preset = segmentation_preset(args.preset, args.frame.camera);
     args.normals.radius = preset.normals.radius;
@@ -147,12 +128,12 @@ Arguments parse_arguments(int argc, char** argv) {
     args.params.fill_distance = preset.params.fill_distance;
     args.params.fill_distance_z2 = preset.params.fill_distance_z2;
   } catch (const std::invalid_argument& e) {
-    usage_error(e.what());
+    usage.error(e.what());
   }
   if (args.normal_radius) args.normals.radius = args.normal_radius;
   if (args.distance_factor > 0) args.params.distance_factor = args.distance_factor;
   if (args.files.size() > 1 && (!args.frame.loc_path.empty() || !args.frame.mask_path.empty()))
-    usage_error("--loc and --mask apply to a single file");
+    usage.error("--loc and --mask apply to a single file");
   return args;
 }
 

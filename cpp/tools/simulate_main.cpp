@@ -9,7 +9,7 @@
 // being written is not left behind), 2 on a usage error.
 
 #include "camera.hpp"
-#include "cli_number.hpp"
+#include "cli_usage.hpp"
 #include "errors.hpp"
 #include "scene_model.hpp"
 #include "simulate.hpp"
@@ -35,41 +35,22 @@ void print_usage(std::ostream& out) {
          "  --help, -h  this text\n";
 }
 
-[[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "plocrl simulate: " << message << "\n";
-  print_usage(std::cerr);
-  std::exit(2);
-}
-
-double parse_number(const std::string& option, const std::string& text) {
-  if (const auto value = parse_cli_number(text)) return *value;
-  usage_error(option + " needs a number, not '" + text + "'");
-}
+const ToolUsage usage("simulate", print_usage);
 
 long parse_integer(const std::string& option, const std::string& text, long lo, long hi) {
-  const double v = parse_number(option, text);
+  const double v = usage.number(option, text);
   if (v != double(long(v)) || v < double(lo) || v > double(hi))
-    usage_error(option + " needs an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not '" + text + "'");
+    usage.error(option + " needs an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not '" + text + "'");
   return long(v);
 }
 
 DatasetOptions parse_arguments(int argc, char** argv) {
   DatasetOptions o;
   bool have_class = false, have_count = false, have_seed = false, have_out = false;
-  // help wins wherever it stands, before any other argument is checked
+  usage.exit_on_help(argc, argv);
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      print_usage(std::cout);
-      std::exit(0);
-    }
-  }
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(arg + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&] { return usage.value(argc, argv, i); };
     if (arg == "--class") {
       const std::string c = value();
       if (c == "all") {
@@ -77,7 +58,7 @@ DatasetOptions parse_arguments(int argc, char** argv) {
       } else {
         bool known = false;
         for (const std::string& k : scene_classes()) known = known || k == c;
-        if (!known) usage_error("unknown class '" + c + "' (valid: stairs, pitch_ramp, roll_ramp, box, wall, floor, all)");
+        if (!known) usage.error("unknown class '" + c + "' (valid: stairs, pitch_ramp, roll_ramp, box, wall, floor, all)");
         o.classes = {c};
       }
       have_class = true;
@@ -91,7 +72,7 @@ DatasetOptions parse_arguments(int argc, char** argv) {
       try {
         o.camera = camera_by_name(value());
       } catch (const std::invalid_argument& e) {
-        usage_error(e.what());
+        usage.error(e.what());
       }
     } else if (arg == "--out") {
       o.out_dir = value();
@@ -99,24 +80,24 @@ DatasetOptions parse_arguments(int argc, char** argv) {
     } else if (arg == "--frames-per-instance") {
       o.frames_per_instance = int(parse_integer(arg, value(), 1, 1000000));
     } else if (arg == "--min-distance") {
-      o.simulation.placement.min_distance = parse_number(arg, value());
+      o.simulation.placement.min_distance = usage.number(arg, value());
     } else if (arg == "--max-distance") {
-      o.simulation.placement.max_distance = parse_number(arg, value());
+      o.simulation.placement.max_distance = usage.number(arg, value());
     } else if (arg == "--no-noise") {
       o.simulation.noise = false;
     } else if (arg.rfind("-", 0) == 0) {
-      usage_error("unknown option " + arg);
+      usage.error("unknown option " + arg);
     } else {
-      usage_error("unexpected argument " + arg);
+      usage.error("unexpected argument " + arg);
     }
   }
-  if (!have_class) usage_error("--class is required");
-  if (!have_count) usage_error("--count is required");
-  if (!have_seed) usage_error("--seed is required");
-  if (!have_out) usage_error("--out is required");
+  if (!have_class) usage.error("--class is required");
+  if (!have_count) usage.error("--count is required");
+  if (!have_seed) usage.error("--seed is required");
+  if (!have_out) usage.error("--out is required");
   const Placement& p = o.simulation.placement;
   if (!(p.min_distance > 0 && p.max_distance >= p.min_distance))
-    usage_error("need 0 < --min-distance <= --max-distance");
+    usage.error("need 0 < --min-distance <= --max-distance");
   return o;
 }
 
