@@ -12,7 +12,7 @@
 :- use_module(library(plocrl/experiments_path)).
 :- use_module(plocrl_experiments(ablation)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
-:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
+:- use_module(library(plocrl/cli), [cli_options/3, cli_usage_catch/3]).
 :- use_module(library(plocrl/experiment), [experiment_definition/3]).
 :- use_module(library(plocrl/slurm), [slurm_argv/4, slurm_submit/2, slurm_run_slice/2,
                                       slurm_option/3, slurm_option_meta/2, slurm_option_help/2]).
@@ -52,13 +52,8 @@ opt_help(jobs_slice, "run slice I of the N of the Slurm plan in the table folder
 opt_help(Key, Help) :- slurm_option_help(Key, Help).
 
 main(Argv0) :-
-    catch(slurm_argv(Argv0, Argv, TaskArgv, SlurmOs), E0,
-          ( message_to_codes(E0, M0), cli_usage_error(ablation, user, M0) )),
-    cli_options(ablation, Argv, Positional, Opts),
-    (   Positional == [] -> true
-    ;   format(string(M), "unexpected arguments ~w", [Positional]),
-        cli_usage_error(ablation, user, M)
-    ),
+    cli_usage_catch(ablation, user, slurm_argv(Argv0, Argv, TaskArgv, SlurmOs)),
+    cli_options(ablation, Argv, Opts),
     option(definitions(D0), Opts, project('experiments/ablation.pl')),
     resolve_path(D0, '.', D),
     findall(O, ( member(K, [only, threads, tables_only, quiet, table_dir, max_jobs, precompute]),
@@ -67,10 +62,6 @@ main(Argv0) :-
     ->  catch(ablation_run(D, ROs), E, ( print_message(error, E), halt(2) ))
     ;   catch(ablation_slurm(D, ROs, TaskArgv, SlurmOs), E, ( print_message(error, E), halt(2) ))
     ).
-
-message_to_codes(E, Codes) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
 
 %   --slurm: the variants that can run, as one run of library(plocrl/slurm)
 %   planned in the table folder; its tables job is this verb again,

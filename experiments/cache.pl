@@ -8,7 +8,7 @@
 :- use_module(library(lists), [member/2, sum_list/2]).
 :- use_module(library(apply), [include/3, maplist/3]).
 :- use_module(library(plocrl)).
-:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
+:- use_module(library(plocrl/cli), [cli_options/3, cli_usage_error/3]).
 
 :- initialization(main, main).
 
@@ -21,11 +21,7 @@ opt_help(info, "print the folder, the number of cache files and their size").
 opt_help(clear, "remove the cache files (only plocrl's *.plseg files)").
 
 main(Argv) :-
-    cli_options(cache, Argv, Positional, Opts),
-    (   Positional == [] -> true
-    ;   format(string(M), "unexpected arguments ~w", [Positional]),
-        cli_usage_error(cache, user, M)
-    ),
+    cli_options(cache, Argv, Opts),
     (   option(info(true), Opts), \+ option(clear(true), Opts) -> info
     ;   option(clear(true), Opts), \+ option(info(true), Opts) -> clear
     ;   cli_usage_error(cache, user, "give one of --info and --clear")

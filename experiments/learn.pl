@@ -24,7 +24,7 @@
 :- use_module(library(plocrl/folder_learning)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
 :- use_module(library(plocrl/progress), [duration_text/2]).
-:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
+:- use_module(library(plocrl/cli), [cli_options/3, cli_usage_error/3, cli_usage_catch/3]).
 :- use_module(library(plocrl/catalogue), [print_catalogue/2]).
 :- use_module(library(plocrl/slurm), [slurm_argv/4, slurm_submit/2, slurm_run_slice/2,
                                       slurm_option/3, slurm_option_meta/2, slurm_option_help/2]).
@@ -123,13 +123,8 @@ opt_help(Key, Help) :- slurm_option_help(Key, Help).
 opt_help(allow_empty, "keep examples with an empty region set (frames that kept no region; a test one counts as a miss) instead of stopping").
 
 main(Argv0) :-
-    catch(slurm_argv(Argv0, Argv, TaskArgv, SlurmOs), E0,
-          ( message_to_codes(E0, M0), cli_usage_error(learn, user, M0) )),
-    cli_options(learn, Argv, Positional, Opts0),
-    (   Positional == [] -> true
-    ;   format(string(M), "unexpected arguments ~w", [Positional]),
-        cli_usage_error(learn, user, M)
-    ),
+    cli_usage_catch(learn, user, slurm_argv(Argv0, Argv, TaskArgv, SlurmOs)),
+    cli_options(learn, Argv, Opts0),
     (   option(list(true), Opts0)
     ->  findall(F, ( member(K, [experiments, datasets]), T =.. [K, F], option(T, Opts0) ), Extra),
         print_catalogue(user_output, Extra),
@@ -145,10 +140,6 @@ main(Argv0) :-
     catch(( check_scene_flags(Opts),
             (   SlurmOs == [] -> learn(Opts) ; learn_slurm(Opts, TaskArgv, SlurmOs) ) ),
           E, ( print_message(error, E), halt(2) )).
-
-message_to_codes(E, Codes) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
 
 %   --slurm submits the run (library(plocrl/slurm)); --jobs-slice I/N is
 %   one of its tasks. The tables job is this verb again, running no job

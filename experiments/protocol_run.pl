@@ -8,7 +8,7 @@
 :- use_module(library(plocrl/experiments_path)).
 :- use_module(plocrl_experiments(protocol)).
 :- use_module(library(plocrl/dataset), [resolve_path/3]).
-:- use_module(library(plocrl/cli), [cli_options/4, cli_usage_error/3]).
+:- use_module(library(plocrl/cli), [cli_options/3]).
 
 :- initialization(main, main).
 
@@ -30,11 +30,7 @@ opt_help(definitions, "the protocol's definitions (default experiments/protocol.
 opt_help(table_dir, "where the tables go (default out/protocol)").
 
 main(Argv) :-
-    cli_options(protocol, Argv, Positional, Opts),
-    (   Positional == [] -> true
-    ;   format(string(M), "unexpected arguments ~w", [Positional]),
-        cli_usage_error(protocol, user, M)
-    ),
+    cli_options(protocol, Argv, Opts),
     option(definitions(D0), Opts, project('experiments/protocol.pl')),
     resolve_path(D0, '.', D),
     findall(O, ( member(K, [only, threads, quiet, table_dir]),

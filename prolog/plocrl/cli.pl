@@ -1,13 +1,22 @@
 :- module(plocrl_cli,
           [ cli_options/4,              % +Verb, :Argv, -Positional, -Options
+            cli_options/3,              % +Verb, :Argv, -Options
             cli_usage/3,                % +Verb, +Module, +Stream
-            cli_usage_error/3           % +Verb, +Module, +Message
+            cli_usage_error/3,          % +Verb, +Module, +Message
+            cli_usage_catch/3,          % +Verb, +Module, :Goal
+            cli_help_exit/2,            % +Argv, :UsageText
+            cli_usage_halt/3            % +Verb, :UsageText, +Message
           ]).
 :- autoload(library(main), [argv_options/4]).
 :- autoload(library(lists), [member/2, max_list/2]).
 :- autoload(library(apply), [maplist/3, exclude/3]).
 
-:- meta_predicate cli_options(+, :, -, -).
+:- meta_predicate
+    cli_options(+, :, -, -),
+    cli_options(+, :, -),
+    cli_usage_catch(+, +, 0),
+    cli_help_exit(+, 1),
+    cli_usage_halt(+, 1, +).
 
 /** <module> The front end's command-line convention
 
@@ -34,14 +43,29 @@ library(main) does differently from the other verbs:
 %   with status 2 after printing the error and the usage when Argv is
 %   not valid.
 cli_options(Verb, M:Argv, Positional, Options) :-
-    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
-    ->  cli_usage(Verb, M, user_output),
-        halt(0)
-    ;   true
-    ),
+    cli_help_exit(Argv, cli_usage(Verb, M)),
     catch(argv_options(M:Argv, Positional, Options, []),
           error(opt_error(E), _),
           option_error(Verb, M, E)).
+
+%!  cli_options(+Verb, :Argv, -Options) is det.
+%
+%   As cli_options/4 for a verb that takes no positional argument: one
+%   in Argv is a usage error that names them.
+cli_options(Verb, M:Argv, Options) :-
+    cli_options(Verb, M:Argv, Positional, Options),
+    (   Positional == []
+    ->  true
+    ;   format(string(Msg), "unexpected arguments ~w", [Positional]),
+        cli_usage_error(Verb, M, Msg)
+    ).
+
+%!  cli_usage_catch(+Verb, +Module, :Goal) is semidet.
+%
+%   Calls Goal; an error it raises is a usage error of Verb (its message,
+%   then the usage of Module's declarations, exit status 2).
+cli_usage_catch(Verb, M, Goal) :-
+    catch(Goal, E, ( message_to_codes(E, Codes), cli_usage_error(Verb, M, Codes) )).
 
 option_error(Verb, M, unknown_option(_:Opt)) :- !,
     dashed(Opt, D),
@@ -62,6 +86,28 @@ message_to_codes(E, Codes) :-
 cli_usage_error(Verb, M, Message) :-
     format(user_error, "plocrl ~w: ~s~n", [Verb, Message]),
     cli_usage(Verb, M, user_error),
+    halt(2).
+
+%!  cli_help_exit(+Argv, :UsageText) is det.
+%
+%   For a verb that writes its own usage text: when Argv holds `--help`
+%   or `-h`, wherever it stands, calls UsageText on standard output and
+%   halts with status 0; otherwise succeeds.
+cli_help_exit(Argv, UsageText) :-
+    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
+    ->  call(UsageText, user_output),
+        halt(0)
+    ;   true
+    ).
+
+%!  cli_usage_halt(+Verb, :UsageText, +Message) is det.
+%
+%   As cli_usage_error/3 for a verb that writes its own usage text:
+%   prints `plocrl VERB: Message`, calls UsageText on standard error and
+%   halts with status 2.
+cli_usage_halt(Verb, UsageText, Message) :-
+    format(user_error, "plocrl ~w: ~w~n", [Verb, Message]),
+    call(UsageText, user_error),
     halt(2).
 
 %!  cli_usage(+Verb, +Module, +Stream) is det.
