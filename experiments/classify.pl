@@ -41,6 +41,7 @@
 % (or --max-frames N frames), then says how many it took and exits 0.
 % The disk cache of segmentations is off: a camera's frames come once.
 
+:- use_module(library(plocrl/cli), [cli_help_exit/2, cli_usage_halt/3]).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify)).
 :- use_module(library(plocrl/scenes_native), [scene_id_from_path_native/2]).
@@ -55,10 +56,7 @@
 
 main :-
     current_prolog_flag(argv, Argv),
-    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
-    ->  usage_text(user_output), halt(0)
-    ;   true
-    ),
+    cli_help_exit(Argv, usage_text),
     catch(parse_args(Argv, opts([], [], [], true), Opts0), usage(Msg), usage(Msg)),
     Opts0 = opts(Theories, SceneOptions1, Files, Picture),
     partition(mode_option, SceneOptions1, Modes, SceneOptions0),
@@ -162,9 +160,7 @@ distinct_pictures(Files) :-
     ).
 
 usage(Msg) :-
-    format(user_error, "plocrl classify: ~w~n", [Msg]),
-    usage_text(user_error),
-    halt(2).
+    cli_usage_halt(classify, usage_text, Msg).
 
 usage_text(S) :-
     format(S, "usage: ./plocrl classify --theory PATH [--theory PATH...] [--camera kinect|xtion|sr3000]~n", []),

@@ -34,6 +34,7 @@
 %   dataset's own. Without --min-region-base a crop gets 10 and a full
 %   frame 175 (library(plocrl/scenes)), said once per run.
 
+:- use_module(library(plocrl/cli), [cli_help_exit/2, cli_usage_halt/3]).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/labelling)).
 :- use_module(library(plocrl/label_store)).
@@ -47,10 +48,7 @@
 
 main :-
     current_prolog_flag(argv, Argv),
-    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
-    ->  usage_text(user_output), halt(0)
-    ;   true
-    ),
+    cli_help_exit(Argv, usage_text),
     catch(run(Argv), E, fail_with(E)).
 
 run(['manual'|Args]) :- !,
@@ -70,9 +68,7 @@ run(_) :-
     usage("the first argument is manual or auto").
 
 usage(Msg) :-
-    format(user_error, "plocrl label: ~w~n", [Msg]),
-    usage_text(user_error),
-    halt(2).
+    cli_usage_halt(label, usage_text, Msg).
 
 usage_text(S) :-
     format(S, "usage: ./plocrl label manual --out DIR [--class X --regions N,N,... --min K --max M]~n", []),

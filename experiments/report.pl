@@ -4,6 +4,7 @@
 % DIR/report.html, its pictures in DIR/report_files/. Prints the page's path
 % and what it holds.
 
+:- use_module(library(plocrl/cli), [cli_help_exit/2, cli_usage_halt/3]).
 :- use_module(library(plocrl/report)).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(apply), [exclude/3, maplist/3]).
@@ -12,10 +13,7 @@
 
 main :-
     current_prolog_flag(argv, Argv),
-    (   ( memberchk('--help', Argv) ; memberchk('-h', Argv) )
-    ->  usage_text(user_output), halt(0)
-    ;   true
-    ),
+    cli_help_exit(Argv, usage_text),
     parse(Argv, [], Opts0, Dirs),
     (   Dirs = [Dir0] -> true ; usage("give one experiment folder DIR") ),
     % the user's paths are the current folder's
@@ -54,9 +52,7 @@ run(Dir, Opts) :-
            [Page, NR, NT, NC, NFP, NFN, Secs]).
 
 usage(Msg) :-
-    format(user_error, "plocrl report: ~w~n", [Msg]),
-    usage_text(user_error),
-    halt(2).
+    cli_usage_halt(report, usage_text, Msg).
 
 usage_text(S) :-
     format(S, "usage: ./plocrl report DIR [--out FILE] [--no-pictures] [--time-limit SECONDS]~n", []),
