@@ -220,6 +220,16 @@ std::vector<std::size_t> set_indices(atom_t id, const SceneData& scene, const st
   return out;
 }
 
+// The size of a region term (errors as region_parts and region_index); s
+// holds its scene, so the size stays valid while s lives.
+const RegionSize& region_term_size(term_t region, SceneRef& s) {
+  atom_t id;
+  long n;
+  region_parts(region, id, n);
+  s = scene_of(id);
+  return region_size_of(s, region_index(id, *s.scene, n));
+}
+
 }  // namespace
 
 // size_region_native(+Which, +Region, ?Value): Which d1, d2, d3 (metres) or
@@ -227,11 +237,8 @@ std::vector<std::size_t> set_indices(atom_t id, const SceneData& scene, const st
 PREDICATE(size_region_native, 3) {
   return translate_errors([&]() -> foreign_t {
     const Which w = which_of(PL_A1.C_, false);
-    atom_t id;
-    long n;
-    region_parts(PL_A2.C_, id, n);
-    const SceneRef s = scene_of(id);
-    const RegionSize& r = region_size_of(s, region_index(id, *s.scene, n));
+    SceneRef s;
+    const RegionSize& r = region_term_size(PL_A2.C_, s);
     return PL_unify_float(PL_A3.C_, value_of(r.extents, r.area, w));
   });
 }
@@ -240,11 +247,8 @@ PREDICATE(size_region_native, 3) {
 PREDICATE(size_region_bin_native, 3) {
   return translate_errors([&]() -> foreign_t {
     const Which w = which_of(PL_A1.C_, false);
-    atom_t id;
-    long n;
-    region_parts(PL_A2.C_, id, n);
-    const SceneRef s = scene_of(id);
-    const RegionSize& r = region_size_of(s, region_index(id, *s.scene, n));
+    SceneRef s;
+    const RegionSize& r = region_term_size(PL_A2.C_, s);
     return answer_bin(PL_A3.C_, w, r.extents, r.area);
   });
 }
