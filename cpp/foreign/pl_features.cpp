@@ -584,24 +584,40 @@ PREDICATE(pair_value_native, 5) {
   });
 }
 
+namespace {
+
+// The start both set feature queries share: Set parsed (false for regions
+// of several scenes), n_of_parts answered by its length (also of []), an
+// empty Set refused; otherwise answer(feature, scene, indices) replies,
+// the scene held while it runs.
+template <class Answer>
+bool answer_set_feature(const PlTerm& set, const PlTerm& feature_term, const PlTerm& out, Answer&& answer) {
+  const SetFeature feature = set_feature(feature_term);
+  SetRef ref;
+  if (!parse_region_set(set, ref)) return false;
+  if (feature == SetFeature::n_of_parts) return bool(PL_unify_int64(out.C_, std::int64_t(ref.numbers.size())));
+  if (ref.numbers.empty()) throw PlDomainError("non_empty_list", set);
+  auto scene = scene_of(ref.scene);
+  return answer(feature, *scene, set_indices(ref, *scene, set));
+}
+
+}  // namespace
+
 // set_bin_native(+Set, +Feature, -Bin): Set a list of regions of one scene
 // (fails if they are of several); n_of_parts gives the count (also of []).
 PREDICATE(set_bin_native, 3) {
   return translate_errors([&] {
-    using F = SetFeature;
-    const SetFeature feature = set_feature(PL_A2);
-    SetRef ref;
-    if (!parse_region_set(PL_A1, ref)) return false;
-    if (feature == F::n_of_parts) return bool(PL_unify_int64(PL_A3.C_, std::int64_t(ref.numbers.size())));
-    if (ref.numbers.empty()) throw PlDomainError("non_empty_list", PL_A1);
-    auto scene = scene_of(ref.scene);
-    const std::array<BinCode, 3>& bins = scene->set_bins(set_indices(ref, *scene, PL_A1));
-    switch (feature) {
-      case F::rs_obb_ratio12: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[0])));
-      case F::rs_obb_ratio13: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[1])));
-      case F::rs_obb_ratio23: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[2])));
-      default: throw PlDomainError("binned_set_feature", PL_A2);
-    }
+    return answer_set_feature(PL_A1, PL_A2, PL_A3, [&](SetFeature feature, SceneData& scene,
+                                                      const std::vector<std::size_t>& indices) {
+      using F = SetFeature;
+      const std::array<BinCode, 3>& bins = scene.set_bins(indices);
+      switch (feature) {
+        case F::rs_obb_ratio12: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[0])));
+        case F::rs_obb_ratio13: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[1])));
+        case F::rs_obb_ratio23: return bool(PL_unify_atom(PL_A3.C_, bin_atom(bins[2])));
+        default: throw PlDomainError("binned_set_feature", PL_A2);
+      }
+    });
   });
 }
 
@@ -633,23 +649,20 @@ PREDICATE(region_set_warm_native, 3) {
 // set_value_native(+Set, +Feature, -Value)
 PREDICATE(set_value_native, 3) {
   return translate_errors([&] {
-    using F = SetFeature;
-    const SetFeature feature = set_feature(PL_A2);
-    SetRef ref;
-    if (!parse_region_set(PL_A1, ref)) return false;
-    if (feature == F::n_of_parts) return bool(PL_unify_int64(PL_A3.C_, std::int64_t(ref.numbers.size())));
-    if (ref.numbers.empty()) throw PlDomainError("non_empty_list", PL_A1);
-    auto scene = scene_of(ref.scene);
-    const SetFeatures& s = scene->set(set_indices(ref, *scene, PL_A1));
-    switch (feature) {
-      case F::rs_obb_ratio12: return unify_ratio_value(PL_A3, s.rs_obb_ratio12);
-      case F::rs_obb_ratio13: return unify_ratio_value(PL_A3, s.rs_obb_ratio13);
-      case F::rs_obb_ratio23: return unify_ratio_value(PL_A3, s.rs_obb_ratio23);
-      case F::rs_obb_d1: return bool(PL_unify_float(PL_A3.C_, s.obb.extents(0)));
-      case F::rs_obb_d2: return bool(PL_unify_float(PL_A3.C_, s.obb.extents(1)));
-      case F::rs_obb_d3: return bool(PL_unify_float(PL_A3.C_, s.obb.extents(2)));
-      default: return false;
-    }
+    return answer_set_feature(PL_A1, PL_A2, PL_A3, [&](SetFeature feature, SceneData& scene,
+                                                      const std::vector<std::size_t>& indices) {
+      using F = SetFeature;
+      const SetFeatures& s = scene.set(indices);
+      switch (feature) {
+        case F::rs_obb_ratio12: return unify_ratio_value(PL_A3, s.rs_obb_ratio12);
+        case F::rs_obb_ratio13: return unify_ratio_value(PL_A3, s.rs_obb_ratio13);
+        case F::rs_obb_ratio23: return unify_ratio_value(PL_A3, s.rs_obb_ratio23);
+        case F::rs_obb_d1: return bool(PL_unify_float(PL_A3.C_, s.obb.extents(0)));
+        case F::rs_obb_d2: return bool(PL_unify_float(PL_A3.C_, s.obb.extents(1)));
+        case F::rs_obb_d3: return bool(PL_unify_float(PL_A3.C_, s.obb.extents(2)));
+        default: return false;
+      }
+    });
   });
 }
 
