@@ -25,10 +25,48 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace plocrl;
 using namespace plocrl::foreign;
+
+namespace {
+
+// Caption lines (atoms or strings) from a list.
+std::vector<std::string> caption_of(const PlTerm& list) {
+  std::vector<std::string> caption;
+  PlTerm_tail lines(list);
+  PlTerm_var line;
+  while (lines.next(line)) caption.push_back(text_of(line));
+  return caption;
+}
+
+struct Resegmented {
+  SceneSpec spec;
+  CoreOptions options;
+  Segmentation seg;
+};
+
+// Scene id's frame segmented again with the cache's options, once every
+// region number a picture names is known to the cached segmentation;
+// another region count than the cache's is an error naming predicate.
+Resegmented segment_again(const std::string& id, const std::vector<int>& regions, const std::string& predicate) {
+  SceneCache& cache = SceneCache::instance();
+  SceneSpec spec = cache.spec(id);
+  const std::size_t cached = cache.get(id)->region_count();
+  for (int n : regions)
+    if (n < 1 || std::size_t(n) > cached) throw UnknownRegion(id, n, cached);
+  CoreOptions options = core_options(spec);
+  Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
+  if (seg.regions.size() != cached)
+    throw std::runtime_error(predicate + ": segmenting " + spec.file + " again gave " +
+                             std::to_string(seg.regions.size()) + " regions, the cache holds " +
+                             std::to_string(cached));
+  return {std::move(spec), std::move(options), std::move(seg)};
+}
+
+}  // namespace
 
 // render_scene_native(+Id, +Highlight, +Outline, +Caption, +MaxWidth, +File):
 // Highlight a list of region numbers ([] = all, none dimmed), Outline
@@ -47,26 +85,14 @@ PREDICATE(render_scene_native, 6) {
     int outline = 0;
     PlCheck(PL_get_bool_ex(PL_A3.C_, &outline));
     overlay.hulls = overlay.obbs = outline != 0;
-    std::vector<std::string> caption;
-    PlTerm_tail lines(PL_A4);
-    PlTerm_var line;
-    while (lines.next(line)) caption.push_back(text_of(line));
+    const std::vector<std::string> caption = caption_of(PL_A4);
     const long max_width = integer_of(PL_A5);
     if (max_width < 0) throw PlDomainError("picture_max_width", PL_A5);
     const std::string file = text_of(PL_A6);
 
-    SceneCache& cache = SceneCache::instance();
-    const SceneSpec spec = cache.spec(id);
-    const std::size_t cached = cache.get(id)->region_count();
-    for (int n : overlay.highlight)
-      if (n < 1 || std::size_t(n) > cached) throw UnknownRegion(id, n, cached);
-    const CoreOptions options = core_options(spec);
-    const Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
-    if (seg.regions.size() != cached)
-      throw std::runtime_error("render_scene_native: segmenting " + spec.file + " again gave " +
-                               std::to_string(seg.regions.size()) + " regions, the cache holds " +
-                               std::to_string(cached));
-    const PixelProjection projection = frame_projection(spec.file, options.frame, seg.cloud);
+    const Resegmented again = segment_again(id, overlay.highlight, "render_scene_native");
+    const Segmentation& seg = again.seg;
+    const PixelProjection projection = frame_projection(again.spec.file, again.options.frame, seg.cloud);
     const cv::Mat picture = render_overlay_picture(seg.cloud, seg.regions, projection, overlay);
     write_png(file, add_caption(shrink_to_width(picture, int(max_width)), caption));
     return true;
@@ -96,24 +122,12 @@ PREDICATE(render_objects_native, 4) {
       box.label = text_of(item[2]);
       objects.push_back(std::move(box));
     }
-    std::vector<std::string> caption;
-    PlTerm_tail lines(PL_A3);
-    PlTerm_var line;
-    while (lines.next(line)) caption.push_back(text_of(line));
+    const std::vector<std::string> caption = caption_of(PL_A3);
     const std::string file = text_of(PL_A4);
 
-    SceneCache& cache = SceneCache::instance();
-    const SceneSpec spec = cache.spec(id);
-    const std::size_t cached = cache.get(id)->region_count();
-    for (const ObjectBox& o : objects)
-      for (int n : o.regions)
-        if (n < 1 || std::size_t(n) > cached) throw UnknownRegion(id, n, cached);
-    const CoreOptions options = core_options(spec);
-    const Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
-    if (seg.regions.size() != cached)
-      throw std::runtime_error("render_objects_native: segmenting " + spec.file + " again gave " +
-                               std::to_string(seg.regions.size()) + " regions, the cache holds " +
-                               std::to_string(cached));
+    std::vector<int> named;
+    for (const ObjectBox& o : objects) named.insert(named.end(), o.regions.begin(), o.regions.end());
+    const Segmentation seg = segment_again(id, named, "render_objects_native").seg;
     write_png(file, add_caption(render_object_boxes(seg.cloud, seg.regions, objects), caption));
     return true;
   });
