@@ -75,38 +75,33 @@ GridPlacement placement_of(const SceneSegmentation& s) {
   return g;
 }
 
-std::vector<double> number_list(const PlTerm& list) {
-  std::vector<double> out;
+// The elements of a proper list, each read by element; a partial or
+// improper list is a type error.
+template <class T, class Element>
+std::vector<T> list_of(const PlTerm& list, Element&& element) {
+  std::vector<T> out;
   require_acyclic(list.C_);
   PlTerm_tail tail(list);
   PlTerm_var item;
-  while (tail.next(item)) {
-    double v;
-    PlCheck(PL_get_float_ex(item.C_, &v));
-    out.push_back(v);
-  }
+  while (tail.next(item)) out.push_back(element(item));
   if (!PL_get_nil(tail.C_)) throw PlTypeError("list", list);
   return out;
+}
+
+std::vector<double> number_list(const PlTerm& list) {
+  return list_of<double>(list, [](const PlTerm& item) {
+    double v;
+    PlCheck(PL_get_float_ex(item.C_, &v));
+    return v;
+  });
 }
 
 std::vector<int> integer_list(const PlTerm& list) {
-  std::vector<int> out;
-  require_acyclic(list.C_);
-  PlTerm_tail tail(list);
-  PlTerm_var item;
-  while (tail.next(item)) out.push_back(int(integer_of(item)));
-  if (!PL_get_nil(tail.C_)) throw PlTypeError("list", list);
-  return out;
+  return list_of<int>(list, [](const PlTerm& item) { return int(integer_of(item)); });
 }
 
 std::vector<std::vector<double>> vector_list(const PlTerm& list) {
-  std::vector<std::vector<double>> out;
-  require_acyclic(list.C_);
-  PlTerm_tail tail(list);
-  PlTerm_var item;
-  while (tail.next(item)) out.push_back(number_list(item));
-  if (!PL_get_nil(tail.C_)) throw PlTypeError("list", list);
-  return out;
+  return list_of<std::vector<double>>(list, number_list);
 }
 
 bool unify_numbers(const PlTerm& t, const std::vector<double>& values) {
