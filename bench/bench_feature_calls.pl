@@ -8,15 +8,14 @@
 %   swipl -p foreign=build/lib -p library=prolog -p library=aleph bench/bench_feature_calls.pl
 :- use_module(library(plocrl)).
 :- use_module(library(lists)).
+:- use_module(bench_support).
 
 :- initialization(main, main).
 
 main :-
-    tmp_file(bench_cache, Cache),
-    make_directory(Cache),
-    plocrl_set_cache_dir(Cache),
-    (   getenv('PLOCRL_SHARED', Shared) -> true ; Shared = '../shared' ),
-    atomic_list_concat([Shared, '/data/uw-scenes/table_1/table_1_60_depth.png'], File),
+    bench_fresh_cache(_),
+    bench_data_dir(Data),
+    atomic_list_concat([Data, '/uw-scenes/table_1/table_1_60_depth.png'], File),
     scene_open(File, S0, [camera(kinect)]),
     scene_id(S0, S),
     segment(S, Rs),
@@ -24,27 +23,21 @@ main :-
     angle(r(S, 1), r(S, 2), A),
     obb_ratio12(r(S, 1), O),
     Count = 1000000,
-    cpu(forall(between(1, Count, _), true), TLoop),
+    cpu_seconds(forall(between(1, Count, _), true), TLoop),
     bench('angle/3, bin unbound', TLoop, Count, forall(between(1, Count, _), angle(r(S, 1), r(S, 2), _))),
     bench('angle/3, bin bound', TLoop, Count, forall(between(1, Count, _), angle(r(S, 1), r(S, 2), A))),
     bench('obb_ratio12/2, bin unbound', TLoop, Count, forall(between(1, Count, _), obb_ratio12(r(S, 1), _))),
     bench('obb_ratio12/2, bin bound', TLoop, Count, forall(between(1, Count, _), obb_ratio12(r(S, 1), O))),
     Rounds = 100,
     NP is Rounds * NR * NR,
-    cpu(forall(( between(1, Rounds, _), member(P, Rs), member(Q, Rs) ), true), TPairLoop),
+    cpu_seconds(forall(( between(1, Rounds, _), member(P, Rs), member(Q, Rs) ), true), TPairLoop),
     bench('angle/3, all pairs, bound', TPairLoop, NP,
           forall(( between(1, Rounds, _), member(P, Rs), member(Q, Rs) ), ignore(angle(P, Q, '90 ± 15')))),
     bench('dr_xy/3, all pairs, bound', TPairLoop, NP,
           forall(( between(1, Rounds, _), member(P, Rs), member(Q, Rs) ), ignore(dr_xy(P, Q, north)))),
     format('~D regions, ~D pairs x ~D rounds~n', [NR, NR*NR, Rounds]).
 
-cpu(Goal, T) :-
-    statistics(cputime, T0),
-    call(Goal),
-    statistics(cputime, T1),
-    T is T1 - T0.
-
 bench(What, TLoop, Count, Goal) :-
-    cpu(Goal, T),
+    cpu_seconds(Goal, T),
     Per is max(0, T - TLoop) * 1.0e9 / Count,
     format('~w~t~32|~0f ns/call~n', [What, Per]).

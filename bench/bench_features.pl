@@ -16,6 +16,7 @@
 :- use_module(library(plocrl/features_native), [region_feature_bin_native/3]).   % timed apart
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(bench_support).
 :- use_module(library(filesex), [delete_directory_and_contents/1, copy_file/2,
                                  directory_file_path/3]).
 :- use_module(library(aleph), [read_all/1, aleph_induce/2]).
@@ -30,15 +31,9 @@ frame(ball_1_1_10, 'uw-objects/ball/ball_1/ball_1_1_10_depthcrop.png', [min_regi
 frame(cereal_box_1_1_101, 'uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_101_depthcrop.png',
       [min_region_base(10)]).
 
-data_dir(Dir) :-
-    (   getenv('PLOCRL_SHARED', Shared) -> true ; Shared = '../shared' ),
-    atom_concat(Shared, '/data', Dir).
-
 main :-
-    tmp_file(bench_cache, Cache),
-    make_directory(Cache),
-    plocrl_set_cache_dir(Cache),
-    data_dir(Data),
+    bench_fresh_cache(Cache),
+    bench_data_dir(Data),
     forall(frame(Id, Rel, Options),
            ( atomic_list_concat([Data, /, Rel], File),
              scene_register(Id, File, Options) )),
@@ -150,7 +145,7 @@ learn_frame(cereal_box, 'cereal_box/cereal_box_1/cereal_box_1_1_', [101, 103, 10
 learn_frame(cereal_box, 'cereal_box/cereal_box_2/cereal_box_2_1_', [101, 103, 105, 107]).
 
 bench_learning_run :-
-    data_dir(Data),
+    bench_data_dir(Data),
     findall(C-Rs,
             ( learn_frame(C, Prefix, Ns), member(N, Ns),
               format(atom(File), '~w/uw-objects/~w~w_depthcrop.png', [Data, Prefix, N]),

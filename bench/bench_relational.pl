@@ -15,15 +15,14 @@
 :- use_module(library(plocrl/relative_size)).
 :- use_module(library(plocrl/adjacency)).
 :- use_module(library(lists)).
+:- use_module(bench_support).
 
 :- initialization(main, main).
 
 main :-
-    tmp_file(bench_cache, Cache),
-    make_directory(Cache),
-    plocrl_set_cache_dir(Cache),
-    (   getenv('PLOCRL_SHARED', Shared) -> true ; Shared = '../shared' ),
-    atomic_list_concat([Shared, '/data/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png'], Crop),
+    bench_fresh_cache(_),
+    bench_data_dir(Data),
+    atomic_list_concat([Data, '/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png'], Crop),
     scene_open(Crop, S0, [min_region_base(10)]),
     scene_id(S0, S),
     segment(S, Rs),
@@ -37,7 +36,7 @@ main :-
     Rounds = 2000,
     length(Rs, NR),
     N is Rounds * NR,
-    cpu(forall(( between(1, Rounds, _), member(R, Rs) ), true), TLoop),
+    cpu_seconds(forall(( between(1, Rounds, _), member(R, Rs) ), true), TLoop),
     bench('region_size1_bin/2', TLoop, N,
           forall(( between(1, Rounds, _), member(R, Rs) ), region_size1_bin(R, _))),
     bench('region_rel_size1_bin/3', TLoop, N,
@@ -48,8 +47,8 @@ main :-
           forall(( between(1, Rounds, _), member(R, Rs) ), ignore(angle(R, Front, _)))),
     bench('convex/2 with the front face', TLoop, N,
           forall(( between(1, Rounds, _), member(R, Rs) ), ignore(convex(R, Front)))),
-    atomic_list_concat([Shared, '/data/uw-objects/cereal_box/*/*_depthcrop.png'], CropGlob),
-    atomic_list_concat([Shared, '/data/uw-scenes/table_1/table_1_*_depth.png'], TableGlob),
+    atomic_list_concat([Data, '/uw-objects/cereal_box/*/*_depthcrop.png'], CropGlob),
+    atomic_list_concat([Data, '/uw-scenes/table_1/table_1_*_depth.png'], TableGlob),
     table_cost('cereal_box crops', CropGlob, [min_region_base(10)]),
     table_cost('table_1 frames', TableGlob, [camera(kinect)]).
 
@@ -58,20 +57,14 @@ table_cost(Label, Glob, Options) :-
     expand_file_name(Glob, Files),
     findall(T, ( member(F, Files),
                  scene_open(F, S0, Options), scene_id(S0, Id), segment(Id, _),
-                 cpu(adjacent_regions(r(Id, 1), _), T) ),
+                 cpu_seconds(adjacent_regions(r(Id, 1), _), T) ),
             Ts),
     length(Ts, N),
     sum_list(Ts, Sum), max_list(Ts, Max),
     Mean is Sum / N * 1000, MaxMs is Max * 1000,
     format('adjacency table, ~w (~D): ~2f ms mean, ~2f ms max~n', [Label, N, Mean, MaxMs]).
 
-cpu(Goal, T) :-
-    statistics(cputime, T0),
-    call(Goal),
-    statistics(cputime, T1),
-    T is T1 - T0.
-
 bench(Name, TLoop, N, Goal) :-
-    cpu(Goal, T),
+    cpu_seconds(Goal, T),
     PerCall is max(0, T - TLoop) / N * 1e6,
     format('~w~t~40|~2f us per call~n', [Name, PerCall]).

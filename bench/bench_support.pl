@@ -1,0 +1,41 @@
+:- module(bench_support,
+          [ bench_fresh_cache/1,        % -Dir
+            bench_data_dir/1,           % -Dir
+            cpu_seconds/2               % :Goal, -Seconds
+          ]).
+:- use_module(library(plocrl), [plocrl_set_cache_dir/1]).
+
+:- meta_predicate cpu_seconds(0, -).
+
+/** <module> What the Prolog benches share
+
+A bench measures from a cold disk cache of its own, reads the real data
+of ../shared/data (or $PLOCRL_SHARED/data) and times goals in CPU
+seconds.
+*/
+
+%!  bench_fresh_cache(-Dir) is det.
+%
+%   Makes an empty temporary folder Dir and sets it as the disk cache of
+%   segmentations, so that no earlier run's entries are timed.
+bench_fresh_cache(Dir) :-
+    tmp_file(bench_cache, Dir),
+    make_directory(Dir),
+    plocrl_set_cache_dir(Dir).
+
+%!  bench_data_dir(-Dir) is det.
+%
+%   The real data: $PLOCRL_SHARED/data, else ../shared/data of the
+%   current folder (the checkout's).
+bench_data_dir(Dir) :-
+    (   getenv('PLOCRL_SHARED', Shared) -> true ; Shared = '../shared' ),
+    atom_concat(Shared, '/data', Dir).
+
+%!  cpu_seconds(:Goal, -Seconds) is semidet.
+%
+%   Calls Goal once; Seconds is the CPU time it took.
+cpu_seconds(Goal, T) :-
+    statistics(cputime, T0),
+    call(Goal),
+    statistics(cputime, T1),
+    T is T1 - T0.
