@@ -4,7 +4,8 @@
     Not a test file itself (tests/CMakeLists.txt globs test_*.pl only).
 */
 :- module(aleph_fixtures,
-          [ fixture_stem/2,         % +Problem, -Stem
+          [ fixture_root/1,         % -Dir
+            fixture_stem/2,         % +Problem, -Stem
             read_fixture/1,         % +Problem
             read_fixture/2,         % +Problem, +Settings
             quietly/1,              % :Goal
@@ -24,6 +25,10 @@
    directory_file_path(D, aleph, F),
    retractall(fixture_root(_)),
    assertz(fixture_root(F)).
+
+%!  fixture_root(-Dir) is det.
+%
+%   The folder of the fixture problems, tests/prolog/aleph.
 
 %!  fixture_stem(+Problem, -Stem) is det.
 %

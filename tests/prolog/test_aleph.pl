@@ -9,27 +9,17 @@
 :- module(test_aleph, [test_aleph/0]).
 :- use_module(library(plunit)).
 :- use_module(library(aleph)).
+:- use_module(aleph_fixtures, [fixture_root/1, fixture_stem/2]).
 :- use_module(library(lists)).
 :- use_module(library(readutil)).
 :- use_module(library(process)).
 
 test_aleph :- run_tests([aleph_learn, aleph_engine]).
 
-:- prolog_load_context(directory, D),
-   directory_file_path(D, aleph, F),
-   retractall(fixture_root(_)),
-   assertz(fixture_root(F)).
-:- dynamic fixture_root/1.
-
-stem(Problem, Stem) :-
-    fixture_root(R),
-    directory_file_path(R, Problem, Dir),
-    directory_file_path(Dir, Problem, Stem).
-
 %   learn(+Problem, +Settings, -Theory): read the problem and induce
 %   quietly with Settings.
 learn(Problem, Settings, Theory) :-
-    stem(Problem, Stem),
+    fixture_stem(Problem, Stem),
     with_output_to(string(_),
                    ( read_all(Stem),
                      aleph_induce([verbose=0|Settings], Theory) )).
@@ -93,14 +83,14 @@ test(evalfn, [forall(member(F, [coverage, compression, laplace,
 % consistent and complete, clause by clause.
 test(evalfn_pure, [forall(member(F, [accuracy, entropy, gini])), true(TP-FP == 5-0)]) :-
     learn(trains, [evalfn=F], _),
-    stem(trains, Stem), atom_concat(Stem, '.f', Pf), atom_concat(Stem, '.n', Nf),
+    fixture_stem(trains, Stem), atom_concat(Stem, '.f', Pf), atom_concat(Stem, '.n', Nf),
     with_output_to(string(_), ( test(Pf, noshow, TP, _), test(Nf, noshow, FP, _) )).
 
 % posonly needs no negatives: it scores against random examples drawn from
 % the types; the theory must cover every positive.
 test(posonly, [true(Covered == 5)]) :-
     learn(trains, [evalfn=posonly], _),
-    stem(trains, Stem), atom_concat(Stem, '.f', F),
+    fixture_stem(trains, Stem), atom_concat(Stem, '.f', F),
     with_output_to(string(_), test(F, noshow, Covered, _)).
 
 % induce_max keeps the best clause of every seed (here the same one).
@@ -116,7 +106,7 @@ test(no_clause_gives_facts, [true(T == [eastbound(east1), eastbound(east2),
 
 % The nodes setting bounds each search.
 test(nodes_bound, [true(Ns == [5, 5, 5, 5, 5])]) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     with_output_to(string(S), ( read_all(Stem), set(verbose, 1), set(nodes, 5), induce )),
     split_string(S, "\n", "", Lines),
     findall(N, ( member(L, Lines),
@@ -126,7 +116,7 @@ test(nodes_bound, [true(Ns == [5, 5, 5, 5, 5])]) :-
 % i bounds the layers of new variables: with i=1 the cars' properties
 % (layer 2) are out of the bottom clause.
 test(i_bounds_layers, [true(N == 4)]) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     with_output_to(string(_), ( read_all(Stem), set(i, 1), sat(1) )),
     aleph_state:last_bottom(B), aleph_bottom:bottom_size(B, N).   % 4 has_car/2
 
@@ -139,7 +129,7 @@ test(openlist_beam, [true(N1 < N0)]) :-
 :- end_tests(aleph_learn).
 
 count_constructed(P, Settings, N) :-
-    stem(P, Stem),
+    fixture_stem(P, Stem),
     with_output_to(string(S), ( read_all(Stem), aleph_induce([verbose=1|Settings], _) )),
     once(sub_string(S, B, _, _, "[clauses constructed] [")),
     sub_string(S, B, _, 0, T),
@@ -154,7 +144,7 @@ test(syntax_error_names_file_and_line,
 
 test(bad_example_names_file_and_line,
      [error(type_error(example, 42), file(FF, 2, _, _)), setup(bad_examples(FF)), cleanup(delete_file(FF))]) :-
-    stem(trains, Stem), atom_concat(Stem, '.b', B),
+    fixture_stem(trains, Stem), atom_concat(Stem, '.b', B),
     read_all(B, FF, nofile).
 
 test(missing_file, [error(existence_error(source_sink, _))]) :-
@@ -183,7 +173,7 @@ test(searches_leave_no_tries) :-
 % nothing of the trains (facts, settings) is left.
 test(no_leaked_state) :-
     learn(grandparent, [], Alone),
-    stem(trains, TS), stem(grandparent, GS),
+    fixture_stem(trains, TS), fixture_stem(grandparent, GS),
     with_output_to(string(_),
                    ( read_all(TS), set(clauselength, 2), set(noise, 3),
                      aleph_induce([verbose=0], _),
@@ -199,14 +189,14 @@ test(no_leaked_state) :-
 % The same command twice in one process: the same theory and the same
 % count of clauses constructed.
 test(repeatable) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     with_output_to(string(S1), ( read_all(Stem), set(verbose, 0), induce )),
     with_output_to(string(S2), ( read_all(Stem), set(verbose, 0), induce )),
     strip_times(S1, R1), strip_times(S2, R2),
     assertion(R1 == R2).
 
 test(output_has_alephs_markers) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     with_output_to(string(S), ( read_all(Stem), set(verbose, 0), induce )),
     forall(member(M, ["[theory]", "[Rule 1] [Pos cover = 5 Neg cover = 0]",
                       "eastbound(A) :-\n   has_car(A,B), short(B), closed(B).",
@@ -226,7 +216,7 @@ test(write_rules_reconsults, [setup(tmp_pl(F)), cleanup(delete_file(F))]) :-
 
 test(test4_counts) :-
     learn(trains, [], _),
-    stem(trains, Stem), atom_concat(Stem, '.f', F), atom_concat(Stem, '.n', N),
+    fixture_stem(trains, Stem), atom_concat(Stem, '.f', F), atom_concat(Stem, '.n', N),
     with_output_to(string(Out), ( test(F, show, TP, NP), test(N, noshow, FP, NN) )),
     assertion(TP-NP == 5-5),
     assertion(FP-NN == 0-5),
@@ -236,7 +226,7 @@ test(test4_counts) :-
 % stairs theory still covers every positive and no negative.
 test(test4_recursive_theory_alone) :-
     learn(stairs_rec, [], _),
-    stem(stairs_rec, Stem), atom_concat(Stem, '.f', F), atom_concat(Stem, '.n', N),
+    fixture_stem(stairs_rec, Stem), atom_concat(Stem, '.f', F), atom_concat(Stem, '.n', N),
     with_output_to(string(_), ( test(F, noshow, TP, NP), test(N, noshow, FP, NN) )),
     assertion(TP-NP == 10-10),
     assertion(FP-NN == 0-7).
@@ -249,7 +239,7 @@ test(write_cmatrix_layout) :-
 
 % commutative(angle/3) keeps one of angle(A,B,X) and angle(B,A,X).
 test(commutative_drops_mirror) :-
-    stem(stairs, Stem),
+    fixture_stem(stairs, Stem),
     with_output_to(string(_), ( read_all(Stem), sat(1) )),
     aleph_state:last_bottom(bottom(_, _, _, Lits, _)),
     findall(A-B, member(lit(_, angle(A, B, _), _, _, _, _), Lits), Pairs),
@@ -295,7 +285,7 @@ test(minpos, [true(length(T, 5))]) :-
 % The record file gets the trace, the good file the acceptable clauses.
 test(record_and_goodfile, [setup((tmp_pl(R), tmp_pl(G))),
                            cleanup((delete_file(R), delete_file(G)))]) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     with_output_to(string(_), ( read_all(Stem), set(record, true), set(recordfile, R),
                                 set(goodfile, G), induce )),
     read_file_to_string(R, RS, []),
@@ -306,7 +296,7 @@ test(record_and_goodfile, [setup((tmp_pl(R), tmp_pl(G))),
 % The same problem in a fresh process gives the same rules as in this
 % process after another problem.
 test(fresh_process_same_rules) :-
-    stem(trains, TS), stem(grandparent, GS),
+    fixture_stem(trains, TS), fixture_stem(grandparent, GS),
     with_output_to(string(_), ( read_all(TS), aleph_induce([verbose=0], _),
                                 read_all(GS), aleph_induce([verbose=0], _) )),
     with_output_to(string(Here), write_rules),
@@ -324,7 +314,7 @@ test(fresh_process_same_rules) :-
     assertion(Fresh == Here).
 
 test(show_settings) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     with_output_to(string(S), ( read_all(Stem), show(settings), show(pos), show(modes) )),
     assertion(sub_string(S, _, _, _, "clauselength=4")),
     assertion(sub_string(S, _, _, _, "eastbound(east1).")),
@@ -366,7 +356,7 @@ bad_examples(F) :-
 
 % A copy of the trains with an extra text appended to the .b file.
 variant_problem(Extra, Stem) :-
-    stem(trains, T),
+    fixture_stem(trains, T),
     tmp_file(trains_variant, Stem),
     forall(member(X, [b, f, n]),
            ( file_name_extension(T, X, From), file_name_extension(Stem, X, To),

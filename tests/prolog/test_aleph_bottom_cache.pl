@@ -10,22 +10,10 @@
 :- module(test_aleph_bottom_cache, []).
 :- use_module(library(plunit)).
 :- use_module(library(aleph)).
+:- use_module(aleph_fixtures, [read_fixture/1, fixture_stem/2]).
 :- use_module(library(aleph_state), [example/3]).
 :- use_module(library(aleph_bottom), [saturate/2, bottom_size/2]).
 :- use_module(library(filesex), [directory_file_path/3]).
-
-:- prolog_load_context(directory, D),
-   directory_file_path(D, aleph, F),
-   asserta(fixture_root(F)).
-
-stem(Problem, Stem) :-
-    fixture_root(R),
-    directory_file_path(R, Problem, Dir),
-    directory_file_path(Dir, Problem, Stem).
-
-read_quietly(Problem) :-
-    stem(Problem, Stem),
-    with_output_to(string(_), read_all(Stem)).
 
 cached_count(N) :-
     (   nb_current('$aleph_bottoms', T), T \== none
@@ -43,12 +31,12 @@ fresh_bottom(E, B) :-
 :- begin_tests(aleph_bottom_cache, [setup(forget_bottoms), cleanup(forget_bottoms)]).
 
 test(kept_across_problems_as_made) :-
-    read_quietly(trains),
+    read_fixture(trains),
     once(example(pos, 1, E)),
     saturate(E, B0),
     cached_count(N0),
     assertion(N0 =:= 1),
-    read_quietly(trains),               % a new problem, the same file
+    read_fixture(trains),               % a new problem, the same file
     saturate(E, B1),
     cached_count(N1),
     assertion(N1 =:= 1),                % served from the cache
@@ -60,7 +48,7 @@ test(kept_across_problems_as_made) :-
     assertion(ALits == Lits).
 
 test(a_mode_added_after_read_all_is_seen) :-
-    read_quietly(trains),
+    read_fixture(trains),
     once(example(pos, 1, E)),
     saturate(E, B0),
     bottom_size(B0, S0),
@@ -75,7 +63,7 @@ test(a_mode_added_after_read_all_is_seen) :-
     assertion(S1 > S0).
 
 test(the_i_setting_is_part_of_the_key) :-
-    read_quietly(trains),
+    read_fixture(trains),
     once(example(pos, 1, E)),
     set(i, 1), saturate(E, B1), fresh_bottom(E, F1),
     set(i, 2), saturate(E, B2), fresh_bottom(E, F2),
@@ -84,10 +72,10 @@ test(the_i_setting_is_part_of_the_key) :-
     assertion(\+ B1 =@= B2).
 
 test(another_background_another_bottom) :-
-    read_quietly(animals),
+    read_fixture(animals),
     once(example(pos, 1, EA)),
     saturate(EA, BA),
-    read_quietly(trains),
+    read_fixture(trains),
     once(example(pos, 1, ET)),
     saturate(ET, BT),
     fresh_bottom(ET, FT),
@@ -95,7 +83,7 @@ test(another_background_another_bottom) :-
     assertion(\+ BA =@= BT).
 
 test(recursive_target_not_kept) :-
-    read_quietly(member),
+    read_fixture(member),
     cached_count(N0),
     once(example(pos, 1, E)),
     saturate(E, B),
@@ -107,7 +95,7 @@ test(recursive_target_not_kept) :-
 % Learning twice in one thread (the second from cached bottoms) gives
 % the same theory and clause count.
 test(same_theory_from_cached_bottoms) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     Learn = ( with_output_to(string(_),
                              ( read_all(Stem), aleph_induce([verbose=0], T) )),
               aleph_state:clauses_constructed(N) ),
@@ -124,7 +112,7 @@ test(same_theory_from_cached_bottoms) :-
 % runner's workers end with each run), not left to atom garbage
 % collection.
 test(freed_when_the_thread_ends) :-
-    stem(trains, Stem),
+    fixture_stem(trains, Stem),
     thread_self(Main),
     thread_create(( with_output_to(string(_),
                                    ( read_all(Stem), aleph_induce([verbose=0], _) )),
@@ -149,7 +137,7 @@ freed(Trie) :-
 % The engine's public flush empties the bottom and group caches; the
 % next induce learns the same theory from nothing.
 test(public_flush_empties_the_caches) :-
-    read_quietly(trains),
+    read_fixture(trains),
     with_output_to(string(_), induce(T0)),
     cached_count(N0),
     assertion(N0 > 0),
@@ -158,7 +146,7 @@ test(public_flush_empties_the_caches) :-
     cached_count(N1),
     assertion(N1 =:= 0),
     assertion(( nb_current('$aleph_xcache', XC1) -> XC1 == none ; true )),
-    read_quietly(trains),
+    read_fixture(trains),
     with_output_to(string(_), induce(T1)),
     assertion(T0 =@= T1).
 

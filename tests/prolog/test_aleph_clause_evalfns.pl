@@ -6,20 +6,9 @@
 :- module(test_aleph_clause_evalfns, []).
 :- use_module(library(plunit)).
 :- use_module(library(aleph)).
+:- use_module(aleph_fixtures, [read_fixture/1]).
 :- use_module(library(lists)).
 :- use_module(library(aleph_clause_evalfns), [clause_score/6]).
-
-:- prolog_load_context(directory, D),
-   directory_file_path(D, aleph, F),
-   retractall(fixture_root(_)),
-   assertz(fixture_root(F)).
-:- dynamic fixture_root/1.
-
-read_problem(Problem) :-
-    fixture_root(R),
-    directory_file_path(R, Problem, Dir),
-    directory_file_path(Dir, Problem, Stem),
-    with_output_to(string(_), read_all(Stem)).
 
 induce_quietly(Settings, T) :-
     with_output_to(string(_), aleph_induce([verbose=0|Settings], T)).
@@ -34,7 +23,7 @@ conj_list(A, [A]).
 test(user_cost_decides) :-
     %   a cost that prefers round things: the first clause keeps shape
     %   round though color and size alone cover more
-    read_problem(planted),
+    read_fixture(planted),
     problem_module(M),
     assertz(M:(cost((_ :- B), [_, _, L], C) :-
                   ( sub_term(S, B), S == round -> C is L ; C is 10 + L ))),
@@ -44,14 +33,14 @@ test(user_cost_decides) :-
     assertion(Sorted =@= [color(A, red), shape(A, round), size(A, big)]).
 
 test(user_cost_gets_the_label) :-
-    read_problem(planted),
+    read_fixture(planted),
     problem_module(M),
     assertz(M:(cost(_, [P, N, L], C) :- C is N * 100 - P + L / 10)),
     clause_score(user, M, (good(X) :- color(X, red)), [], l(4, 1, 2, 0), S),
     assertion(S =:= -(100 - 4 + 0.2)).
 
 test(user_cost_missing_never_acceptable) :-
-    read_problem(planted),
+    read_fixture(planted),
     problem_module(M),
     clause_score(user, M, (good(X) :- color(X, red)), [], l(4, 1, 2, 0), S),
     assertion(S == -inf).
@@ -59,12 +48,12 @@ test(user_cost_missing_never_acceptable) :-
 test(sd_picks_the_planted_split) :-
     %   at least 4 examples: the red ones (sd 1.118) beat every other
     %   clause; the rest are the head alone (29 to 31)
-    read_problem(prices),
+    read_fixture(prices),
     induce_quietly([evalfn=sd, minpos=4], T),
     assertion(T = [(price(A, _) :- color(A, red)), price(_, _)]).
 
 test(sd_value) :-
-    read_problem(prices),
+    read_fixture(prices),
     problem_module(M),
     clause_score(sd, M, (price(X, _) :- color(X, red)), [1, 2, 3, 4], l(4, 0, 2, 0), S),
     assertion(abs(S + sqrt(1.25)) < 1.0e-9).
@@ -72,21 +61,21 @@ test(sd_value) :-
 test(mse_uses_the_clause_prediction) :-
     %   list_price/2 predicts seven prices exactly (mse 0); sd would
     %   prefer the red ones
-    read_problem(prices),
+    read_fixture(prices),
     induce_quietly([evalfn=mse, minpos=4], T),
     assertion(T = [(price(A, B) :- list_price(A, B)), price(o8, 30)]).
 
 test(mse_value_of_an_open_prediction) :-
     %   a clause that leaves the price open predicts the mean: mse is the
     %   variance of the covered values
-    read_problem(prices),
+    read_fixture(prices),
     problem_module(M),
     clause_score(mse, M, (price(X, _) :- color(X, red)), [1, 2, 3, 4], l(4, 0, 2, 0), S),
     assertion(abs(S + 1.25) < 1.0e-9).
 
 test(minpos_bounds_the_regression_clause) :-
     %   minpos 9: no clause covers nine of the eight, so every price is a fact
-    read_problem(prices),
+    read_fixture(prices),
     induce_quietly([evalfn=sd, minpos=9], T),
     length(T, N),
     assertion(N == 8).

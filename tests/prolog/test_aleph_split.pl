@@ -11,20 +11,14 @@
 :- module(test_aleph_split, []).
 :- use_module(library(plunit)).
 :- use_module(library(aleph)).
+:- use_module(aleph_fixtures, [fixture_stem/2]).
 :- use_module(library(lists)).
 :- use_module(library(yall)).
 :- use_module(library(filesex), [directory_file_path/3, delete_directory_and_contents/1]).
 
 :- prolog_load_context(directory, D),
-   directory_file_path(D, aleph, F),
-   asserta(fixture_root(F)),
    directory_file_path(D, '../../bench/ilp/generate_planes', G),
    use_module(G).
-
-stem(Problem, Stem) :-
-    fixture_root(R),
-    directory_file_path(R, Problem, Dir),
-    directory_file_path(Dir, Problem, Stem).
 
 learn_stem(Stem, Settings, Theory, Clauses) :-
     with_output_to(string(_),
@@ -49,7 +43,7 @@ problem(stairs, []).
 :- begin_tests(aleph_split).
 
 test(fixtures_same_theory_and_clauses, [forall(problem(P, S))]) :-
-    stem(P, Stem),
+    fixture_stem(P, Stem),
     learn_stem(Stem, [split_proofs=false|S], T0, N0),
     learn_stem(Stem, [split_proofs=true|S], T1, N1),
     assertion(T1 \== []),
@@ -75,7 +69,7 @@ test(planes_same_theory_and_clauses) :-
 
 % Problems from other files in between do not disturb the cache.
 test(cache_across_problems) :-
-    stem(animals, A), stem(trains, Tr),
+    fixture_stem(animals, A), fixture_stem(trains, Tr),
     learn_stem(A, [], T0, N0),
     learn_stem(Tr, [], _, _),
     learn_stem(A, [], T1, N1),
@@ -88,7 +82,7 @@ test(cache_across_problems) :-
 % proved by their goal groups and the theory's cover is the union of
 % theirs, or each rule and the installed theory are proved whole.
 test(summary_same_both_ways, [forall(problem(P, S))]) :-
-    stem(P, Stem),
+    fixture_stem(P, Stem),
     summary_lines(Stem, [split_proofs=false|S], L0),
     summary_lines(Stem, [split_proofs=true|S], L1),
     assertion(memberchk("[Training set summary]"-_, L1)),
@@ -107,7 +101,7 @@ summary_lines(Stem, Settings, Lines) :-
 % rule_cover/3 proves again, for every rule of the theory, in order; none
 % in a thread that has not induced yet.
 test(summary_rule_covers, [forall(problem(P, S))]) :-
-    stem(P, Stem),
+    fixture_stem(P, Stem),
     with_output_to(string(_), ( read_all(Stem), aleph_induce([verbose=0|S], T) )),
     aleph:aleph_rule_covers(Covers),
     assertion(T \== []),

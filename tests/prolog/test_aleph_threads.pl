@@ -10,28 +10,18 @@
 :- module(test_aleph_threads, []).
 :- use_module(library(plunit)).
 :- use_module(library(aleph)).
+:- use_module(aleph_fixtures, [fixture_stem/2]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 
-:- prolog_load_context(directory, D),
-   directory_file_path(D, aleph, F),
-   retractall(fixture_root(_)),
-   assertz(fixture_root(F)).
-:- dynamic fixture_root/1.
-
-stem(Problem, Stem) :-
-    fixture_root(R),
-    directory_file_path(R, Problem, Dir),
-    directory_file_path(Dir, Problem, Stem).
-
 file(Problem, Ext, File) :-
-    stem(Problem, Stem),
+    fixture_stem(Problem, Stem),
     file_name_extension(Stem, Ext, File).
 
 %   One round of a problem: its theory, each clause's cover, and test/4 on
 %   the positive and negative files. Barrier goals run between the steps.
 round(Problem, Sync, result(Theory, Covers, TP-NP, FP-NN)) :-
-    stem(Problem, Stem),
+    fixture_stem(Problem, Stem),
     file(Problem, f, FF), file(Problem, n, NF),
     with_output_to(string(_),
                    ( read_all(Stem),
@@ -102,7 +92,7 @@ test(two_problems_concurrently) :-
 test(main_problem_survives_a_thread) :-
     % the main thread's problem is untouched by a thread's read_all
     round(trains, true, Alone),
-    stem(trains, TS), stem(grandparent, GS),
+    fixture_stem(trains, TS), fixture_stem(grandparent, GS),
     with_output_to(string(_), read_all(TS)),
     aleph_state:problem_module(M0),
     thread_create(( with_output_to(string(_),
@@ -117,7 +107,7 @@ test(main_problem_survives_a_thread) :-
     assertion(maplist([X, Y]>>(X =@= Y), T, TA)).
 
 test(thread_problem_module_dropped_at_exit) :-
-    stem(grandparent, GS),
+    fixture_stem(grandparent, GS),
     thread_create(( with_output_to(string(_), read_all(GS)),
                     aleph_state:problem_module(M),
                     thread_self(Me),

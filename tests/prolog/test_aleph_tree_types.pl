@@ -8,19 +8,11 @@
 :- module(test_aleph_tree_types, []).
 :- use_module(library(plunit)).
 :- use_module(library(aleph)).
+:- use_module(aleph_fixtures, [read_fixture/2]).
 :- use_module(library(lists)).
 
-:- dynamic fixture_root/1.
-:- prolog_load_context(directory, D),
-   directory_file_path(D, aleph, F),
-   retractall(fixture_root(_)),
-   assertz(fixture_root(F)).
-
 tree_of(Problem, Settings, Tree) :-
-    fixture_root(R),
-    format(atom(Stem), '~w/~w/~w', [R, Problem, Problem]),
-    with_output_to(string(_), read_all(Stem)),
-    forall(member(N=V, Settings), set(N, V)),
+    read_fixture(Problem, Settings),
     induce_tree(Tree).
 
 :- begin_tests(aleph_tree_types).
