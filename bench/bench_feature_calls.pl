@@ -14,10 +14,7 @@
 
 main :-
     bench_fresh_cache(_),
-    bench_data_dir(Data),
-    atomic_list_concat([Data, '/uw-scenes/table_1/table_1_60_depth.png'], File),
-    scene_open(File, S0, [camera(kinect)]),
-    scene_id(S0, S),
+    bench_scene('uw-scenes/table_1/table_1_60_depth.png', [camera(kinect)], S),
     segment(S, Rs),
     length(Rs, NR),
     angle(r(S, 1), r(S, 2), A),

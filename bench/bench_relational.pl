@@ -21,10 +21,7 @@
 
 main :-
     bench_fresh_cache(_),
-    bench_data_dir(Data),
-    atomic_list_concat([Data, '/uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png'], Crop),
-    scene_open(Crop, S0, [min_region_base(10)]),
-    scene_id(S0, S),
+    bench_scene('uw-objects/cereal_box/cereal_box_1/cereal_box_1_1_105_depthcrop.png', [min_region_base(10)], S),
     segment(S, Rs),
     Front = r(S, 8),
     (   member(T, Rs), support(T), concave(Front, T)
@@ -47,6 +44,7 @@ main :-
           forall(( between(1, Rounds, _), member(R, Rs) ), ignore(angle(R, Front, _)))),
     bench('convex/2 with the front face', TLoop, N,
           forall(( between(1, Rounds, _), member(R, Rs) ), ignore(convex(R, Front)))),
+    bench_data_dir(Data),
     atomic_list_concat([Data, '/uw-objects/cereal_box/*/*_depthcrop.png'], CropGlob),
     atomic_list_concat([Data, '/uw-scenes/table_1/table_1_*_depth.png'], TableGlob),
     table_cost('cereal_box crops', CropGlob, [min_region_base(10)]),

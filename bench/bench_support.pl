@@ -1,9 +1,10 @@
 :- module(bench_support,
           [ bench_fresh_cache/1,        % -Dir
             bench_data_dir/1,           % -Dir
+            bench_scene/3,              % +Relative, +Options, -Scene
             cpu_seconds/2               % :Goal, -Seconds
           ]).
-:- use_module(library(plocrl), [plocrl_set_cache_dir/1]).
+:- use_module(library(plocrl), [plocrl_set_cache_dir/1, scene_open/3, scene_id/2]).
 
 :- meta_predicate cpu_seconds(0, -).
 
@@ -30,6 +31,16 @@ bench_fresh_cache(Dir) :-
 bench_data_dir(Dir) :-
     (   getenv('PLOCRL_SHARED', Shared) -> true ; Shared = '../shared' ),
     atom_concat(Shared, '/data', Dir).
+
+%!  bench_scene(+Relative, +Options, -Scene) is det.
+%
+%   Opens the frame Relative of the real data (bench_data_dir/1) with
+%   scene_open/3's Options; Scene is its id.
+bench_scene(Relative, Options, Scene) :-
+    bench_data_dir(Data),
+    atomic_list_concat([Data, /, Relative], File),
+    scene_open(File, S0, Options),
+    scene_id(S0, Scene).
 
 %!  cpu_seconds(:Goal, -Seconds) is semidet.
 %
