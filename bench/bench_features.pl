@@ -96,30 +96,29 @@ bench_scene(Id) :-
     wall(segment(Id, _), TMem),
     row('load: memory', Id, TMem, 1, ms),
     % the ten single-region features of every region: first, then cached
-    wall(region_answers(Rs, A1), TR1),
-    wall(region_answers(Rs, A2), TR2),
-    check(region, A1, A2),
-    row('10 region features, first', Id, TR1, N, us),
-    row('10 region features, cached', Id, TR2, N, us),
+    first_then_cached(region, '10 region features', Id, N, region_answers(Rs)),
     % four pair features of every ordered pair
     NP is N * (N - 1),
-    wall(pair_answers(Rs, P1), TP1),
-    wall(pair_answers(Rs, P2), TP2),
-    check(pair, P1, P2),
-    row('4 pair features, first', Id, TP1, NP, us),
-    row('4 pair features, cached', Id, TP2, NP, us),
+    first_then_cached(pair, '4 pair features', Id, NP, pair_answers(Rs)),
     % directional relations: the first query builds the scene's tables
-    wall(dr_answers(Rs, D1), TD1),
-    wall(dr_answers(Rs, D2), TD2),
-    check(dr, D1, D2),
-    row('dr_xy+dr_xz, first', Id, TD1, NP, us),
-    row('dr_xy+dr_xz, cached', Id, TD2, NP, us),
+    first_then_cached(dr, 'dr_xy+dr_xz', Id, NP, dr_answers(Rs)),
     % the region set of the whole scene
-    wall(( rs_obb_ratio12(Rs, S1), rs_obb_ratio13(Rs, _), rs_obb_ratio23(Rs, _) ), TS1),
-    wall(( rs_obb_ratio12(Rs, S2), rs_obb_ratio13(Rs, _), rs_obb_ratio23(Rs, _) ), TS2),
-    check(set, S1, S2),
-    row('3 set features, first', Id, TS1, 1, us),
-    row('3 set features, cached', Id, TS2, 1, us).
+    first_then_cached(set, '3 set features', Id, 1, set_answers(Rs)).
+
+%   Answers(A) twice, the first time computed and the second from the
+%   cache: the answers must be equal, and each time is a row What, first
+%   and What, cached (Count calls).
+first_then_cached(Name, What, Id, Count, Answers) :-
+    wall(call(Answers, A1), T1),
+    wall(call(Answers, A2), T2),
+    check(Name, A1, A2),
+    format(atom(First), '~w, first', [What]),
+    format(atom(Cached), '~w, cached', [What]),
+    row(First, Id, T1, Count, us),
+    row(Cached, Id, T2, Count, us).
+
+set_answers(Rs, S) :-
+    rs_obb_ratio12(Rs, S), rs_obb_ratio13(Rs, _), rs_obb_ratio23(Rs, _).
 
 % The Prolog layer's share of a cached call: obb_ratio12/2 against the
 % foreign predicate it calls, 100000 calls each, minus the loop itself.
