@@ -15,16 +15,8 @@ foreach(source ${PLOCRL_BENCHES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
 
-# bench fuzz reads disk cache files as the foreign library does: its reader
-# and what it needs, compiled in (they use no SWI-Prolog).
-target_sources(bench_fuzz PRIVATE
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/disk_cache.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/curved_summary.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/content_hash.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_spec.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_data.cpp)
-target_include_directories(bench_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign)
-target_link_libraries(bench_fuzz PRIVATE ${CMAKE_DL_LIBS})
+# bench fuzz reads disk cache files as the foreign library does.
+plocrl_add_cache_reader(bench_fuzz)
 
 # bench curved takes a scene's options as the foreign library does.
 target_sources(bench_curved PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_spec.cpp)

@@ -9,15 +9,8 @@ target_compile_definitions(plocrl_cpp_tests PRIVATE
   PLOCRL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   PLOCRL_SEGMENT_TOOL="${CMAKE_BINARY_DIR}/bin/plocrl-segment")
 # The disk cache's files and the curved summary in them, as the foreign
-# library writes and reads them (no SWI-Prolog in these sources).
-target_sources(plocrl_cpp_tests PRIVATE
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/disk_cache.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/curved_summary.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/content_hash.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_spec.cpp
-  ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_data.cpp)
-target_include_directories(plocrl_cpp_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign)
-target_link_libraries(plocrl_cpp_tests PRIVATE ${CMAKE_DL_LIBS})
+# library writes and reads them (cpp/foreign/CMakeLists.txt).
+plocrl_add_cache_reader(plocrl_cpp_tests)
 add_dependencies(plocrl_cpp_tests plocrl-segment)  # the end-to-end tool tests run it
 doctest_discover_tests(plocrl_cpp_tests TEST_PREFIX "cpp/" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
