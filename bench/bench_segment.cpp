@@ -12,13 +12,10 @@
 // runs. The current figures are in bench/RESULTS.md.
 #include "frame.hpp"
 #include "normals.hpp"
+#include "pcl_baseline.hpp"
 #include "pipeline.hpp"
 #include "segment.hpp"
 
-#include <pcl/features/integral_image_normal.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/segmentation/organized_multi_plane_segmentation.h>
 
 #include <algorithm>
 #include <chrono>
@@ -90,15 +87,6 @@ bool desk_and_wall(const std::vector<Region>& regions, double& desk_tilt, double
   return best < 15;
 }
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const OrganizedCloud& cloud) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr out(new pcl::PointCloud<pcl::PointXYZ>(std::uint32_t(cloud.width), std::uint32_t(cloud.height)));
-  out->is_dense = false;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Point& p = cloud.points[i];
-    (*out)[i] = pcl::PointXYZ(p.x(), p.y(), p.z());
-  }
-  return out;
-}
 
 struct Figures {
   Timing load, normals, grow_on, grow_off;
@@ -140,16 +128,12 @@ Figures run(const std::string& path, int runs, const SegmentParams& base, bool t
     std::printf("  check: %zu regions; desk %.1f deg from -y, wall at %.1f deg to it\n", regions_on.size(), tilt, wall);
   }
 
-  // PCL baseline on the same cloud. Parameters of PCL's organized
-  // segmentation tutorial: average 3-D gradient normals, depth change
-  // factor 0.02, smoothing 10; planes of >= min_region_size inliers within
-  // 3 degrees and 2 cm.
-  const auto pcl_cloud = to_pcl(cloud);
+  // PCL baseline on the same cloud (pcl_baseline.hpp: the tutorial's
+  // parameters, planes of >= min_region_size inliers).
+  const auto pcl_cloud = bench::to_pcl(cloud);
   pcl::PointCloud<pcl::Normal>::Ptr pcl_normals(new pcl::PointCloud<pcl::Normal>);
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
-  ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
-  ne.setMaxDepthChangeFactor(0.02f);
-  ne.setNormalSmoothingSize(10.0f);
+  bench::set_tutorial_normals(ne);
   f.pcl_normals = median_ms(runs, [&] {
     ne.setInputCloud(pcl_cloud);
     ne.compute(*pcl_normals);
@@ -168,9 +152,7 @@ Figures run(const std::string& path, int runs, const SegmentParams& base, bool t
   std::vector<pcl::ModelCoefficients> coefficients;
   std::vector<pcl::PointIndices> inliers;
   pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZ, pcl::Normal, pcl::Label> mps;
-  mps.setMinInliers(unsigned(std::ceil(on.min_region_size())));
-  mps.setAngularThreshold(3.0 * 3.14159265358979 / 180.0);
-  mps.setDistanceThreshold(0.02);
+  bench::set_tutorial_planes(mps, on.min_region_size());
   f.pcl_planes = median_ms(runs, [&] {
     coefficients.clear();
     inliers.clear();

@@ -44,16 +44,13 @@
 #include "depth_io.hpp"
 #include "frame.hpp"
 #include "normals.hpp"
+#include "pcl_baseline.hpp"
 #include "pipeline.hpp"
 #include "segment.hpp"
 #include "segment_presets.hpp"
 #include "segquality.hpp"
 #include "simulate.hpp"
 
-#include <pcl/features/integral_image_normal.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/segmentation/organized_multi_plane_segmentation.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -101,29 +98,18 @@ struct Tally {
   double rate() const { return large ? 100.0 * double(correct) / double(large) : 0.0; }
 };
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const OrganizedCloud& cloud) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr out(new pcl::PointCloud<pcl::PointXYZ>(std::uint32_t(cloud.width), std::uint32_t(cloud.height)));
-  out->is_dense = false;
-  for (std::size_t i = 0; i < cloud.size(); ++i) (*out)[i] = pcl::PointXYZ(cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z());
-  return out;
-}
-
-// PCL's organized plane segmentation as in bench_segment.cpp: machine labels and plane normals.
+// PCL's organized plane segmentation (pcl_baseline.hpp): machine labels and plane normals.
 std::vector<int> pcl_planes(const OrganizedCloud& cloud, double min_size, std::map<int, Eigen::Vector3d>& normals) {
-  const auto pc = to_pcl(cloud);
+  const auto pc = bench::to_pcl(cloud);
   pcl::PointCloud<pcl::Normal>::Ptr pn(new pcl::PointCloud<pcl::Normal>);
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
-  ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
-  ne.setMaxDepthChangeFactor(0.02f);
-  ne.setNormalSmoothingSize(10.0f);
+  bench::set_tutorial_normals(ne);
   ne.setInputCloud(pc);
   ne.compute(*pn);
   std::vector<pcl::ModelCoefficients> coefficients;
   std::vector<pcl::PointIndices> inliers;
   pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZ, pcl::Normal, pcl::Label> mps;
-  mps.setMinInliers(unsigned(std::ceil(min_size)));
-  mps.setAngularThreshold(3.0 * 3.14159265358979 / 180.0);
-  mps.setDistanceThreshold(0.02);
+  bench::set_tutorial_planes(mps, min_size);
   mps.setInputNormals(pn);
   mps.setInputCloud(pc);
   mps.segment(coefficients, inliers);
