@@ -129,6 +129,16 @@ test(unknown_option, [setup(fresh_dir(D)), cleanup(remove_dir(D)),
     assertion(sub_string(Errors, _, _, _, "usage: ./plocrl")),
     assertion(Output == "").
 
+% A verb that takes options only names the arguments it does not take,
+% with its usage, exit 2 (cli_options/3).
+test(unexpected_arguments, [setup(fresh_dir(D)), cleanup(remove_dir(D)),
+                            forall(member(Verb, [learn, ablation, protocol, cache]))]) :-
+    front_end(D, [Verb, stray, words], Status, Output, Errors),
+    assertion(Status == 2),
+    format(string(Expected), "plocrl ~w: unexpected arguments [stray,words]~nusage: ./plocrl ~w", [Verb, Verb]),
+    assertion(sub_string(Errors, 0, _, _, Expected)),
+    assertion(Output == "").
+
 test(bad_command_line_creates_nothing, [setup(fresh_dir(D)), cleanup(remove_dir(D))]) :-
     front_end(D, [classify, '--theory', 'th.pl', '--out', made, '--bogus', 'x.png'], S1, _, E1),
     assertion(S1 == 2),
