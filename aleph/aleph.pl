@@ -103,8 +103,9 @@
 :- use_module(aleph_hypothesis).
 :- use_module(aleph_good).
 :- use_module(aleph_abduce, [abduce_induce/1, abductive_explanation/3, background_covers/1]).
-:- use_module(aleph_tree, [induce_tree/1 as tree_induce, tree_rules/2, tree_predict/3,
-                           print_tree/1, tree_depth/2, tree_leaves/2, tree_rule_dists/2]).
+:- use_module(aleph_tree, [induce_tree/1 as tree_induce]).
+:- use_module(aleph_tree_rules, [tree_rules/2, tree_predict/3, print_tree/1, tree_depth/2,
+                                 tree_leaves/2, tree_rule_dists/2]).
 :- use_module(aleph_theory_file, [write_theory_file/1]).
 :- use_module(aleph_join, [join_stats/1]).
 

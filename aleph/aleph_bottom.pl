@@ -14,6 +14,7 @@
 :- use_module(aleph_modes).
 :- use_module(aleph_coverage, [rec_call/3, bounded_once/1]).
 :- use_module(aleph_bottom_cache).
+:- use_module(aleph_goals, [list_conj/2]).
 
 /** <module> Saturation: the bottom clause of an example
 
@@ -303,9 +304,6 @@ bottom_clause(bottom(_, H, _, Lits, _), C) :-
     list_conj(Gs1, B),
     (   B == true -> C = H1 ; C = (H1 :- B) ).
 
-list_conj([], true).
-list_conj([G], G) :- !.
-list_conj([G|Gs], (G, B)) :- list_conj(Gs, B).
 
 lit_goal(lit(_, G, _, _, _, _), G).
 

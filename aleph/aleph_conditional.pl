@@ -10,6 +10,7 @@
 :- use_module(library(apply), [maplist/3, maplist/4]).
 :- use_module(library(pairs), [pairs_keys/2, pairs_values/2]).
 :- use_module(library(lists), [append/3]).
+:- use_module(aleph_goals, [list_conj/2]).
 
 /** <module> Compile-time directives of background files
 
@@ -163,5 +164,3 @@ exclude_true([G|Gs], Out) :-
     (   G == true -> Out = Out1 ; Out = [G|Out1] ),
     exclude_true(Gs, Out1).
 
-list_conj([G], G) :- !.
-list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).

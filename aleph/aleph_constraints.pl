@@ -7,6 +7,7 @@
 :- use_module(aleph_state).
 :- use_module(aleph_coverage, [bounded_once/1]).
 :- use_module(aleph_output, [say/2, pp_clause/1]).
+:- use_module(aleph_goals, [list_conj/2]).
 
 /** <module> induce_constraints: integrity constraints that hold
 
@@ -171,6 +172,3 @@ msort_variant(Ls, Key) :-
     copy_term(Ls, Ls1),
     msort(Ls1, Key).
 
-list_conj([], true).
-list_conj([G], G) :- !.
-list_conj([G|Gs], (G, B)) :- list_conj(Gs, B).

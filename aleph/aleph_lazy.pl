@@ -10,6 +10,7 @@
 :- use_module(aleph_coverage, [bounded_once/1]).
 :- use_module(aleph_proof_error, [proof_error/1]).
 :- use_module(aleph_margin, [threshold_between/3]).
+:- use_module(aleph_goals, [list_conj/2]).
 
 /** <module> Lazy evaluation: constants computed from the examples
 
@@ -142,7 +143,4 @@ count_true(M, Vals, C, N) :-
                     once(( member(G-CV, Gs), \+ \+ ( CV = C, catch(M:G, Err, proof_error(Err)) ) )) ),
                   N).
 
-list_conj([], true).
-list_conj([G], G) :- !.
-list_conj([G|Gs], (G, B)) :- list_conj(Gs, B).
 

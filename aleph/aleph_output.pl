@@ -14,6 +14,7 @@
 :- use_module(library(lists), [nth0/3]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state, [add_good_clause/2]).
+:- use_module(aleph_goals, [conj_list/2]).
 
 /** <module> Output in ALEPH's layout
 
@@ -85,8 +86,6 @@ pp_body([L|Ls], I, Out, Opts) :-
 indent(0, Out) :- !, write(Out, '   ').
 indent(_, _).
 
-conj_list((A, B), [A|Ls]) :- !, conj_list(B, Ls).
-conj_list(A, [A]).
 
 %!  write_cmatrix(+Counts) is det.
 %

@@ -21,6 +21,7 @@
 :- use_module(aleph_settings).
 :- use_module(aleph_native, [search_index_new/3, search_index_free/1, search_index_children/6, search_index_forget_seen/1]).
 :- use_module(aleph_cover_cache, [literal_keys/4, cover_lookup/4, cover_native/2]).
+:- use_module(aleph_goals, [list_conj/2]).
 
 /** <module> Refinement: clauses that subsume the bottom clause
 
@@ -317,6 +318,3 @@ var_value([C|Cs], [V|Vs], T, R) :-
 %!  root_node_clause(+Bottom, -Clause) is det.
 root_node_clause(B, C) :- node_clause(B, [], [], C).
 
-list_conj([], true).
-list_conj([G], G) :- !.
-list_conj([G|Gs], (G, B)) :- list_conj(Gs, B).

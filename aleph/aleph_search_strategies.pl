@@ -22,6 +22,7 @@
 :- use_module(aleph_coverage, [bounded_once/1]).
 :- use_module(aleph_output, [report_good/2, with_recording/1]).
 :- use_module(aleph_run_state, [run_deadline/1]).
+:- use_module(aleph_goals, [list_conj/2, conj_list/2]).
 
 /** <module> The searches beside bf, df, heuristic and ibs
 
@@ -701,12 +702,7 @@ subsumes_body(B0, Body) :-
             copy_term(B0, B1),
             maplist(member_of(Body), B1) ).
 
-conj_list((A, B), [A|Bs]) :- !, conj_list(B, Bs).
-conj_list(A, [A]).
 
-list_conj([], true).
-list_conj([G], G) :- !.
-list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
 
 % Named, not lambdas: their outer variables are the caller's (a lambda's
 % is lost when library(yall) expands it at compile time).

@@ -10,6 +10,7 @@
 :- use_module(aleph_state, [mode_decl/4]).
 :- use_module(aleph_modes, [mode_instance/3]).
 :- use_module(aleph_coverage, [bounded_once/1]).
+:- use_module(aleph_goals, [list_conj/2]).
 
 /** <module> The models in the leaves of model trees
 
@@ -131,9 +132,6 @@ model_prediction(M, Query, Lit, Out, Value) :-
     catch(bounded_once(M:G), _, fail),
     Value = Out.
 
-list_conj([], true).
-list_conj([G], G) :- !.
-list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
 
 % Column I of the rows (named, not a lambda: see aleph_tree's helpers).
 column(Rows, I, Col) :- maplist(nth1(I), Rows, Col).

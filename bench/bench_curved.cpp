@@ -108,11 +108,7 @@ int main(int argc, char** argv) {
     });
     const OrganizedCloud cloud = timed(load, [&] { return load_frame(spec.file, options.frame); });
     const std::vector<Point> normals = timed(normals_ms, [&] { return estimate_normals(cloud, options.normals); });
-    SegmentParams params = options.params;
-    params.camera_density = options.frame.camera.density;
-    params.xstep = options.frame.xstep;
-    params.ystep = options.frame.ystep;
-    const double delta = timed(delta_ms, [&] { return effective_distance_threshold(cloud, params); });
+    const double delta = timed(delta_ms, [&] { return effective_distance_threshold(cloud, options.params); });
     const CurvedSceneParams cp;
     std::vector<std::vector<int>> comps =
         timed(components, [&] { return smooth_components(cloud, normals, delta, cp.max_step_deg); });

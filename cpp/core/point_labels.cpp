@@ -1,7 +1,6 @@
 #include "point_labels.hpp"
 
 #include "errors.hpp"
-#include "input_file.hpp"
 #include "pcd_header.hpp"
 
 #include <pcl/PCLPointCloud2.h>
@@ -57,8 +56,7 @@ void check_placement(int grid_width, const GridPlacement& g) {
 }  // namespace
 
 LabelGrid read_point_labels(const std::string& path) {
-  require_regular_file(path);
-  check_pcd_layout(path);  // PCL trusts the header: it must add up first
+  check_pcd_layout(path);  // a regular file whose header adds up: PCL trusts it
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 blob;
   if (reader.read(path, blob) < 0) throw InputError(path, "not a readable PCD file");

@@ -370,7 +370,7 @@ std::vector<SceneObject> find_scene_objects(const std::vector<const std::vector<
         continue;  // too few points for an OBB: not an object
       }
       if (one.extents[0] > params.max_extent) continue;
-      if (!(area >= params.min_area)) area = one.area;
+      area = one.area;
     } else if (!surely_within(parts, params.max_extent)) {
       SetSize size;
       try {

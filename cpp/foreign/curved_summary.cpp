@@ -80,13 +80,13 @@ CurvedSummary curved_summary(const OrganizedCloud& cloud, const std::vector<Poin
   return out;
 }
 
-LazyFits::LazyFits(std::vector<ComponentSample> samples)
-    : samples_(std::move(samples)), fits_(samples_.size()), once_(new std::once_flag[samples_.size()]) {}
+LazyFits::LazyFits(std::vector<ComponentSample> samples, const CurvedParams& params)
+    : samples_(std::move(samples)), params_(params), fits_(samples_.size()), once_(new std::once_flag[samples_.size()]) {}
 
 const SurfaceFit& LazyFits::get(std::size_t s) {
   std::call_once(once_[s], [&] {
     ComponentSample& sample = samples_[s];
-    fits_[s] = fit_surface(sample.points, sample.normals, CurvedSceneParams().fit);
+    fits_[s] = fit_surface(sample.points, sample.normals, params_);
     sample = ComponentSample();
   });
   return fits_[s];
@@ -105,7 +105,7 @@ CurvedSummary curved_summary_lazy(const OrganizedCloud& cloud, const std::vector
   for (std::size_t k = 0; k < scene.surfaces.size(); ++k)
     if (reached[k]) samples[k] = component_sample(cloud, normals, scene.surfaces[k].indices, params);
   CurvedSummary out;
-  out.lazy = std::make_shared<LazyFits>(std::move(samples));
+  out.lazy = std::make_shared<LazyFits>(std::move(samples), params.fit);
   out.region_surface = std::move(scene.region_surface);
   out.region_normals.reserve(regions.size());
   for (const Region& r : regions) out.region_normals.push_back(r.normal);

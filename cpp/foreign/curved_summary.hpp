@@ -39,12 +39,13 @@ namespace plocrl::foreign {
 // run on many threads) and dropped.
 class LazyFits {
  public:
-  explicit LazyFits(std::vector<ComponentSample> samples);
+  LazyFits(std::vector<ComponentSample> samples, const CurvedParams& params);
   const SurfaceFit& get(std::size_t s);
   std::size_t size() const { return fits_.size(); }
 
  private:
   std::vector<ComponentSample> samples_;
+  CurvedParams params_;
   std::vector<SurfaceFit> fits_;
   std::unique_ptr<std::once_flag[]> once_;
 };

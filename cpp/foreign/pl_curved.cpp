@@ -65,11 +65,7 @@ std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneD
   const SceneGrid grid = scene_grid(id, data);
   const CoreOptions& options = grid.options;
   const std::vector<Point> normals = estimate_normals(grid.cloud, options.normals);
-  SegmentParams params = options.params;
-  params.camera_density = options.frame.camera.density;
-  params.xstep = options.frame.xstep;
-  params.ystep = options.frame.ystep;
-  const double delta = effective_distance_threshold(grid.cloud, params);
+  const double delta = effective_distance_threshold(grid.cloud, options.params);
   auto out = std::make_shared<const CurvedSummary>(lazy ? curved_summary_lazy(grid.cloud, normals, grid.regions, delta)
                                                         : curved_summary(grid.cloud, normals, grid.regions, delta));
   ++scenes_computed;

@@ -11,10 +11,9 @@
 #define PROLOG_MODULE "plocrl_grid_native"
 
 #include "errors_pl.hpp"
-#include "scene_cache.hpp"
+#include "resegment.hpp"
 #include "terms_pl.hpp"
 
-#include "pipeline.hpp"
 #include "render.hpp"
 
 #include <SWI-cpp2.h>
@@ -66,15 +65,8 @@ PREDICATE(scene_grid_native, 6) {
   return translate_errors([&] {
     const std::string id = atom_text(PL_A1);
     const std::string file = text_of(PL_A2);
-    SceneCache& cache = SceneCache::instance();
-    const SceneSpec spec = cache.spec(id);
-    const std::size_t cached = cache.get(id)->region_count();
-    const CoreOptions options = core_options(spec);
-    const Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
-    if (seg.regions.size() != cached)
-      throw std::runtime_error("scene_grid_native: segmenting " + spec.file + " again gave " +
-                               std::to_string(seg.regions.size()) + " regions, the cache holds " +
-                               std::to_string(cached));
+    const Resegmented again = segment_again(id, {}, "scene_grid_native");
+    const Segmentation& seg = again.seg;
     const OrganizedCloud& cloud = seg.cloud;
     std::vector<int> labels(cloud.size(), -1);
     for (std::size_t i = 0; i < cloud.size(); ++i)

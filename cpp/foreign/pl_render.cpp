@@ -12,6 +12,7 @@
 #define PROLOG_MODULE "plocrl_render_native"
 
 #include "errors_pl.hpp"
+#include "resegment.hpp"
 #include "scene_cache.hpp"
 #include "terms_pl.hpp"
 
@@ -40,30 +41,6 @@ std::vector<std::string> caption_of(const PlTerm& list) {
   PlTerm_var line;
   while (lines.next(line)) caption.push_back(text_of(line));
   return caption;
-}
-
-struct Resegmented {
-  SceneSpec spec;
-  CoreOptions options;
-  Segmentation seg;
-};
-
-// Scene id's frame segmented again with the cache's options, once every
-// region number a picture names is known to the cached segmentation;
-// another region count than the cache's is an error naming predicate.
-Resegmented segment_again(const std::string& id, const std::vector<int>& regions, const std::string& predicate) {
-  SceneCache& cache = SceneCache::instance();
-  SceneSpec spec = cache.spec(id);
-  const std::size_t cached = cache.get(id)->region_count();
-  for (int n : regions)
-    if (n < 1 || std::size_t(n) > cached) throw UnknownRegion(id, n, cached);
-  CoreOptions options = core_options(spec);
-  Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
-  if (seg.regions.size() != cached)
-    throw std::runtime_error(predicate + ": segmenting " + spec.file + " again gave " +
-                             std::to_string(seg.regions.size()) + " regions, the cache holds " +
-                             std::to_string(cached));
-  return {std::move(spec), std::move(options), std::move(seg)};
 }
 
 }  // namespace

@@ -139,15 +139,15 @@ std::shared_ptr<SceneData> SceneCache::load(Slot& slot) {
   const std::string dir = disk_dir();
   DiskKey key;
   std::vector<RegionData> regions;
+  slot.disk_dir.clear();
   if (!dir.empty()) {
     key = disk_key(spec, options);
-    slot.disk_dir = dir;
-    slot.key_text = key.text;
-    slot.key_file = key.file_name;
     std::optional<CurvedSummary> curved;
     switch (read_disk_cache(dir, key, regions, curved)) {
       case DiskRead::hit: {
         ++disk_hits_;
+        slot.disk_dir = dir;
+        slot.disk_key = key;
         std::shared_ptr<const CurvedSummary> stored;
         if (curved) {
           ++curved_disk_hits_;
@@ -169,49 +169,42 @@ std::shared_ptr<SceneData> SceneCache::load(Slot& slot) {
   ++segmentations_;
   if (!dir.empty()) {
     std::lock_guard<std::mutex> lock(disk_write_mutex_);
-    if (write_disk_cache(dir, key, regions))
+    if (write_disk_cache(dir, key, regions)) {
       ++disk_writes_;
-    else
+      slot.disk_dir = dir;
+      slot.disk_key = key;
+    } else {
       ++disk_write_failures_;
+    }
   }
   return std::make_shared<SceneData>(std::move(regions), counters_);
 }
 
-void SceneCache::store_curved(const std::string& id, const SceneData& data, const CurvedSummary& summary) {
+std::optional<std::pair<std::string, DiskKey>> SceneCache::disk_home(const std::string& id, const SceneData& data) {
+  const std::string current = disk_dir();
   std::shared_ptr<Slot> slot;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = memory_.find(id);
-    if (it == memory_.end()) return;
+    if (it == memory_.end()) return std::nullopt;
     slot = it->second;
   }
-  DiskKey key;
-  std::string dir;
-  {
-    std::lock_guard<std::mutex> load_lock(slot->load_mutex);
-    if (slot->data.get() != &data || slot->disk_dir.empty()) return;
-    dir = slot->disk_dir;
-    key.text = slot->key_text;
-    key.file_name = slot->key_file;
-  }
+  std::lock_guard<std::mutex> load_lock(slot->load_mutex);
+  if (slot->data.get() != &data || slot->disk_dir.empty() || slot->disk_dir != current) return std::nullopt;
+  return std::make_pair(slot->disk_dir, slot->disk_key);
+}
+
+void SceneCache::store_curved(const std::string& id, const SceneData& data, const CurvedSummary& summary) {
+  const auto home = disk_home(id, data);
+  if (!home) return;
   std::lock_guard<std::mutex> lock(disk_write_mutex_);
-  if (write_disk_cache(dir, key, data.regions(), &summary))
+  if (write_disk_cache(home->first, home->second, data.regions(), &summary))
     ++curved_writes_;
   else
     ++disk_write_failures_;
 }
 
-bool SceneCache::disk_backed(const std::string& id, const SceneData& data) {
-  std::shared_ptr<Slot> slot;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = memory_.find(id);
-    if (it == memory_.end()) return false;
-    slot = it->second;
-  }
-  std::lock_guard<std::mutex> load_lock(slot->load_mutex);
-  return slot->data.get() == &data && !slot->disk_dir.empty();
-}
+bool SceneCache::disk_backed(const std::string& id, const SceneData& data) { return disk_home(id, data).has_value(); }
 
 void SceneCache::set_capacity(std::size_t scenes) {
   if (scenes < 1) throw std::invalid_argument("the cache must hold at least one scene");

@@ -9,6 +9,7 @@
 // queries on other scenes go on. A SceneData stays alive for as long as a
 // caller holds it, even after eviction.
 
+#include "disk_cache.hpp"
 #include "scene_data.hpp"
 #include "scene_spec.hpp"
 
@@ -16,8 +17,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace plocrl::foreign {
@@ -57,8 +60,9 @@ class SceneCache {
   // since re-registered or evicted) and the disk cache is on; a failed
   // write only costs time. summary has one entry per region of data.
   void store_curved(const std::string& id, const SceneData& data, const CurvedSummary& summary);
-  // Whether store_curved would write: the scene is still data and was read
-  // from or written to a disk cache folder.
+  // Whether store_curved would write: the scene is still data, it was read
+  // from or written to a disk cache folder, and that is still the disk
+  // cache's folder.
   bool disk_backed(const std::string& id, const SceneData& data);
 
   void set_capacity(std::size_t scenes);  // >= 1; evicts at once
@@ -77,10 +81,14 @@ class SceneCache {
     std::list<std::string>::iterator lru_position;  // in lru_, while in memory_
     std::mutex load_mutex;
     std::shared_ptr<SceneData> data;
-    // where data was read or written on disk ("" dir: nowhere); set with data
+    // where data was read from or written to on disk ("" dir: nowhere);
+    // set with data
     std::string disk_dir;
-    std::string key_text, key_file;
+    DiskKey disk_key;
   };
+  // The folder and key of the disk cache file of scene id while it still
+  // holds data and the disk cache is still that folder; nullopt otherwise.
+  std::optional<std::pair<std::string, DiskKey>> disk_home(const std::string& id, const SceneData& data);
   void drop_locked(const std::string& id);
   std::shared_ptr<SceneData> load(Slot& slot);
   void evict_locked(const std::string& keep);

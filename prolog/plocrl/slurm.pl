@@ -11,7 +11,7 @@
             slurm_option_help/2         % ?Key, ?Help
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2]).
-:- autoload(library(lists), [member/2, append/3, append/2, last/2, numlist/3]).
+:- autoload(library(lists), [member/2, append/3, append/2, last/2, numlist/3, clumped/2]).
 :- autoload(library(apply), [maplist/2, maplist/3, include/3, exclude/3, foldl/4, foldl/5]).
 :- autoload(library(option), [option/2, option/3]).
 :- autoload(library(aggregate), [aggregate_all/3]).
@@ -649,7 +649,7 @@ print_slurm_status(S, status(Dir, Counts, Tasks, Tables, Sub)) :-
     format(S, "jobs: ~w~n", [All]),
     forall(member(K-C, Counts), format(S, "  ~w: ~w~n", [K, C])),
     findall(St, ( member(_-St, Tasks), St \== gone ), Sts0), msort(Sts0, Sts),
-    clumped_pairs(Sts, Clumps),
+    clumped(Sts, Clumps),
     (   Clumps == [] -> true
     ;   format(S, "tasks by Slurm state:", []),
         forall(member(St-C, Clumps), format(S, " ~w ~w", [St, C])),
@@ -671,10 +671,3 @@ print_slurm_status(S, status(Dir, Counts, Tasks, Tables, Sub)) :-
 
 sum_list_pairs(Ps, Sum) :- aggregate_all(sum(C), member(_-C, Ps), Sum).
 
-clumped_pairs([], []).
-clumped_pairs([X|Xs], [X-N|Ps]) :-
-    take_same(Xs, X, 1, N, Rest),
-    clumped_pairs(Rest, Ps).
-
-take_same([Y|Ys], X, N0, N, Rest) :- Y == X, !, N1 is N0 + 1, take_same(Ys, X, N1, N, Rest).
-take_same(Ys, _, N, N, Ys).

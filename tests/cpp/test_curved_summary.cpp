@@ -47,13 +47,9 @@ Computed compute_file(const std::string& file, bool lazy = false) {
   spec.options.min_region_base = 10;
   const CoreOptions options = core_options(spec);
   const Segmentation seg = segment_file(spec.file, options.frame, options.normals, options.params);
-  SegmentParams params = options.params;
-  params.camera_density = options.frame.camera.density;
-  params.xstep = options.frame.xstep;
-  params.ystep = options.frame.ystep;
   Computed out;
   for (const Region& r : seg.regions) out.regions.push_back({region_points(seg.cloud, r), r.mass, r.normal});
-  const double delta = effective_distance_threshold(seg.cloud, params);
+  const double delta = effective_distance_threshold(seg.cloud, options.params);
   out.summary = lazy ? curved_summary_lazy(seg.cloud, seg.normals, seg.regions, delta)
                      : curved_summary(seg.cloud, seg.normals, seg.regions, delta);
   return out;

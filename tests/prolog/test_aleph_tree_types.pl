@@ -49,7 +49,7 @@ test(class_probability_leaves) :-
     %   unpruned: b7 (green) is a leaf of its own; the other leaves are
     %   pure. Laplace: a leaf of 6 a's over 2 classes gives 7/8 and 1/8.
     tree_of(noisy, [tree_type=class_probability], Tree),
-    aleph_tree:tree_class_probabilities(Tree, class(_, a1), Pa),
+    aleph_tree_rules:tree_class_probabilities(Tree, class(_, a1), Pa),
     msort(Pa, Sorted),
     assertion(Sorted = [_-b, _-a]),
     Sorted = [P2-b, P1-a],
