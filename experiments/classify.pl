@@ -45,7 +45,7 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/classify)).
 :- use_module(library(plocrl/scenes_native), [scene_id_from_path_native/2]).
-:- use_module(library(plocrl/objects), [classify_objects/4, objects_picture/4]).
+:- use_module(library(plocrl/objects), [classify_objects/4, objects_picture/4, decision_option/1]).
 :- use_module(library(plocrl/results), [write_file_atomically/2]).
 :- use_module(library(plocrl/classifier), [classifier_open/3, classify_frame/3]).
 :- use_module(library(plocrl/frame_watch), [watch_frames/3]).
@@ -241,7 +241,7 @@ foldl_files([File|Fs], Theory, SOpts, Picture, F0, F) :-
 % --objects: every file's objects, a line each, and their CSV rows.
 objects_files([], _, _, _, [], F, F).
 objects_files([File|Fs], Theory, SOpts, Picture, Rows, F0, F) :-
-    catch(( partition(scene_option_, SOpts, SceneOpts, DecisionOpts),
+    catch(( partition(decision_option, SOpts, DecisionOpts, SceneOpts),
             scene_open(File, Scene, SceneOpts),
             classify_objects(Scene, Theory, DecisionOpts, Classified),
             length(Classified, N),
@@ -255,8 +255,6 @@ objects_files([File|Fs], Theory, SOpts, Picture, Rows, F0, F) :-
             Rows0 = [], F1 is F0 + 1 )),
     append(Rows0, Rows1, Rows),
     objects_files(Fs, Theory, SOpts, Picture, Rows1, F1, F).
-
-scene_option_(O) :- \+ memberchk(O, [time_limit(_), none(_)]).
 
 print_object(File, classified(object(N, Regions, box(T, B, L, R)), Class, Clause, _, _)) :-
     findall(K, member(r(_, K), Regions), Ks),

@@ -6,12 +6,12 @@
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2]).
 :- autoload(library(lists), [member/2, append/3]).
-:- autoload(library(apply), [partition/4, exclude/3, foldl/4]).
+:- autoload(library(apply), [partition/4, exclude/3, include/3, foldl/4]).
 :- autoload(library(option), [option/2, option/3, select_option/4]).
 :- use_module(library(plocrl), [scene_open/3, scene_id/2, segment/2, scene_unregister/1]).
 :- use_module(library(plocrl/classify),
-              [load_theory/2, theory_scene_options/2, classify_regions/4]).
-:- use_module(library(plocrl/objects), [classify_objects/4, scene_region_boxes/2]).
+              [load_theory/2, unload_theory/1, theory_scene_options/2, classify_regions/4]).
+:- use_module(library(plocrl/objects), [classify_objects/4, scene_region_boxes/2, decision_option/1]).
 
 /** <module> A resident classifier: a theory loaded once, frame after frame
 
@@ -125,9 +125,8 @@ classify_frame(C, Frame, Objects) :-
         (   Keep == true -> Forget = false ; Forget = true )
     ),
     scene_id(Scene, Id),
-    setup_call_cleanup(true,
-                       frame_objects(Scene, Theory, Options, Objects),
-                       ( Forget == true -> forget(Id) ; true )).
+    call_cleanup(frame_objects(Scene, Theory, Options, Objects),
+                 ( Forget == true -> forget(Id) ; true )).
 
 is_scene(S) :- blob(S, plocrl_scene).
 
@@ -135,7 +134,7 @@ frame_objects(Scene, Theory, Options, Objects) :-
     (   option(objects(false), Options)
     ->  scene_id(Scene, Id),
         segment(Id, Regions),
-        include_decision_options(Options, DOs),
+        include(decision_option, Options, DOs),
         classify_regions(Regions, Theory, DOs, decision(Class, Clause, Bindings, Q, _)),
         scene_region_boxes(Id, Boxes),
         foldl(union_box, Boxes, box(inf, -inf, inf, -inf), Box0),
@@ -143,9 +142,6 @@ frame_objects(Scene, Theory, Options, Objects) :-
         Objects = [classified(object(1, Regions, Box), Class, Clause, Bindings, Q)]
     ;   classify_objects(Scene, Theory, Options, Objects)
     ).
-
-include_decision_options(Os, DOs) :-
-    findall(O, ( member(O, Os), ( O = time_limit(_) ; O = none(_) ) ), DOs).
 
 union_box(box(0, 0, 0, 0), B, B) :- !.
 union_box(box(T1, B1, L1, R1), box(T0, B0, L0, R0), box(T, B, L, R)) :-
@@ -162,12 +158,7 @@ forget(Id) :-
 %   @error existence_error(classifier, C) for one already closed.
 
 classifier_close(C) :-
-    state(C, state(theory(M, _), _, _)),
+    state(C, state(Theory, _, _)),
     C = classifier(Ref),
     retract(classifier_state(Ref, _, Owned)),
-    (   Owned == true
-    ->  forall(( current_predicate(M:N/A), functor(H, N, A),
-                 \+ predicate_property(M:H, imported_from(_)) ),
-               abolish(M:N/A))
-    ;   true
-    ).
+    (   Owned == true -> unload_theory(Theory) ; true ).

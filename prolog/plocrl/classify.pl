@@ -1,5 +1,6 @@
 :- module(plocrl_classify,
           [ load_theory/2,              % +Source, -Theory
+            unload_theory/1,            % +Theory
             theory_rules/2,             % +Theory, -Rules
             theory_scene_options/2,     % +Source, -SceneOptions
             theory_libraries/2,         % +Source, -Libraries
@@ -18,7 +19,7 @@
 :- autoload(library(readutil), [read_term_from_atom/3]).
 :- use_module(library(plocrl), [scene_open/3, scene_id/2, segment/2]).
 :- use_module(library(plocrl/render), [scene_picture/3]).
-:- use_module(library(plocrl/theory_description), [theory_description/3]).
+:- use_module(library(plocrl/theory_description), [theory_description/3, refuse_theory/2]).
 :- use_module(library(plocrl/input_file), [must_be_regular_file/1]).
 :- use_module(library(plocrl/decision),
               [clause_prefix/6, clause_held/5, clause_body_length/2, decision_choose/3,
@@ -123,6 +124,17 @@ load_theory(Source, theory(M, Rules)) :-
     forall(member(rule(_, _, Clause, _, _), Rules),
            ( copy_term(Clause, C), assertz(M:C) )).
 
+%!  unload_theory(+Theory) is det.
+%
+%   Removes the predicates load_theory/2 defined in Theory's module (its
+%   rules; the libraries it imported stay loaded), so that a theory
+%   loaded again and again does not leave one module behind each time.
+
+unload_theory(theory(M, _)) :-
+    forall(( current_predicate(M:N/A), functor(H, N, A),
+             \+ predicate_property(M:H, imported_from(_)) ),
+           abolish(M:N/A)).
+
 number_rule(item(Clause, Names, Cover), rule(I, Class, Clause, Names, Cover), I, I1) :-
     I1 is I + 1,
     clause_class(Clause, Class, _).
@@ -152,7 +164,7 @@ source_parts(Source, Parts) :-
         findall(F, ( member(N, Fs), file_name_extension(_, Ext, N),
                      memberchk(Ext, [pl, result]),
                      directory_file_path(Source, N, F) ), Files),
-        (   Files == [] -> refuse(Source, no_theory_files) ; true ),
+        (   Files == [] -> refuse_theory(Source, no_theory_files) ; true ),
         source_parts(Files, Parts),
         folder_complete(Source, Files)
     ;   must_be_regular_file(Source),
@@ -173,15 +185,12 @@ folder_complete(Dir, Files) :-
     ->  true
     ;   findall(Cs, member(_-Cs, CCs), Css0),
         sort(Css0, Css),
-        (   Css = [Classes] -> true ; refuse(Dir, classes_differ) ),
+        (   Css = [Classes] -> true ; refuse_theory(Dir, classes_differ) ),
         findall(C, member(C-_, CCs), Have0),
         sort(Have0, Have),
         subtract(Classes, Have, Missing),
-        (   Missing == [] -> true ; refuse(Dir, missing_classes(Missing)) )
+        (   Missing == [] -> true ; refuse_theory(Dir, missing_classes(Missing)) )
     ).
-
-refuse(Source, Why) :-
-    throw(error(theory_format(Source, Why), _)).
 
 % The libraries the files record, each one there to load.
 parts_libraries(Parts, Libs) :-
@@ -190,7 +199,7 @@ parts_libraries(Parts, Libs) :-
     forall(member(Src-L, SLs),
            (   absolute_file_name(L, _, [file_type(prolog), access(read), file_errors(fail)])
            ->  true
-           ;   refuse(Src, no_library(L))
+           ;   refuse_theory(Src, no_library(L))
            )),
     findall(L, member(_-L, SLs), Libs0),
     list_to_set(Libs0, Libs).
@@ -235,12 +244,12 @@ clause_class((H :- _), Class, Set) :-
 % records about itself (library(plocrl/theory_description)).
 read_result_part(File, part(Items, Description, File)) :-
     result_term(File, result(_, _, Ps)),
-    (   memberchk(theory(Th), Ps), is_list(Th) -> true ; refuse(File, not_a_result) ),
+    (   memberchk(theory(Th), Ps), is_list(Th) -> true ; refuse_theory(File, not_a_result) ),
     theory_description(File, Ps, Description),
     (   memberchk(clause_stats(St), Ps), is_list(St), length(St, N), length(Th, N),
         maplist([clause(P, Ng, _)]>>( integer(P), integer(Ng) ), St)
     ->  true
-    ;   refuse(File, bad(clause_stats))
+    ;   refuse_theory(File, bad(clause_stats))
     ),
     maplist([C, clause(P, Ng, _), C-cover(P, Ng)]>>true, Th, St, List),
     source_parts(clauses(List), [part(Items, _, _)]).
@@ -248,7 +257,7 @@ read_result_part(File, part(Items, Description, File)) :-
 result_term(File, R) :-
     must_be_regular_file(File),
     read_file_to_terms(File, Terms, [encoding(utf8)]),
-    (   Terms = [R], R = result(_, _, Ps), is_list(Ps) -> true ; refuse(File, not_a_result) ).
+    (   Terms = [R], R = result(_, _, Ps), is_list(Ps) -> true ; refuse_theory(File, not_a_result) ).
 
 % A theory file of write_rules/1: its header comment gives the
 % description and the clause count, and each clause has its cover.
@@ -256,15 +265,15 @@ read_theory_part(File, part(Items, Description, File)) :-
     setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
                        read_items(In, Items, Headers),
                        close(In)),
-    (   Headers = [plocrl_theory(Ps)|_], is_list(Ps) -> true ; refuse(File, no_format) ),
+    (   Headers = [plocrl_theory(Ps)|_], is_list(Ps) -> true ; refuse_theory(File, no_format) ),
     theory_description(File, Ps, Description),
     length(Items, Found),
     (   memberchk(clauses(Said), Ps), Said == Found -> true
     ;   ( memberchk(clauses(Said), Ps) -> true ; Said = none ),
-        refuse(File, clauses(Said, Found))
+        refuse_theory(File, clauses(Said, Found))
     ),
     forall(nth1(I, Items, item(_, _, Cover)),
-           ( Cover \== unknown -> true ; refuse(File, no_cover(I)) )).
+           ( Cover \== unknown -> true ; refuse_theory(File, no_cover(I)) )).
 
 read_items(In, Items, Headers) :-
     read_term(In, T, [variable_names(Names), comments(Comments)]),

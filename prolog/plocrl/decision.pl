@@ -300,9 +300,12 @@ results_decisions(Dir, Results, Options, Decisions) :-
     % run the experiment, such as `./plocrl report`, has not loaded them),
     % as the results record them (library(plocrl/theory_description)), or
     % as the folder's spec loads them for results that record none.
-    experiment_folder_libraries(Dir, Libs0),
     findall(L, ( member(result(_, _, Ps), Results), memberchk(libraries(Ls), Ps),
                  is_list(Ls), member(L, Ls) ), Libs1),
+    (   member(result(_, _, Ps), Results), \+ memberchk(libraries(_), Ps)
+    ->  experiment_folder_libraries(Dir, Libs0)
+    ;   Libs0 = []
+    ),
     append(Libs0, Libs1, Libs2),
     list_to_set(Libs2, Libs),
     forall(member(L, Libs), user:use_module(L)),

@@ -5,7 +5,8 @@
             object_crops/3,             % +Scene, +Objects, -RegionSets
             scene_region_boxes/2,       % +Scene, -Boxes
             box_iou/3,                  % +Box1, +Box2, -IoU
-            objects_picture/4           % +Scene, +Labelled, +Caption, +File
+            objects_picture/4,          % +Scene, +Labelled, +Caption, +File
+            decision_option/1           % ?Option
           ]).
 :- autoload(library(error), [must_be/2, domain_error/2, existence_error/2]).
 :- autoload(library(lists), [member/2, nth1/3, append/3]).
@@ -120,9 +121,11 @@ region_of(Id, N, r(Id, N)).
 %   turntable crops learned each class from every region of a crop, the
 %   strip of table and the wall behind the object included, and its
 %   sizes and counts are those of such sets. example(object) takes the
-%   object's own regions. On the table_1 desk the crop is right on 78.5 %
-%   of the cereal boxes and mugs found, the object's own regions on 43.5 %
-%   (`./plocrl bench scenes`, and with `--example object`).
+%   object's own regions. On the table_1 desk, with the recommended
+%   theory, the crop is right on 70.3 % of the cereal boxes and mugs
+%   found, the object's own regions on 76.6 % (its curved tests meet
+%   fewer of the table's and the neighbours' faces; `./plocrl bench
+%   scenes`, and with `--example object`).
 
 classify_objects(Scene, Theory, Options, Classified) :-
     option(example(Example), Options, crop),
@@ -136,10 +139,10 @@ classify_objects(Scene, Theory, Options, Classified) :-
     % one alarm for all the objects' proofs (library(plocrl/proof_timer)),
     % each proof limited as classify_regions/4 limits it
     option(time_limit(Limit), Options, 10),
-    in_proof_timer(Limit, maplist(classify_object(Theory, Options), Objects, Sets, Classified)).
-
-classify_object(Theory, Options, Object, Regions, classified(Object, Class, Clause, Bindings, Q)) :-
     include(decision_option, Options, DOs),
+    in_proof_timer(Limit, maplist(classify_object(Theory, DOs), Objects, Sets, Classified)).
+
+classify_object(Theory, DOs, Object, Regions, classified(Object, Class, Clause, Bindings, Q)) :-
     classify_regions(Regions, Theory, DOs, decision(Class, Clause, Bindings, Q, _)).
 
 %!  object_crop_regions(+Scene, +Object, -Regions) is det.
@@ -175,6 +178,9 @@ crop_set(Id, object(_, Own, _), Ns, Regions) :-
     append(Own, Rs, All),
     sort(All, Regions).
 
+%!  decision_option(?Option) is nondet.
+%
+%   Option is one of classify_regions/4's (time_limit(S), none(Rule)).
 decision_option(time_limit(_)).
 decision_option(none(_)).
 

@@ -1,5 +1,7 @@
 :- module(plocrl_report,
-          [ write_report/2              % +Dir, +Options
+          [ write_report/2,             % +Dir, +Options
+            experiment_name/2,          % +Dir, -Name
+            read_meaning/2              % +Dir, -Meaning
           ]).
 :- reexport(report_outcomes,
             [ experiment_outcomes/3,    % +Dir, +Options, -Outcomes
@@ -139,7 +141,9 @@ write_outcome_tables(Dir, outcomes(Results, Trials)) :-
              write_table(MD, markdown, H, Rows),
              write_table(CSV, csv, H, Rows) )).
 
-% The experiment's name as the runner recorded it, else the folder's.
+%!  experiment_name(+Dir, -Name) is det.
+%
+%   The name the runner recorded in Dir/name.pl, else the folder's.
 experiment_name(Dir, Name) :-
     directory_file_path(Dir, 'name.pl', F),
     (   exists_file(F),
@@ -149,6 +153,9 @@ experiment_name(Dir, Name) :-
     ;   file_base_name(Dir, Name)
     ).
 
+%!  read_meaning(+Dir, -Meaning) is det.
+%
+%   The meaning/N term of Dir/experiment.pl, `none` without one.
 read_meaning(Dir, Meaning) :-
     directory_file_path(Dir, 'experiment.pl', F),
     (   exists_file(F), catch(read_file_to_terms(F, [M], []), _, fail)

@@ -11,7 +11,7 @@
 :- use_module(library(http/html_write)).
 :- use_module(library(plocrl/results), [results_load/2]).
 :- use_module(library(plocrl/metrics), [class_summary/3, multiclass_accuracy/3]).
-:- use_module(library(plocrl/report), [write_report/2, bar_chart_svg/4]).
+:- use_module(library(plocrl/report), [write_report/2, bar_chart_svg/4, experiment_name/2, read_meaning/2]).
 :- use_module(library(plocrl/serve_safety)).
 :- use_module(library(plocrl/serve_layout)).
 
@@ -117,7 +117,7 @@ result_file_(Dir, RF) :-
 
 run_status_(Rel, Dir, Status) :-
     meaning(Dir, Dataset, Spec, Settings, Trials),
-    experiment_name(Dir, Name),
+    run_name(Dir, Name),
     results_load(Dir, Results),
     length(Results, Done),
     planned(Dir, Trials, Planned),
@@ -134,9 +134,8 @@ run_status_(Rel, Dir, Status) :-
                 report: Report, jobs: Jobs }.
 
 meaning(Dir, Dataset, Spec, Settings, Trials) :-
-    directory_file_path(Dir, 'experiment.pl', F),
-    (   catch(read_file_to_terms(F, [M], []), _, fail),
-        compound(M), compound_name_arguments(M, meaning, [D, S, _Split, NT, _Seed, _NegP, _Sh, Set|_])
+    read_meaning(Dir, M),
+    (   compound(M), compound_name_arguments(M, meaning, [D, S, _Split, NT, _Seed, _NegP, _Sh, Set|_])
     ->  ( D = dataset(DN, _) -> true ; DN = D ),
         format(string(Dataset), "~w", [DN]),
         ( atom(S) -> file_base_name(S, Spec0) ; Spec0 = S ),
@@ -146,14 +145,9 @@ meaning(Dir, Dataset, Spec, Settings, Trials) :-
     ;   Dataset = "?", Spec = "?", Settings = "?", Trials = null
     ).
 
-experiment_name(Dir, Name) :-
-    directory_file_path(Dir, 'name.pl', F),
-    (   exists_file(F),
-        catch(read_file_to_terms(F, Terms, []), _, fail),
-        memberchk(experiment_name(N0), Terms)
-    ->  format(string(Name), "~w", [N0])
-    ;   file_base_name(Dir, N1), atom_string(N1, Name)
-    ).
+run_name(Dir, Name) :-
+    experiment_name(Dir, N),
+    atom_string(N, Name).
 
 % trials x the classes of the split (written before the jobs run).
 planned(Dir, Trials, Planned) :-

@@ -4,7 +4,6 @@
             serve_roots/2,              % ?Kind, -Roots
             serve_root/3,               % ?Name, -Kind, -Dir
             safe_path/3,                % +RootName, +Relative, -Path
-            safe_relative/3,            % +RootName, +Path, -Relative
             serve_inside/2,             % +RootName, +Path
             guarded/3,                  % +Access, :Handler, +Request
             serve_fail/2,               % +Status, +Message
@@ -138,18 +137,6 @@ serve_inside(RootName, Path) :-
     real_path(Root, RealRoot),
     real_path(Path, Real),
     within(Real, RealRoot).
-
-%!  safe_relative(+RootName, +Path, -Relative) is semidet.
-%
-%   Relative is Path's path under the root RootName, when it is under it.
-
-safe_relative(RootName, Path, Rel) :-
-    serve_root(RootName, _, Root),
-    (   Path == Root
-    ->  Rel = ''
-    ;   atom_concat(Root, '/', Prefix),
-        atom_concat(Prefix, Rel, Path)
-    ).
 
 % The path with every symbolic link along it resolved, component by
 % component (read_link/3 resolves the last one fully).

@@ -2,7 +2,8 @@
           [ theory_format/1,            % -Version
             theory_description/3,       % +Source, +Properties, -Description
             learned_scene_options/2,    % +IdOptions, -SceneOptions
-            examples_scene_options/2    % +Examples, -SceneOptions
+            examples_scene_options/2,   % +Examples, -SceneOptions
+            refuse_theory/2             % +Source, +Why
           ]).
 
 :- autoload(library(lists), [member/2, append/3]).
@@ -57,8 +58,8 @@ theory_format(1).
 %   missing or of the wrong type).
 theory_description(Source, Ps, description(Classes, Libs, SOs)) :-
     theory_format(V),
-    (   memberchk(theory_format(F), Ps) -> true ; refuse(Source, no_format) ),
-    (   F == V -> true ; refuse(Source, format(F)) ),
+    (   memberchk(theory_format(F), Ps) -> true ; refuse_theory(Source, no_format) ),
+    (   F == V -> true ; refuse_theory(Source, format(F)) ),
     property(Source, Ps, classes, atom, Classes),
     property(Source, Ps, libraries, library_spec, Libs),
     property(Source, Ps, scene_options, compound, SOs).
@@ -68,12 +69,16 @@ property(Source, Ps, Name, Check, Value) :-
     functor(P, Name, 1),
     (   memberchk(P, Ps), arg(1, P, V), is_list(V), maplist(Check, V)
     ->  Value = V
-    ;   refuse(Source, bad(Name))
+    ;   refuse_theory(Source, bad(Name))
     ).
 
 library_spec(L) :- nonvar(L), L = library(S), ground(S).
 
-refuse(Source, Why) :-
+%!  refuse_theory(+Source, +Why) is det.
+%
+%   Throws error(theory_format(Source, Why), _): Source is no theory this
+%   plocrl reads, for the reason Why (printed by the message below).
+refuse_theory(Source, Why) :-
     throw(error(theory_format(Source, Why), _)).
 
 :- multifile prolog:error_message//1.

@@ -134,6 +134,18 @@ test(theory_options_from_the_trial) :-
     msort(SOs, Sorted),
     assertion(Sorted == [camera(kinect), min_region_base(10)]).
 
+test(theory_options_merged_from_a_trial_folder) :-
+    % a trial folder records the options it was learned under: the
+    % caller's camera stays, its step and region base are added
+    module_property(plocrl_test_support, file(Support)),
+    file_directory_name(Support, SD), file_directory_name(SD, TD),
+    directory_file_path(TD, 'fixtures_report/exp/trial_1', Trial),
+    classifier_open(Trial, C, [camera(kinect)]),
+    once(classifier_property(C, scene_options(SOs))),
+    classifier_close(C),
+    msort(SOs, Sorted),
+    assertion(Sorted == [camera(kinect), min_region_base(175), step(1)]).
+
 test(bad_frame_then_good, [setup(open_parts([], C)), cleanup(classifier_close(C))]) :-
     tmp_file(nosuch, Missing),
     catch(classify_frame(C, Missing, _), E, true),
