@@ -4,7 +4,7 @@
             abductive_explanation/3 % +Goal, +Max, -Atoms
           ]).
 :- use_module(library(solution_sequences), [limit/2]).
-:- use_module(library(lists), [member/2, append/2, append/3, nth1/3]).
+:- use_module(library(lists), [member/2, append/2, append/3, nth1/3, reverse/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(apply), [partition/4]).
 :- use_module(aleph_settings).
@@ -179,9 +179,6 @@ abductive_explanation_(M, G, K, As) :-
     solve(G, M, K, 64, [], As0),
     reverse(As0, As).
 
-reverse(Xs, Ys) :- reverse_(Xs, [], Ys).
-reverse_([], A, A).
-reverse_([X|Xs], A, Ys) :- reverse_(Xs, [X|A], Ys).
 
 solve(true, _, _, _, D, D) :- !.
 solve((A, B), M, K, L, D0, D) :- !,

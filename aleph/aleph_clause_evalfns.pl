@@ -1,7 +1,6 @@
 :- module(aleph_clause_evalfns,
           [ clause_evalfn/1,        % ?EvalFn
-            clause_score/6,         % +EvalFn, +Module, +Clause, +PosIds, +Label, -Score
-            dependent_value_place/2 % +NameArity, -Place
+            clause_score/6          % +EvalFn, +Module, +Clause, +PosIds, +Label, -Score
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
 :- use_module(library(lists), [nth1/3, sum_list/2]).
@@ -9,6 +8,7 @@
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
 :- use_module(aleph_coverage, [bounded_once/1]).
+:- use_module(aleph_modes, [dependent_place/3]).
 
 /** <module> Evaluation functions that need more than a clause's counts
 
@@ -92,21 +92,7 @@ value(V0, V) :-
 
 dependent_place_of_target(Dep) :-
     target(NA),
-    dependent_value_place(NA, Dep).
-
-%!  dependent_value_place(+NameArity, -Place) is det.
-%
-%   The place of the dependent value: the `dependent` setting, else the
-%   head mode's first `-` or `#` place.
-%   @error domain_error(dependent_place, NameArity) when there is none.
-dependent_value_place(NA, Dep) :-
-    (   setting(dependent, Dep), integer(Dep) -> true
-    ;   mode_decl(head, _, T, NA),
-        T =.. [_|As],
-        nth1(Dep, As, A), compound(A), A =.. [Op, _], memberchk(Op, [#, -])
-    ->  true
-    ;   domain_error(dependent_place, NA)
-    ).
+    dependent_place(NA, dependent_place, Dep).
 
 mean(Vs, M) :- sum_list(Vs, S), length(Vs, N), M is S / N.
 

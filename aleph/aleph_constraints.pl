@@ -2,7 +2,7 @@
           [ induce_constraints/1    % -Constraints
           ]).
 :- use_module(library(solution_sequences), [limit/2]).
-:- use_module(library(lists), [member/2, append/3]).
+:- use_module(library(lists), [member/2, append/3, reverse/2]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
 :- use_module(aleph_coverage, [bounded_once/1]).
@@ -63,9 +63,6 @@ induce_constraints(Cs) :-
     nb_getval('$aleph_constraint_nodes', N),
     say("[clauses constructed] [~w]~n", [N]).
 
-reverse(Xs, Ys) :- reverse_(Xs, [], Ys).
-reverse_([], A, A).
-reverse_([X|Xs], A, Ys) :- reverse_(Xs, [X|A], Ys).
 
 %   One breadth-first level: the children of every open clause; those
 %   without solutions are constraints, the others the next level.

@@ -212,11 +212,6 @@ learn_from(Seed, Pos, PC, Clause) :-
     ),
     install_step(K0).
 
-%   The theory's clause count now.
-theory_size(K) :-
-    predicate_property(aleph_state:theory_(_, _, _), number_of_clauses(K)), !.
-theory_size(0).
-
 %   After a step that only added clauses to a theory of K0, installed:
 %   compile the new ones; otherwise (the installed theory is another) all.
 install_step(K0) :-

@@ -146,7 +146,7 @@ install_theory :-
 install_added(K) :-
     problem_module(M),
     (   target(T) -> true ; T = none/0 ),
-    predicate_property(aleph_state:theory_(_, _, _), number_of_clauses(N)),
+    theory_size(N),
     K1 is K + 1,
     forall(( between(K1, N, I), theory_clause(I, C, _) ),
            ( assert_top(M, '$aleph_th', T, C), assert_rec(M, T, C) )).

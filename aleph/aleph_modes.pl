@@ -2,11 +2,14 @@
           [ mode_instance/3,        % +Template, -Goal, -Places
             type_ok/3,              % +Module, +Type, +Value
             body_modes/2,           % +Target, -Modes
-            head_mode/3             % +Example, -Recall, -Template
+            head_mode/3,            % +Example, -Recall, -Template
+            dependent_place/3       % +NameArity, +ErrorDomain, -Place
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, nth1/3]).
+:- use_module(library(error), [domain_error/2]).
 :- use_module(aleph_state).
+:- use_module(aleph_settings, [setting/2]).
 :- use_module(aleph_proof_error, [proof_error/1]).
 
 /** <module> Mode declarations
@@ -81,3 +84,18 @@ head_mode(E, R, T) :-
     mode_decl(head, R, T, N/A),
     mode_instance(T, G, _),
     \+ G \= E, !.
+
+%!  dependent_place(+NameArity, +ErrorDomain, -Place) is det.
+%
+%   The place of the dependent value (a tree's class, a regression's
+%   value): the `dependent` setting, else the head mode's first `#` or
+%   `-` place.
+%   @error domain_error(ErrorDomain, NameArity) when there is none.
+dependent_place(NA, Domain, Dep) :-
+    (   setting(dependent, Dep), integer(Dep) -> true
+    ;   mode_decl(head, _, T, NA),
+        T =.. [_|As],
+        nth1(Dep, As, A), compound(A), A =.. [Op, _], memberchk(Op, [#, -])
+    ->  true
+    ;   domain_error(Domain, NA)
+    ).

@@ -94,7 +94,7 @@ Per command or search (scoped by the command itself):
 | current_hypothesis/3, proving_theory_only/0 | thread_local, asserted around one proof | aleph_coverage |
 | record_stream/1, good_stream/1 | thread_local, open around one command | aleph_output |
 | '$aleph_strategy_space', '$aleph_ils_cut', '$aleph_ic_nodes', '$aleph_ic_deadline' | global, set at a search's start | aleph_search_strategies |
-| '$aleph_ar_rules', '$aleph_constraints' | global: the last ar or ic search's result | aleph_search_strategies |
+| '$aleph_ar_rules' | global: the last ar search's rules | aleph_search_strategies |
 | '$aleph_constraint_nodes', '$aleph_constraint_noise', '$aleph_constraint_head' | global, set at induce_constraints' start | aleph_constraints |
 */
 
@@ -110,8 +110,7 @@ counter_arg(searches, 11).
 counter_arg(saturation_cputime, 12).
 counter_arg(search_cputime, 13).
 
-counters([clauses_constructed, cover_cache_hits, limit_hits, searches,
-          saturation_cputime, search_cputime]).
+counters(Cs) :- findall(C, counter_arg(C, _), Cs).
 
 empty_record(Kind, Settings, T0, Deadline, Cache,
              run(Kind, Settings, T0, Deadline, Cache, 0, 0, 0, [], 0.0, 0, 0.0, 0.0)).

@@ -4,7 +4,6 @@
             language_search/5,      % +Strategy, +Lang, +Ctx, +Space, +State
             association_rules/1,    % -Rules
             constraint_search/1,    % -Constraints
-            found_constraints/1,    % -Constraints
             scs_sample_size/1       % -N
           ]).
 :- set_prolog_flag(optimise, true).   % arithmetic compiled to VM code (this file only)
@@ -68,7 +67,7 @@ one, and a move may add it.
     a body that has no solution in the background (for a target with
     inputs: for no positive example) is a constraint and is not refined
     further; one that a constraint found before subsumes is left out, and
-    one whose proof reaches `proof_inferences` is neither. They go to the good file and found_constraints/1.
+    one whose proof reaches `proof_inferences` is neither. They go to the good file.
 
 The random searches draw from library(random), seeded with `rls_seed`
 (ours, default 0) when each search starts, so a run repeats exactly.
@@ -545,14 +544,7 @@ constraint_search_(Constraints) :-
     ic_deadline(Deadline),
     nb_setval('$aleph_ic_deadline', Deadline),
     ic_levels([b([], Vars)], 1, MaxBody, Modes, M, MaxNodes, Head, [], Rev),
-    reverse(Rev, Constraints),
-    nb_setval('$aleph_constraints', Constraints).
-
-%!  found_constraints(-Constraints) is det.
-%
-%   The constraints of the last constraint search.
-found_constraints(Cs) :-
-    (   nb_current('$aleph_constraints', Cs0) -> Cs = Cs0 ; Cs = [] ).
+    reverse(Rev, Constraints).
 
 %   A mode with a `#` place of a type the problem does not define as a
 %   predicate (so its constants cannot be generated) is left out.

@@ -22,6 +22,7 @@
             target/1,               % -Name/Arity
             theory_clause/3,        % ?N, ?Clause, ?Label
             add_theory_clause/2,    % +Clause, +Label
+            theory_size/1,          % -N
             clear_theory/0,
             last_bottom/1,          % -Bottom
             set_last_bottom/1,      % +Bottom
@@ -225,9 +226,15 @@ target(T) :-
 %   Clause N of the theory, with the label it had when learned.
 theory_clause(N, C, L) :- theory_(N, C, L).
 
+%!  theory_size(-N) is det.
+%
+%   The number of clauses of this thread's theory (O(1)).
+theory_size(N) :-
+    predicate_property(theory_(_, _, _), number_of_clauses(N)).
+
 %!  add_theory_clause(+Clause, +Label) is det.
 add_theory_clause(C, L) :-
-    predicate_property(theory_(_, _, _), number_of_clauses(N0)),   % this thread's, O(1)
+    theory_size(N0),
     N is N0 + 1,
     assertz(theory_(N, C, L)).
 %!  clear_theory is det.

@@ -10,7 +10,7 @@
 :- use_module(library(solution_sequences), [limit/2]).
 :- use_module(aleph_settings).
 :- use_module(aleph_state).
-:- use_module(aleph_modes, [mode_instance/3, type_ok/3, body_modes/2]).
+:- use_module(aleph_modes, [mode_instance/3, type_ok/3, body_modes/2, dependent_place/3]).
 :- use_module(aleph_coverage, [bounded_once/1]).
 :- use_module(aleph_proof_error, [proof_error/1]).
 :- use_module(aleph_margin, [threshold_between/3]).
@@ -60,7 +60,7 @@ library aleph_tree_rules.
 induce_tree(tree(Head, Dep, Ins, Root, Functional)) :-
     problem_module(M),
     target(Name/Arity),
-    dependent_place(Name/Arity, Dep),
+    dependent_place(Name/Arity, tree_dependent, Dep),
     functor(Head, Name, Arity),
     head_inputs(Name/Arity, Head, Ins, InVars),
     findall(Id-Class-Vals,
@@ -124,17 +124,6 @@ tree_settings(s(MinPos, MinGain, MaxDepth, Look, MaxSols)) :-
     setting(tree_depth, MaxDepth),
     setting(lookahead, Look),
     setting(tree_solutions, MaxSols).
-
-%   The place of the class: the setting, else the head mode's first `#`
-%   or `-` place.
-dependent_place(NA, Dep) :-
-    (   setting(dependent, Dep), integer(Dep) -> true
-    ;   mode_decl(head, _, T, NA),
-        T =.. [_|As],
-        nth1(Dep, As, A), compound(A), A =.. [Op, _], memberchk(Op, [#, -])
-    ->  true
-    ;   domain_error(tree_dependent, NA)
-    ).
 
 %   Ins: in(Place, Var) for each `+` place of the head mode; InVars the
 %   typed variables the first tests may use.

@@ -45,13 +45,13 @@ model_decl_(M, NA) :-
 %!  model_leaf(+M, +HeadVars, +Vars, +Query, +Examples, -Leaf) is semidet.
 %
 %   The best model of the leaf's Examples (Id-Value-InputValues), or
-%   fails when no declared model builds one.
-model_leaf(M, HeadVars, Vars, Query, Exs, leaf(model(Lit, Out), Dist)) :-
+%   fails when no declared model builds one. Leaf is leaf(model(Lit,
+%   Out), _), its distribution the grower's to fill in (it has it).
+model_leaf(M, HeadVars, Vars, Query, Exs, leaf(model(Lit, Out), _)) :-
     findall(E-(Vars-Lit0-Out0), candidate_model(M, HeadVars, Vars, Query, Exs, Lit0, Out0, E), Found),
     Found \== [],
     keysort(Found, [_-(Vars1-Lit-Out)|_]),
-    Vars1 = Vars,           % findall/3 copied the leaf's variables: the tree's again
-    value_dist(Exs, Dist).
+    Vars1 = Vars.           % findall/3 copied the leaf's variables: the tree's again
 
 candidate_model(M, HeadVars, Vars, Query, Exs, Lit, Out, Err) :-
     model_decl_(M, NA),
@@ -108,19 +108,6 @@ error(Preds, Actuals, Err) :-
 
 square_error(P, A, E0, E) :-
     (   number(P), number(A) -> E is E0 + (P - A) ** 2 ; E = inf ).
-
-value_dist(Exs, Dist) :-
-    findall(V, member(_-V-_, Exs), Vs),
-    msort(Vs, Sorted),
-    clumped_pairs(Sorted, Dist).
-
-clumped_pairs([], []).
-clumped_pairs([X|Xs], [X-N|Rest]) :-
-    same_run(X, Xs, 1, N, Ys),
-    clumped_pairs(Ys, Rest).
-
-same_run(X, [Y|Ys], N0, N, Rest) :- X == Y, !, N1 is N0 + 1, same_run(X, Ys, N1, N, Rest).
-same_run(_, Rest, N, N, Rest).
 
 %!  model_prediction(+M, +Query, +Lit, +Out, -Value) is semidet.
 %

@@ -48,7 +48,6 @@ test(wrong_type_is_an_error_naming_the_setting) :-
              assertion(E = error(domain_error(N, V), _)) )).
 
 test(right_types_are_kept) :-
-    aleph_settings:with_settings([], true),
     forall(member(N=V, [clauselength=6, nodes=inf, minscore= -inf, minscore=2.5,
                         search=rls, rls_type=anneal, temperature=0.5, evalfn=user,
                         scs_percentile=100, tree_type=regression, test_pos=[a, b]]),

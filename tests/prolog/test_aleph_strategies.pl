@@ -12,16 +12,10 @@
 :- use_module(library(aleph_search_strategies), [association_rules/1, constraint_search/1,
                                                  scs_sample_size/1]).
 
-:- use_module(aleph_fixtures, [read_fixture/1, fixture_stem/2]).
-
-stem(Problem, Stem) :-
-    fixture_stem(Problem, Stem).
-
-read_problem(Problem) :-
-    read_fixture(Problem).
+:- use_module(aleph_fixtures, [read_fixture/1]).
 
 learn(Problem, Settings, Theory) :-
-    read_problem(Problem),
+    read_fixture(Problem),
     with_output_to(string(_), aleph_induce([verbose=0|Settings], Theory)).
 
 planted_rule((good(A) :- color(A, red), size(A, big))).
@@ -63,7 +57,7 @@ test(ils_one_symbol_once_cannot_say_two_cars) :-
     assertion(T1 =@= T2).
 
 test(ar_lists_the_frequent_rules) :-
-    read_problem(planted),
+    read_fixture(planted),
     with_output_to(string(_), aleph_induce([verbose=0, search=ar, pos_fraction=0.75], T)),
     planted_rule(R), one_rule(T, R),
     association_rules(Rules),
@@ -90,7 +84,7 @@ test(rls_rrr_stops_at_an_acceptable_clause) :-
     %   cover the four positives
     learn(planted, [search=rls, rls_type=rrr, tries=10, moves=5], T),
     assertion(T \== []),
-    read_problem(planted),
+    read_fixture(planted),
     forall(member(C, T), assertion(covers_none(C, neg))),
     assertion(covered_all(T)).
 
@@ -107,7 +101,7 @@ test(scs_finds_the_planted_rule) :-
 test(scs_ends_on_trains) :-
     learn(trains, [search=scs, nodes=200], T),
     assertion(T \== []),
-    read_problem(trains),
+    read_fixture(trains),
     forall(member(C, T), assertion(covers_none(C, neg))).
 
 test(scs_with_a_clauselength_distribution) :-
@@ -141,7 +135,7 @@ test(search_false_scores_the_bottom) :-
     assertion(same_clause(C, (good(A) :- color(A, red), size(A, big), shape(A, round)))).
 
 test(ic_finds_the_manual_constraints) :-
-    read_problem(ic_constraints),
+    read_fixture(ic_constraints),
     constraint_search(Cs),
     assertion(memberchk((false :- human(A), male(A), female(A)), Cs)),
     assertion(memberchk((false :- human(B), not(male(B)), not(female(B))), Cs)),
@@ -164,14 +158,14 @@ test(lazy_threshold, [forall(member(S-X, [id-[], ils-[], ar-[], rls-[], bf-[lang
     assertion(T =@= [(accepted(A) :- score(A, B), gteq(B, 71))]).
 
 test(ic_fills_constants_from_their_type) :-
-    read_problem(one_colour),
+    read_fixture(one_colour),
     constraint_search(Cs),
     assertion(Cs = [(false :- object(A), color(A, blue), color(A, red))]).
 
 test(ic_with_the_head_inputs) :-
     %   stairs: no region is at an angle to itself, no pair at two angles;
     %   each holds for every example's region set
-    read_problem(stairs),
+    read_fixture(stairs),
     constraint_search(Cs),
     assertion(length(Cs, 4)),
     assertion(memberchk((false :- class(_, A), member(B, A), angle(B, B, '0 ± 15')), Cs)),
@@ -183,7 +177,7 @@ test(ic_in_an_induce_ends) :-
     assertion(length(T, 6)).                 % no rule: the six seeds as facts
 
 test(ic_writes_the_good_file, [setup(tmp_file(good, G)), cleanup(delete_file(G))]) :-
-    read_problem(ic_constraints),
+    read_fixture(ic_constraints),
     set(goodfile, G),
     constraint_search(Cs),
     setup_call_cleanup(open(G, read, S), read_clauses(S, Read), close(S)),
