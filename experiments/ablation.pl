@@ -51,9 +51,11 @@ ablation(uw, 'uw-objects: 6 classes, every 5th frame, folder-based split, 10 tri
            'tree: config5 tests (tree5)' - abl_uw_tree5,
            'tree: + sizes and counts by thresholds (tree6)' - abl_uw_tree6,
            'tree: + curved primitives (tree7)' - abl_uw_tree7,
+           'tree: + the object\'s proportions (tree8)' - abl_uw_tree8,
            'tree: + part predicates (tree9)' - abl_uw_tree9,
            'tree6, every frame' - abl_uw_tree6_every_frame,
            'tree7, every frame' - abl_uw_tree7_every_frame,
+           'tree8, every frame' - abl_uw_tree8_every_frame,
            'tree9, every frame' - abl_uw_tree9_every_frame
          ],
          baseline('out/ablation/uw/baseline', abl_uw_base)).
@@ -71,6 +73,7 @@ ablation(osd, 'osd: boxes against cylinders, one example per object, 5-fold over
            'tree: config5 tests (tree5)' - abl_osd_tree5,
            'tree: + sizes and counts by thresholds (tree6)' - abl_osd_tree6,
            'tree: + curved primitives (tree7)' - abl_osd_tree7,
+           'tree: + the object\'s proportions (tree8)' - abl_osd_tree8,
            'tree: + part predicates (tree9)' - abl_osd_tree9
          ],
          baseline('out/ablation/osd/baseline', abl_osd_base)).
@@ -190,6 +193,11 @@ experiment(abl_uw_tree7,
              spec(tree7), split(folder), trials(10), seed(1), learner(tree),
              settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
              out('out/ablation/uw/tree7') ]).
+experiment(abl_uw_tree8,
+           [ dataset(uw_objects), scene_options([min_region_base(10)]),
+             spec(tree8), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree8') ]).
 experiment(abl_uw_tree9,
            [ dataset(uw_objects), scene_options([min_region_base(10)]),
              spec(tree9), split(folder), trials(10), seed(1), learner(tree),
@@ -210,6 +218,11 @@ experiment(abl_osd_tree7,
              spec(tree7), split(kfold(5)), seed(1), learner(tree),
              settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
              out('out/ablation/osd/tree7') ]).
+experiment(abl_osd_tree8,
+           [ dataset(osd), scene_options([min_region_base(20)]),
+             spec(tree8), split(kfold(5)), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/osd/tree8') ]).
 experiment(abl_osd_tree9,
            [ dataset(osd), scene_options([min_region_base(20)]),
              spec(tree9), split(kfold(5)), seed(1), learner(tree),
@@ -224,6 +237,12 @@ experiment(abl_uw_tree7_every_frame,
              spec(tree7), split(folder), trials(10), seed(1), learner(tree),
              settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
              out('out/ablation/uw/tree7_every_frame') ]).
+experiment(abl_uw_tree8_every_frame,
+           [ dataset(uw_objects), dataset_options([file_step(1)]),
+             scene_options([min_region_base(10)]),
+             spec(tree8), split(folder), trials(10), seed(1), learner(tree),
+             settings([minpos=2, prune_tree=true, confidence=0.25, mingain=0.05, tree_depth=6]),
+             out('out/ablation/uw/tree8_every_frame') ]).
 experiment(abl_uw_tree9_every_frame,
            [ dataset(uw_objects), dataset_options([file_step(1)]),
              scene_options([min_region_base(10)]),

@@ -21,3 +21,12 @@ protocol(uw_data, [ definitions('experiments/ablation.pl'),
                                  'tree7, every frame' - abl_uw_tree7_every_frame ]),
                     rotations(6), seed(1000), margin(1.0),
                     out('out/protocol/uw') ]).
+
+% The third round (experiments/PROTOCOL.md): the round-2 choice, tree7 on
+% every frame, against the same with the object's own proportions
+% (specs/tree8.b), on every frame.
+protocol(uw_shape, [ definitions('experiments/ablation.pl'),
+                     candidates([ 'tree7, every frame' - abl_uw_tree7_every_frame,
+                                  'tree8 (+ proportions), every frame' - abl_uw_tree8_every_frame ]),
+                     rotations(6), seed(1000), margin(1.0),
+                     out('out/protocol/uw') ]).

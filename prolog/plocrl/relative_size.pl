@@ -1,6 +1,8 @@
 :- module(plocrl_relative_size,
           [ region_rel_size1/3,         % +Region, +RegionSet, -Ratio
             region_rel_area/3,          % +Region, +RegionSet, -Ratio
+            rs_rel_size2/2,             % +RegionSet, -Ratio
+            rs_rel_size3/2,             % +RegionSet, -Ratio
             region_rel_size1_bin/3,     % +Region, +RegionSet, ?RelBin
             region_rel_area_bin/3,      % +Region, +RegionSet, ?RelBin
             rel_bin/1,                  % ?RelBin
@@ -8,7 +10,8 @@
           ]).
 :- autoload(library(error), [domain_error/2, type_error/2]).
 :- autoload(library(lists), [nth0/3]).
-:- use_module(size, [region_size1/2, region_area/2, rs_size1/2, rs_area/2]).
+:- use_module(size, [region_size1/2, region_area/2, rs_size1/2, rs_size2/2,
+                     rs_size3/2, rs_area/2]).
 
 /** <module> Relative size: a part against the whole object
 
@@ -22,10 +25,20 @@ stays the same for a box twice as large:
   - region_rel_area/3: the region's hull area (region_area/2) over the
     set's total area (rs_area/2, the sum of its regions' areas).
 
-Both are in [0, 1], rounded to 0.001; the first is capped at 1, as a
+The object's own proportions, which stay the same for a taller or
+smaller object of the same shape:
+
+  - rs_rel_size2/2: the set's middle OBB extent over its largest
+    (rs_size2/2 over rs_size1/2): near 1 for a squat box or a ball, near
+    0.4 for a bottle;
+  - rs_rel_size3/2: its smallest extent over its largest (rs_size3/2 over
+    rs_size1/2): how deep the seen surface is against its length.
+
+All are in [0, 1], rounded to 0.001; a part's is capped at 1, as a
 region's box, along its own axes, can be a little longer than the set's
-longest side. A set of zero extent or area gives 1. The set's own
-proportions are rs_obb_ratio12/2 ... in library(plocrl/features).
+longest side. A set of zero extent or area gives 1. The same proportions,
+inverted and binned, are rs_obb_ratio12/2 ... in library(plocrl/features);
+these raw fractions suit the thresholds of the tree learner.
 
 Bins (rel_bin/1), roughly doubling, for the questions a rule asks of a
 part (a sliver, a quarter, half of it, most of it, all of it): `'0-0.1'`,
@@ -66,6 +79,26 @@ region_rel_area(R, Set, F) :-
     rs_area(Set, Whole),
     in_set(R, Set),
     fraction_of(A, Whole, F).
+
+%!  rs_rel_size2(+RegionSet, -Ratio) is semidet.
+%!  rs_rel_size3(+RegionSet, -Ratio) is semidet.
+%
+%   Ratio is RegionSet's middle (resp. smallest) OBB extent over its
+%   largest, the extents of rs_size2/2 (rs_size3/2) and rs_size1/2.
+%
+%   ==
+%   ?- segment(spray_1_1_1, Rs), rs_rel_size2(Rs, F).
+%   ==
+
+rs_rel_size2(Set, F) :-
+    rs_size2(Set, D),
+    rs_size1(Set, Whole),
+    fraction_of(D, Whole, F).
+
+rs_rel_size3(Set, F) :-
+    rs_size3(Set, D),
+    rs_size1(Set, Whole),
+    fraction_of(D, Whole, F).
 
 %!  region_rel_size1_bin(+Region, +RegionSet, ?Bin) is semidet.
 %!  region_rel_area_bin(+Region, +RegionSet, ?Bin) is semidet.

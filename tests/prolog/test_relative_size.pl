@@ -1,7 +1,8 @@
 % Tests of library(plocrl/relative_size) on real uw-objects crops: the
 % ratios against library(plocrl/size)'s raw values, the faces of a cereal
-% box, the same part of a small and a large box, the bins and the error
-% contract.
+% box, the same part of a small and a large box, a spray bottle's and a
+% trash box's proportions, a constructed box corner at two scales, the
+% bins and the error contract.
 :- use_module(library(plunit)).
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/size)).
@@ -29,6 +30,36 @@ largest(Rs, R) :-
     max_member(_-R, Ps).
 
 close_to(X, Y, Tol) :- abs(X - Y) =< Tol.
+
+% An organized cloud of a box's corner, constructed: a front face 0.2 wide
+% and a side face 0.1 deep, both 0.4 tall, 1 m ahead, all times Scale.
+write_corner(File, Scale) :-
+    W is 0.2*Scale, D is 0.1*Scale, H is 0.4*Scale,
+    Z0 is 1.0*Scale, X0 is -0.1*Scale, Y0 is -0.2*Scale,
+    Cols = 120, Rows = 160, Front = 80, Points is Cols*Rows,
+    LastRow is Rows - 1, LastCol is Cols - 1,
+    setup_call_cleanup(
+        open(File, write, S),
+        ( format(S, "VERSION 0.7~nFIELDS x y z~nSIZE 4 4 4~nTYPE F F F~nCOUNT 1 1 1~n\
+WIDTH ~w~nHEIGHT ~w~nVIEWPOINT 0 0 0 1 0 0 0~nPOINTS ~w~nDATA ascii~n",
+                 [Cols, Rows, Points]),
+          forall(( between(0, LastRow, R), between(0, LastCol, C) ),
+                 ( Y is Y0 + H*R/LastRow,
+                   (   C < Front
+                   ->  X is X0 + W*C/(Front-1), Z = Z0
+                   ;   X is X0 + W, Z is Z0 + D*(C-Front+1)/(Cols-Front)
+                   ),
+                   format(S, "~6f ~6f ~6f~n", [X, Y, Z]) ))
+        ),
+        close(S)).
+
+corner(Scale, Rs) :-
+    tmp_file(corner, Base),
+    atom_concat(Base, '.pcd', Pcd),
+    setup_call_cleanup(
+        write_corner(Pcd, Scale),
+        ( scene_open(Pcd, Scene, []), segment(Scene, Rs) ),
+        delete_file(Pcd)).
 
 :- begin_tests(plocrl_relative_size).
 
@@ -75,6 +106,39 @@ test(same_bin_across_sizes) :-
     region_rel_size1_bin(B, Box, Bin), region_rel_size1_bin(P, Mug, Bin),
     assertion(Bin == '0.8-1').
 
+test(set_proportions_of_the_raw_values, [forall(member(Object, [cereal, mug]))]) :-
+    call(Object, Id), segment(Id, Rs),
+    rs_rel_size2(Rs, F2), rs_rel_size3(Rs, F3),
+    assertion(fraction(F2)), assertion(fraction(F3)),
+    rs_size1(Rs, D1), rs_size2(Rs, D2), rs_size3(Rs, D3),
+    assertion(close_to(F2, D2 / D1, 0.0005001)),
+    assertion(close_to(F3, D3 / D1, 0.0005001)),
+    assertion(F3 =< F2).
+
+% A spray bottle is long and narrow, a trash box nearly as wide as it is
+% tall, whatever their sizes: the smallest trash box (trash_box_2, whose
+% extents in centimetres are a spray bottle's) still stands apart.
+test(bottle_and_box_proportions) :-
+    open_object('spray/spray_2/spray_2_1_10', S), segment(S, Spray),
+    open_object('trash_box/trash_box_2/trash_box_2_1_11', T), segment(T, Box),
+    rs_rel_size2(Spray, FS), rs_rel_size2(Box, FB),
+    assertion(FS < 0.6), assertion(FB > 0.65),
+    rs_size1(Spray, LS), rs_size1(Box, LB),
+    assertion(close_to(LS, LB, 0.05)).
+
+% The constructed corner: the L-shaped cloud's box is 0.4 long; the same
+% corner twice as large has twice the extents and the same proportions.
+test(constructed_corner_at_two_scales) :-
+    corner(1, Rs1), corner(2, Rs2),
+    length(Rs1, 2), length(Rs2, 2),
+    rs_size1(Rs1, L1), rs_size1(Rs2, L2),
+    assertion(close_to(L1, 0.4, 0.01)), assertion(close_to(L2, 0.8, 0.02)),
+    rs_rel_size2(Rs1, A1), rs_rel_size2(Rs2, A2),
+    rs_rel_size3(Rs1, B1), rs_rel_size3(Rs2, B2),
+    assertion(close_to(A1, A2, 0.002)), assertion(close_to(B1, B2, 0.002)),
+    assertion(( A1 > 0.45, A1 < 0.6 )),   % 0.2 wide against 0.4 tall, the box skewed a little by the L
+    assertion(( B1 > 0.2, B1 < 0.3 )).
+
 test(bins_follow_the_values, [forall(( cereal(Id), segment(Id, Rs), member(R, Rs) ))]) :-
     region_rel_area(R, Rs, F), region_rel_area_bin(R, Rs, B),
     (   F < 0.1 -> X = '0-0.1'
@@ -108,6 +172,10 @@ test(not_a_list, [error(type_error(list, foo))]) :-
     cereal(Id), region_rel_size1(r(Id, 1), foo, _).
 test(empty_set, [error(domain_error(non_empty_list, []))]) :-
     cereal(Id), region_rel_area(r(Id, 1), [], _).
+test(empty_set_proportion, [error(domain_error(non_empty_list, []))]) :-
+    rs_rel_size2([], _).
+test(set_not_a_list, [error(type_error(list, foo))]) :-
+    rs_rel_size3(foo, _).
 test(not_in_the_set, [error(domain_error(region_of_set([r(Id, 2)]), r(Id, 1)))]) :-
     cereal(Id), region_rel_size1(r(Id, 1), [r(Id, 2)], _).
 test(mixed_set_fails, [fail]) :-

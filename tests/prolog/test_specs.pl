@@ -186,14 +186,15 @@ test(engine_reads_specs, [ condition(engine_available),
     aleph:setting(nodes, Nodes),
     assertion(Nodes == 10000).
 
-% The tree specs nest: each keeps every mode of the one before and adds
-% its own; modes and determinations agree; a lazily evaluated comparison
-% has a `#` place for its threshold and its input type is some mode's
-% output (a size, count, area or fraction the tree can compare).
+% The tree specs nest: in each chain a spec keeps every mode of the one
+% before and adds its own; modes and determinations agree; a lazily
+% evaluated comparison has a `#` place for its threshold and its input
+% type is some mode's output (a size, count, area or fraction the tree
+% can compare).
 tree_spec_chain(['tree5.b', 'tree6.b', 'tree7.b', 'tree9.b']).
+tree_spec_chain(['tree7.b', 'tree8.b']).
 
-test(tree_specs_nest) :-
-    tree_spec_chain(Chain),
+test(tree_specs_nest, [forall(tree_spec_chain(Chain))]) :-
     foldl(nests, Chain, [], _).
 
 nests(Spec, Before, Modes) :-
@@ -211,7 +212,8 @@ nests(Spec, Before, Modes) :-
                     assertion(( member(O, Modes), O =.. [_|As], memberchk(-(Type), As) )) ))).
 
 test(engine_reads_tree_specs, [ condition(engine_available),
-                                forall(( tree_spec_chain(C), member(Spec, C) )),
+                                forall(( setof(S, C^( tree_spec_chain(C), member(S, C) ), Ss),
+                                          member(Spec, Ss) )),
                                 setup(tiny_examples(D, F, N)),
                                 cleanup(delete_directory_and_contents(D)) ]) :-
     spec_file(Spec, B),
