@@ -21,3 +21,5 @@ plocrl_add_cache_reader(bench_fuzz)
 # bench curved takes a scene's options as the foreign library does.
 target_sources(bench_curved PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_spec.cpp)
 target_include_directories(bench_curved PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign)
+target_sources(bench_curved_kinds PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_spec.cpp)
+target_include_directories(bench_curved_kinds PRIVATE ${PROJECT_SOURCE_DIR}/cpp/foreign)

@@ -1,5 +1,6 @@
 // Curved summary benchmark: where the time of one scene's curved summary
-// (pl_curved.cpp's compute: frame load, normals, smooth components, fits,
+// (pl_curved.cpp's compute: frame load, normals, smooth components, their
+// split at support planes, fits,
 // region assignment) goes, stage by stage, on real uw-objects crops, each
 // stage timed alone in this thread's CPU time (the machine is shared).
 // The fits are split into the first plane, sphere and cylinder fits and
@@ -67,13 +68,15 @@ bool same_fit(const SurfaceFit& f, const SurfaceFit& g) {
               f.cylinder.has_value() == g.cylinder.has_value();
   if (same && f.sphere)
     same = same_bits(f.sphere->centre, g.sphere->centre) && same_bits(f.sphere->radius, g.sphere->radius) &&
-           same_bits(f.sphere->rms, g.sphere->rms) && same_bits(f.sphere->coverage_deg, g.sphere->coverage_deg);
+           same_bits(f.sphere->rms, g.sphere->rms) && same_bits(f.sphere->coverage_deg, g.sphere->coverage_deg) &&
+           same_bits(f.sphere->normal_deviation_deg, g.sphere->normal_deviation_deg);
   if (same && f.cylinder)
     same = same_bits(f.cylinder->axis, g.cylinder->axis) && same_bits(f.cylinder->point, g.cylinder->point) &&
            same_bits(f.cylinder->radius, g.cylinder->radius) && same_bits(f.cylinder->rms, g.cylinder->rms) &&
            same_bits(f.cylinder->coverage_deg, g.cylinder->coverage_deg) &&
            same_bits(f.cylinder->length, g.cylinder->length) &&
-           same_bits(f.cylinder->normal_flatness, g.cylinder->normal_flatness);
+           same_bits(f.cylinder->normal_flatness, g.cylinder->normal_flatness) &&
+           same_bits(f.cylinder->normal_deviation_deg, g.cylinder->normal_deviation_deg);
   return same;
 }
 
@@ -92,7 +95,7 @@ int main(int argc, char** argv) {
     if (name.size() > 14 && name.compare(name.size() - 14, 14, "_depthcrop.png") == 0) crops.push_back(e.path().string());
   }
   std::sort(crops.begin(), crops.end());
-  double load = 0, normals_ms = 0, segment = 0, delta_ms = 0, components = 0, sort_ms = 0, plane = 0, sphere = 0,
+  double load = 0, normals_ms = 0, segment = 0, delta_ms = 0, components = 0, sort_ms = 0, split_ms = 0, plane = 0, sphere = 0,
          cylinder = 0, surface = 0, assign = 0, whole = 0, every_round = 0;
   std::size_t scenes = 0, fitted = 0, mismatches = 0, baseline_differs = 0;
   for (std::size_t k = 0; k < crops.size(); k += std::size_t(every)) {
@@ -116,6 +119,7 @@ int main(int argc, char** argv) {
       std::stable_sort(comps.begin(), comps.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
       return 0;
     });
+    comps = timed(split_ms, [&] { return split_support_planes(cloud, normals, regions, delta, comps, cp); });
     std::vector<SurfaceFit> fits;
     for (const auto& members : comps) {
       if (members.size() < cp.min_component_points) break;
@@ -141,7 +145,7 @@ int main(int argc, char** argv) {
     if (!same) ++mismatches;
     ++scenes;
   }
-  assign = whole - components - sort_ms - surface;
+  assign = whole - components - sort_ms - split_ms - surface;
   const double refits = surface - plane - sphere - cylinder;
   const double summary = load + normals_ms + delta_ms + whole;
   const double n = double(scenes);
@@ -154,6 +158,7 @@ int main(int argc, char** argv) {
       {"distance threshold", delta_ms},
       {"smooth components", components},
       {"sort components", sort_ms},
+      {"support plane split", split_ms},
       {"fit: plane (first fit)", plane},
       {"fit: sphere (first fit)", sphere},
       {"fit: cylinder (first fit)", cylinder},

@@ -30,6 +30,14 @@ void basis_of(const Eigen::Vector3d& a, Eigen::Vector3d& e1, Eigen::Vector3d& e2
   e2 = a.cross(e1);
 }
 
+// The upper median; 0 for none.
+double median_of(std::vector<double>& values) {
+  if (values.empty()) return 0;
+  const auto mid = values.begin() + std::ptrdiff_t(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
 double sphere_rms(const std::vector<Eigen::Vector3d>& q, const Eigen::Vector3d& c, double r) {
   double s = 0;
   for (const auto& p : q) {
@@ -288,6 +296,18 @@ std::optional<CylinderFit> fit_cylinder(const std::vector<Point>& points, const 
     first = false;
   }
   out.length = hi - lo;
+  std::vector<double> deviations;
+  deviations.reserve(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (!normals[i].allFinite()) continue;
+    const Eigen::Vector3d d = q[i] - on_axis;
+    const Eigen::Vector3d radial = d - d.dot(out.axis) * out.axis;
+    const double rn = radial.norm(), nn = double(normals[i].norm());
+    if (!(rn > 0) || !(nn > 0)) continue;
+    deviations.push_back(
+        degrees(std::acos(std::min(1.0, std::abs(radial.dot(normals[i].cast<double>())) / (rn * nn)))));
+  }
+  out.normal_deviation_deg = median_of(deviations);
   std::sort(angles.begin(), angles.end());
   double gap = angles.front() + 2 * pi - angles.back();
   for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
@@ -350,13 +370,26 @@ SurfaceFit fit_surface(const std::vector<Point>& points, const std::vector<Point
     out.sphere_inliers = double(p2.size()) / double(points.size());
     fitted.swap(keep);
   }
+  if (out.sphere) {
+    std::vector<double> deviations;
+    deviations.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3d d = points[i].cast<double>() - out.sphere->centre;
+      const double dn = d.norm(), nn = double(normals[i].norm());
+      if (!normals[i].allFinite() || !(dn > 0) || !(nn > 0) || std::abs(dn - out.sphere->radius) > trim) continue;
+      deviations.push_back(degrees(std::acos(std::min(1.0, std::abs(d.dot(normals[i].cast<double>())) / (dn * nn)))));
+    }
+    out.sphere->normal_deviation_deg = median_of(deviations);
+  }
   const double curved_bound = params.max_curved_rms_factor * out.noise;
   const auto in_radius = [&](double r) { return r >= params.min_radius && r <= params.max_radius; };
   const bool cylinder_ok = out.cylinder && in_radius(out.cylinder->radius) &&
+                           out.cylinder->normal_deviation_deg <= params.max_normal_deviation_deg &&
                            out.cylinder->coverage_deg >= params.min_cylinder_coverage_deg &&
                            out.cylinder->rms <= curved_bound &&
                            out.plane.rms >= params.curved_gain * out.cylinder->rms;
   const bool sphere_ok = out.sphere && in_radius(out.sphere->radius) &&
+                         out.sphere->normal_deviation_deg <= params.max_normal_deviation_deg &&
                          out.sphere->coverage_deg >= params.min_sphere_coverage_deg && out.sphere->rms <= curved_bound &&
                          out.plane.rms >= params.curved_gain * out.sphere->rms;
   const bool flat_normals = out.cylinder && out.cylinder->normal_flatness <= params.max_cylinder_flatness;

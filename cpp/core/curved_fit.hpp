@@ -47,6 +47,10 @@ struct SphereFit {
   // largest angle between a point's direction from the centre and their mean
   // direction (180 = a hemisphere).
   double coverage_deg = 0;
+  // As CylinderFit's: median angle between a point's normal and its
+  // direction from the centre, over the points within the trimmed refits'
+  // bound (fit_surface sets it; fit_sphere, which takes no normals, 0).
+  double normal_deviation_deg = 0;
 };
 
 struct CylinderFit {
@@ -62,6 +66,12 @@ struct CylinderFit {
   // normals lie in one plane (a cylinder: all perpendicular to the axis),
   // near 1 for a sphere's cap, whose normals spread both ways.
   double normal_flatness = 0;
+  // Median angle, degrees (0..90), between a point's normal and the fit's
+  // radial direction at it (the normal a cylinder has there), over the
+  // points with a normal: the normal noise on a round surface, a quarter
+  // of the turn between faces on a faceted one (two box faces fitted as
+  // one arc: about 22).
+  double normal_deviation_deg = 0;
 };
 
 // Throws std::invalid_argument for fewer than 3 points.
@@ -104,6 +114,15 @@ struct CurvedParams {
   // Cylinder rather than sphere when the normals lie in one plane
   // (normal_flatness under this) and the cylinder's RMS is not worse.
   double max_cylinder_flatness = 0.15;
+  // A cylinder or sphere counts only when its normals agree with its
+  // radial directions: normal_deviation_deg at most this. A prism whose faces
+  // turn by phi deviates by about phi / 4 (uniform 0..phi/2 across a
+  // face), so 15 rejects prisms of fewer than 6 faces, the two faces of a
+  // box corner (phi 90: measured 21.5-25.6 on the OSD boxes, whose fits
+  // pass every other test at RMS 1.8-4.4 mm). Round surfaces: 6-11 on the
+  // OSD cylinders and the uw-objects mugs, bottles and trash cans (normal
+  // noise of the radius-3 window), 14-16 on a few spray cans.
+  double max_normal_deviation_deg = 15;
   // Trimmed refits: up to trim_rounds, on the points within trim_factor
   // times the noise bound of the last fit (when they are at least half).
   // Measured (ours): a cylinder ray-cast standing on a table (radii 3, 4,
@@ -141,7 +160,8 @@ struct SurfaceFit {
 //   plane     plane RMS <= noise (the sensor noise bound above; no sphere
 //             or cylinder is fitted then);
 //   a curved fit is valid when its radius is in [min_radius, max_radius],
-//             its coverage at least the minimum, its RMS <=
+//             its coverage at least the minimum, its normals agree with
+//             it (normal_deviation_deg <= max_normal_deviation_deg), its RMS <=
 //             max_curved_rms_factor * noise, and plane RMS >= curved_gain
 //             times its RMS;
 //   (the sphere and cylinder are first refitted on their inliers, see

@@ -47,6 +47,9 @@ struct CurvedSceneParams {
   // smallest step that leaves at most this many), in breadth-first order,
   // so a full frame's table or wall costs what a crop's object does.
   std::size_t max_fit_points = 4000;
+  // A component whose largest region holds at least this share of its
+  // points is split at that region's plane (split_support_planes); 0: never.
+  double support_min_share = 0.5;
   CurvedParams fit;
 };
 
@@ -76,7 +79,25 @@ struct CurvedScene {
 std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                                 double delta, double max_step_deg);
 
-// The components of at least min_component_points, largest first, and the
+// The points of a component that lie on the plane of its largest region:
+// within support_band(z) of it, the bound under which the rule of
+// curved_fit.hpp still calls a surface a (noisy) plane, per point at its
+// own depth: max_curved_rms_factor * noise_factor * sigma(z), metres.
+double support_band(double z, const CurvedParams& fit);
+
+// The components (any order) of at least min_component_points, each whose
+// largest region (by the majority assignment below) holds at least
+// support_min_share of its points split in two parts: the points within
+// support_band of that region's plane (one part, connected or not), and
+// the smooth components (as smooth_components, among the other points
+// alone) of the rest, kept when of at least min_component_points; largest
+// first. Throws std::invalid_argument when normals.size() != cloud.size().
+std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                                   const std::vector<Region>& regions, double delta,
+                                                   std::vector<std::vector<int>> components,
+                                                   const CurvedSceneParams& params = CurvedSceneParams());
+
+// The components of split_support_planes on smooth_components, and the
 // region assignment, without fits; delta as for smooth_components.
 CurvedScene curved_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                               const std::vector<Region>& regions, double delta,

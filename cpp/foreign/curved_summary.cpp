@@ -52,14 +52,17 @@ bool read_fit(Reader& r, SurfaceFit& f) {
   if (!r.get_flag(has)) return false;
   if (has) {
     SphereFit s;
-    if (!r.get_vector(s.centre) || !r.get(s.radius) || !r.get(s.rms) || !r.get(s.coverage_deg)) return false;
+    if (!r.get_vector(s.centre) || !r.get(s.radius) || !r.get(s.rms) || !r.get(s.coverage_deg) ||
+        !r.get(s.normal_deviation_deg))
+      return false;
     f.sphere = s;
   }
   if (!r.get_flag(has)) return false;
   if (has) {
     CylinderFit c;
     if (!r.get_vector(c.axis) || !r.get_vector(c.point) || !r.get(c.radius) || !r.get(c.rms) ||
-        !r.get(c.coverage_deg) || !r.get(c.length) || !r.get(c.normal_flatness))
+        !r.get(c.coverage_deg) || !r.get(c.length) || !r.get(c.normal_flatness) ||
+        !r.get(c.normal_deviation_deg))
       return false;
     f.cylinder = c;
   }
@@ -126,6 +129,7 @@ void append_curved_summary(std::string& out, const CurvedSummary& summary) {
       put(out, f.sphere->radius);
       put(out, f.sphere->rms);
       put(out, f.sphere->coverage_deg);
+      put(out, f.sphere->normal_deviation_deg);
     }
     put_flag(out, f.cylinder.has_value());
     if (f.cylinder) {
@@ -136,6 +140,7 @@ void append_curved_summary(std::string& out, const CurvedSummary& summary) {
       put(out, f.cylinder->coverage_deg);
       put(out, f.cylinder->length);
       put(out, f.cylinder->normal_flatness);
+      put(out, f.cylinder->normal_deviation_deg);
     }
     put(out, f.noise);
     put(out, f.cylinder_inliers);

@@ -13,9 +13,10 @@
 // Encoding (native byte order, appended to the cache file's bytes):
 //   u64 fit count, then per fit:
 //     u8 kind, f64 x 3 plane centroid, f64 x 3 plane normal, f64 plane rms,
-//     u8 has sphere [f64 x 3 centre, f64 radius, rms, coverage],
+//     u8 has sphere [f64 x 3 centre, f64 radius, rms, coverage,
+//                   normal_deviation],
 //     u8 has cylinder [f64 x 3 axis, f64 x 3 point, f64 radius, rms,
-//                      coverage, length, normal_flatness],
+//                      coverage, length, normal_flatness, normal_deviation],
 //     f64 noise, cylinder_inliers, sphere_inliers
 //   u64 region count, i32 surface per region (-1 or < fit count),
 //   f32 x 3 normal per region

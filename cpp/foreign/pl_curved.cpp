@@ -194,6 +194,7 @@ PREDICATE(curved_value_native, 3) {
       if (name == "radius") return PL_unify_float(PL_A3.C_, c.radius);
       if (name == "rms") return PL_unify_float(PL_A3.C_, c.rms);
       if (name == "coverage") return PL_unify_float(PL_A3.C_, c.coverage_deg);
+      if (name == "normal_deviation") return PL_unify_float(PL_A3.C_, c.normal_deviation_deg);
       if (name == "length") return PL_unify_float(PL_A3.C_, c.length);
       if (name == "axis_x") return PL_unify_float(PL_A3.C_, c.axis.x());
       if (name == "axis_y") return PL_unify_float(PL_A3.C_, c.axis.y());
@@ -203,8 +204,10 @@ PREDICATE(curved_value_native, 3) {
       if (name == "radius") return PL_unify_float(PL_A3.C_, s.radius);
       if (name == "rms") return PL_unify_float(PL_A3.C_, s.rms);
       if (name == "coverage") return PL_unify_float(PL_A3.C_, s.coverage_deg);
+      if (name == "normal_deviation") return PL_unify_float(PL_A3.C_, s.normal_deviation_deg);
     }
-    static const char* const known[] = {"plane_rms", "radius", "rms", "coverage", "length", "axis_x", "axis_y", "axis_z"};
+    static const char* const known[] = {"plane_rms", "radius", "rms", "coverage", "normal_deviation",
+                                        "length",    "axis_x", "axis_y", "axis_z"};
     for (const char* k : known)
       if (name == k) return false;
     throw PlDomainError("curved_value", PL_A2);

@@ -80,6 +80,7 @@ void check_same_fit(const SurfaceFit& f, const SurfaceFit& g) {
       CHECK(same_bits(f.sphere->radius, g.sphere->radius));
       CHECK(same_bits(f.sphere->rms, g.sphere->rms));
       CHECK(same_bits(f.sphere->coverage_deg, g.sphere->coverage_deg));
+      CHECK(same_bits(f.sphere->normal_deviation_deg, g.sphere->normal_deviation_deg));
     }
     REQUIRE(f.cylinder.has_value() == g.cylinder.has_value());
     if (f.cylinder) {
@@ -90,6 +91,7 @@ void check_same_fit(const SurfaceFit& f, const SurfaceFit& g) {
       CHECK(same_bits(f.cylinder->coverage_deg, g.cylinder->coverage_deg));
       CHECK(same_bits(f.cylinder->length, g.cylinder->length));
       CHECK(same_bits(f.cylinder->normal_flatness, g.cylinder->normal_flatness));
+      CHECK(same_bits(f.cylinder->normal_deviation_deg, g.cylinder->normal_deviation_deg));
     }
     CHECK(same_bits(f.noise, g.noise));
     CHECK(same_bits(f.cylinder_inliers, g.cylinder_inliers));
