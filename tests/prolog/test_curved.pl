@@ -6,11 +6,24 @@
 :- use_module(library(plocrl)).
 :- use_module(library(plocrl/curved)).
 :- use_module(plocrl/support).
+:- use_module(library(plocrl/scene_labels), [region_objects/3]).
 
 test_curved :-
     run_tests([plocrl_curved]).
 
 :- initialization(use_temp_cache(_)).
+
+% The regions of object Obj of an OSD scene, as the osd experiments make
+% the example (min_region_base(20); a region belongs to the object holding
+% most of its points).
+osd_object(Scene, Class, Obj, Rs) :-
+    format(atom(Rel), 'data/osd/learn/~w.pcd', [Scene]),
+    shared_file(Rel, Path),
+    atom_concat(test_curved_, Scene, Id),
+    scene_register(Id, Path, [min_region_base(20)]),
+    region_objects(Id, [class(Class)], Pairs),
+    findall(R, member(R-object(Class, Obj), Pairs), Rs),
+    assertion(Rs \== []).
 
 % A crop under the household-object segmentation (report 7.1).
 crop(Name, Id) :-
@@ -81,6 +94,30 @@ test(cereal_box_is_neither) :-
     assertion(\+ rs_has_sphere(Rs)),
     Rs = [R|_],
     assertion(\+ radius(R, _)).
+
+% OSD: a cylinder 20 cm across whose lid and side are one smooth
+% component, which is one with the table under it (the sensor blurs the
+% contact); split at the table's plane and the lid's, its side is a
+% cylinder.
+test(osd_cylinder_standing_on_the_table) :-
+    osd_object(learn33, cylinder, 2, Rs),
+    assertion(rs_has_cylinder(Rs)),
+    include([R]>>cylinder(R), Rs, Cylinders),
+    Cylinders = [C|_],
+    radius(C, Bin),
+    assertion(Bin == '7-10 cm'),        % 9.8 cm
+    curved_value(C, axis_y, AxisY),
+    assertion(AxisY < -0.5),            % standing: up in the camera frame
+    curved_value(C, normal_deviation, Deviation),
+    assertion(Deviation < 15).
+
+% OSD: a box seen on two faces; a circle through them fits within the
+% noise bound (RMS 4.2 mm), but the faces' normals turn by 90 degrees
+% where an arc's would turn smoothly.
+test(osd_box_corner_is_no_cylinder) :-
+    osd_object(learn8, box, 3, Rs),
+    assertion(\+ rs_has_cylinder(Rs)),
+    assertion(\+ rs_has_sphere(Rs)).
 
 test(radius_bins) :-
     findall(B, radius_bin(B), Bins),
