@@ -6,6 +6,7 @@
 #include "curved_fit.hpp"
 #include "curved_surfaces.hpp"
 #include "pipeline.hpp"
+#include "point_labels.hpp"
 #include "segment.hpp"
 
 #include <doctest/doctest.h>
@@ -184,9 +185,45 @@ TEST_CASE("CurvedFit/ExactSphereAndCylinder") {
   CHECK(cylinder->coverage_deg == doctest::Approx(150).epsilon(0.02));
   CHECK(cylinder->length == doctest::Approx(0.2).epsilon(0.02));
   CHECK(cylinder->normal_flatness < 1e-6);
+  CHECK(cylinder->normal_deviation_deg < 0.01);
 
   const SurfaceFit s = fit_surface(cylinder_points, cylinder_normals);
   CHECK(s.kind == SurfaceKind::cylinder);
+}
+
+TEST_CASE("CurvedFit/BoxCornerIsNoArc") {
+  // Two faces of a box at 90 degrees, 5 cm wide, 10 cm high, seen edge on
+  // at 0.7 m, 1 mm of deterministic ripple: an arc of radius about 4 cm
+  // through them passes every test of the rule but the normals' (their
+  // deviation from its radial directions is about a quarter of 90).
+  std::vector<Point> points, normals;
+  const Eigen::Vector3d edge(0, 0, 0.7), up(0, -1, 0);
+  const Eigen::Vector3d left = Eigen::Vector3d(-1, 0, -1).normalized(), right = Eigen::Vector3d(1, 0, -1).normalized();
+  int k = 0;
+  for (const Eigen::Vector3d& n : {left, right}) {
+    const Eigen::Vector3d along = n.cross(up).normalized();
+    const double side = along.x() * n.x() < 0 ? 1 : -1;  // toward the face's own side of the edge
+    for (double u = 0.002; u <= 0.05; u += 0.002)
+      for (double v = 0; v <= 0.1; v += 0.004, ++k) {
+        const double ripple = 0.001 * ((k % 3) - 1);
+        points.push_back((edge + side * u * along + v * up + ripple * n).cast<float>());
+        normals.push_back(n.cast<float>());
+      }
+  }
+  const std::optional<CylinderFit> c = fit_cylinder(points, normals);
+  REQUIRE(c);
+  CHECK(c->normal_deviation_deg > 15);
+  CHECK(c->normal_deviation_deg < 30);
+  CurvedParams without;
+  without.max_normal_deviation_deg = 90;
+  const SurfaceFit loose = fit_surface(points, normals, without);
+  const SurfaceFit f = fit_surface(points, normals);
+  MESSAGE("box corner: without the normal test ", std::string(surface_kind_name(loose.kind)), ", with it ",
+          std::string(surface_kind_name(f.kind)),
+          "; cylinder r ", c->radius, " rms ", c->rms, " deviation ", c->normal_deviation_deg);
+  CHECK(loose.kind == SurfaceKind::cylinder);
+  CHECK(f.kind != SurfaceKind::cylinder);
+  CHECK(f.kind != SurfaceKind::sphere);
 }
 
 TEST_CASE("CurvedFit/DegenerateInput") {
@@ -301,9 +338,9 @@ double rate(std::size_t n, std::size_t of) { return of ? double(n) / double(of) 
 
 TEST_CASE("CurvedScene/RealCrops") {
   // Every 12th frame of the shared data: 23-30 per class. Measured at the
-  // defaults: ball sphere 1.00 (cylinder 0.03), water_bottle cylinder 0.65
-  // (sphere 0.48), coffee_mug cylinder 0.93 (sphere 0.10), cereal_box
-  // cylinder 0.03, sphere 0.
+  // defaults: ball sphere 0.97 (cylinder 0.03), water_bottle cylinder 0.65
+  // (sphere 0.17), coffee_mug cylinder 0.93 (sphere 0.10), cereal_box
+  // cylinder 0, sphere 0.
   const Rates ball = class_rates("ball", 12), bottle = class_rates("water_bottle", 12),
               mug = class_rates("coffee_mug", 12), box = class_rates("cereal_box", 12);
   REQUIRE(ball.frames >= 20);
@@ -317,4 +354,49 @@ TEST_CASE("CurvedScene/RealCrops") {
   CHECK(rate(bottle.cylinder, bottle.frames) >= 0.5);
   CHECK(rate(mug.cylinder, mug.frames) >= 0.7);
   CHECK(rate(box.cylinder + box.sphere, box.frames) <= 0.1);
+}
+
+TEST_CASE("CurvedScene/OsdObjectsPartFromTheTable") {
+  // A real OSD scene (learn33: five cylinders on a table, Kinect, 0.6-1 m):
+  // the sensor blurs each contact, so every object's smooth component runs
+  // into the table's. Split at the plane of the region holding most of it,
+  // the table is a plane on its own and the objects part from it; the
+  // largest cylinder's side (radius 9.8 cm, its lid split off in turn) is
+  // a cylinder.
+  const std::string file = std::string(PLOCRL_SHARED_DATA) + "/osd/learn/learn33.pcd";
+  SegmentParams params;
+  params.min_region_size_base = 20;  // the osd experiments' scene option
+  params.camera_density = camera_by_name("kinect").density;
+  const Segmentation seg = segment_file(file, FrameOptions(), NormalOptions(), params);
+  const double delta = effective_distance_threshold(seg.cloud, params);
+  const LabelGrid labels = read_point_labels(file);
+  const auto table_share = [&](const CurvedSurface& s) {
+    std::size_t table = 0;
+    for (int i : s.indices) {
+      const std::int64_t l = labels.labels[std::size_t(i)];
+      table += l != 0 && l / 10 == 0;
+    }
+    return double(table) / double(s.indices.size());
+  };
+  CurvedSceneParams joined;
+  joined.support_min_share = 0;
+  const CurvedScene before = curved_scene(seg.cloud, seg.normals, seg.regions, delta, joined);
+  const CurvedScene after = curved_scene(seg.cloud, seg.normals, seg.regions, delta);
+  REQUIRE_FALSE(before.surfaces.empty());
+  REQUIRE_FALSE(after.surfaces.empty());
+  MESSAGE("largest component: joined ", before.surfaces[0].indices.size(), " points, table share ",
+          table_share(before.surfaces[0]), "; split ", after.surfaces[0].indices.size(), " points, table share ",
+          table_share(after.surfaces[0]));
+  CHECK(before.surfaces[0].fit.kind == SurfaceKind::none);
+  CHECK(table_share(before.surfaces[0]) < 0.9);
+  CHECK(after.surfaces[0].fit.kind == SurfaceKind::plane);
+  CHECK(table_share(after.surfaces[0]) > 0.98);
+  // Object 2's regions: one of them lies on a cylinder of its radius.
+  const std::vector<int> owner = region_majority_objects(seg.regions, seg.cloud.width, labels);
+  double radius = 0;
+  for (std::size_t r = 0; r < seg.regions.size(); ++r)
+    if (const CurvedSurface* s = after.of_region(r); owner[r] == 2 && s && s->fit.kind == SurfaceKind::cylinder)
+      radius = s->fit.cylinder->radius;
+  CHECK(radius > 0.09);
+  CHECK(radius < 0.105);
 }
