@@ -121,7 +121,12 @@ struct CurvedParams {
   // box corner (phi 90: measured 21.5-25.6 on the OSD boxes, whose fits
   // pass every other test at RMS 1.8-4.4 mm). Round surfaces: 6-11 on the
   // OSD cylinders and the uw-objects mugs, bottles and trash cans (normal
-  // noise of the radius-3 window), 14-16 on a few spray cans.
+  // noise of the radius-3 window), 14-16 on a few spray cans. The test
+  // alone (`./plocrl bench curved_kinds --uw`, every 5th crop of each
+  // uw-objects instance folder) keeps every mug, bottle and trash can
+  // cylinder; crops with a sphere: ball 72 -> 70 of 72, water_bottle
+  // 35 -> 18 of 54, trash_box 22 -> 15 of 71, coffee_mug 13 -> 10 of 71;
+  // spray cylinders 8 -> 2 of 72.
   double max_normal_deviation_deg = 15;
   // Trimmed refits: up to trim_rounds, on the points within trim_factor
   // times the noise bound of the last fit (when they are at least half).

@@ -31,6 +31,40 @@
 // or the table and fits nothing (plane RMS 5-8 mm, cylinder RMS 3-4 mm).
 // 8 is our default: balls are spheres in every frame, mugs and bottles
 // cylinders in most, cereal boxes neither in 35 of 36.
+//
+// Support planes. On full table-top frames (OSD, Kinect at 0.6-1 m) the
+// normals do not jump at an object's contact with the table: the sensor
+// blurs the contact into a fillet whose normals turn under 8 degrees a
+// pixel (8 to 225 such table-object links per object), so one component
+// holds the table and most objects on it (125-205 k points, 79-97 % of
+// them table), and it fits nothing; a cylinder's lid joins its side the
+// same way. A normal turn per link cannot part them: on the table alone
+// the links' signed convexity spreads -4.7..4.7 degrees (5-95 %), as wide
+// as at the contacts. The table's plane can: the largest region of that
+// component holds 73-94 % of it and 99-100 % of the table's points lie
+// within support_band of that region's plane. So split_support_planes
+// takes off the plane of a component's largest region when that region
+// holds at least half of the component (a plane and what touches it), as
+// one part, parts the rest again into smooth components and splits those
+// in turn (a cylinder's lid, then its side). After it the component with
+// the table holds 99 % table points. Objects with a region on a cylinder
+// or sphere (`./plocrl bench curved_kinds`, 38 OSD boxes and 38 cylinders
+// as the osd experiments make them, min_region_base 20), with the
+// normal agreement test of CurvedParams:
+//
+//                         rs_has_cylinder      rs_has_sphere
+//                         boxes  cylinders     boxes  cylinders
+//   without the split       0       8            0       5
+//   with it                 0      18            0       6
+//
+// (the split alone: 3 boxes, 18 cylinders: two faces of a box, parted
+// from the table, pass as an arc but for the normal test). Of the 20
+// cylinders still missed, 18 lie on components the rule cannot name
+// (cylinder RMS 6-22 mm, normals not flat: a lid holding under half of
+// its component, two objects touching), 2 on short cylinders a sphere
+// fits as well. On uw-objects crops (every 5th of each instance folder)
+// the split changes no cylinder share and takes cereal_box's from 1 of 67
+// to 0.
 
 #include "cloud.hpp"
 #include "curved_fit.hpp"

@@ -30,9 +30,20 @@ cuts a ball, a mug or a bottle into narrow strips, each planar within the
 sensor noise; so the fits are made on the frame's smooth components (points
 joined through grid neighbours whose normals turn by at most 8 degrees a
 step), and a region lies on the component holding most of its points
-(cpp/core/curved_surfaces.hpp). Each component of at least 200 points is
-fitted with a plane, a sphere and a cylinder by least squares and named by
-the rule of cpp/core/curved_fit.hpp.
+(cpp/core/curved_surfaces.hpp). A component whose largest region holds at
+least half of it is split at that region's plane: on a full table-top
+frame the sensor blurs each object's contact with the table, and one
+component holds the table and the objects on it. Each component of at
+least 200 points is fitted with a plane, a sphere and a cylinder by least
+squares and named by the rule of cpp/core/curved_fit.hpp; a cylinder or
+sphere counts only when the points' normals agree with it (two box faces
+fit an arc within the noise bound, their normals do not).
+
+On the OSD examples of the osd experiments (38 boxes, 38 cylinders,
+min_region_base(20); `./plocrl bench curved_kinds`), rs_has_cylinder/1
+holds for 18 cylinders and no box, rs_has_sphere/1 for 6 cylinders and no
+box; without the split and the normal test, rs_has_cylinder/1 holds for 8
+cylinders and 2 boxes, rs_has_sphere/1 for 9 cylinders and no box.
 
 Computed on the first query about a scene (its file is loaded once more
 with the same options, for the normals and the points no region took),
