@@ -9,13 +9,17 @@ namespace plocrl {
 namespace {
 
 // The smooth components of the grid points with allowed[i] set (see
-// smooth_components), in row order of their first point.
+// smooth_components), in row order of their first point; seeds: the
+// allowed points in row order (all grid points when empty).
 std::vector<std::vector<int>> grow_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                              double delta, double min_cos, const std::vector<char>& allowed) {
+                                              double delta, double min_cos, const std::vector<char>& allowed,
+                                              const std::vector<int>& seeds = {}) {
   const int w = cloud.width, h = cloud.height;
   std::vector<char> taken(cloud.size(), 0);
   std::vector<std::vector<int>> out;
-  for (std::size_t seed = 0; seed < cloud.size(); ++seed) {
+  const std::size_t seed_count = seeds.empty() ? cloud.size() : seeds.size();
+  for (std::size_t k = 0; k < seed_count; ++k) {
+    const std::size_t seed = seeds.empty() ? k : std::size_t(seeds[k]);
     if (taken[seed] || !allowed[seed]) continue;
     std::vector<int> members{int(seed)};
     taken[seed] = 1;
@@ -150,7 +154,8 @@ std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, 
     // What the plane joined, parted again (the smooth components among the
     // rest's own points), and each split again in turn.
     for (int i : rest) rest_mask[std::size_t(i)] = 1;
-    for (auto& part : grow_components(cloud, normals, delta, min_cos, rest_mask))
+    std::sort(rest.begin(), rest.end());  // row order, as smooth_components seeds
+    for (auto& part : grow_components(cloud, normals, delta, min_cos, rest_mask, rest))
       if (part.size() >= params.min_component_points) todo.push_back(std::move(part));
     for (int i : rest) rest_mask[std::size_t(i)] = 0;
   }
