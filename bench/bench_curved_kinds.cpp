@@ -8,7 +8,9 @@
 // table, of other objects), the fits and the first test of the rule that
 // fails; then per class the count of objects with a region on a cylinder,
 // a sphere, only planes or nothing named (as rs_has_cylinder/1 and
-// rs_has_sphere/1 see the example).
+// rs_has_sphere/1 see the example). Each for the baseline rule (without
+// the support plane split and the normal agreement test) and the default,
+// with the CPU time of both on the same frames.
 //
 // With --uw: the uw-objects crops instead, every 5th crop of each instance
 // folder in natural order (min_region_base 10, as the uw experiments and
@@ -34,6 +36,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -79,6 +82,12 @@ CurvedSceneParams baseline_params() {
 
 const char* const rule_names[2] = {"baseline (no support plane split, no normal agreement test):",
                                    "default (CurvedSceneParams()):"};
+
+double thread_cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
 
 }  // namespace
 
@@ -155,6 +164,8 @@ int main(int argc, char** argv) {
   std::vector<int> numbers;
   for (int k = 0; k <= 16; ++k) numbers.push_back(k);
   for (int k = 33; k <= 44; ++k) numbers.push_back(k);
+  double component_ms[2] = {0, 0}, scene_ms[2] = {0, 0};
+  std::size_t component_mismatches = 0;
   for (int rule = 0; rule < 2; ++rule) {
   const CurvedSceneParams cp = rule == 0 ? baseline_params() : CurvedSceneParams();
   const bool show = verbose && rule == 1;
@@ -173,7 +184,17 @@ int main(int argc, char** argv) {
     const OrganizedCloud& cloud = seg.cloud;
     const std::vector<Point> normals = estimate_normals(cloud, options.normals);
     const double delta = effective_distance_threshold(cloud, options.params);
+    const double s0 = thread_cpu_ms();
     const CurvedScene scene = curved_scene(cloud, normals, seg.regions, delta, cp);
+    scene_ms[rule] += thread_cpu_ms() - s0;
+    {
+      // What the components and the region assignment cost (no fits),
+      // this thread's CPU time.
+      const double c0 = thread_cpu_ms();
+      const CurvedScene bare = curved_components(cloud, normals, seg.regions, delta, cp);
+      component_ms[rule] += thread_cpu_ms() - c0;
+      if (bare.surfaces.size() != scene.surfaces.size()) ++component_mismatches;
+    }
     const LabelGrid labels = read_point_labels(spec.file);
     const std::vector<int> owner = region_majority_objects(seg.regions, cloud.width, labels);
     const auto object_of = [&](int i) { return labels.labels[std::size_t(i)] == 0 ? -1 : int(labels.labels[std::size_t(i)] / 10); };
@@ -256,5 +277,11 @@ int main(int argc, char** argv) {
     std::printf("\n");
   }
   }
-  return 0;
+  const double frames = double(numbers.size());
+  std::printf("\ncomponents and region assignment (curved_components, no fits), ms CPU per OSD frame: baseline %.1f, "
+              "default %.1f, ratio %.2f\n",
+              component_ms[0] / frames, component_ms[1] / frames, component_ms[1] / component_ms[0]);
+  std::printf("the same with every component fitted (curved_scene): baseline %.1f, default %.1f, ratio %.2f\n",
+              scene_ms[0] / frames, scene_ms[1] / frames, scene_ms[1] / scene_ms[0]);
+  return component_mismatches ? 1 : 0;
 }
