@@ -43,7 +43,7 @@
 // as at the contacts. The table's plane can: the largest region of that
 // component holds 73-94 % of it and 99-100 % of the table's points lie
 // within support_band of that region's plane. So split_support_planes
-// takes off the plane of a component's largest region when that region
+// takes off the plane of the region holding most of a component when it
 // holds at least half of the component (a plane and what touches it), as
 // one part, parts the rest again into smooth components and splits those
 // in turn (a cylinder's lid, then its side). After it the component with
@@ -81,7 +81,7 @@ struct CurvedSceneParams {
   // smallest step that leaves at most this many), in breadth-first order,
   // so a full frame's table or wall costs what a crop's object does.
   std::size_t max_fit_points = 4000;
-  // A component whose largest region holds at least this share of its
+  // A component of which one region holds at least this share of the
   // points is split at that region's plane (split_support_planes); 0: never.
   double support_min_share = 0.5;
   CurvedParams fit;
@@ -113,19 +113,21 @@ struct CurvedScene {
 std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                                 double delta, double max_step_deg);
 
-// The points of a component that lie on the plane of its largest region:
-// within support_band(z) of it, the bound under which the rule of
-// curved_fit.hpp still calls a surface a (noisy) plane, per point at its
-// own depth: max_curved_rms_factor * noise_factor * sigma(z), metres.
+// How far from a support plane a point still lies on it: the bound under
+// which the rule of curved_fit.hpp still calls a surface a (noisy) plane,
+// at the point's own depth: max_curved_rms_factor * noise_factor *
+// sigma(z), metres.
 double support_band(double z, const CurvedParams& fit);
 
-// The components (any order) of at least min_component_points, each whose
-// largest region (by the majority assignment below) holds at least
-// support_min_share of its points split in two parts: the points within
-// support_band of that region's plane (one part, connected or not), and
-// the smooth components (as smooth_components, among the other points
-// alone) of the rest, kept when of at least min_component_points; largest
-// first. Throws std::invalid_argument when normals.size() != cloud.size().
+// The components (any order; those under min_component_points dropped),
+// each in which one region holds at least support_min_share of the points
+// split: the points within support_band of that region's plane (its whole
+// region's least-squares plane) are one part (connected or not), and the
+// rest parts again into smooth components (as smooth_components, among
+// the rest's own points), each split the same way in turn; the parts of
+// at least min_component_points, largest first, ties in a fixed order.
+// support_min_share 0: the components as given, sorted. Throws
+// std::invalid_argument when normals.size() != cloud.size().
 std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                                    const std::vector<Region>& regions, double delta,
                                                    std::vector<std::vector<int>> components,

@@ -30,8 +30,8 @@ cuts a ball, a mug or a bottle into narrow strips, each planar within the
 sensor noise; so the fits are made on the frame's smooth components (points
 joined through grid neighbours whose normals turn by at most 8 degrees a
 step), and a region lies on the component holding most of its points
-(cpp/core/curved_surfaces.hpp). A component whose largest region holds at
-least half of it is split at that region's plane: on a full table-top
+(cpp/core/curved_surfaces.hpp). A component of which one region holds at
+least half is split at that region's plane: on a full table-top
 frame the sensor blurs each object's contact with the table, and one
 component holds the table and the objects on it. Each component of at
 least 200 points is fitted with a plane, a sphere and a cylinder by least
