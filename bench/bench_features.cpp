@@ -180,6 +180,32 @@ void run(const char* title, const std::vector<Frame>& frames) {
           }
         return regions;
       }));
+  // The 2-D hull alone, on the points as region_hull projects them: the
+  // chain over all of them (the baseline) and convex_hull_2d, which drops
+  // the interior points first; the two must agree bit for bit.
+  std::vector<std::vector<Eigen::Vector2d>> flat;
+  for (const Frame& f : frames)
+    for (std::size_t i = 0; i < f.points.size(); ++i) {
+      const OrientedBox& box = f.scene.regions[i].obb;
+      std::vector<Eigen::Vector2d> q;
+      for (const Point& p : f.points[i]) {
+        const Eigen::Vector3d d = p.cast<double>() - box.centre.cast<double>();
+        q.emplace_back(d.dot(box.axes.col(0).cast<double>()), d.dot(box.axes.col(1).cast<double>()));
+      }
+      flat.push_back(std::move(q));
+    }
+  std::vector<std::vector<Eigen::Vector2d>> chains;
+  for (const auto& q : flat) chains.push_back(monotone_chain(q));
+  add("2-D hull: the chain on all points (baseline)", "region", regions, time_per_item([&] {
+        for (std::size_t i = 0; i < flat.size(); ++i)
+          if (monotone_chain(flat[i]).size() != chains[i].size()) fail("monotone_chain");
+        return regions;
+      }));
+  add("2-D hull: interior filter, then the chain", "region", regions, time_per_item([&] {
+        for (std::size_t i = 0; i < flat.size(); ++i)
+          if (convex_hull_2d(flat[i]) != chains[i]) fail("convex_hull_2d differs from the chain alone");
+        return regions;
+      }));
   add("describe (all single-region features)", "region", regions, time_per_item([&] {
         for (const Frame& f : frames)
           for (std::size_t i = 0; i < f.points.size(); ++i)

@@ -25,9 +25,7 @@ struct LexicographicLess {
 
 }  // namespace
 
-std::vector<Vec2> convex_hull_2d(std::vector<Vec2> points) {
-  for (const Vec2& p : points)
-    if (!p.allFinite()) throw std::invalid_argument("convex_hull_2d: non-finite point");
+std::vector<Vec2> monotone_chain(std::vector<Vec2> points) {
   std::sort(points.begin(), points.end(), LexicographicLess());
   points.erase(std::unique(points.begin(), points.end()), points.end());
   const std::size_t n = points.size();
@@ -47,6 +45,53 @@ std::vector<Vec2> convex_hull_2d(std::vector<Vec2> points) {
   }
   hull.resize(k - 1);  // the last point repeats the first
   return hull;         // all collinear: the two end points
+}
+
+std::vector<Vec2> drop_interior_points(std::vector<Vec2> points) {
+  if (points.size() < kInteriorFilterMinPoints) return points;
+  // The extremes along x, y, x + y and x - y, counter-clockwise from the
+  // leftmost (directions at 180, 225, 270, 315, 0, 45, 90, 135 degrees):
+  // the corners of a convex polygon inside the hull. One pass.
+  double key[8];
+  std::size_t at[8] = {};
+  auto keys = [](const Vec2& p, double* k) {
+    k[0] = -p.x(); k[1] = -(p.x() + p.y()); k[2] = -p.y(); k[3] = p.x() - p.y();
+    k[4] = p.x();  k[5] = p.x() + p.y();    k[6] = p.y();  k[7] = p.y() - p.x();
+  };
+  keys(points[0], key);
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    double k[8];
+    keys(points[i], k);
+    for (int d = 0; d < 8; ++d)
+      if (k[d] > key[d]) key[d] = k[d], at[d] = i;
+  }
+  std::vector<Vec2> corners;
+  for (std::size_t i : at)
+    if (corners.empty() || points[i] != corners.back()) corners.push_back(points[i]);
+  while (corners.size() > 1 && corners.back() == corners.front()) corners.pop_back();
+  if (corners.size() < 3) return points;
+
+  // Strictly inside by a margin far above the rounding of cross(), so that
+  // a point kept or dropped here is never one the chain would decide by a
+  // rounding: the chain's result on what is left is bit for bit its result
+  // on all the points (Hull/InteriorFilterKeepsTheChainsResult).
+  double span = 0;
+  for (const Vec2& c : corners) span = std::max({span, std::abs(c.x() - corners[0].x()), std::abs(c.y() - corners[0].y())});
+  const double margin = 1e-9 * span * span;
+  const std::size_t m = corners.size();
+  auto inside = [&](const Vec2& p) {
+    for (std::size_t i = 0; i < m; ++i)
+      if (cross(corners[i], corners[(i + 1) % m], p) <= margin) return false;
+    return true;
+  };
+  points.erase(std::remove_if(points.begin(), points.end(), inside), points.end());
+  return points;
+}
+
+std::vector<Vec2> convex_hull_2d(std::vector<Vec2> points) {
+  for (const Vec2& p : points)
+    if (!p.allFinite()) throw std::invalid_argument("convex_hull_2d: non-finite point");
+  return monotone_chain(drop_interior_points(std::move(points)));
 }
 
 double hull_diameter(const std::vector<Vec2>& hull) {

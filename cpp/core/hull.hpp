@@ -14,6 +14,7 @@
 #include "obb.hpp"
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 namespace plocrl {
@@ -25,7 +26,17 @@ namespace plocrl {
 // consecutive edges always turn left. Degenerate outcomes: no points -> empty;
 // all points equal -> that one point; all collinear -> the two end points.
 // Throws std::invalid_argument for a non-finite point.
+// Points strictly inside the polygon of the extreme points are dropped first
+// (Akl and Toussaint 1978): a region's hull has some tens of vertices among
+// thousands of points, so the sort sees a few percent of them.
 std::vector<Eigen::Vector2d> convex_hull_2d(std::vector<Eigen::Vector2d> points);
+
+// The two steps of convex_hull_2d, for its tests: the chain alone (sort and
+// scan all the points), and the interior filter (the points it keeps, in
+// their order; all of them below kInteriorFilterMinPoints).
+std::vector<Eigen::Vector2d> monotone_chain(std::vector<Eigen::Vector2d> points);
+std::vector<Eigen::Vector2d> drop_interior_points(std::vector<Eigen::Vector2d> points);
+constexpr std::size_t kInteriorFilterMinPoints = 64;
 
 // Largest distance between two hull vertices (rotating calipers, O(h)).
 // Precondition: `hull` is as returned by convex_hull_2d. 0 for 0 or 1 vertex.

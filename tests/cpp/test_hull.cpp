@@ -1,7 +1,9 @@
 // Convex hull, diameter and width (report 4.1.2): known shapes, degenerate
-// inputs, a brute-force cross-check, and a tilted disc through region_hull.
+// inputs, a brute-force cross-check, a tilted disc through region_hull, and
+// the interior filter against the chain alone on random and real regions.
 #include "hull.hpp"
 #include "obb.hpp"
+#include "pipeline.hpp"
 
 #include <doctest/doctest.h>
 #include <Eigen/Geometry>
@@ -221,4 +223,64 @@ TEST_CASE("Hull/RealDeskPatchDiameterIsItsLongerDiagonal") {
   CHECK(hull.diameter == doctest::Approx(diagonal).epsilon(0.03));
   CHECK(hull.width < hull.diameter);
   CHECK(hull.width > 0.5 * hull.diameter);  // 80 x 50 pixels seen obliquely: not a sliver
+}
+
+TEST_CASE("Hull/InteriorFilterKeepsTheChainsResult") {
+  // Bit for bit the chain's hull on all the points, for clouds round,
+  // elongated, on a grid (many collinear and duplicate points), in a thin
+  // sliver and far from the origin; the filter drops most of a large cloud.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_int_distribution<int> cell(0, 30);
+  for (int trial = 0; trial < 200; ++trial) {
+    CAPTURE(trial);
+    std::vector<Vec2> points;
+    const int n = 64 + trial * 20;
+    for (int i = 0; i < n; ++i) {
+      switch (trial % 4) {
+        case 0: points.emplace_back(gauss(rng), gauss(rng)); break;
+        case 1: points.emplace_back(0.01 * gauss(rng), 3.0 * gauss(rng)); break;
+        case 2: points.emplace_back(0.01 * cell(rng), 0.02 * cell(rng)); break;
+        default: points.emplace_back(1000.0 + 1e-3 * gauss(rng), -500.0 + 1e-6 * gauss(rng)); break;
+      }
+    }
+    const std::vector<Vec2> chain = monotone_chain(points);
+    const std::vector<Vec2> hull = convex_hull_2d(points);
+    REQUIRE(hull.size() == chain.size());
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      CHECK(hull[i].x() == chain[i].x());
+      CHECK(hull[i].y() == chain[i].y());
+    }
+    if (trial % 4 == 0 && n > 1000) CHECK(drop_interior_points(points).size() < points.size() / 5);
+  }
+}
+
+TEST_CASE("Hull/InteriorFilterKeepsTheChainsResultOnRealRegions") {
+  // Every region of two table_1 frames, projected as region_hull projects.
+  int regions = 0;
+  std::size_t kept = 0, total = 0;
+  for (int frame : {10, 60}) {
+    const std::string file = std::string(PLOCRL_SHARED_DATA) + "/uw-scenes/table_1/table_1_" + std::to_string(frame) + "_depth.png";
+    const Segmentation seg = segment_file(file, FrameOptions(), NormalOptions(), SegmentParams());
+    for (const Region& r : seg.regions) {
+      const std::vector<Point> points = region_points(seg.cloud, r);
+      if (points.size() < 3) continue;
+      const OrientedBox box = fit_obb(points);
+      std::vector<Vec2> flat;
+      for (const Point& p : points) {
+        const Eigen::Vector3d d = p.cast<double>() - box.centre.cast<double>();
+        flat.emplace_back(d.dot(box.axes.col(0).cast<double>()), d.dot(box.axes.col(1).cast<double>()));
+      }
+      const std::vector<Vec2> chain = monotone_chain(flat);
+      const std::vector<Vec2> hull = convex_hull_2d(flat);
+      REQUIRE(hull.size() == chain.size());
+      for (std::size_t i = 0; i < hull.size(); ++i) REQUIRE((hull[i].array() == chain[i].array()).all());
+      kept += drop_interior_points(flat).size();
+      total += flat.size();
+      ++regions;
+    }
+  }
+  MESSAGE(regions << " regions, the filter keeps " << kept << " of " << total << " points");
+  CHECK(regions > 20);
+  CHECK(kept < total / 4);
 }
