@@ -78,10 +78,21 @@ std::vector<Vec2> drop_interior_points(std::vector<Vec2> points) {
   double span = 0;
   for (const Vec2& c : corners) span = std::max({span, std::abs(c.x() - corners[0].x()), std::abs(c.y() - corners[0].y())});
   const double margin = 1e-9 * span * span;
+  // Edge i as cross(a, b, p) = ex * p.y - ey * p.x - (ex * a.y - ey * a.x).
+  struct Edge {
+    double ex, ey, bound;
+  };
+  Edge edges[8];
   const std::size_t m = corners.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2& a = corners[i];
+    const Vec2& b = corners[(i + 1) % m];
+    const double ex = b.x() - a.x(), ey = b.y() - a.y();
+    edges[i] = {ex, ey, ex * a.y() - ey * a.x() + margin};
+  }
   auto inside = [&](const Vec2& p) {
     for (std::size_t i = 0; i < m; ++i)
-      if (cross(corners[i], corners[(i + 1) % m], p) <= margin) return false;
+      if (edges[i].ex * p.y() - edges[i].ey * p.x() <= edges[i].bound) return false;
     return true;
   };
   points.erase(std::remove_if(points.begin(), points.end(), inside), points.end());
