@@ -6,7 +6,6 @@
 #include <Eigen/LU>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,9 +70,13 @@ Cylinder moved(const Cylinder& c, const Eigen::Matrix<double, 5, 1>& delta) {
   return out;
 }
 
-// Levenberg-Marquardt on the five parameters, Jacobian by central
-// differences in the local frame (the residual's derivative in the axis
-// direction is awkward to write; 5 parameters keep differences cheap).
+// Levenberg-Marquardt on the five parameters, with the analytic Jacobian
+// in the local frame (e1, e2 of basis_of). With d = p - point, w = d x axis
+// and u = w / |w| (the residual is |w| - radius): tilting the axis by t_k
+// along e_k turns it by e_k to first order, so d(residual)/d t_k =
+// u . (d x e_k); shifting the point by s_k along e_k moves d by -e_k, so
+// d(residual)/d s_k = -u . (e_k x axis); d(residual)/d radius = -1. One
+// cross product per point where central differences took ten residuals.
 Cylinder refine_cylinder(const std::vector<Eigen::Vector3d>& q, Cylinder c) {
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
@@ -82,20 +85,18 @@ Cylinder refine_cylinder(const std::vector<Eigen::Vector3d>& q, Cylinder c) {
   for (int iteration = 0; iteration < 30; ++iteration) {
     Mat5 jtj = Mat5::Zero();
     Vec5 jtr = Vec5::Zero();
-    const double h_angle = 1e-5, h_length = 1e-6;
-    const double h[5] = {h_angle, h_angle, h_length, h_length, h_length};
-    std::array<Cylinder, 10> probes;
-    for (int k = 0; k < 5; ++k) {
-      Vec5 d = Vec5::Zero();
-      d(k) = h[k];
-      probes[2 * k] = moved(c, d);
-      probes[2 * k + 1] = moved(c, -d);
-    }
+    Eigen::Vector3d e1, e2;
+    basis_of(c.axis, e1, e2);
+    const Eigen::Vector3d s1 = -e1.cross(c.axis), s2 = -e2.cross(c.axis);
     for (const auto& p : q) {
+      const Eigen::Vector3d d = p - c.point;
+      const Eigen::Vector3d w = d.cross(c.axis);
+      const double n = w.norm();
+      if (!(n > 0)) continue;  // a point on the axis: no direction to move it
+      const Eigen::Vector3d u = w / n;
       Vec5 j;
-      for (int k = 0; k < 5; ++k)
-        j(k) = (cylinder_residual(p, probes[2 * k]) - cylinder_residual(p, probes[2 * k + 1])) / (2 * h[k]);
-      const double r = cylinder_residual(p, c);
+      j << u.dot(d.cross(e1)), u.dot(d.cross(e2)), u.dot(s1), u.dot(s2), -1.0;
+      const double r = n - c.radius;
       jtj += j * j.transpose();
       jtr += j * r;
     }

@@ -10,14 +10,15 @@
 // to reject, and a deterministic least-squares fit uses every point, needs
 // no random seed (same answer in every run, as segmentation), and gives the
 // RMS residual the decision rule compares. Measured (ours, same run, CPU
-// time, Release): on the 15 ray-cast standing cylinders of
-// test_curved_fit.cpp (radii 3, 4, 6 cm, seeds 1-5, whole components of
-// 4-8 k points) fit_surface (plane, sphere and cylinder, trimmed refits)
-// is 0.0-0.4 % off the radius in 23-53 ms; PCL's SACSegmentationFromNormals
-// with SACMODEL_CYLINDER (RANSAC, 1000 iterations, 3 mm threshold, normal
-// weight 0.1, radius limits 1-25 cm, optimised coefficients) is 0.3-3.2 %
-// off in 159-268 ms for the cylinder alone
-// (/work/scratch-curved/probe/probe3t.cpp, not in the tree).
+// time, Release, with the central-difference Jacobian the cylinder fit had
+// then; the analytic one is about four times faster, `./plocrl bench
+// curved`): on the 15 ray-cast standing cylinders of test_curved_fit.cpp
+// (radii 3, 4, 6 cm, seeds 1-5, whole components of 4-8 k points)
+// fit_surface (plane, sphere and cylinder, trimmed refits) is 0.0-0.4 % off
+// the radius in 23-53 ms; PCL's SACSegmentationFromNormals with
+// SACMODEL_CYLINDER (RANSAC, 1000 iterations, 3 mm threshold, normal weight
+// 0.1, radius limits 1-25 cm, optimised coefficients) is 0.3-3.2 % off in
+// 159-268 ms for the cylinder alone (a probe program, not in the tree).
 //
 // Frame and units: the points' (camera optical frame, metres); angles in
 // degrees.
@@ -77,7 +78,7 @@ std::optional<SphereFit> fit_sphere(const std::vector<Point>& points);
 // cylinder are perpendicular to its axis); a circle fitted (Kasa, algebraic)
 // to the points projected on the plane perpendicular to it; then
 // Levenberg-Marquardt on all five parameters (axis direction, axis position,
-// radius) with the geometric residual. normals[i] belongs to points[i]; NaN
+// radius) with the geometric residual and its analytic Jacobian. normals[i] belongs to points[i]; NaN
 // normals are skipped for the axis. nullopt when the fit is degenerate.
 // Throws std::invalid_argument for fewer than 5 points or sizes that differ.
 std::optional<CylinderFit> fit_cylinder(const std::vector<Point>& points, const std::vector<Point>& normals);
