@@ -78,8 +78,9 @@ std::optional<SphereFit> fit_sphere(const std::vector<Point>& points);
 // cylinder are perpendicular to its axis); a circle fitted (Kasa, algebraic)
 // to the points projected on the plane perpendicular to it; then
 // Levenberg-Marquardt on all five parameters (axis direction, axis position,
-// radius) with the geometric residual and its analytic Jacobian. normals[i] belongs to points[i]; NaN
-// normals are skipped for the axis. nullopt when the fit is degenerate.
+// radius) with the geometric residual and its analytic Jacobian.
+// normals[i] belongs to points[i]; NaN normals are skipped for the axis.
+// nullopt when the fit is degenerate.
 // Throws std::invalid_argument for fewer than 5 points or sizes that differ.
 std::optional<CylinderFit> fit_cylinder(const std::vector<Point>& points, const std::vector<Point>& normals);
 
