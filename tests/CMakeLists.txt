@@ -11,6 +11,11 @@ target_compile_definitions(plocrl_cpp_tests PRIVATE
 # The disk cache's files and the curved summary in them, as the foreign
 # library writes and reads them (cpp/foreign/CMakeLists.txt).
 plocrl_add_cache_reader(plocrl_cpp_tests)
+# The scene cache and the grid it gives the curved summary (no SWI-Prolog
+# either): a scene kept in memory against its frame loaded again.
+target_sources(plocrl_cpp_tests PRIVATE
+  ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_cache.cpp
+  ${PROJECT_SOURCE_DIR}/cpp/foreign/scene_grid.cpp)
 add_dependencies(plocrl_cpp_tests plocrl-segment)  # the end-to-end tool tests run it
 doctest_discover_tests(plocrl_cpp_tests TEST_PREFIX "cpp/" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 

@@ -5,8 +5,9 @@
 // (adjacency_native.pl).
 //
 // Cache: the contacts need the label grid, which SceneData does not keep;
-// so the first query about a scene loads its frame again (scene_grid.hpp),
-// finds every pair of regions in contact and the edge kind of each, and
+// so the first query about a scene takes the segmentation's grid, which
+// a scene that lives only in memory keeps, or loads its frame again
+// (scene_grid.hpp), finds every pair of regions in contact and the edge kind of each, and
 // keeps that table beside the scene, keyed by its SceneData (a weak
 // reference): a flush, an eviction or a re-registration makes a new
 // SceneData and the next query computes the table again.
@@ -67,7 +68,7 @@ ContactTable compute(const std::string& id, const SceneData& data) {
   indices.reserve(grid.regions.size());
   for (const Region& r : grid.regions) indices.push_back(r.indices);
   ContactTable t;
-  t.contacts = region_contacts(grid.cloud, label_grid(grid.cloud.size(), indices));
+  t.contacts = region_contacts(*grid.cloud, label_grid(grid.cloud->size(), indices));
   t.kinds.reserve(t.contacts.size());
   for (const RegionContact& c : t.contacts) {
     const RegionData &a = data.region_data(std::size_t(c.a)), &b = data.region_data(std::size_t(c.b));

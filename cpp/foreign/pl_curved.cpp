@@ -4,18 +4,21 @@
 // predicates are in library(plocrl/curved). Registered in module
 // plocrl_curved_native (curved_native.pl).
 //
-// Cache: SceneData keeps a region's points but not the frame's normals or
-// the points no region took, which the smooth components need
-// (curved_surfaces.hpp). So the first curved query on a scene whose disk
-// cache file holds no curved summary loads its file once more
-// (scene_grid.hpp), estimates its normals with the same options, fits, and
-// writes the summary into the scene's disk cache file (curved_summary.hpp),
-// so that the next process, or this one after a flush, reads it with the
-// segmentation. A scene with no disk cache file (the disk cache off, as for
-// a classifier's frames) gets a lazy summary instead: its components are
-// fitted as queries reach them, with the same fits. Here only the summary is kept, per scene id, tied to the
-// SceneData it was made for: a flush, eviction or re-registration makes a
-// new SceneData and the next query takes its stored summary or recomputes.
+// Cache: a disk-backed SceneData keeps a region's points but not the
+// frame's normals or the points no region took, which the smooth
+// components need (curved_surfaces.hpp). So the first curved query on a
+// scene whose disk cache file holds no curved summary loads its file once
+// more (scene_grid.hpp), estimates its normals with the same options,
+// fits, and writes the summary into the scene's disk cache file
+// (curved_summary.hpp), so that the next process, or this one after a
+// flush, reads it with the segmentation. A scene with no disk cache file
+// (the disk cache off, as for a classifier's frames) kept its
+// segmentation's cloud and normals (segmented_frame.hpp) and gets a lazy
+// summary made of them: its components are fitted as queries reach them,
+// with the same fits. Here only the summary is kept, per scene id, tied
+// to the SceneData it was made for: a flush, eviction or re-registration
+// makes a new SceneData and the next query takes its stored summary or
+// recomputes.
 
 #define PROLOG_MODULE "plocrl_curved_native"
 
@@ -59,15 +62,16 @@ std::mutex cache_mutex;
 std::unordered_map<std::string, Entry> cache;
 std::atomic<long> scenes_computed{0};
 
-// The frame's grid and each cached region's place in it (scene_grid.hpp),
-// then its normals estimated with the scene's options.
+// The frame's grid, each cached region's place in it and its normals
+// (scene_grid.hpp: the segmentation's, kept with a scene that lives only
+// in memory, else loaded and estimated again with the scene's options).
 std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneData& data, bool lazy) {
-  const SceneGrid grid = scene_grid(id, data);
-  const CoreOptions& options = grid.options;
-  const std::vector<Point> normals = estimate_normals(grid.cloud, options.normals);
-  const double delta = effective_distance_threshold(grid.cloud, options.params);
-  auto out = std::make_shared<const CurvedSummary>(lazy ? curved_summary_lazy(grid.cloud, normals, grid.regions, delta)
-                                                        : curved_summary(grid.cloud, normals, grid.regions, delta));
+  SceneGrid grid = scene_grid(id, data);
+  const OrganizedCloud& cloud = *grid.cloud;
+  const std::vector<Point>& normals = grid_normals(grid);
+  const double delta = effective_distance_threshold(cloud, grid.options.params);
+  auto out = std::make_shared<const CurvedSummary>(lazy ? curved_summary_lazy(cloud, normals, grid.regions, delta)
+                                                        : curved_summary(cloud, normals, grid.regions, delta));
   ++scenes_computed;
   return out;
 }

@@ -3,6 +3,7 @@
 #include "curved_summary.hpp"
 #include "disk_cache.hpp"
 #include "scene_errors.hpp"
+#include "segmented_frame.hpp"
 #include "pipeline.hpp"
 
 #include <algorithm>
@@ -29,6 +30,20 @@ std::vector<RegionData> region_data(const Segmentation& segmentation) {
   for (const Region& region : segmentation.regions)
     out.push_back({region_points(segmentation.cloud, region), region.mass, region.normal});
   return out;
+}
+
+// What the grid-based features take from a segmentation that no disk cache
+// file holds (segmented_frame.hpp); null for a PCD cloud.
+std::shared_ptr<const SegmentedFrame> kept_frame(const SceneSpec& spec, const CoreOptions& options,
+                                                 Segmentation& segmentation) {
+  if (options.kind == InputKind::point_cloud) return nullptr;
+  auto frame = std::make_shared<SegmentedFrame>();
+  frame->source = frame_source(spec.file, options);
+  frame->cloud = std::move(segmentation.cloud);
+  frame->normals = std::move(segmentation.normals);
+  frame->region_indices.reserve(segmentation.regions.size());
+  for (Region& region : segmentation.regions) frame->region_indices.push_back(std::move(region.indices));
+  return frame;
 }
 
 }  // namespace
@@ -164,10 +179,14 @@ std::shared_ptr<SceneData> SceneCache::load(Slot& slot) {
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  regions = region_data(segment_file(spec.file, options.frame, options.normals, options.params));
+  Segmentation segmentation = segment_file(spec.file, options.frame, options.normals, options.params);
+  regions = region_data(segmentation);
   segment_us_ += std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start).count();
   ++segmentations_;
-  if (!dir.empty()) {
+  if (dir.empty())
+    return std::make_shared<SceneData>(std::move(regions), counters_, nullptr,
+                                       kept_frame(spec, options, segmentation));
+  {
     std::lock_guard<std::mutex> lock(disk_write_mutex_);
     if (write_disk_cache(dir, key, regions)) {
       ++disk_writes_;

@@ -37,10 +37,12 @@ BinCode bin_code(const std::string& name) {
 }
 
 SceneData::SceneData(std::vector<RegionData> regions, FeatureCounters& counters,
-                     std::shared_ptr<const CurvedSummary> stored_curved)
+                     std::shared_ptr<const CurvedSummary> stored_curved,
+                     std::shared_ptr<const SegmentedFrame> frame)
     : regions_(std::move(regions)),
       counters_(counters),
       stored_curved_(std::move(stored_curved)),
+      frame_(std::move(frame)),
       region_once_(new std::once_flag[regions_.size()]),
       region_features_(regions_.size()),
       region_bins_(regions_.size()) {}

@@ -32,7 +32,8 @@ struct RegionData {
   Point normal = Point::Zero();
 };
 
-struct CurvedSummary;  // curved_summary.hpp
+struct CurvedSummary;   // curved_summary.hpp
+struct SegmentedFrame;  // segmented_frame.hpp
 
 // How many features were computed, over all scenes (tests use it to check
 // that computation is lazy).
@@ -68,9 +69,11 @@ constexpr std::size_t region_bin_count = 0 PLOCRL_REGION_BINNED(PLOCRL_FEATURE_C
 class SceneData {
  public:
   // stored_curved: the scene's curved summary as its disk cache file held
-  // it, or null.
+  // it, or null. frame: what its segmentation made besides the regions,
+  // kept for a scene that lives only in memory, or null.
   SceneData(std::vector<RegionData> regions, FeatureCounters& counters,
-            std::shared_ptr<const CurvedSummary> stored_curved = nullptr);
+            std::shared_ptr<const CurvedSummary> stored_curved = nullptr,
+            std::shared_ptr<const SegmentedFrame> frame = nullptr);
   ~SceneData();
   SceneData(const SceneData&) = delete;
   SceneData& operator=(const SceneData&) = delete;
@@ -81,6 +84,9 @@ class SceneData {
   // The curved summary read with the regions from disk, or null; it never
   // changes (library(plocrl/curved) keeps what it computes itself).
   const std::shared_ptr<const CurvedSummary>& stored_curved() const { return stored_curved_; }
+  // The segmentation's cloud, normals and region indices, or null; they
+  // never change and go with this SceneData.
+  const std::shared_ptr<const SegmentedFrame>& frame() const { return frame_; }
 
   // 0-based indices; throw std::out_of_range past region_count().
   const RegionFeatures& region(std::size_t i);
@@ -114,6 +120,7 @@ class SceneData {
   std::vector<RegionData> regions_;
   FeatureCounters& counters_;
   std::shared_ptr<const CurvedSummary> stored_curved_;
+  std::shared_ptr<const SegmentedFrame> frame_;
 
   std::unique_ptr<std::once_flag[]> region_once_;
   std::vector<RegionFeatures> region_features_;

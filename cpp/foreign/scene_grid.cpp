@@ -1,8 +1,10 @@
 #include "scene_grid.hpp"
 
 #include "frame.hpp"
+#include "normals.hpp"
 
 #include "scene_cache.hpp"
+#include "segmented_frame.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -60,11 +62,33 @@ class PointIndex {
 }  // namespace
 
 SceneGrid scene_grid(const std::string& id, const SceneData& data) {
+  const std::shared_ptr<const SegmentedFrame>& frame = data.frame();
+  if (!frame || frame->region_indices.size() != data.region_count()) return load_scene_grid(id, data);
   const SceneSpec spec = SceneCache::instance().spec(id);
   SceneGrid out;
   out.options = core_options(spec);
-  out.cloud = load_frame(spec.file, out.options.frame);
-  const PointIndex grid_index(out.cloud);
+  if (frame->source != frame_source(spec.file, out.options)) return load_scene_grid(id, data);
+  // Views into the frame, which keeps them alive as long as the grid.
+  out.cloud = std::shared_ptr<const OrganizedCloud>(frame, &frame->cloud);
+  out.normals = std::shared_ptr<const std::vector<Point>>(frame, &frame->normals);
+  out.regions.resize(data.region_count());
+  for (std::size_t r = 0; r < out.regions.size(); ++r) {
+    const RegionData& d = data.region_data(r);
+    Region& region = out.regions[r];
+    region.normal = d.normal;
+    region.mass = d.mass;
+    region.indices = frame->region_indices[r];
+  }
+  return out;
+}
+
+SceneGrid load_scene_grid(const std::string& id, const SceneData& data) {
+  const SceneSpec spec = SceneCache::instance().spec(id);
+  SceneGrid out;
+  out.options = core_options(spec);
+  auto cloud = std::make_shared<OrganizedCloud>(load_frame(spec.file, out.options.frame));
+  out.cloud = cloud;
+  const PointIndex grid_index(*cloud);
   out.regions.resize(data.region_count());
   for (std::size_t r = 0; r < out.regions.size(); ++r) {
     const RegionData& d = data.region_data(r);
@@ -76,6 +100,12 @@ SceneGrid scene_grid(const std::string& id, const SceneData& data) {
       if (const int i = grid_index.find(p); i >= 0) region.indices.push_back(i);
   }
   return out;
+}
+
+const std::vector<Point>& grid_normals(SceneGrid& grid) {
+  if (!grid.normals)
+    grid.normals = std::make_shared<const std::vector<Point>>(estimate_normals(*grid.cloud, grid.options.normals));
+  return *grid.normals;
 }
 
 }  // namespace plocrl::foreign

@@ -7,11 +7,17 @@
 // points are the loaded frame's floats, bit for bit (disk_cache.cpp stores
 // them as float), so this never depends on segmenting again the same way
 // (a disk cache made by another build).
+//
+// A scene that lives only in memory kept its segmentation's cloud, normals
+// and region indices (segmented_frame.hpp): while the scene's file and
+// options are still those it was segmented under, the grid is made of
+// them instead, the same bit for bit, and nothing is loaded or estimated.
 
 #include "region.hpp"
 #include "scene_data.hpp"
 #include "scene_spec.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,11 +25,23 @@ namespace plocrl::foreign {
 
 struct SceneGrid {
   CoreOptions options;  // the scene's, as it was segmented under
-  OrganizedCloud cloud;
+  std::shared_ptr<const OrganizedCloud> cloud;
   std::vector<Region> regions;  // the cached regions, with their grid indices, masses and normals
+  // estimate_normals(*cloud, options.normals) when the segmentation's were
+  // kept, else null (grid_normals)
+  std::shared_ptr<const std::vector<Point>> normals;
 };
 
-// Throws UnknownScene, InputError, std::invalid_argument (as SceneCache::get).
+// The grid of the scene's kept frame when it has one made under its
+// current file and options, else load_scene_grid. Throws UnknownScene,
+// InputError, std::invalid_argument (as SceneCache::get).
 SceneGrid scene_grid(const std::string& id, const SceneData& data);
+
+// The grid from the scene's file loaded again, without normals; the same
+// errors.
+SceneGrid load_scene_grid(const std::string& id, const SceneData& data);
+
+// The grid's normals: the kept ones, or estimated now (and kept in grid).
+const std::vector<Point>& grid_normals(SceneGrid& grid);
 
 }  // namespace plocrl::foreign

@@ -1,11 +1,17 @@
 // The curved summary in the disk cache file (cpp/foreign/curved_summary.hpp,
 // disk_cache.hpp): computed on real uw-objects crops, stored, read back
 // equal in every field, bit for bit; a file cut short, a flipped byte or
-// the previous format is refused, never misread.
+// the previous format is refused, never misread. And the summary made of
+// the cloud and normals a scene that lives in memory kept from its
+// segmentation (segmented_frame.hpp) is the one made of its frame loaded
+// again.
 #include "content_hash.hpp"
 #include "curved_summary.hpp"
 #include "disk_cache.hpp"
+#include "scene_cache.hpp"
+#include "scene_grid.hpp"
 #include "scene_spec.hpp"
+#include "segmented_frame.hpp"
 
 #include "pipeline.hpp"
 #include "segment.hpp"
@@ -19,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -263,4 +270,94 @@ TEST_CASE("CurvedSummary/LazyFitsEqualTheWholeSummary") {
     std::string bytes;
     CHECK_THROWS_AS(append_curved_summary(bytes, lazy.summary), std::logic_error);
   }
+}
+
+namespace {
+
+bool same_points(const std::vector<Point>& a, const std::vector<Point>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Point)) == 0;
+}
+
+// The disk cache folder of the scene cache, put back at the end.
+struct DiskDirAs {
+  std::string before = SceneCache::instance().disk_dir();
+  explicit DiskDirAs(const std::string& dir) { SceneCache::instance().set_disk_dir(dir); }
+  ~DiskDirAs() { SceneCache::instance().set_disk_dir(before); }
+};
+
+}  // namespace
+
+TEST_CASE("CurvedSummary/KeptFrameGivesTheLoadedFramesSummary") {
+  // a full desk frame and a crop, under the classifier's scene options
+  // (the recommended theory's), the disk cache off
+  SceneCache& scenes = SceneCache::instance();
+  const DiskDirAs off("");
+  for (const std::string& file : {std::string(PLOCRL_SHARED_DATA) + "/uw-scenes/table_1/table_1_60_depth.png",
+                                  kObjects + "coffee_mug/coffee_mug_1/coffee_mug_1_1_1_depthcrop.png"}) {
+    CAPTURE(file);
+    SceneSpec spec;
+    spec.id = "kept_frame_test";
+    spec.file = file;
+    spec.options.camera = "kinect";
+    spec.options.min_region_base = 10;
+    scenes.register_scene(spec);
+    std::shared_ptr<SceneData> data = scenes.get(spec.id);
+    REQUIRE(data->frame());
+    const std::weak_ptr<const SegmentedFrame> frame = data->frame();
+
+    SceneGrid kept = scene_grid(spec.id, *data);
+    CHECK(kept.cloud.get() == &data->frame()->cloud);  // nothing loaded
+    REQUIRE(kept.normals);                             // nothing estimated
+    SceneGrid loaded = load_scene_grid(spec.id, *data);
+    REQUIRE(!loaded.normals);
+    CHECK(kept.cloud->width == loaded.cloud->width);
+    CHECK(kept.cloud->height == loaded.cloud->height);
+    CHECK(same_points(kept.cloud->points, loaded.cloud->points));
+    CHECK(same_points(grid_normals(kept), grid_normals(loaded)));
+    REQUIRE(kept.regions.size() == loaded.regions.size());
+    REQUIRE(kept.regions.size() > 10);
+    for (std::size_t r = 0; r < kept.regions.size(); ++r) {
+      CHECK(kept.regions[r].indices == loaded.regions[r].indices);
+      CHECK(same_points({kept.regions[r].mass, kept.regions[r].normal},
+                        {loaded.regions[r].mass, loaded.regions[r].normal}));
+    }
+
+    // the summaries, lazy (as a classifier's) and whole, every fit
+    const double delta = effective_distance_threshold(*loaded.cloud, loaded.options.params);
+    CHECK(delta == effective_distance_threshold(*kept.cloud, kept.options.params));
+    const CurvedSummary from_kept = curved_summary_lazy(*kept.cloud, *kept.normals, kept.regions, delta);
+    const CurvedSummary from_loaded = curved_summary(*loaded.cloud, *loaded.normals, loaded.regions, delta);
+    REQUIRE(fit_count(from_loaded) >= 1);
+    REQUIRE(std::count_if(from_kept.region_surface.begin(), from_kept.region_surface.end(),
+                          [](int s) { return s >= 0; }) >= 1);
+    check_same(from_loaded, from_kept);
+    check_same(curved_summary(*kept.cloud, *kept.normals, kept.regions, delta), from_loaded);
+
+    // other options than the frame was made under: it is not used
+    SceneSpec other = spec;
+    other.options.normal_radius = 4;
+    scenes.register_scene(other);  // drops data from the cache; we still hold it
+    CHECK(!scene_grid(spec.id, *data).normals);
+    CHECK(scene_grid(spec.id, *scenes.get(spec.id)).normals);  // the new segmentation's own
+
+    // the frame goes with the scene
+    CHECK(scenes.forget(spec.id));
+    data.reset();
+    kept = SceneGrid();
+    CHECK(frame.expired());
+  }
+}
+
+TEST_CASE("CurvedSummary/DiskBackedSceneKeepsNoFrame") {
+  TempDir dir;
+  const DiskDirAs on(dir.path.string());
+  SceneCache& scenes = SceneCache::instance();
+  SceneSpec spec;
+  spec.id = "disk_frame_test";
+  spec.file = kObjects + "coffee_mug/coffee_mug_1/coffee_mug_1_1_1_depthcrop.png";
+  scenes.register_scene(spec);
+  const std::shared_ptr<SceneData> data = scenes.get(spec.id);
+  CHECK(!data->frame());
+  CHECK(!scene_grid(spec.id, *data).normals);  // loaded again
+  CHECK(scenes.forget(spec.id));
 }
