@@ -10,6 +10,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace plocrl {
 
 namespace {
@@ -71,34 +75,96 @@ Cylinder moved(const Cylinder& c, const Eigen::Matrix<double, 5, 1>& delta) {
   return out;
 }
 
+// The points of q by coordinate (x, y, z arrays), so that a cylinder's
+// residuals over all of them are one loop the compiler vectorises.
+struct PointColumns {
+  std::vector<double> x, y, z;
+  explicit PointColumns(const std::vector<Eigen::Vector3d>& q) : x(q.size()), y(q.size()), z(q.size()) {
+    for (std::size_t i = 0; i < q.size(); ++i) x[i] = q[i].x(), y[i] = q[i].y(), z[i] = q[i].z();
+  }
+  std::size_t size() const { return x.size(); }
+};
+
+// cylinder_residual of every point into out, each lane the very
+// operations of cylinder_residual in its order (Eigen's cross product,
+// then its squared norm as (x^2 + y^2) + z^2): the same doubles bit for
+// bit (the build has no fused multiply-add, and no fast-math).
+void cylinder_residuals(const PointColumns& q, const Cylinder& c, double* out) {
+  const double px = c.point.x(), py = c.point.y(), pz = c.point.z();
+  const double ax = c.axis.x(), ay = c.axis.y(), az = c.axis.z(), radius = c.radius;
+  const double *qx = q.x.data(), *qy = q.y.data(), *qz = q.z.data();
+  const std::size_t n = q.size();
+  std::size_t i = 0;
+#ifdef __SSE2__
+  // Two points at a time (the compiler leaves a loop with std::sqrt
+  // scalar, for errno); every SSE2 operation rounds as the scalar one.
+  const __m128d vpx = _mm_set1_pd(px), vpy = _mm_set1_pd(py), vpz = _mm_set1_pd(pz);
+  const __m128d vax = _mm_set1_pd(ax), vay = _mm_set1_pd(ay), vaz = _mm_set1_pd(az), vr = _mm_set1_pd(radius);
+  for (; i + 2 <= n; i += 2) {
+    const __m128d lx = _mm_sub_pd(_mm_loadu_pd(qx + i), vpx), ly = _mm_sub_pd(_mm_loadu_pd(qy + i), vpy),
+                  lz = _mm_sub_pd(_mm_loadu_pd(qz + i), vpz);
+    const __m128d c0 = _mm_sub_pd(_mm_mul_pd(ly, vaz), _mm_mul_pd(lz, vay));
+    const __m128d c1 = _mm_sub_pd(_mm_mul_pd(lz, vax), _mm_mul_pd(lx, vaz));
+    const __m128d c2 = _mm_sub_pd(_mm_mul_pd(lx, vay), _mm_mul_pd(ly, vax));
+    const __m128d s = _mm_add_pd(_mm_add_pd(_mm_mul_pd(c0, c0), _mm_mul_pd(c1, c1)), _mm_mul_pd(c2, c2));
+    _mm_storeu_pd(out + i, _mm_sub_pd(_mm_sqrt_pd(s), vr));
+  }
+#endif
+  for (; i < n; ++i) {
+    const double lx = qx[i] - px, ly = qy[i] - py, lz = qz[i] - pz;
+    const double c0 = ly * az - lz * ay, c1 = lz * ax - lx * az, c2 = lx * ay - ly * ax;
+    out[i] = std::sqrt((c0 * c0 + c1 * c1) + c2 * c2) - radius;
+  }
+}
+
+// cylinder_rms from the residuals, summed in point order as it does.
+double rms_of(const std::vector<double>& residuals) {
+  double s = 0;
+  for (double d : residuals) s += d * d;
+  return std::sqrt(s / double(residuals.size()));
+}
+
 // Levenberg-Marquardt on the five parameters, Jacobian by central
 // differences in the local frame (the residual's derivative in the axis
 // direction is awkward to write; 5 parameters keep differences cheap).
+// The residuals of the ten probes and of the cylinder are computed a
+// cylinder at a time over all points (cylinder_residuals), the cylinder's
+// kept from the rms that accepted it; the normal equations are summed in
+// point order, the lower triangle only and mirrored (j(a) j(b) is j(b)
+// j(a)): the cylinder a point-by-point loop would give, bit for bit.
 Cylinder refine_cylinder(const std::vector<Eigen::Vector3d>& q, Cylinder c) {
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
+  const PointColumns columns(q);
+  const std::size_t n = q.size();
+  std::vector<double> current(n), trial(n), probe_residuals(10 * n);
   double lambda = 1e-3;
-  double rms = cylinder_rms(q, c);
+  cylinder_residuals(columns, c, current.data());
+  double rms = rms_of(current);
   for (int iteration = 0; iteration < 30; ++iteration) {
     Mat5 jtj = Mat5::Zero();
     Vec5 jtr = Vec5::Zero();
     const double h_angle = 1e-5, h_length = 1e-6;
     const double h[5] = {h_angle, h_angle, h_length, h_length, h_length};
-    std::array<Cylinder, 10> probes;
     for (int k = 0; k < 5; ++k) {
       Vec5 d = Vec5::Zero();
       d(k) = h[k];
-      probes[2 * k] = moved(c, d);
-      probes[2 * k + 1] = moved(c, -d);
+      cylinder_residuals(columns, moved(c, d), &probe_residuals[std::size_t(2 * k) * n]);
+      cylinder_residuals(columns, moved(c, -d), &probe_residuals[std::size_t(2 * k + 1) * n]);
     }
-    for (const auto& p : q) {
-      Vec5 j;
+    for (std::size_t i = 0; i < n; ++i) {
+      double j[5];
       for (int k = 0; k < 5; ++k)
-        j(k) = (cylinder_residual(p, probes[2 * k]) - cylinder_residual(p, probes[2 * k + 1])) / (2 * h[k]);
-      const double r = cylinder_residual(p, c);
-      jtj += j * j.transpose();
-      jtr += j * r;
+        j[k] = (probe_residuals[std::size_t(2 * k) * n + i] - probe_residuals[std::size_t(2 * k + 1) * n + i]) /
+               (2 * h[k]);
+      const double r = current[i];
+      for (int a = 0; a < 5; ++a) {
+        for (int b = 0; b <= a; ++b) jtj(a, b) += j[a] * j[b];
+        jtr(a) += j[a] * r;
+      }
     }
+    for (int a = 0; a < 5; ++a)
+      for (int b = a + 1; b < 5; ++b) jtj(a, b) = jtj(b, a);
     bool improved = false;
     for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
       Mat5 a = jtj;
@@ -106,11 +172,13 @@ Cylinder refine_cylinder(const std::vector<Eigen::Vector3d>& q, Cylinder c) {
       const Vec5 step = a.ldlt().solve(-jtr);
       if (!step.allFinite()) break;
       const Cylinder next = moved(c, step);
-      const double next_rms = cylinder_rms(q, next);
+      cylinder_residuals(columns, next, trial.data());
+      const double next_rms = rms_of(trial);
       if (next_rms < rms) {
         const double gain = rms - next_rms;
         c = next;
         rms = next_rms;
+        current.swap(trial);
         lambda = std::max(lambda / 4, 1e-9);
         improved = true;
         if (gain < 1e-9) return c;
