@@ -2,58 +2,230 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <stdexcept>
 
 namespace plocrl {
 
-std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                                double delta, double max_step_deg) {
+namespace {
+
+// Every usable point (a valid point with a finite normal) grouped by
+// smooth component: component k is order[starts[k], starts[k + 1]), in
+// breadth-first order from its first point in row order; components in
+// the order of those first points. One flat buffer, not a vector per
+// component: a full frame has 15 000-25 000 components, nearly all of a
+// few points.
+struct ComponentOrder {
+  std::vector<int> order;
+  std::vector<std::size_t> starts;  // one more than there are components
+  std::size_t count() const { return starts.size() - 1; }
+  std::size_t size(std::size_t k) const { return starts[k + 1] - starts[k]; }
+};
+
+// Float thresholds that decide as the double comparisons do: for a float
+// f, double(f) > delta exactly when f > below(delta), and double(f) <
+// min_cos exactly when f < above(min_cos) (no float lies between the
+// double and the float found; NaN compares false either way).
+float float_below(double d) {
+  float f = float(d);
+  if (double(f) > d) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+float float_above(double d) {
+  float f = float(d);
+  if (double(f) < d) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+// The eight neighbours in the search's order (rows above, same, below);
+// neighbour 7 - k of q is p when q is neighbour k of p.
+struct Neighbours {
+  std::ptrdiff_t offset[8];
+  explicit Neighbours(int w) {
+    const std::ptrdiff_t W = w;
+    const std::ptrdiff_t o[8] = {-W - 1, -W, -W + 1, -1, 1, W - 1, W, W + 1};
+    std::copy(o, o + 8, offset);
+  }
+};
+
+#ifdef __SSE2__
+// lane_bytes[m]: byte l is bit l of m (0 or 1), in memory order.
+constexpr std::uint32_t lane_bytes[16] = {
+    0x00000000, 0x00000001, 0x00000100, 0x00000101, 0x00010000, 0x00010001, 0x00010100, 0x00010101,
+    0x01000000, 0x01000001, 0x01000100, 0x01000101, 0x01010000, 0x01010001, 0x01010100, 0x01010101};
+
+// Four consecutive points (12 floats) as x, y and z vectors.
+struct Columns {
+  __m128 x, y, z;
+  explicit Columns(const Point* p) {
+    const float* f = p->data();
+    const __m128 a0 = _mm_loadu_ps(f), a1 = _mm_loadu_ps(f + 4), a2 = _mm_loadu_ps(f + 8);
+    // a0 = x0 y0 z0 x1, a1 = y1 z1 x2 y2, a2 = z2 x3 y3 z3
+    x = _mm_shuffle_ps(a0, _mm_shuffle_ps(a1, a2, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 3, 0));
+    y = _mm_shuffle_ps(_mm_shuffle_ps(a0, a1, _MM_SHUFFLE(0, 0, 1, 1)), _mm_shuffle_ps(a1, a2, _MM_SHUFFLE(2, 2, 3, 3)),
+                       _MM_SHUFFLE(2, 0, 2, 0));
+    z = _mm_shuffle_ps(_mm_shuffle_ps(a0, a1, _MM_SHUFFLE(1, 1, 2, 2)), a2, _MM_SHUFFLE(3, 0, 2, 0));
+  }
+};
+#endif
+
+// joins[p] bit k: p and its neighbour k are both usable, within delta of
+// each other, and their normals turn by at most the step. Computed once
+// per pair (for the four neighbours after p in row order, mirrored into
+// the neighbour's bit 7 - k), four pairs at a time. The tests are the
+// point-by-point search's own, (q - p).norm() > delta and q.n . p.n <
+// min_cos, in Eigen's order for a Vector3f (x + (y + z)); the pair's
+// order does not matter (a difference only changes sign, and products
+// commute).
+std::vector<std::uint8_t> joined_neighbours(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                            const std::vector<std::uint8_t>& usable, double delta,
+                                            double min_cos) {
+  const int w = cloud.width, h = cloud.height;
+  const std::size_t n = cloud.size();
+  const Neighbours nb(w);
+  const float far = float_below(delta), turned = float_above(min_cos);
+  std::vector<std::uint8_t> joins(n, 0);
+  const Point* pts = cloud.points.data();
+  const Point* nrm = normals.data();
+  const auto joined = [&](std::size_t p, std::size_t q) {
+    const float lx = pts[q].x() - pts[p].x(), ly = pts[q].y() - pts[p].y(), lz = pts[q].z() - pts[p].z();
+    const float dist = std::sqrt(lx * lx + (ly * ly + lz * lz));
+    const float dot = nrm[q].x() * nrm[p].x() + (nrm[q].y() * nrm[p].y() + nrm[q].z() * nrm[p].z());
+    return usable[p] && usable[q] && !(dist > far) && !(dot < turned);
+  };
+  const auto mark = [&](std::size_t p, int k) {
+    joins[p] |= std::uint8_t(1u << k);
+    joins[std::size_t(std::ptrdiff_t(p) + nb.offset[k])] |= std::uint8_t(1u << (7 - k));
+  };
+  // neighbour k of the point at column x is on the grid
+  const auto on_grid = [&](int x, int y, int k) {
+    const int dx = k == 4 || k == 7 ? 1 : k == 5 ? -1 : 0;
+    return (k == 4 || y + 1 < h) && x + dx >= 0 && x + dx < w;
+  };
+  for (int y = 0; y < h; ++y) {
+    const std::size_t row = std::size_t(y) * std::size_t(w);
+    const int last_k = y + 1 < h ? 7 : 4;
+    int x = 0;
+    const auto scalar_column = [&](int c) {
+      for (int k = 4; k <= last_k; ++k)
+        if (on_grid(c, y, k) && joined(row + std::size_t(c), std::size_t(std::ptrdiff_t(row) + c + nb.offset[k])))
+          mark(row + std::size_t(c), k);
+    };
+#ifdef __SSE2__
+    // columns 1.. in fours, every neighbour on the grid
+    scalar_column(0);
+    x = 1;
+    const __m128 vfar = _mm_set1_ps(far), vturned = _mm_set1_ps(turned);
+    for (; x + 4 <= w - 1; x += 4) {
+      const std::size_t p = row + std::size_t(x);
+      const Columns a(pts + p), na(nrm + p);
+      std::uint32_t usable_p;
+      std::memcpy(&usable_p, &usable[p], 4);
+      if (!usable_p) continue;
+      for (int k = 4; k <= last_k; ++k) {
+        const std::size_t q = std::size_t(std::ptrdiff_t(p) + nb.offset[k]);
+        const Columns b(pts + q), nb4(nrm + q);
+        const __m128 lx = _mm_sub_ps(b.x, a.x), ly = _mm_sub_ps(b.y, a.y), lz = _mm_sub_ps(b.z, a.z);
+        const __m128 dist =
+            _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(lx, lx), _mm_add_ps(_mm_mul_ps(ly, ly), _mm_mul_ps(lz, lz))));
+        const __m128 dot = _mm_add_ps(_mm_mul_ps(nb4.x, na.x),
+                                      _mm_add_ps(_mm_mul_ps(nb4.y, na.y), _mm_mul_ps(nb4.z, na.z)));
+        const int rejected = _mm_movemask_ps(_mm_or_ps(_mm_cmpgt_ps(dist, vfar), _mm_cmplt_ps(dot, vturned)));
+        // a byte 0 or 1 per lane: joined, both usable
+        std::uint32_t usable_q;
+        std::memcpy(&usable_q, &usable[q], 4);
+        const std::uint32_t ok = lane_bytes[~rejected & 15] & usable_p & usable_q;
+        if (!ok) continue;
+        // p's four bytes, then q's (which overlap them for neighbour 4)
+        std::uint32_t bits;
+        std::memcpy(&bits, &joins[p], 4);
+        bits |= ok << k;
+        std::memcpy(&joins[p], &bits, 4);
+        std::memcpy(&bits, &joins[q], 4);
+        bits |= ok << (7 - k);
+        std::memcpy(&joins[q], &bits, 4);
+      }
+    }
+#endif
+    for (; x < w; ++x) scalar_column(x);
+  }
+  return joins;
+}
+
+ComponentOrder label_components(const OrganizedCloud& cloud, const std::vector<Point>& normals, double delta,
+                                double max_step_deg) {
   if (normals.size() != cloud.size()) throw std::invalid_argument("smooth_components: one normal per grid point");
   if (!(max_step_deg > 0 && max_step_deg < 180))
     throw std::invalid_argument("smooth_components: max_step_deg must be in (0, 180)");
   const double min_cos = std::cos(max_step_deg * 3.14159265358979323846 / 180.0);
-  const int w = cloud.width, h = cloud.height;
-  const auto usable = [&](std::size_t i) { return cloud.valid(i) && normals[i].allFinite(); };
-  std::vector<int> component(cloud.size(), -1);
-  std::vector<std::vector<int>> out;
-  for (std::size_t seed = 0; seed < cloud.size(); ++seed) {
-    if (component[seed] >= 0 || !usable(seed)) continue;
-    const int id = int(out.size());
-    std::vector<int> members{int(seed)};
-    component[seed] = id;
-    // members doubles as the breadth-first queue.
-    for (std::size_t head = 0; head < members.size(); ++head) {
-      const int p = members[head];
-      const int x = p % w, y = p / w;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const std::size_t q = std::size_t(ny) * std::size_t(w) + std::size_t(nx);
-          if (component[q] >= 0 || !usable(q)) continue;
-          if (double((cloud.points[q] - cloud.points[std::size_t(p)]).norm()) > delta) continue;
-          if (double(normals[q].dot(normals[std::size_t(p)])) < min_cos) continue;
-          component[q] = id;
-          members.push_back(int(q));
-        }
+  const std::size_t n = cloud.size();
+  std::vector<std::uint8_t> usable(n);
+  for (std::size_t i = 0; i < n; ++i) usable[i] = cloud.valid(i) && normals[i].allFinite();
+  const std::vector<std::uint8_t> joins = joined_neighbours(cloud, normals, usable, delta, min_cos);
+  const Neighbours nb(cloud.width);
+  // usable points not yet in a component
+  std::vector<std::uint8_t>& free = usable;
+  ComponentOrder out;
+  out.order.reserve(n);
+  out.starts.push_back(0);
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (!free[seed]) continue;
+    free[seed] = 0;
+    // out.order from the component's start doubles as the breadth-first
+    // queue; neighbours in the search's order (bit k is neighbour k)
+    std::size_t head = out.order.size();
+    out.order.push_back(int(seed));
+    for (; head < out.order.size(); ++head) {
+      const std::size_t p = std::size_t(out.order[head]);
+      for (unsigned m = joins[p]; m; m &= m - 1) {
+        const std::size_t q = std::size_t(std::ptrdiff_t(p) + nb.offset[__builtin_ctz(m)]);
+        if (!free[q]) continue;
+        free[q] = 0;
+        out.order.push_back(int(q));
+      }
     }
-    out.push_back(std::move(members));
+    out.starts.push_back(out.order.size());
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                                double delta, double max_step_deg) {
+  const ComponentOrder components = label_components(cloud, normals, delta, max_step_deg);
+  std::vector<std::vector<int>> out(components.count());
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k].assign(components.order.begin() + std::ptrdiff_t(components.starts[k]),
+                  components.order.begin() + std::ptrdiff_t(components.starts[k + 1]));
   return out;
 }
 
 CurvedScene curved_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                               const std::vector<Region>& regions, double delta, const CurvedSceneParams& params) {
-  std::vector<std::vector<int>> components = smooth_components(cloud, normals, delta, params.max_step_deg);
-  std::stable_sort(components.begin(), components.end(),
-                   [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  const ComponentOrder components = label_components(cloud, normals, delta, params.max_step_deg);
+  // The components of at least min_component_points, largest first, ties
+  // in the order found.
+  std::vector<std::size_t> kept;
+  for (std::size_t k = 0; k < components.count(); ++k)
+    if (components.size(k) >= params.min_component_points) kept.push_back(k);
+  std::stable_sort(kept.begin(), kept.end(),
+                   [&](std::size_t a, std::size_t b) { return components.size(a) > components.size(b); });
   CurvedScene out;
   std::vector<int> surface_of(cloud.size(), -1);
-  for (auto& members : components) {
-    if (members.size() < params.min_component_points) break;
-    for (int i : members) surface_of[std::size_t(i)] = int(out.surfaces.size());
+  out.surfaces.reserve(kept.size());
+  for (const std::size_t k : kept) {
     CurvedSurface s;
-    s.indices = std::move(members);
+    s.indices.assign(components.order.begin() + std::ptrdiff_t(components.starts[k]),
+                     components.order.begin() + std::ptrdiff_t(components.starts[k + 1]));
+    for (int i : s.indices) surface_of[std::size_t(i)] = int(out.surfaces.size());
     out.surfaces.push_back(std::move(s));
   }
   out.region_surface.reserve(regions.size());

@@ -318,3 +318,77 @@ TEST_CASE("CurvedScene/RealCrops") {
   CHECK(rate(mug.cylinder, mug.frames) >= 0.7);
   CHECK(rate(box.cylinder + box.sphere, box.frames) <= 0.1);
 }
+
+namespace {
+
+// The smooth components as the definition says, one point at a time: a
+// breadth-first search from each usable point in row order, neighbours
+// in row order, joined within delta and max_step_deg.
+std::vector<std::vector<int>> components_point_by_point(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                                        double delta, double max_step_deg) {
+  const double min_cos = std::cos(max_step_deg * pi / 180.0);
+  const int w = cloud.width, h = cloud.height;
+  const auto usable = [&](std::size_t i) { return cloud.valid(i) && normals[i].allFinite(); };
+  std::vector<char> taken(cloud.size(), 0);
+  std::vector<std::vector<int>> out;
+  for (std::size_t seed = 0; seed < cloud.size(); ++seed) {
+    if (taken[seed] || !usable(seed)) continue;
+    std::vector<int> members{int(seed)};
+    taken[seed] = 1;
+    for (std::size_t head = 0; head < members.size(); ++head) {
+      const int p = members[head], x = p % w, y = p / w;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const std::size_t q = std::size_t(ny * w + nx);
+          if (taken[q] || !usable(q)) continue;
+          if (double((cloud.points[q] - cloud.points[std::size_t(p)]).norm()) > delta) continue;
+          if (double(normals[q].dot(normals[std::size_t(p)])) < min_cos) continue;
+          taken[q] = 1;
+          members.push_back(int(q));
+        }
+    }
+    out.push_back(std::move(members));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("CurvedScene/ComponentsEqualThePointByPointSearch") {
+  // a full desk frame and crops of odd widths (the four-column passes'
+  // ends), at the default step and a tight and a loose one, with and
+  // without a distance threshold
+  const std::string data = std::string(PLOCRL_SHARED_DATA);
+  for (const std::string& file : {data + "/uw-scenes/table_1/table_1_60_depth.png",
+                                 data + "/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_1_depthcrop.png",
+                                 data + "/uw-objects/ball/ball_1/ball_1_1_15_depthcrop.png"}) {
+    CAPTURE(file);
+    SegmentParams params;
+    params.min_region_size_base = 10;
+    const Segmentation seg = segment_file(file, FrameOptions(), NormalOptions(), params);
+    params.camera_density = FrameOptions().camera.density;
+    const double delta = effective_distance_threshold(seg.cloud, params);
+    for (const double d : {delta, std::numeric_limits<double>::infinity()})
+      for (const double step : {2.0, 8.0, 30.0}) {
+        CAPTURE(step);
+        const auto expected = components_point_by_point(seg.cloud, seg.normals, d, step);
+        REQUIRE(expected.size() > 1);
+        CHECK(smooth_components(seg.cloud, seg.normals, d, step) == expected);
+      }
+    // and curved_components keeps those of at least 200 points, largest first
+    const CurvedScene scene = curved_components(seg.cloud, seg.normals, seg.regions, delta);
+    auto expected = components_point_by_point(seg.cloud, seg.normals, delta, 8);
+    std::stable_sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    REQUIRE(!scene.surfaces.empty());
+    for (std::size_t s = 0; s < expected.size(); ++s) {
+      if (expected[s].size() < 200) {
+        CHECK(scene.surfaces.size() == s);
+        break;
+      }
+      REQUIRE(s < scene.surfaces.size());
+      CHECK(scene.surfaces[s].indices == expected[s]);
+    }
+  }
+}
