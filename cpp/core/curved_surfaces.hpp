@@ -31,6 +31,15 @@
 // or the table and fits nothing (plane RMS 5-8 mm, cylinder RMS 3-4 mm).
 // 8 is our default: balls are spheres in every frame, mugs and bottles
 // cylinders in most, cereal boxes neither in 35 of 36.
+//
+// Cost: a full 640x480 frame has 15 000-25 000 components, nearly all of a
+// few points. Whether two neighbours join is decided once per pair, four
+// pairs at a time (SSE2, the float tests of a point-by-point search in
+// Eigen's order), into a byte of neighbour bits per point; one
+// breadth-first search over the bits then lays the components out in one
+// buffer, and only those of min_component_points are copied out. The
+// components and their order are the point-by-point search's (tests/cpp/
+// test_curved_fit.cpp compares them); about 8 ms CPU a table_1 frame.
 
 #include "cloud.hpp"
 #include "curved_fit.hpp"

@@ -15,7 +15,8 @@ namespace plocrl::foreign {
 namespace {
 
 // $PLOCRL_CACHE_SIZE, else 256 scenes: a uw-objects crop needs well under
-// 1 MB, a full Kinect frame a few MB.
+// 1 MB, a full Kinect frame a few MB (about 8 MB more with the disk cache
+// off, its cloud and normals kept: segmented_frame.hpp).
 std::size_t default_capacity() {
   if (const char* s = std::getenv("PLOCRL_CACHE_SIZE")) {
     const long n = std::atol(s);

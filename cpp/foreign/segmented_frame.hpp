@@ -5,9 +5,10 @@
 // classifier's frames) keeps them with its SceneData, so that the
 // grid-based features (curved surfaces, adjacency) take them instead of
 // loading the frame again and estimating its normals once more
-// (scene_grid.hpp): on a 640x480 table_1 frame, 12 ms CPU of the curved
-// summary's 28. They go with the SceneData (a full frame's take about
-// 8 MB). A scene read from or written to the disk cache keeps none: its
+// (scene_grid.hpp): on a 640x480 table_1 frame that saves about 12 ms
+// CPU (the load, the normals, and finding each region point in the grid by
+// its coordinates, about 4 ms each). They go with the SceneData (a full
+// frame's take about 8 MB). A scene read from or written to the disk cache keeps none: its
 // cache holds hundreds of scenes, and its curved summary is read back.
 //
 // Only a depth image's frame is kept: its points are back-projected from

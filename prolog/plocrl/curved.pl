@@ -34,12 +34,16 @@ step), and a region lies on the component holding most of its points
 fitted with a plane, a sphere and a cylinder by least squares and named by
 the rule of cpp/core/curved_fit.hpp.
 
-Computed on the first query about a scene (its file is loaded once more
-with the same options, for the normals and the points no region took),
-cached per scene with its segmentation, and written into the scene's disk
-cache file beside it (cpp/foreign/curved_summary.hpp): the next process,
-or this one after plocrl_flush_cache/0, reads the fits back, bit for bit,
-instead of fitting again. curved_flush/0 drops the memory cache.
+Computed on the first query about a scene, from the frame's organized
+cloud and normals (the points no region took are needed too): a scene
+that lives only in memory (the disk cache off, as a classifier's frames)
+kept them from its segmentation and fits a component only once a query
+reaches it; any other scene's file is loaded once more with the same
+options and its normals estimated again. Cached per scene with its
+segmentation, and written into the scene's disk cache file beside it
+(cpp/foreign/curved_summary.hpp): the next process, or this one after
+plocrl_flush_cache/0, reads the fits back, bit for bit, instead of
+fitting again. curved_flush/0 drops the memory cache.
 
 Radius bins (centimetres, fixed): `'1-2 cm'`, `'2-3 cm'`, `'3-4 cm'`,
 `'4-5 cm'`, `'5-7 cm'`, `'7-10 cm'`, `'10-25 cm'`. Angle bins are the
