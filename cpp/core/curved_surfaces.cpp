@@ -169,26 +169,50 @@ ComponentOrder label_components(const OrganizedCloud& cloud, const std::vector<P
   std::vector<std::uint8_t> usable(n);
   for (std::size_t i = 0; i < n; ++i) usable[i] = cloud.valid(i) && normals[i].allFinite();
   const std::vector<std::uint8_t> joins = joined_neighbours(cloud, normals, usable, delta, min_cos);
-  const Neighbours nb(cloud.width);
-  // usable points not yet in a component
+  const int w = cloud.width, h = cloud.height;
+  const Neighbours nb(w);
+  // The bits again on a grid framed by one empty cell each side (so that
+  // every point has eight neighbour cells), kept so that a bit only ever
+  // points to a point not yet in a component: taking a point clears the
+  // bits of its neighbours that point to it. The search then visits each
+  // of its neighbours that join and are free, with no test.
+  const std::size_t fw = std::size_t(w) + 2;
+  const Neighbours framed{int(fw)};
+  std::vector<std::uint8_t> live(fw * (std::size_t(h) + 2), 0);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(joins.begin() + std::ptrdiff_t(std::size_t(y) * std::size_t(w)), w,
+                live.begin() + std::ptrdiff_t((std::size_t(y) + 1) * fw + 1));
+  const auto take = [&](std::size_t cell) {
+    for (int k = 0; k < 8; ++k)
+      live[std::size_t(std::ptrdiff_t(cell) + framed.offset[k])] &= std::uint8_t(~(1u << (7 - k)));
+  };
+  // usable points not yet in a component (for the seeds)
   std::vector<std::uint8_t>& free = usable;
   ComponentOrder out;
   out.order.reserve(n);
   out.starts.push_back(0);
+  std::vector<std::size_t> cells;  // the framed cell of each point of the queue
+  cells.reserve(n);
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (!free[seed]) continue;
     free[seed] = 0;
+    const std::size_t seed_cell = (seed / std::size_t(w) + 1) * fw + seed % std::size_t(w) + 1;
+    take(seed_cell);
     // out.order from the component's start doubles as the breadth-first
     // queue; neighbours in the search's order (bit k is neighbour k)
     std::size_t head = out.order.size();
     out.order.push_back(int(seed));
+    cells.push_back(seed_cell);
     for (; head < out.order.size(); ++head) {
-      const std::size_t p = std::size_t(out.order[head]);
-      for (unsigned m = joins[p]; m; m &= m - 1) {
-        const std::size_t q = std::size_t(std::ptrdiff_t(p) + nb.offset[__builtin_ctz(m)]);
-        if (!free[q]) continue;
+      const std::size_t p = std::size_t(out.order[head]), cell = cells[head];
+      for (unsigned m = live[cell]; m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        const std::size_t q = std::size_t(std::ptrdiff_t(p) + nb.offset[k]);
+        const std::size_t q_cell = std::size_t(std::ptrdiff_t(cell) + framed.offset[k]);
         free[q] = 0;
+        take(q_cell);
         out.order.push_back(int(q));
+        cells.push_back(q_cell);
       }
     }
     out.starts.push_back(out.order.size());
