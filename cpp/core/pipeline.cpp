@@ -21,7 +21,7 @@ Segmentation segment_cloud(OrganizedCloud cloud, const NormalOptions& normal_opt
   out.normals = estimate_normals(out.cloud, normal_options);
   out.normals_ms = ms_since(t);
   t = Clock::now();
-  out.regions = grow_regions(out.cloud, out.normals, params);
+  out.regions = grow_regions(out.cloud, out.normals, params, &out.delta);
   out.grow_ms = ms_since(t);
   return out;
 }

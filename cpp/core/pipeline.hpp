@@ -17,6 +17,7 @@ struct Segmentation {
   OrganizedCloud cloud;
   std::vector<Point> normals;  // one per grid point, NaN = none
   std::vector<Region> regions;
+  double delta = 0;  // the distance threshold the growth used (effective_distance_threshold)
   double load_ms = 0, normals_ms = 0, grow_ms = 0;  // steady_clock wall time
 };
 

@@ -419,8 +419,8 @@ double effective_distance_threshold(const OrganizedCloud& cloud, const SegmentPa
 }
 
 std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                 const SegmentParams& params) {
-  return detail::grow_regions_with(cloud, normals, params, detail::SegmentKernel::automatic);
+                                 const SegmentParams& params, double* delta) {
+  return detail::grow_regions_with(cloud, normals, params, detail::SegmentKernel::automatic, delta);
 }
 
 namespace detail {
@@ -428,7 +428,7 @@ namespace detail {
 bool segment_avx2_available() { return cpu_has_avx2(); }
 
 std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                      const SegmentParams& params, SegmentKernel kernel) {
+                                      const SegmentParams& params, SegmentKernel kernel, double* delta_out) {
   check_params(params);
   const bool avx2 = use_avx2(kernel);
   if (normals.size() != cloud.size()) throw std::invalid_argument("grow_regions: one normal per grid point is required");
@@ -437,7 +437,10 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
   const int w = cloud.width;
   const std::size_t n = cloud.size();
   std::vector<Region> regions;
-  if (n == 0) return regions;
+  if (n == 0) {
+    if (delta_out) *delta_out = effective_distance_threshold(cloud, params);
+    return regions;
+  }
 
   // Precomputed once: which points are usable, and for each the mask of its
   // usable neighbours within delta (the "visited" test stays dynamic).
@@ -450,6 +453,7 @@ std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::ve
   const bool kept = params.use_distance_threshold && !(params.distance_threshold > 0);
   if (params.use_distance_threshold)
     delta = kept ? params.distance_factor * mean_spacing(cloud, ws, avx2, true) : params.distance_threshold;
+  if (delta_out) *delta_out = delta;
   const float delta2 = std::isinf(delta) ? std::numeric_limits<float>::infinity() : float(delta * delta);
   std::vector<std::uint8_t>& near = ws.near;
   near.assign(n, 0);

@@ -105,10 +105,12 @@ double mean_neighbour_spacing(const OrganizedCloud& cloud);
 double effective_distance_threshold(const OrganizedCloud& cloud, const SegmentParams& params);
 
 // Algorithm 1. normals has one entry per grid point (NaN = none), as
-// estimate_normals gives. Throws std::invalid_argument for a size mismatch
-// or out-of-range parameters.
+// estimate_normals gives. delta, when given, is set to the distance
+// threshold the growth used: effective_distance_threshold(cloud, params),
+// bit for bit, without a second pass. Throws std::invalid_argument for a
+// size mismatch or out-of-range parameters.
 std::vector<Region> grow_regions(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                 const SegmentParams& params = SegmentParams());
+                                 const SegmentParams& params = SegmentParams(), double* delta = nullptr);
 
 namespace detail {
 // The builds of the two passes over the cloud (spacing, neighbour masks):
@@ -118,7 +120,7 @@ enum class SegmentKernel { automatic, baseline, avx2 };
 bool segment_avx2_available();
 // Throws std::invalid_argument for avx2 on a CPU without it.
 std::vector<Region> grow_regions_with(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                      const SegmentParams& params, SegmentKernel kernel);
+                                      const SegmentParams& params, SegmentKernel kernel, double* delta = nullptr);
 }  // namespace detail
 
 }  // namespace plocrl

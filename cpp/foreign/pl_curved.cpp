@@ -69,7 +69,7 @@ std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneD
   SceneGrid grid = scene_grid(id, data);
   const OrganizedCloud& cloud = *grid.cloud;
   const std::vector<Point>& normals = grid_normals(grid);
-  const double delta = effective_distance_threshold(cloud, grid.options.params);
+  const double delta = grid_delta(grid);
   auto out = std::make_shared<const CurvedSummary>(lazy ? curved_summary_lazy(cloud, normals, grid.regions, delta)
                                                         : curved_summary(cloud, normals, grid.regions, delta));
   ++scenes_computed;

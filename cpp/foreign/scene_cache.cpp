@@ -42,6 +42,7 @@ std::shared_ptr<const SegmentedFrame> kept_frame(const SceneSpec& spec, const Co
   frame->source = frame_source(spec.file, options);
   frame->cloud = std::move(segmentation.cloud);
   frame->normals = std::move(segmentation.normals);
+  frame->delta = segmentation.delta;
   frame->region_indices.reserve(segmentation.regions.size());
   for (Region& region : segmentation.regions) frame->region_indices.push_back(std::move(region.indices));
   return frame;

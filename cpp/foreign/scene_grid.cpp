@@ -2,6 +2,7 @@
 
 #include "frame.hpp"
 #include "normals.hpp"
+#include "segment.hpp"
 
 #include "scene_cache.hpp"
 #include "segmented_frame.hpp"
@@ -71,6 +72,7 @@ SceneGrid scene_grid(const std::string& id, const SceneData& data) {
   // Views into the frame, which keeps them alive as long as the grid.
   out.cloud = std::shared_ptr<const OrganizedCloud>(frame, &frame->cloud);
   out.normals = std::shared_ptr<const std::vector<Point>>(frame, &frame->normals);
+  out.delta = frame->delta;
   out.regions.resize(data.region_count());
   for (std::size_t r = 0; r < out.regions.size(); ++r) {
     const RegionData& d = data.region_data(r);
@@ -106,6 +108,10 @@ const std::vector<Point>& grid_normals(SceneGrid& grid) {
   if (!grid.normals)
     grid.normals = std::make_shared<const std::vector<Point>>(estimate_normals(*grid.cloud, grid.options.normals));
   return *grid.normals;
+}
+
+double grid_delta(const SceneGrid& grid) {
+  return grid.delta ? *grid.delta : effective_distance_threshold(*grid.cloud, grid.options.params);
 }
 
 }  // namespace plocrl::foreign

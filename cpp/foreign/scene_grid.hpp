@@ -8,8 +8,8 @@
 // them as float), so this never depends on segmenting again the same way
 // (a disk cache made by another build).
 //
-// A scene that lives only in memory kept its segmentation's cloud, normals
-// and region indices (segmented_frame.hpp): while the scene's file and
+// A scene that lives only in memory kept its segmentation's cloud, normals,
+// region indices and distance threshold (segmented_frame.hpp): while the scene's file and
 // options are still those it was segmented under, the grid is made of
 // them instead, the same bit for bit, and nothing is loaded or estimated.
 
@@ -18,6 +18,7 @@
 #include "scene_spec.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct SceneGrid {
   // estimate_normals(*cloud, options.normals) when the segmentation's were
   // kept, else null (grid_normals)
   std::shared_ptr<const std::vector<Point>> normals;
+  // effective_distance_threshold(*cloud, options.params) when the
+  // segmentation's was kept (grid_delta)
+  std::optional<double> delta;
 };
 
 // The grid of the scene's kept frame when it has one made under its
@@ -43,5 +47,8 @@ SceneGrid load_scene_grid(const std::string& id, const SceneData& data);
 
 // The grid's normals: the kept ones, or estimated now (and kept in grid).
 const std::vector<Point>& grid_normals(SceneGrid& grid);
+
+// The segmentation's distance threshold: the kept one, or computed now.
+double grid_delta(const SceneGrid& grid);
 
 }  // namespace plocrl::foreign

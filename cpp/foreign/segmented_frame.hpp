@@ -1,13 +1,14 @@
 #pragma once
 // What segmenting a scene's frame made besides its regions' points: the
-// organized cloud, every point's normal and each region's grid indices.
+// organized cloud, every point's normal, each region's grid indices and
+// the distance threshold.
 // A scene that lives only in memory (the disk cache off, as a
 // classifier's frames) keeps them with its SceneData, so that the
 // grid-based features (curved surfaces, adjacency) take them instead of
 // loading the frame again and estimating its normals once more
-// (scene_grid.hpp): on a 640x480 table_1 frame that saves about 12 ms
+// (scene_grid.hpp): on a 640x480 table_1 frame that saves about 13 ms
 // CPU (the load, the normals, and finding each region point in the grid by
-// its coordinates, about 4 ms each). They go with the SceneData (a full
+// its coordinates, about 4 ms each, and the threshold's pass). They go with the SceneData (a full
 // frame's take about 8 MB). A scene read from or written to the disk cache keeps none: its
 // cache holds hundreds of scenes, and its curved summary is read back.
 //
@@ -30,6 +31,7 @@ struct SegmentedFrame {
   std::string source;
   OrganizedCloud cloud;
   std::vector<Point> normals;                    // estimate_normals(cloud, options.normals)
+  double delta = 0;                              // effective_distance_threshold(cloud, options.params)
   std::vector<std::vector<int>> region_indices;  // per region, in growth order
 };
 

@@ -324,7 +324,10 @@ TEST_CASE("CurvedSummary/KeptFrameGivesTheLoadedFramesSummary") {
 
     // the summaries, lazy (as a classifier's) and whole, every fit
     const double delta = effective_distance_threshold(*loaded.cloud, loaded.options.params);
-    CHECK(delta == effective_distance_threshold(*kept.cloud, kept.options.params));
+    REQUIRE(kept.delta);  // the segmentation's
+    CHECK(same_bits(*kept.delta, delta));
+    CHECK(!loaded.delta);
+    CHECK(same_bits(grid_delta(loaded), delta));
     const CurvedSummary from_kept = curved_summary_lazy(*kept.cloud, *kept.normals, kept.regions, delta);
     const CurvedSummary from_loaded = curved_summary(*loaded.cloud, *loaded.normals, loaded.regions, delta);
     REQUIRE(fit_count(from_loaded) >= 1);

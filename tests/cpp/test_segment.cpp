@@ -224,6 +224,25 @@ TEST_CASE("Segment/SphereHasNoLargeRegion") {
   CHECK(largest < 0.1 * ball_points);
 }
 
+TEST_CASE("Segment/GrowthGivesTheDistanceThresholdItUsed") {
+  // the computed threshold, an explicit one, none; an empty grid
+  const OrganizedCloud frame = load_frame(std::string(PLOCRL_SHARED_DATA) + "/uw-scenes/table_1/table_1_60_depth.png");
+  const std::vector<Point> normals = estimate_normals(frame);
+  SegmentParams computed, fixed, none;
+  fixed.distance_threshold = 0.02;
+  none.use_distance_threshold = false;
+  for (const SegmentParams& params : {computed, fixed, none}) {
+    double delta = -1;
+    const std::vector<Region> regions = grow_regions(frame, normals, params, &delta);
+    CHECK(delta == effective_distance_threshold(frame, params));
+    CHECK(regions.size() == grow_regions(frame, normals, params).size());
+  }
+  CHECK(segment_cloud(frame, NormalOptions(), computed).delta == effective_distance_threshold(frame, computed));
+  double delta = -1;
+  CHECK(grow_regions(OrganizedCloud(), {}, computed, &delta).empty());
+  CHECK(delta == effective_distance_threshold(OrganizedCloud(), computed));
+}
+
 TEST_CASE("Segment/EmptyAndInvalidFramesGiveNoRegions") {
   const OrganizedCloud empty;
   CHECK(grow_regions(empty, {}, SegmentParams()).empty());
