@@ -37,9 +37,11 @@
 // pairs at a time (SSE2, the float tests of a point-by-point search in
 // Eigen's order), into a byte of neighbour bits per point; one
 // breadth-first search over the bits then lays the components out in one
-// buffer, and only those of min_component_points are copied out. The
-// components and their order are the point-by-point search's (tests/cpp/
-// test_curved_fit.cpp compares them); about 8 ms CPU a table_1 frame.
+// buffer (a point taken clears the bits that point to it, so the search
+// follows every bit left without a test), and only the components of
+// min_component_points are copied out. The components and their order are
+// the point-by-point search's (tests/cpp/test_curved_fit.cpp compares
+// them); about 7 ms CPU a table_1 frame.
 
 #include "cloud.hpp"
 #include "curved_fit.hpp"

@@ -6,7 +6,7 @@
 //
 // It is stored in the scene's disk cache file beside the segmentation
 // (disk_cache.hpp), so that a warm run reads it instead of loading the
-// frame again, estimating its normals and fitting (about 3.3 ms CPU a
+// frame again, estimating its normals and fitting (about 3.2 ms CPU a
 // uw-objects crop, `./plocrl bench curved`). Doubles and floats are stored
 // bit for bit: a summary read back equals the one computed, field by field.
 //
@@ -69,7 +69,7 @@ CurvedSummary curved_summary(const OrganizedCloud& cloud, const std::vector<Poin
 // lives for one frame (a classifier's, with the disk cache off) fits the
 // components under the regions its theory asks about, not every smooth
 // component of the frame (on a full desk frame, most of the whole
-// summary's 50-70 ms). Each fit equals curved_summary's bit for bit.
+// summary's 45-72 ms). Each fit equals curved_summary's bit for bit.
 CurvedSummary curved_summary_lazy(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                   const std::vector<Region>& regions, double delta);
 

@@ -392,3 +392,52 @@ TEST_CASE("CurvedScene/ComponentsEqualThePointByPointSearch") {
     }
   }
 }
+
+TEST_CASE("CurvedFit/RealComponentsKeepTheirFitsBitForBit") {
+  // The largest smooth component of three crops, fitted: a bottle and a mug
+  // (cylinders), a ball (a sphere). The doubles were recorded from the
+  // point-by-point cylinder refinement (one residual, one Jacobian row at a
+  // time); the refinement's vector loops give them bit for bit, and any
+  // change to the fits' arithmetic shows here.
+  struct Expected {
+    const char* crop;
+    SurfaceKind kind;
+    double cylinder_radius, cylinder_rms, axis_x, axis_y, axis_z, sphere_radius, sphere_rms;
+  };
+  const Expected expected[] = {
+      {"water_bottle/water_bottle_2/water_bottle_2_1_105", SurfaceKind::cylinder, 0x1.346dac0b5578ep-5,
+       0x1.e5e893d1c8f39p-11, -0x1.f832c9bacb92bp-7, -0x1.d854ae58256a8p-1, -0x1.8ae52f2b790cp-2,
+       0x1.10057415d03c5p-4, 0x1.7123bd8667a6cp-10},
+      {"ball/ball_1/ball_1_1_15", SurfaceKind::sphere, 0x1.0ba7fccd9e78ep-5, 0x1.7e956dc5de72p-10,
+       0x1.349e52bd7cb49p-3, -0x1.f8eeaad190bdep-1, 0x1.1916b22c85ba8p-4, 0x1.159b895b9d9d5p-5,
+       0x1.ee0ae659089b5p-11},
+      {"coffee_mug/coffee_mug_1/coffee_mug_1_1_1", SurfaceKind::cylinder, 0x1.702f946d1bd71p-5,
+       0x1.aaffc1c4cdaaap-11, -0x1.2ed308572144p-7, -0x1.fff92b5f41aedp-1, -0x1.1c4ce9bcfca47p-8,
+       0x1.755de26d72479p-2, 0x1.74ed0933349d1p-10}};
+  for (const Expected& e : expected) {
+    CAPTURE(e.crop);
+    SegmentParams params;
+    params.min_region_size_base = 10;
+    const Segmentation seg =
+        segment_file(std::string(PLOCRL_SHARED_DATA) + "/uw-objects/" + e.crop + "_depthcrop.png", FrameOptions(),
+                     NormalOptions(), params);
+    params.camera_density = FrameOptions().camera.density;
+    const CurvedSceneParams scene_params;
+    const CurvedScene scene =
+        curved_components(seg.cloud, seg.normals, seg.regions, effective_distance_threshold(seg.cloud, params));
+    REQUIRE(!scene.surfaces.empty());
+    const ComponentSample sample = component_sample(seg.cloud, seg.normals, scene.surfaces[0].indices, scene_params);
+    const SurfaceFit fit = fit_surface(sample.points, sample.normals, scene_params.fit);
+    CHECK(fit.kind == e.kind);
+    REQUIRE(fit.cylinder);
+    REQUIRE(fit.sphere);
+    // exact comparisons: the same doubles, not near ones
+    CHECK(fit.cylinder->radius == e.cylinder_radius);
+    CHECK(fit.cylinder->rms == e.cylinder_rms);
+    CHECK(fit.cylinder->axis.x() == e.axis_x);
+    CHECK(fit.cylinder->axis.y() == e.axis_y);
+    CHECK(fit.cylinder->axis.z() == e.axis_z);
+    CHECK(fit.sphere->radius == e.sphere_radius);
+    CHECK(fit.sphere->rms == e.sphere_rms);
+  }
+}
