@@ -318,3 +318,138 @@ TEST_CASE("CurvedScene/RealCrops") {
   CHECK(rate(mug.cylinder, mug.frames) >= 0.7);
   CHECK(rate(box.cylinder + box.sphere, box.frames) <= 0.1);
 }
+
+namespace {
+
+// The smooth components as the definition says, one point at a time: a
+// breadth-first search from each usable point in row order, neighbours
+// in row order, joined within delta and max_step_deg.
+std::vector<std::vector<int>> components_point_by_point(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                                        double delta, double max_step_deg) {
+  const double min_cos = std::cos(max_step_deg * pi / 180.0);
+  const int w = cloud.width, h = cloud.height;
+  const auto usable = [&](std::size_t i) { return cloud.valid(i) && normals[i].allFinite(); };
+  std::vector<char> taken(cloud.size(), 0);
+  std::vector<std::vector<int>> out;
+  for (std::size_t seed = 0; seed < cloud.size(); ++seed) {
+    if (taken[seed] || !usable(seed)) continue;
+    std::vector<int> members{int(seed)};
+    taken[seed] = 1;
+    for (std::size_t head = 0; head < members.size(); ++head) {
+      const int p = members[head], x = p % w, y = p / w;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const std::size_t q = std::size_t(ny * w + nx);
+          if (taken[q] || !usable(q)) continue;
+          if (double((cloud.points[q] - cloud.points[std::size_t(p)]).norm()) > delta) continue;
+          if (double(normals[q].dot(normals[std::size_t(p)])) < min_cos) continue;
+          taken[q] = 1;
+          members.push_back(int(q));
+        }
+    }
+    out.push_back(std::move(members));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("CurvedScene/ComponentsEqualThePointByPointSearch") {
+  // a full desk frame and crops of odd widths (the four-column passes'
+  // ends), at the default step and a tight and a loose one, with and
+  // without a distance threshold
+  const std::string data = std::string(PLOCRL_SHARED_DATA);
+  for (const std::string& file : {data + "/uw-scenes/table_1/table_1_60_depth.png",
+                                 data + "/uw-objects/coffee_mug/coffee_mug_1/coffee_mug_1_1_1_depthcrop.png",
+                                 data + "/uw-objects/ball/ball_1/ball_1_1_15_depthcrop.png"}) {
+    CAPTURE(file);
+    SegmentParams params;
+    params.min_region_size_base = 10;
+    const Segmentation seg = segment_file(file, FrameOptions(), NormalOptions(), params);
+    params.camera_density = FrameOptions().camera.density;
+    const double delta = effective_distance_threshold(seg.cloud, params);
+    for (const double d : {delta, std::numeric_limits<double>::infinity()})
+      for (const double step : {2.0, 8.0, 30.0}) {
+        CAPTURE(step);
+        const auto expected = components_point_by_point(seg.cloud, seg.normals, d, step);
+        REQUIRE(expected.size() > 1);
+        CHECK(smooth_components(seg.cloud, seg.normals, d, step) == expected);
+      }
+    // and curved_components keeps those of at least 200 points, largest first
+    const CurvedScene scene = curved_components(seg.cloud, seg.normals, seg.regions, delta);
+    auto expected = components_point_by_point(seg.cloud, seg.normals, delta, 8);
+    std::stable_sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    REQUIRE(!scene.surfaces.empty());
+    for (std::size_t s = 0; s < expected.size(); ++s) {
+      if (expected[s].size() < 200) {
+        CHECK(scene.surfaces.size() == s);
+        break;
+      }
+      REQUIRE(s < scene.surfaces.size());
+      CHECK(scene.surfaces[s].indices == expected[s]);
+    }
+  }
+}
+
+TEST_CASE("CurvedFit/RealComponentsKeepTheirFitsBitForBit") {
+  // The largest smooth component of three crops, fitted: a bottle and a mug
+  // (cylinders), a ball (a sphere). The doubles were recorded from the
+  // refinement with the analytic Jacobian; any change to the fits'
+  // arithmetic shows here. The cylinders the central-difference Jacobian
+  // gave (the second set) agree to 1e-9: the same minimum.
+  struct Expected {
+    const char* crop;
+    SurfaceKind kind;
+    double cylinder_radius, cylinder_rms, axis_x, axis_y, axis_z, sphere_radius, sphere_rms;
+  };
+  const Expected expected[] = {
+      {"water_bottle/water_bottle_2/water_bottle_2_1_105", SurfaceKind::cylinder, 0x1.346dac0b5cb81p-5,
+       0x1.e5e893d1c8f3p-11, -0x1.f832c9bae51a9p-7, -0x1.d854ae582591ap-1, -0x1.8ae52f2b78489p-2,
+       0x1.10057415d03c5p-4, 0x1.7123bd8667a6cp-10},
+      {"ball/ball_1/ball_1_1_15", SurfaceKind::sphere, 0x1.0ba7fccdb3c88p-5, 0x1.7e956dc5de724p-10,
+       0x1.349e52bd8b2a9p-3, -0x1.f8eeaad190673p-1, 0x1.1916b22c6d214p-4, 0x1.159b895b9d9d5p-5,
+       0x1.ee0ae659089b5p-11},
+      {"coffee_mug/coffee_mug_1/coffee_mug_1_1_1", SurfaceKind::cylinder, 0x1.702f946d30755p-5,
+       0x1.aaffc1c4cdabp-11, -0x1.2ed30856fc83ap-7, -0x1.fff92b5f41b01p-1, -0x1.1c4ce9bd125f2p-8,
+       0x1.755de26d72479p-2, 0x1.74ed0933349d1p-10}};
+  // radius, rms, axis x, y, z of the central-difference refinement
+  const double central[3][5] = {
+      {0x1.346dac0b5578ep-5, 0x1.e5e893d1c8f39p-11, -0x1.f832c9bacb92bp-7, -0x1.d854ae58256a8p-1,
+       -0x1.8ae52f2b790cp-2},
+      {0x1.0ba7fccd9e78ep-5, 0x1.7e956dc5de72p-10, 0x1.349e52bd7cb49p-3, -0x1.f8eeaad190bdep-1,
+       0x1.1916b22c85ba8p-4},
+      {0x1.702f946d1bd71p-5, 0x1.aaffc1c4cdaaap-11, -0x1.2ed308572144p-7, -0x1.fff92b5f41aedp-1,
+       -0x1.1c4ce9bcfca47p-8}};
+  for (std::size_t t = 0; t < 3; ++t) {
+    const Expected& e = expected[t];
+    CAPTURE(e.crop);
+    SegmentParams params;
+    params.min_region_size_base = 10;
+    const Segmentation seg =
+        segment_file(std::string(PLOCRL_SHARED_DATA) + "/uw-objects/" + e.crop + "_depthcrop.png", FrameOptions(),
+                     NormalOptions(), params);
+    params.camera_density = FrameOptions().camera.density;
+    const CurvedSceneParams scene_params;
+    const CurvedScene scene =
+        curved_components(seg.cloud, seg.normals, seg.regions, effective_distance_threshold(seg.cloud, params));
+    REQUIRE(!scene.surfaces.empty());
+    const ComponentSample sample = component_sample(seg.cloud, seg.normals, scene.surfaces[0].indices, scene_params);
+    const SurfaceFit fit = fit_surface(sample.points, sample.normals, scene_params.fit);
+    CHECK(fit.kind == e.kind);
+    REQUIRE(fit.cylinder);
+    REQUIRE(fit.sphere);
+    // exact comparisons: the same doubles, not near ones
+    CHECK(fit.cylinder->radius == e.cylinder_radius);
+    CHECK(fit.cylinder->rms == e.cylinder_rms);
+    CHECK(fit.cylinder->axis.x() == e.axis_x);
+    CHECK(fit.cylinder->axis.y() == e.axis_y);
+    CHECK(fit.cylinder->axis.z() == e.axis_z);
+    CHECK(fit.sphere->radius == e.sphere_radius);
+    CHECK(fit.sphere->rms == e.sphere_rms);
+    const double got[5] = {fit.cylinder->radius, fit.cylinder->rms, fit.cylinder->axis.x(), fit.cylinder->axis.y(),
+                           fit.cylinder->axis.z()};
+    for (int k = 0; k < 5; ++k) CHECK(std::abs(got[k] - central[t][k]) <= 1e-9);
+  }
+}
