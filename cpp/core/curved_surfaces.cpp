@@ -220,21 +220,18 @@ ComponentOrder label_components(const OrganizedCloud& cloud, const std::vector<P
   return out;
 }
 
-// The smooth components of the grid points with allowed[i] set (see
-// smooth_components), in row order of their first point; seeds: the
-// allowed points in row order (all grid points when empty).
+// The smooth components (as smooth_components) of the grid points with
+// free[i] set, grown from seeds (those points, in row order); free is
+// cleared as the points are taken, so all of it is 0 again at the end.
 std::vector<std::vector<int>> grow_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                              double delta, double min_cos, const std::vector<char>& allowed,
-                                              const std::vector<int>& seeds = {}) {
+                                              double delta, double min_cos, std::vector<char>& free,
+                                              const std::vector<int>& seeds) {
   const int w = cloud.width, h = cloud.height;
-  std::vector<char> taken(cloud.size(), 0);
   std::vector<std::vector<int>> out;
-  const std::size_t seed_count = seeds.empty() ? cloud.size() : seeds.size();
-  for (std::size_t k = 0; k < seed_count; ++k) {
-    const std::size_t seed = seeds.empty() ? k : std::size_t(seeds[k]);
-    if (taken[seed] || !allowed[seed]) continue;
-    std::vector<int> members{int(seed)};
-    taken[seed] = 1;
+  for (const int seed : seeds) {
+    if (!free[std::size_t(seed)]) continue;
+    std::vector<int> members{seed};
+    free[std::size_t(seed)] = 0;
     // members doubles as the breadth-first queue.
     for (std::size_t head = 0; head < members.size(); ++head) {
       const int p = members[head];
@@ -244,10 +241,10 @@ std::vector<std::vector<int>> grow_components(const OrganizedCloud& cloud, const
           const int nx = x + dx, ny = y + dy;
           if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
           const std::size_t q = std::size_t(ny) * std::size_t(w) + std::size_t(nx);
-          if (taken[q] || !allowed[q]) continue;
+          if (!free[q]) continue;
           if (double((cloud.points[q] - cloud.points[std::size_t(p)]).norm()) > delta) continue;
           if (double(normals[q].dot(normals[std::size_t(p)])) < min_cos) continue;
-          taken[q] = 1;
+          free[q] = 0;
           members.push_back(int(q));
         }
     }
@@ -350,8 +347,19 @@ std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, 
       out.push_back(std::move(members));
       continue;
     }
-    const PlaneFit plane = fit_plane(region_points(cloud, regions[std::size_t(best)]));
+    // The region's plane from every k-th of its points (at most
+    // max_fit_points, as a component's fit): a full frame's table region
+    // holds 110-175 k.
+    const std::vector<int>& region = regions[std::size_t(best)].indices;
+    const std::size_t cap = std::max<std::size_t>(params.max_fit_points, 3);
+    const std::size_t step = std::max<std::size_t>((region.size() + cap - 1) / cap, 1);
+    std::vector<Point> plane_points;
+    plane_points.reserve(region.size() / step + 1);
+    for (std::size_t k = 0; k < region.size(); k += step) plane_points.push_back(cloud.points[std::size_t(region[k])]);
+    const PlaneFit plane = fit_plane(plane_points);
     std::vector<int> on_plane, rest;
+    on_plane.reserve(members.size());
+    rest.reserve(members.size());
     for (int i : members) {
       const Eigen::Vector3d p = cloud.points[std::size_t(i)].cast<double>();
       const bool near = std::abs((p - plane.centroid).dot(plane.normal)) <= support_band(p.z(), params.fit);
@@ -369,7 +377,6 @@ std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, 
     std::sort(rest.begin(), rest.end());  // row order, as smooth_components seeds
     for (auto& part : grow_components(cloud, normals, delta, min_cos, rest_mask, rest))
       if (part.size() >= params.min_component_points) todo.push_back(std::move(part));
-    for (int i : rest) rest_mask[std::size_t(i)] = 0;
   }
   sort_largest_first(out);
   return out;
