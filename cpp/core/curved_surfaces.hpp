@@ -132,8 +132,9 @@ double support_band(double z, const CurvedParams& fit);
 
 // The components (any order; those under min_component_points dropped),
 // each in which one region holds at least support_min_share of the points
-// split: the points within support_band of that region's plane (its whole
-// region's least-squares plane) are one part (connected or not), and the
+// split: the points within support_band of that region's plane (the
+// least-squares plane of every k-th of its points, at most max_fit_points)
+// are one part (connected or not), and the
 // rest parts again into smooth components (as smooth_components, among
 // the rest's own points), each split the same way in turn; the parts of
 // at least min_component_points, largest first, ties in a fixed order.
