@@ -60,6 +60,15 @@ class PointIndex {
   std::size_t mask_ = 0;
 };
 
+// A region of the grid with the scene's mass and normal; its indices are
+// the caller's to fill.
+Region grid_region(const RegionData& d) {
+  Region region;
+  region.normal = d.normal;
+  region.mass = d.mass;
+  return region;
+}
+
 }  // namespace
 
 SceneGrid scene_grid(const std::string& id, const SceneData& data) {
@@ -73,13 +82,10 @@ SceneGrid scene_grid(const std::string& id, const SceneData& data) {
   out.cloud = std::shared_ptr<const OrganizedCloud>(frame, &frame->cloud);
   out.normals = std::shared_ptr<const std::vector<Point>>(frame, &frame->normals);
   out.delta = frame->delta;
-  out.regions.resize(data.region_count());
-  for (std::size_t r = 0; r < out.regions.size(); ++r) {
-    const RegionData& d = data.region_data(r);
-    Region& region = out.regions[r];
-    region.normal = d.normal;
-    region.mass = d.mass;
-    region.indices = frame->region_indices[r];
+  out.regions.reserve(data.region_count());
+  for (std::size_t r = 0; r < data.region_count(); ++r) {
+    out.regions.push_back(grid_region(data.region_data(r)));
+    out.regions.back().indices = frame->region_indices[r];
   }
   return out;
 }
@@ -91,12 +97,10 @@ SceneGrid load_scene_grid(const std::string& id, const SceneData& data) {
   auto cloud = std::make_shared<OrganizedCloud>(load_frame(spec.file, out.options.frame));
   out.cloud = cloud;
   const PointIndex grid_index(*cloud);
-  out.regions.resize(data.region_count());
-  for (std::size_t r = 0; r < out.regions.size(); ++r) {
+  out.regions.reserve(data.region_count());
+  for (std::size_t r = 0; r < data.region_count(); ++r) {
     const RegionData& d = data.region_data(r);
-    Region& region = out.regions[r];
-    region.normal = d.normal;
-    region.mass = d.mass;
+    Region& region = out.regions.emplace_back(grid_region(d));
     region.indices.reserve(d.points.size());
     for (const Point& p : d.points)
       if (const int i = grid_index.find(p); i >= 0) region.indices.push_back(i);
