@@ -44,6 +44,12 @@ float float_above(double d) {
   return f;
 }
 
+}  // namespace
+
+SmoothJoin::SmoothJoin(double delta, double min_cos) : far(float_below(delta)), turned(float_above(min_cos)) {}
+
+namespace {
+
 // The eight neighbours in the search's order (rows above, same, below);
 // neighbour 7 - k of q is p when q is neighbour k of p.
 struct Neighbours {
@@ -90,15 +96,13 @@ std::vector<std::uint8_t> joined_neighbours(const OrganizedCloud& cloud, const s
   const int w = cloud.width, h = cloud.height;
   const std::size_t n = cloud.size();
   const Neighbours nb(w);
-  const float far = float_below(delta), turned = float_above(min_cos);
+  const SmoothJoin join(delta, min_cos);
+  const float far = join.far, turned = join.turned;
   std::vector<std::uint8_t> joins(n, 0);
   const Point* pts = cloud.points.data();
   const Point* nrm = normals.data();
   const auto joined = [&](std::size_t p, std::size_t q) {
-    const float lx = pts[q].x() - pts[p].x(), ly = pts[q].y() - pts[p].y(), lz = pts[q].z() - pts[p].z();
-    const float dist = std::sqrt(lx * lx + (ly * ly + lz * lz));
-    const float dot = nrm[q].x() * nrm[p].x() + (nrm[q].y() * nrm[p].y() + nrm[q].z() * nrm[p].z());
-    return usable[p] && usable[q] && !(dist > far) && !(dot < turned);
+    return usable[p] && usable[q] && join.joins(cloud, normals, p, q);
   };
   const auto mark = [&](std::size_t p, int k) {
     joins[p] |= std::uint8_t(1u << k);
@@ -306,28 +310,36 @@ double support_band(double z, const CurvedParams& fit) {
   return fit.max_curved_rms_factor * fit.noise_factor * kinect_axial_noise(z);
 }
 
-std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                                   const std::vector<Region>& regions, double delta,
-                                                   std::vector<std::vector<int>> components,
-                                                   const CurvedSceneParams& params) {
+SupportSplitter::SupportSplitter(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                 const std::vector<Region>& regions, double delta, const CurvedSceneParams& params)
+    : cloud_(cloud), normals_(normals), regions_(regions), delta_(delta), params_(params),
+      min_cos_(min_cos_of(params.max_step_deg)) {
   if (normals.size() != cloud.size()) throw std::invalid_argument("split_support_planes: one normal per grid point");
-  // Largest first, ties in the given order, so that the parts' order does
-  // not hang on the order the components come in beyond that.
-  sort_largest_first(components);
-  std::vector<std::vector<int>> out;
-  std::vector<std::vector<int>> todo;
-  for (auto& c : components)
-    if (c.size() >= params.min_component_points) todo.push_back(std::move(c));
-  if (!(params.support_min_share > 0)) {
-    sort_largest_first(todo);
-    return todo;
+}
+
+void SupportSplitter::split(std::vector<int> component, std::vector<std::vector<int>>& out) {
+  if (component.size() < params_.min_component_points) return;
+  if (!(params_.support_min_share > 0)) {
+    out.push_back(std::move(component));
+    return;
   }
-  std::vector<int> region_of(cloud.size(), -1);
-  for (std::size_t r = 0; r < regions.size(); ++r)
-    for (int i : regions[r].indices) region_of.at(std::size_t(i)) = int(r);
-  const double min_cos = min_cos_of(params.max_step_deg);
-  std::vector<std::size_t> count(regions.size(), 0);
-  std::vector<char> rest_mask(cloud.size(), 0);
+  const OrganizedCloud& cloud = cloud_;
+  const std::vector<Point>& normals = normals_;
+  const std::vector<Region>& regions = regions_;
+  const CurvedSceneParams& params = params_;
+  if (region_of_.empty()) {
+    region_of_.assign(cloud.size(), -1);
+    for (std::size_t r = 0; r < regions.size(); ++r)
+      for (int i : regions[r].indices) region_of_.at(std::size_t(i)) = int(r);
+    count_.assign(regions.size(), 0);
+    rest_mask_.assign(cloud.size(), 0);
+  }
+  std::vector<int>& region_of = region_of_;
+  std::vector<std::size_t>& count = count_;
+  std::vector<char>& rest_mask = rest_mask_;
+  // The component's parts are taken off a stack, the last made first.
+  std::vector<std::vector<int>> todo;
+  todo.push_back(std::move(component));
   while (!todo.empty()) {
     std::vector<int> members = std::move(todo.back());
     todo.pop_back();
@@ -375,9 +387,27 @@ std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, 
     // rest's own points), and each split again in turn.
     for (int i : rest) rest_mask[std::size_t(i)] = 1;
     std::sort(rest.begin(), rest.end());  // row order, as smooth_components seeds
-    for (auto& part : grow_components(cloud, normals, delta, min_cos, rest_mask, rest))
+    for (auto& part : grow_components(cloud, normals, delta_, min_cos_, rest_mask, rest))
       if (part.size() >= params.min_component_points) todo.push_back(std::move(part));
   }
+}
+
+std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, const std::vector<Point>& normals,
+                                                   const std::vector<Region>& regions, double delta,
+                                                   std::vector<std::vector<int>> components,
+                                                   const CurvedSceneParams& params) {
+  SupportSplitter splitter(cloud, normals, regions, delta, params);
+  // Largest first, ties in the given order, so that the parts' order does
+  // not hang on the order the components come in beyond that; split the
+  // last first (a stack), each with all its parts before the next.
+  sort_largest_first(components);
+  std::vector<std::vector<int>> out;
+  if (!(params.support_min_share > 0)) {
+    for (auto& c : components)
+      if (c.size() >= params.min_component_points) out.push_back(std::move(c));
+    return out;
+  }
+  for (std::size_t k = components.size(); k-- > 0;) splitter.split(std::move(components[k]), out);
   sort_largest_first(out);
   return out;
 }

@@ -81,6 +81,8 @@
 #include "curved_fit.hpp"
 #include "region.hpp"
 
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace plocrl {
@@ -124,6 +126,32 @@ struct CurvedScene {
 std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                                 double delta, double max_step_deg);
 
+// Whether two usable grid neighbours p < q join in one smooth component:
+// within delta of each other and their normals turning by at most the
+// step, decided in float as (q - p).norm() > delta and q.n . p.n <
+// min_cos would be in double (far and turned are the float bounds that
+// decide so), in Eigen's order for a Vector3f. The test of every pair of
+// smooth_components, so that a search from any point finds its
+// components.
+struct SmoothJoin {
+  SmoothJoin(double delta, double min_cos);
+  bool joins(const OrganizedCloud& cloud, const std::vector<Point>& normals, std::size_t p, std::size_t q) const {
+    const Point* pts = cloud.points.data();
+    const Point* nrm = normals.data();
+    const float lx = pts[q].x() - pts[p].x(), ly = pts[q].y() - pts[p].y(), lz = pts[q].z() - pts[p].z();
+    const float dist = std::sqrt(lx * lx + (ly * ly + lz * lz));
+    const float dot = nrm[q].x() * nrm[p].x() + (nrm[q].y() * nrm[p].y() + nrm[q].z() * nrm[p].z());
+    return !(dist > far) && !(dot < turned);
+  }
+  float far, turned;
+};
+
+// Whether grid point i is in some smooth component: a valid point with a
+// finite normal.
+inline bool smooth_usable(const OrganizedCloud& cloud, const std::vector<Point>& normals, std::size_t i) {
+  return cloud.valid(i) && normals[i].allFinite();
+}
+
 // How far from a support plane a point still lies on it: the bound under
 // which the rule of curved_fit.hpp still calls a surface a (noisy) plane,
 // at the point's own depth: max_curved_rms_factor * noise_factor *
@@ -144,6 +172,32 @@ std::vector<std::vector<int>> split_support_planes(const OrganizedCloud& cloud, 
                                                    const std::vector<Region>& regions, double delta,
                                                    std::vector<std::vector<int>> components,
                                                    const CurvedSceneParams& params = CurvedSceneParams());
+
+// split_support_planes one component at a time: split appends the parts
+// of one component (none under min_component_points) in the order that
+// split makes them (before split_support_planes sorts them all): the
+// part on the plane, then the rest's parts, each split in turn (a stack:
+// the last found first). split_support_planes splits its components
+// smallest first (ties: the last given first), so its order before the
+// sort is these orders one component after another. Keeps references to
+// its arguments.
+class SupportSplitter {
+ public:
+  SupportSplitter(const OrganizedCloud& cloud, const std::vector<Point>& normals, const std::vector<Region>& regions,
+                  double delta, const CurvedSceneParams& params);
+  void split(std::vector<int> component, std::vector<std::vector<int>>& out);
+
+ private:
+  const OrganizedCloud& cloud_;
+  const std::vector<Point>& normals_;
+  const std::vector<Region>& regions_;
+  double delta_;
+  CurvedSceneParams params_;
+  double min_cos_;
+  std::vector<int> region_of_;  // per grid point, its region or -1 (made on first use)
+  std::vector<std::size_t> count_;
+  std::vector<char> rest_mask_;
+};
 
 // The components of split_support_planes on smooth_components, and the
 // region assignment, without fits; delta as for smooth_components.

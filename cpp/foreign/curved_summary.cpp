@@ -83,35 +83,13 @@ CurvedSummary curved_summary(const OrganizedCloud& cloud, const std::vector<Poin
   return out;
 }
 
-LazyFits::LazyFits(std::vector<ComponentSample> samples, const CurvedParams& params)
-    : samples_(std::move(samples)), params_(params), fits_(samples_.size()), once_(new std::once_flag[samples_.size()]) {}
-
-const SurfaceFit& LazyFits::get(std::size_t s) {
-  std::call_once(once_[s], [&] {
-    ComponentSample& sample = samples_[s];
-    fits_[s] = fit_surface(sample.points, sample.normals, params_);
-    sample = ComponentSample();
-  });
-  return fits_[s];
-}
-
-CurvedSummary curved_summary_lazy(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                  const std::vector<Region>& regions, double delta) {
-  const CurvedSceneParams params;
-  CurvedScene scene = curved_components(cloud, normals, regions, delta, params);
-  // Only a component some region lies on can be asked for: the others
-  // keep no sample (and, asked anyway, would fit an empty one: kind none).
-  std::vector<char> reached(scene.surfaces.size(), 0);
-  for (int s : scene.region_surface)
-    if (s >= 0) reached[std::size_t(s)] = 1;
-  std::vector<ComponentSample> samples(scene.surfaces.size());
-  for (std::size_t k = 0; k < scene.surfaces.size(); ++k)
-    if (reached[k]) samples[k] = component_sample(cloud, normals, scene.surfaces[k].indices, params);
+CurvedSummary curved_summary_lazy(std::shared_ptr<const OrganizedCloud> cloud,
+                                  std::shared_ptr<const std::vector<Point>> normals, std::vector<Region> regions,
+                                  double delta) {
   CurvedSummary out;
-  out.lazy = std::make_shared<LazyFits>(std::move(samples), params.fit);
-  out.region_surface = std::move(scene.region_surface);
   out.region_normals.reserve(regions.size());
   for (const Region& r : regions) out.region_normals.push_back(r.normal);
+  out.lazy = std::make_shared<LazyCurvedScene>(std::move(cloud), std::move(normals), std::move(regions), delta);
   return out;
 }
 

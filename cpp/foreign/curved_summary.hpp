@@ -26,39 +26,33 @@
 #include "region.hpp"
 
 #include "curved_surfaces.hpp"
+#include "lazy_curved_scene.hpp"
 
 #include <cstddef>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 namespace plocrl::foreign {
 
-// A summary's fits made on first use: each component's sample kept until
-// its fit is asked for, then fitted once (std::call_once: the predicates
-// run on many threads) and dropped.
-class LazyFits {
- public:
-  LazyFits(std::vector<ComponentSample> samples, const CurvedParams& params);
-  const SurfaceFit& get(std::size_t s);
-  std::size_t size() const { return fits_.size(); }
-
- private:
-  std::vector<ComponentSample> samples_;
-  CurvedParams params_;
-  std::vector<SurfaceFit> fits_;
-  std::unique_ptr<std::once_flag[]> once_;
-};
-
 struct CurvedSummary {
   std::vector<SurfaceFit> fits;     // empty in a lazy summary
-  std::vector<int> region_surface;  // per region, index into the fits or -1
+  std::vector<int> region_surface;  // per region, index into the fits or -1; empty in a lazy summary
   std::vector<Point> region_normals;
-  std::shared_ptr<LazyFits> lazy;   // set in a lazy summary
+  std::shared_ptr<LazyCurvedScene> lazy;  // set in a lazy summary
 
-  // Fit s (s < the fit count), made now in a lazy summary if not yet.
-  const SurfaceFit& fit(std::size_t s) const { return lazy ? lazy->get(s) : fits[s]; }
+  std::size_t region_count() const { return region_normals.size(); }
+  // The surface region i lies on, -1 when none (in a lazy summary, found
+  // now if not yet, numbered in the order found): two regions lie on the
+  // same surface exactly when these are equal.
+  int surface_of(std::size_t i) const { return lazy ? lazy->region_surface(i) : region_surface.at(i); }
+  // Fit s (a surface_of value, not -1), made now in a lazy summary if not yet.
+  const SurfaceFit& fit(std::size_t s) const { return lazy ? lazy->fit(s) : fits[s]; }
+  // The fit region i lies on, nullptr when none.
+  const SurfaceFit* region_fit(std::size_t i) const {
+    const int s = surface_of(i);
+    return s < 0 ? nullptr : &fit(std::size_t(s));
+  }
 };
 
 // The summary of curved_scene(cloud, normals, regions, delta) with its
@@ -66,13 +60,16 @@ struct CurvedSummary {
 CurvedSummary curved_summary(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                              const std::vector<Region>& regions, double delta);
 
-// The same summary with its fits made as they are asked for: a scene that
-// lives for one frame (a classifier's, with the disk cache off) fits the
+// The same summary made region by region as it is asked about
+// (lazy_curved_scene.hpp): a scene that lives for one frame (a
+// classifier's, with the disk cache off) searches, splits and fits the
 // components under the regions its theory asks about, not every smooth
-// component of the frame (on a full desk frame, most of the whole
-// summary's 45-72 ms). Each fit equals curved_summary's bit for bit.
-CurvedSummary curved_summary_lazy(const OrganizedCloud& cloud, const std::vector<Point>& normals,
-                                  const std::vector<Region>& regions, double delta);
+// component of the frame. Every answer equals curved_summary's bit for
+// bit; its surfaces are numbered in the order found. Keeps cloud and
+// normals.
+CurvedSummary curved_summary_lazy(std::shared_ptr<const OrganizedCloud> cloud,
+                                  std::shared_ptr<const std::vector<Point>> normals, std::vector<Region> regions,
+                                  double delta);
 
 // Appends the encoding above to out. Throws std::logic_error for a lazy
 // summary (its fits are not all made).

@@ -14,8 +14,9 @@
 // flush, reads it with the segmentation. A scene with no disk cache file
 // (the disk cache off, as for a classifier's frames) kept its
 // segmentation's cloud and normals (segmented_frame.hpp) and gets a lazy
-// summary made of them: its components are fitted as queries reach them,
-// with the same fits. Here only the summary is kept, per scene id, tied
+// summary made of them: the components under a region are found, split
+// and fitted as queries reach it (lazy_curved_scene.hpp), with the same
+// answers. Here only the summary is kept, per scene id, tied
 // to the SceneData it was made for: a flush, eviction or re-registration
 // makes a new SceneData and the next query takes its stored summary or
 // recomputes.
@@ -70,8 +71,9 @@ std::shared_ptr<const CurvedSummary> compute(const std::string& id, const SceneD
   const OrganizedCloud& cloud = *grid.cloud;
   const std::vector<Point>& normals = grid_normals(grid);
   const double delta = grid_delta(grid);
-  auto out = std::make_shared<const CurvedSummary>(lazy ? curved_summary_lazy(cloud, normals, grid.regions, delta)
-                                                        : curved_summary(cloud, normals, grid.regions, delta));
+  auto out = std::make_shared<const CurvedSummary>(
+      lazy ? curved_summary_lazy(grid.cloud, grid.normals, std::move(grid.regions), delta)
+           : curved_summary(cloud, normals, grid.regions, delta));
   ++scenes_computed;
   return out;
 }
@@ -111,10 +113,7 @@ struct RegionQuery {
   std::shared_ptr<const CurvedSummary> summary;
   std::size_t index;
   atom_t id;
-  const SurfaceFit* fit() const {
-    const int s = summary->region_surface[index];
-    return s < 0 ? nullptr : &summary->fit(std::size_t(s));
-  }
+  const SurfaceFit* fit() const { return summary->region_fit(index); }
 };
 
 RegionQuery region_query(const PlTerm& region) {
@@ -122,8 +121,8 @@ RegionQuery region_query(const PlTerm& region) {
   long n;
   region_parts(region.C_, id, n);
   RegionQuery q{summary_of(id), 0, id};
-  if (n < 1 || std::size_t(n) > q.summary->region_surface.size())
-    throw UnknownRegion(atom_string(id), n, q.summary->region_surface.size());
+  if (n < 1 || std::size_t(n) > q.summary->region_count())
+    throw UnknownRegion(atom_string(id), n, q.summary->region_count());
   q.index = std::size_t(n - 1);
   return q;
 }
@@ -227,7 +226,7 @@ static bool axis_angle(const PlTerm& cylinder, const PlTerm& plane, double& degr
   const RegionQuery c = region_query(cylinder);
   const RegionQuery p = region_query(plane);
   if (c.id != p.id || c.index == p.index || kind_of(c) != SurfaceKind::cylinder) return false;
-  if (c.summary->region_surface[c.index] == p.summary->region_surface[p.index]) return false;
+  if (c.summary->surface_of(c.index) == p.summary->surface_of(p.index)) return false;
   const Eigen::Vector3d n = p.summary->region_normals[p.index].cast<double>().normalized();
   const double cosine = std::min(1.0, std::abs(c.fit()->cylinder->axis.dot(n)));
   degrees = std::acos(cosine) * 180.0 / 3.14159265358979323846;

@@ -25,7 +25,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -57,14 +59,15 @@ Computed compute_file(const std::string& file, bool lazy = false) {
   Computed out;
   for (const Region& r : seg.regions) out.regions.push_back({region_points(seg.cloud, r), r.mass, r.normal});
   const double delta = effective_distance_threshold(seg.cloud, options.params);
-  out.summary = lazy ? curved_summary_lazy(seg.cloud, seg.normals, seg.regions, delta)
+  out.summary = lazy ? curved_summary_lazy(std::make_shared<const OrganizedCloud>(seg.cloud),
+                                           std::make_shared<const std::vector<Point>>(seg.normals), seg.regions, delta)
                      : curved_summary(seg.cloud, seg.normals, seg.regions, delta);
   return out;
 }
 
 Computed compute(const std::string& crop) { return compute_file(kObjects + crop + "_depthcrop.png"); }
 
-std::size_t fit_count(const CurvedSummary& s) { return s.lazy ? s.lazy->size() : s.fits.size(); }
+std::size_t fit_count(const CurvedSummary& s) { return s.lazy ? s.lazy->surface_count() : s.fits.size(); }
 
 template <class T>
 bool same_bits(const T& a, const T& b) {
@@ -106,15 +109,27 @@ void check_same_fit(const SurfaceFit& f, const SurfaceFit& g) {
   }
 }
 
-// Every fit a region lies on (all of them, unless a lazy summary left out
-// the components no region lies on), the assignment and the normals.
+// Every region's surface and its fit, the assignment and the normals:
+// two whole summaries number their surfaces alike and have every fit;
+// a lazy summary numbers its surfaces in the order found, so there the
+// regions on one surface in a must be on one surface in b and no other.
 void check_same(const CurvedSummary& a, const CurvedSummary& b) {
-  REQUIRE(fit_count(a) == fit_count(b));
-  for (std::size_t i = 0; i < fit_count(a); ++i)
-    if (!(a.lazy || b.lazy) ||
-        std::find(a.region_surface.begin(), a.region_surface.end(), int(i)) != a.region_surface.end())
-      check_same_fit(a.fit(i), b.fit(i));
-  CHECK(a.region_surface == b.region_surface);
+  REQUIRE(a.region_count() == b.region_count());
+  if (!(a.lazy || b.lazy)) {
+    REQUIRE(fit_count(a) == fit_count(b));
+    for (std::size_t i = 0; i < fit_count(a); ++i) check_same_fit(a.fit(i), b.fit(i));
+    CHECK(a.region_surface == b.region_surface);
+  }
+  std::map<int, int> a_to_b, b_to_a;
+  for (std::size_t i = 0; i < a.region_count(); ++i) {
+    CAPTURE(i);
+    const int sa = a.surface_of(i), sb = b.surface_of(i);
+    REQUIRE((sa < 0) == (sb < 0));
+    if (sa < 0) continue;
+    CHECK(a_to_b.emplace(sa, sb).first->second == sb);
+    CHECK(b_to_a.emplace(sb, sa).first->second == sa);
+    check_same_fit(*a.region_fit(i), *b.region_fit(i));
+  }
   REQUIRE(a.region_normals.size() == b.region_normals.size());
   for (std::size_t i = 0; i < a.region_normals.size(); ++i)
     for (int k = 0; k < 3; ++k) CHECK(same_bits(a.region_normals[i][k], b.region_normals[i][k]));
@@ -251,27 +266,70 @@ TEST_CASE("CurvedSummary/DecoderChecksIndicesAndFlags") {
 }
 
 TEST_CASE("CurvedSummary/LazyFitsEqualTheWholeSummary") {
-  // a crop and a full desk frame: every fit a lazy summary makes when asked
-  // is the whole summary's, bit for bit, whichever thread asks first
-  for (const std::string file : {kObjects + "ball/ball_1/ball_1_1_15_depthcrop.png",
-                                 std::string(PLOCRL_SHARED_DATA) + "/uw-scenes/table_1/table_1_60_depth.png"}) {
+  // Crops, full desk frames and OSD clouds: every region of a lazy summary
+  // has the whole summary's kind and fit, bit for bit, and lies on the
+  // same surface as the same other regions, with its regions asked in a
+  // shuffled order from two threads at once.
+  const std::string data = PLOCRL_SHARED_DATA;
+  std::vector<std::string> files;
+  for (const char* crop :
+       {"ball/ball_1/ball_1_1_15", "ball/ball_2/ball_2_1_10", "cereal_box/cereal_box_1/cereal_box_1_1_101",
+        "coffee_mug/coffee_mug_1/coffee_mug_1_1_15", "coffee_mug/coffee_mug_2/coffee_mug_2_1_10",
+        "spray/spray_1/spray_1_1_10", "trash_box/trash_box_1/trash_box_1_1_10",
+        "water_bottle/water_bottle_2/water_bottle_2_1_105", "water_bottle/water_bottle_3/water_bottle_3_1_101",
+        "cereal_box/cereal_box_2/cereal_box_2_1_101"})
+    files.push_back(kObjects + crop + "_depthcrop.png");
+  for (int frame : {22, 40, 59, 60, 100})
+    files.push_back(data + "/uw-scenes/table_1/table_1_" + std::to_string(frame) + "_depth.png");
+  for (const char* cloud : {"learn33", "learn8", "learn0"}) files.push_back(data + "/osd/learn/" + cloud + ".pcd");
+  std::size_t named = 0, curved = 0, shared = 0;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const std::string& file = files[f];
     CAPTURE(file);
     const Computed whole = compute_file(file);
     const Computed lazy = compute_file(file, true);
     REQUIRE(lazy.summary.lazy);
     CHECK(lazy.summary.fits.empty());
-    REQUIRE(fit_count(lazy.summary) == whole.summary.fits.size());
-    REQUIRE(fit_count(lazy.summary) >= 1);
-    // one thread asks from the last fit down, another from the first up
-    std::thread down([&] {
-      for (std::size_t i = fit_count(lazy.summary); i-- > 0;) lazy.summary.fit(i);
-    });
-    for (std::size_t i = 0; i < fit_count(lazy.summary); ++i) lazy.summary.fit(i);
-    down.join();
+    CHECK(fit_count(lazy.summary) == 0);  // nothing found before it is asked
+    const std::size_t n = lazy.summary.region_count();
+    REQUIRE(n == whole.summary.region_count());
+    REQUIRE(n >= 1);
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::mt19937 random(unsigned(f) + 1);
+    std::shuffle(order.begin(), order.end(), random);
+    std::vector<std::size_t> other = order;
+    std::shuffle(other.begin(), other.end(), random);
+    // each thread asks a region's surface and its fit, in its own order
+    const auto ask = [&](const std::vector<std::size_t>& regions) {
+      for (std::size_t i : regions)
+        if (const SurfaceFit* fit = lazy.summary.region_fit(i)) (void)fit->kind;
+    };
+    std::thread second([&] { ask(other); });
+    ask(order);
+    second.join();
     check_same(whole.summary, lazy.summary);
+    // only the surfaces some region lies on were made
+    std::vector<int> on;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int s = whole.summary.surface_of(i);
+      if (s >= 0 && std::find(on.begin(), on.end(), s) == on.end()) on.push_back(s);
+      const SurfaceKind kind = s < 0 ? SurfaceKind::none : whole.summary.fits[std::size_t(s)].kind;
+      named += kind != SurfaceKind::none;
+      curved += kind == SurfaceKind::cylinder || kind == SurfaceKind::sphere;
+    }
+    CHECK(fit_count(lazy.summary) == on.size());
+    for (int s : on)
+      shared += std::count(whole.summary.region_surface.begin(), whole.summary.region_surface.end(), s) > 1;
     std::string bytes;
     CHECK_THROWS_AS(append_curved_summary(bytes, lazy.summary), std::logic_error);
   }
+  // the comparison means something: fitted surfaces, curved ones, several
+  // regions on one
+  MESSAGE("regions on a fitted surface ", named, ", on a curved one ", curved, ", surfaces of several regions ", shared);
+  CHECK(named >= 1000);
+  CHECK(curved >= 100);
+  CHECK(shared >= 100);
 }
 
 namespace {
@@ -330,10 +388,10 @@ TEST_CASE("CurvedSummary/KeptFrameGivesTheLoadedFramesSummary") {
     CHECK(same_bits(*kept.delta, delta));
     CHECK(!loaded.delta);
     CHECK(same_bits(grid_delta(loaded), delta));
-    const CurvedSummary from_kept = curved_summary_lazy(*kept.cloud, *kept.normals, kept.regions, delta);
+    CurvedSummary from_kept = curved_summary_lazy(kept.cloud, kept.normals, kept.regions, delta);
     const CurvedSummary from_loaded = curved_summary(*loaded.cloud, *loaded.normals, loaded.regions, delta);
     REQUIRE(fit_count(from_loaded) >= 1);
-    REQUIRE(std::count_if(from_kept.region_surface.begin(), from_kept.region_surface.end(),
+    REQUIRE(std::count_if(from_loaded.region_surface.begin(), from_loaded.region_surface.end(),
                           [](int s) { return s >= 0; }) >= 1);
     check_same(from_loaded, from_kept);
     check_same(curved_summary(*kept.cloud, *kept.normals, kept.regions, delta), from_loaded);
@@ -345,10 +403,12 @@ TEST_CASE("CurvedSummary/KeptFrameGivesTheLoadedFramesSummary") {
     CHECK(!scene_grid(spec.id, *data).normals);
     CHECK(scene_grid(spec.id, *scenes.get(spec.id)).normals);  // the new segmentation's own
 
-    // the frame goes with the scene
+    // the frame goes with the scene and its lazy summary (which searches it)
     CHECK(scenes.forget(spec.id));
     data.reset();
     kept = SceneGrid();
+    CHECK(!frame.expired());
+    from_kept = CurvedSummary();
     CHECK(frame.expired());
   }
 }

@@ -1,0 +1,98 @@
+#pragma once
+// The curved scene of curved_scene (curved_surfaces.hpp) made region by
+// region, as queries ask: the first time a region is asked about, the
+// smooth components under its points are found by a search from those
+// points, split at support planes, and the region is given the part
+// holding most of its points; a part is fitted the first time its fit is
+// asked for. Every answer is the whole scene's, bit for bit:
+//
+// - A component found from any of its points is the same point set (the
+//   pairs join by SmoothJoin, the test of smooth_components); searched
+//   again from its first point in row order, its members come in the
+//   order smooth_components gives.
+// - SupportSplitter splits it as split_support_planes does, so its parts
+//   and their members are the same; the sample and the fit follow.
+// - The whole scene's surface order (split_support_planes' sort: size
+//   descending, ties in the order the split makes the parts) is known from
+//   each part alone: that order is its component's (size ascending, ties
+//   the last first point first), then its place in its component's split.
+//   So a region's choice (most votes, over the points in no kept part,
+//   ties to the surface first in that order) is majority_components'.
+//
+// Surfaces are numbered in the order regions find them, not in the whole
+// scene's order: two regions lie on the same surface here exactly when
+// they do there. On a full table_1 frame whose queries reach the objects'
+// crops only, the whole frame's labelling and split (about 15 ms CPU) is
+// not made. Thread-safe: the search state is under one mutex, each fit
+// made once (std::call_once) outside it.
+
+#include "cloud.hpp"
+#include "curved_fit.hpp"
+#include "curved_surfaces.hpp"
+#include "region.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace plocrl {
+
+class LazyCurvedScene {
+ public:
+  // Keeps cloud, normals and regions until it goes. Throws
+  // std::invalid_argument when normals->size() != cloud->size() or
+  // max_step_deg is not in (0, 180).
+  LazyCurvedScene(std::shared_ptr<const OrganizedCloud> cloud, std::shared_ptr<const std::vector<Point>> normals,
+                  std::vector<Region> regions, double delta, const CurvedSceneParams& params = CurvedSceneParams());
+
+  std::size_t region_count() const { return regions_.size(); }
+  // The surface region i (< region_count) lies on, -1 when none; surfaces
+  // numbered in the order found.
+  int region_surface(std::size_t i);
+  // The fit of surface s (< surface_count()), made now if not yet.
+  const SurfaceFit& fit(std::size_t s);
+  // The surfaces found so far.
+  std::size_t surface_count();
+
+ private:
+  struct Surface {
+    ComponentSample sample;  // dropped once fitted
+    SurfaceFit fit;
+    std::once_flag once;
+  };
+  // A kept part of a split component, with what places it in the whole
+  // scene's order.
+  struct Part {
+    std::vector<int> members;  // until it becomes a surface
+    std::size_t size;
+    std::size_t component_size;
+    int component_seed;        // the component's first point in row order
+    std::size_t place;         // its place in its component's split
+    int surface = -1;          // its surface once a region lies on it
+  };
+  bool before(const Part& a, const Part& b) const;
+  std::uint8_t join_bits(std::size_t p);
+  void find_component(std::size_t from);
+
+  std::shared_ptr<const OrganizedCloud> cloud_;
+  std::shared_ptr<const std::vector<Point>> normals_;
+  std::vector<Region> regions_;
+  double delta_;
+  CurvedSceneParams params_;
+  SmoothJoin join_;
+
+  std::mutex mutex_;
+  // Per grid point: its join bits (bit k: joins neighbour k, bit 8: known).
+  std::vector<std::uint16_t> joins_;
+  // Per grid point: -2 not searched, -1 in no component, 0 its component found.
+  std::vector<std::int8_t> searched_;
+  std::vector<std::int32_t> part_of_;  // per grid point, its index in parts_ or -1
+  std::vector<Part> parts_;
+  std::unique_ptr<SupportSplitter> splitter_;
+  std::vector<int> region_surface_;  // -2 not yet asked
+  std::vector<std::unique_ptr<Surface>> surfaces_;
+};
+
+}  // namespace plocrl
