@@ -44,11 +44,22 @@ float float_above(double d) {
   return f;
 }
 
-}  // namespace
-
-SmoothJoin::SmoothJoin(double delta, double min_cos) : far(float_below(delta)), turned(float_above(min_cos)) {}
-
-namespace {
+// Whether two usable grid neighbours p < q join: the point-by-point
+// search's tests, (q - p).norm() > delta and q.n . p.n < min_cos, in
+// float with the bounds that decide as the doubles do, in Eigen's order
+// for a Vector3f (x + (y + z)).
+struct SmoothJoin {
+  SmoothJoin(double delta, double min_cos) : far(float_below(delta)), turned(float_above(min_cos)) {}
+  bool joins(const OrganizedCloud& cloud, const std::vector<Point>& normals, std::size_t p, std::size_t q) const {
+    const Point* pts = cloud.points.data();
+    const Point* nrm = normals.data();
+    const float lx = pts[q].x() - pts[p].x(), ly = pts[q].y() - pts[p].y(), lz = pts[q].z() - pts[p].z();
+    const float dist = std::sqrt(lx * lx + (ly * ly + lz * lz));
+    const float dot = nrm[q].x() * nrm[p].x() + (nrm[q].y() * nrm[p].y() + nrm[q].z() * nrm[p].z());
+    return !(dist > far) && !(dot < turned);
+  }
+  float far, turned;
+};
 
 // The eight neighbours in the search's order (rows above, same, below);
 // neighbour 7 - k of q is p when q is neighbour k of p.
@@ -163,16 +174,24 @@ std::vector<std::uint8_t> joined_neighbours(const OrganizedCloud& cloud, const s
   return joins;
 }
 
-ComponentOrder label_components(const OrganizedCloud& cloud, const std::vector<Point>& normals, double delta,
-                                double max_step_deg) {
+// The join bits and, in usable, the usable points.
+std::vector<std::uint8_t> usable_joins(const OrganizedCloud& cloud, const std::vector<Point>& normals, double delta,
+                                       double max_step_deg, std::vector<std::uint8_t>& usable) {
   if (normals.size() != cloud.size()) throw std::invalid_argument("smooth_components: one normal per grid point");
   if (!(max_step_deg > 0 && max_step_deg < 180))
     throw std::invalid_argument("smooth_components: max_step_deg must be in (0, 180)");
   const double min_cos = std::cos(max_step_deg * 3.14159265358979323846 / 180.0);
   const std::size_t n = cloud.size();
-  std::vector<std::uint8_t> usable(n);
+  usable.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) usable[i] = cloud.valid(i) && normals[i].allFinite();
-  const std::vector<std::uint8_t> joins = joined_neighbours(cloud, normals, usable, delta, min_cos);
+  return joined_neighbours(cloud, normals, usable, delta, min_cos);
+}
+
+ComponentOrder label_components(const OrganizedCloud& cloud, const std::vector<Point>& normals, double delta,
+                                double max_step_deg) {
+  std::vector<std::uint8_t> usable;
+  const std::vector<std::uint8_t> joins = usable_joins(cloud, normals, delta, max_step_deg, usable);
+  const std::size_t n = cloud.size();
   const int w = cloud.width, h = cloud.height;
   const Neighbours nb(w);
   // The bits again on a grid framed by one empty cell each side (so that
@@ -304,6 +323,12 @@ std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, con
     out[k].assign(components.order.begin() + std::ptrdiff_t(components.starts[k]),
                   components.order.begin() + std::ptrdiff_t(components.starts[k + 1]));
   return out;
+}
+
+std::vector<std::uint8_t> smooth_joins(const OrganizedCloud& cloud, const std::vector<Point>& normals, double delta,
+                                       double max_step_deg) {
+  std::vector<std::uint8_t> usable;
+  return usable_joins(cloud, normals, delta, max_step_deg, usable);
 }
 
 double support_band(double z, const CurvedParams& fit) {

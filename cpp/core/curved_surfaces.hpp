@@ -83,6 +83,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace plocrl {
@@ -126,31 +127,14 @@ struct CurvedScene {
 std::vector<std::vector<int>> smooth_components(const OrganizedCloud& cloud, const std::vector<Point>& normals,
                                                 double delta, double max_step_deg);
 
-// Whether two usable grid neighbours p < q join in one smooth component:
-// within delta of each other and their normals turning by at most the
-// step, decided in float as (q - p).norm() > delta and q.n . p.n <
-// min_cos would be in double (far and turned are the float bounds that
-// decide so), in Eigen's order for a Vector3f. The test of every pair of
-// smooth_components, so that a search from any point finds its
-// components.
-struct SmoothJoin {
-  SmoothJoin(double delta, double min_cos);
-  bool joins(const OrganizedCloud& cloud, const std::vector<Point>& normals, std::size_t p, std::size_t q) const {
-    const Point* pts = cloud.points.data();
-    const Point* nrm = normals.data();
-    const float lx = pts[q].x() - pts[p].x(), ly = pts[q].y() - pts[p].y(), lz = pts[q].z() - pts[p].z();
-    const float dist = std::sqrt(lx * lx + (ly * ly + lz * lz));
-    const float dot = nrm[q].x() * nrm[p].x() + (nrm[q].y() * nrm[p].y() + nrm[q].z() * nrm[p].z());
-    return !(dist > far) && !(dot < turned);
-  }
-  float far, turned;
-};
-
-// Whether grid point i is in some smooth component: a valid point with a
-// finite normal.
-inline bool smooth_usable(const OrganizedCloud& cloud, const std::vector<Point>& normals, std::size_t i) {
-  return cloud.valid(i) && normals[i].allFinite();
-}
+// Per grid point, which of its eight neighbours (bit k: neighbour k, in
+// the order rows above, same row, below) it joins in a smooth component:
+// both usable (a valid point with a finite normal), within delta of each
+// other, normals turning by at most max_step_deg. The bits
+// smooth_components searches, so that a search over them from any point
+// finds its component. The same errors as smooth_components.
+std::vector<std::uint8_t> smooth_joins(const OrganizedCloud& cloud, const std::vector<Point>& normals, double delta,
+                                       double max_step_deg);
 
 // How far from a support plane a point still lies on it: the bound under
 // which the rule of curved_fit.hpp still calls a surface a (noisy) plane,

@@ -7,20 +7,6 @@
 
 namespace plocrl {
 
-namespace {
-
-// The eight neighbours in smooth_components' order (rows above, same, below).
-constexpr int kDx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
-constexpr int kDy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
-
-double checked_min_cos(double max_step_deg) {
-  if (!(max_step_deg > 0 && max_step_deg < 180))
-    throw std::invalid_argument("smooth_components: max_step_deg must be in (0, 180)");
-  return std::cos(max_step_deg * 3.14159265358979323846 / 180.0);
-}
-
-}  // namespace
-
 LazyCurvedScene::LazyCurvedScene(std::shared_ptr<const OrganizedCloud> cloud,
                                  std::shared_ptr<const std::vector<Point>> normals, std::vector<Region> regions,
                                  double delta, const CurvedSceneParams& params)
@@ -29,68 +15,69 @@ LazyCurvedScene::LazyCurvedScene(std::shared_ptr<const OrganizedCloud> cloud,
       regions_(std::move(regions)),
       delta_(delta),
       params_(params),
-      join_(delta, checked_min_cos(params.max_step_deg)),
       region_surface_(regions_.size(), -2) {
   if (!cloud_ || !normals_ || normals_->size() != cloud_->size())
     throw std::invalid_argument("smooth_components: one normal per grid point");
-}
-
-std::uint8_t LazyCurvedScene::join_bits(std::size_t p) {
-  std::uint16_t& bits = joins_[p];
-  if (bits & 256) return std::uint8_t(bits);
-  const OrganizedCloud& cloud = *cloud_;
-  const std::vector<Point>& normals = *normals_;
-  const int w = cloud.width, h = cloud.height;
-  const int x = int(p % std::size_t(w)), y = int(p / std::size_t(w));
-  bits = 256;
-  if (smooth_usable(cloud, normals, p))
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      const std::size_t q = std::size_t(ny) * std::size_t(w) + std::size_t(nx);
-      // the pair in row order, as smooth_components tests it
-      if (smooth_usable(cloud, normals, q) && join_.joins(cloud, normals, std::min(p, q), std::max(p, q)))
-        bits |= std::uint16_t(1u << k);
-    }
-  return std::uint8_t(bits);
+  if (!(params.max_step_deg > 0 && params.max_step_deg < 180))
+    throw std::invalid_argument("smooth_components: max_step_deg must be in (0, 180)");
 }
 
 void LazyCurvedScene::find_component(std::size_t from) {
   const std::ptrdiff_t w = cloud_->width;
   const std::ptrdiff_t offset[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
-  // Its points, by a search from `from` (marked 1)...
-  std::vector<int> members{int(from)};
-  searched_[from] = 1;
-  for (std::size_t head = 0; head < members.size(); ++head) {
-    const std::size_t p = std::size_t(members[head]);
-    for (unsigned m = join_bits(p); m; m &= m - 1) {
-      const std::size_t q = std::size_t(std::ptrdiff_t(p) + offset[__builtin_ctz(m)]);
-      if (searched_[q] != -2) continue;
-      searched_[q] = 1;
-      members.push_back(int(q));
+  // As smooth_components searches: taking a point clears the live bits
+  // that point to it (its neighbours' bits 7 - k, for the bits k it has:
+  // the bits are symmetric), so that every bit left points to a point not
+  // yet taken and the search follows it without a test.
+  // (raw pointers: a byte store could alias the vectors' own fields)
+  const std::uint8_t* const joins = joins_.data();
+  std::uint8_t* const live = live_.data();
+  std::int8_t* const searched = searched_.data();
+  const auto take = [&](std::size_t p) {
+    for (unsigned m = joins[p]; m; m &= m - 1) {
+      const int k = __builtin_ctz(m);
+      live[std::size_t(std::ptrdiff_t(p) + offset[k])] &= std::uint8_t(~(1u << (7 - k)));
     }
+  };
+  const auto search = [&](std::vector<int>& members) {
+    take(std::size_t(members[0]));
+    for (std::size_t head = 0; head < members.size(); ++head) {
+      const std::size_t p = std::size_t(members[head]);
+      for (unsigned m = live[p]; m; m &= m - 1) {
+        const std::size_t q = std::size_t(std::ptrdiff_t(p) + offset[__builtin_ctz(m)]);
+        take(q);
+        members.push_back(int(q));
+      }
+    }
+  };
+  if (joins[from] == 0 && params_.min_component_points > 1) {
+    searched[from] = 0;  // a point of its own (most of a frame's components), not kept
+    return;
+  }
+  // Its points, by a search from `from`...
+  std::vector<int>& members = members_;
+  members.assign(1, int(from));
+  search(members);
+  if (members.size() < params_.min_component_points) {
+    for (int i : members) searched[std::size_t(i)] = 0;
+    return;  // not kept: its order does not matter
   }
   // ... then in smooth_components' order: breadth first from its first
-  // point in row order, neighbours in their order (marked 0, found).
-  const int seed = *std::min_element(members.begin(), members.end());
+  // point in row order, neighbours in their order, over its bits again.
+  int seed = members[0];
+  for (int i : members) {
+    seed = std::min(seed, i);
+    live[std::size_t(i)] = joins[std::size_t(i)];
+    searched[std::size_t(i)] = 0;
+  }
   const std::size_t size = members.size();
   members.clear();
   members.push_back(seed);
-  searched_[std::size_t(seed)] = 0;
-  for (std::size_t head = 0; head < members.size(); ++head) {
-    const std::size_t p = std::size_t(members[head]);
-    for (unsigned m = join_bits(p); m; m &= m - 1) {
-      const std::size_t q = std::size_t(std::ptrdiff_t(p) + offset[__builtin_ctz(m)]);
-      if (searched_[q] != 1) continue;
-      searched_[q] = 0;
-      members.push_back(int(q));
-    }
-  }
+  search(members);
   if (members.size() != size) throw std::logic_error("LazyCurvedScene: a component searched twice differs");
-  if (size < params_.min_component_points) return;
   if (!splitter_) splitter_ = std::make_unique<SupportSplitter>(*cloud_, *normals_, regions_, delta_, params_);
   std::vector<std::vector<int>> parts;
-  splitter_->split(std::move(members), parts);
+  splitter_->split(members, parts);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     for (int i : parts[k]) part_of_[std::size_t(i)] = std::int32_t(parts_.size());
     Part part;
@@ -120,8 +107,9 @@ int LazyCurvedScene::region_surface(std::size_t i) {
   if (out != -2) return out;
   const OrganizedCloud& cloud = *cloud_;
   const std::vector<Point>& normals = *normals_;
-  if (joins_.empty()) {
-    joins_.assign(cloud.size(), 0);
+  if (searched_.empty()) {
+    joins_ = smooth_joins(cloud, normals, delta_, params_.max_step_deg);
+    live_ = joins_;
     searched_.assign(cloud.size(), -2);
     part_of_.assign(cloud.size(), -1);
   }
@@ -130,8 +118,8 @@ int LazyCurvedScene::region_surface(std::size_t i) {
     const std::size_t q = std::size_t(p);
     if (q >= cloud.size()) throw std::out_of_range("LazyCurvedScene: a region's point lies off the grid");
     if (searched_[q] != -2) continue;
-    if (smooth_usable(cloud, normals, q)) find_component(q);
-    else searched_[q] = -1;
+    // (an unusable point joins nothing: a component of its own, not kept)
+    find_component(q);
   }
   // The votes of the kept parts, and of the points in none.
   std::vector<std::size_t> votes(parts_.size(), 0);

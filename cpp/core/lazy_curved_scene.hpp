@@ -6,8 +6,8 @@
 // holding most of its points; a part is fitted the first time its fit is
 // asked for. Every answer is the whole scene's, bit for bit:
 //
-// - A component found from any of its points is the same point set (the
-//   pairs join by SmoothJoin, the test of smooth_components); searched
+// - A component found from any of its points is the same point set (a
+//   search over smooth_components' own join bits, smooth_joins); searched
 //   again from its first point in row order, its members come in the
 //   order smooth_components gives.
 // - SupportSplitter splits it as split_support_planes does, so its parts
@@ -73,7 +73,6 @@ class LazyCurvedScene {
     int surface = -1;          // its surface once a region lies on it
   };
   bool before(const Part& a, const Part& b) const;
-  std::uint8_t join_bits(std::size_t p);
   void find_component(std::size_t from);
 
   std::shared_ptr<const OrganizedCloud> cloud_;
@@ -81,13 +80,13 @@ class LazyCurvedScene {
   std::vector<Region> regions_;
   double delta_;
   CurvedSceneParams params_;
-  SmoothJoin join_;
 
   std::mutex mutex_;
-  // Per grid point: its join bits (bit k: joins neighbour k, bit 8: known).
-  std::vector<std::uint16_t> joins_;
-  // Per grid point: -2 not searched, -1 in no component, 0 its component found.
+  std::vector<std::uint8_t> joins_;  // smooth_joins, made on the first query
+  std::vector<std::uint8_t> live_;   // joins_ less the bits to points taken in a search
+  // Per grid point: -2 not searched, 0 its component found.
   std::vector<std::int8_t> searched_;
+  std::vector<int> members_;  // the search's queue
   std::vector<std::int32_t> part_of_;  // per grid point, its index in parts_ or -1
   std::vector<Part> parts_;
   std::unique_ptr<SupportSplitter> splitter_;
