@@ -1,7 +1,6 @@
 #include "lazy_curved_scene.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <utility>
 

@@ -21,10 +21,18 @@
 //
 // Surfaces are numbered in the order regions find them, not in the whole
 // scene's order: two regions lie on the same surface here exactly when
-// they do there. On a full table_1 frame whose queries reach the objects'
-// crops only, the whole frame's labelling and split (about 15 ms CPU) is
-// not made. Thread-safe: the search state is under one mutex, each fit
-// made once (std::call_once) outside it.
+// they do there.
+//
+// Cost: the join bits are made for the whole frame on the first query
+// (smooth_joins, the SIMD pass of the labelling); a component kept is
+// searched twice (to find its first point, then in order), one not kept
+// once. On a table_1 frame the objects' regions lie on the component
+// that holds the table until the split parts them, so that one is still
+// searched and split; the walls and the rest are not. `./plocrl bench
+// classify` (full frames, features stage): 17.6 and 19.2 ms against 22.4
+// and 21.7 ms with the whole frame labelled and split, in alternating
+// runs. Thread-safe: the search state is under one mutex, each fit made
+// once (std::call_once) outside it.
 
 #include "cloud.hpp"
 #include "curved_fit.hpp"
