@@ -4,7 +4,8 @@
 // the previous format is refused, never misread. And the summary made of
 // the cloud and normals a scene that lives in memory kept from its
 // segmentation (segmented_frame.hpp) is the one made of its frame loaded
-// again.
+// again. The lazy summary (lazy_curved_scene.hpp) answers every region as
+// the whole one does, ties included.
 #include "content_hash.hpp"
 #include "curved_summary.hpp"
 #include "disk_cache.hpp"
@@ -25,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -330,6 +332,111 @@ TEST_CASE("CurvedSummary/LazyFitsEqualTheWholeSummary") {
   CHECK(named >= 1000);
   CHECK(curved >= 100);
   CHECK(shared >= 100);
+}
+
+TEST_CASE("CurvedSummary/LazyTieBreaksAreTheWholeSummarys") {
+  // Three flat patches parted by columns of invalid points, of 380, 380
+  // and 360 points, and regions that split their votes evenly: the whole
+  // summary gives a tie to the surface first in its order (equal sizes:
+  // the one split first, the later first point; else the larger), and a
+  // tie with the points in no surface to none. The lazy one, asked in
+  // another order, chooses the same.
+  const int w = 58, h = 20;
+  auto cloud = std::make_shared<OrganizedCloud>();
+  cloud->width = w;
+  cloud->height = h;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      cloud->points.push_back(x == 19 || x == 39 ? Point(nan, nan, nan) : Point(0.01f * x, 0.01f * y, 1.0f));
+  auto normals = std::make_shared<std::vector<Point>>(cloud->size(), Point(0, 0, 1));
+  const auto column = [&](int x, int from, int count) {
+    std::vector<int> out;
+    for (int y = from; y < from + count; ++y) out.push_back(y * w + x);
+    return out;
+  };
+  const auto region = [](std::vector<int> a, const std::vector<int>& b) {
+    Region r;
+    a.insert(a.end(), b.begin(), b.end());
+    r.indices = std::move(a);
+    r.normal = Point(0, 0, 1);
+    return r;
+  };
+  const std::vector<Region> regions = {
+      region(column(5, 0, 10), column(25, 0, 10)),   // left and middle: 380 each
+      region(column(30, 0, 10), column(45, 0, 10)),  // middle and right: 380, 360
+      region(column(50, 0, 10), column(39, 0, 10)),  // right and invalid points
+      region(column(52, 0, 11), column(19, 0, 10)),  // one more on the right
+  };
+  const CurvedSummary whole = curved_summary(*cloud, *normals, regions, 0.05);
+  REQUIRE(whole.fits.size() == 3);
+  const auto centre_x = [&](const CurvedSummary& s, std::size_t r) { return s.region_fit(r)->plane.centroid.x(); };
+  REQUIRE(whole.region_fit(0));
+  CHECK(centre_x(whole, 0) == doctest::Approx(0.29));  // the middle patch
+  CHECK(centre_x(whole, 1) == doctest::Approx(0.29));
+  CHECK(whole.surface_of(2) == -1);
+  REQUIRE(whole.region_fit(3));
+  CHECK(centre_x(whole, 3) == doctest::Approx(0.485));
+  CurvedSummary lazy = curved_summary_lazy(cloud, normals, regions, 0.05);
+  for (std::size_t r : {3, 2, 1, 0}) lazy.surface_of(r);
+  check_same(whole, lazy);
+
+  // Parts of one size from components of two: a floor (one region, 400
+  // points) with a ramp rising off it (200), split at the floor's plane,
+  // and a patch of 200 apart. The smaller component is split first, so
+  // its part comes first and takes the tie.
+  const int w2 = 41;
+  auto split_cloud = std::make_shared<OrganizedCloud>();
+  split_cloud->width = w2;
+  split_cloud->height = h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w2; ++x)
+      split_cloud->points.push_back(x == 30 ? Point(nan, nan, nan)
+                                            : Point(0.01f * x, 0.01f * y, x >= 20 && x < 30 ? 1.0f + 0.02f * (x - 19) : 1.0f));
+  auto split_normals = std::make_shared<std::vector<Point>>(split_cloud->size(), Point(0, 0, 1));
+  Region floor;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < 20; ++x) floor.indices.push_back(y * w2 + x);
+  floor.normal = Point(0, 0, 1);
+  const auto column2 = [&](int x) {
+    std::vector<int> out;
+    for (int y = 0; y < 10; ++y) out.push_back(y * w2 + x);
+    return out;
+  };
+  const std::vector<Region> split_regions = {floor, region(column2(25), column2(35))};
+  const CurvedSummary split_whole = curved_summary(*split_cloud, *split_normals, split_regions, 0.05);
+  REQUIRE(split_whole.fits.size() == 3);  // floor, ramp, patch
+  REQUIRE(split_whole.region_fit(1));
+  CHECK(split_whole.region_fit(1)->plane.centroid.x() == doctest::Approx(0.355));  // the patch
+  CurvedSummary split_lazy = curved_summary_lazy(split_cloud, split_normals, split_regions, 0.05);
+  split_lazy.surface_of(1);
+  check_same(split_whole, split_lazy);
+
+  // Two parts of one size from one component: a floor of 400 and a ramp of
+  // 400 off it, the floor's region (with 20 ramp points) holding half. The
+  // plane's part is made first and takes the tie.
+  const int w3 = 40;
+  auto ramp_cloud = std::make_shared<OrganizedCloud>();
+  ramp_cloud->width = w3;
+  ramp_cloud->height = h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w3; ++x)
+      ramp_cloud->points.push_back(Point(0.01f * x, 0.01f * y, x >= 20 ? 1.0f + 0.02f * (x - 19) : 1.0f));
+  auto ramp_normals = std::make_shared<std::vector<Point>>(ramp_cloud->size(), Point(0, 0, 1));
+  Region tie, plane;
+  for (int y = 0; y < 10; ++y) tie.indices.push_back(y * w3 + 5), tie.indices.push_back(y * w3 + 30);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < 21; ++x)
+      if (!(x == 5 && y < 10)) plane.indices.push_back(y * w3 + x);
+  REQUIRE(plane.size() == 410);
+  const std::vector<Region> ramp_regions = {plane, tie};
+  const CurvedSummary ramp_whole = curved_summary(*ramp_cloud, *ramp_normals, ramp_regions, 0.05);
+  REQUIRE(ramp_whole.fits.size() == 2);
+  REQUIRE(ramp_whole.region_fit(1));
+  CHECK(ramp_whole.region_fit(1)->plane.centroid.x() == doctest::Approx(0.095));  // the floor
+  CurvedSummary ramp_lazy = curved_summary_lazy(ramp_cloud, ramp_normals, ramp_regions, 0.05);
+  ramp_lazy.surface_of(1);
+  check_same(ramp_whole, ramp_lazy);
 }
 
 namespace {
