@@ -19,7 +19,8 @@
 // answers. Here only the summary is kept, per scene id, tied
 // to the SceneData it was made for: a flush, eviction or re-registration
 // makes a new SceneData and the next query takes its stored summary or
-// recomputes.
+// recomputes; the summaries of scenes gone are dropped as the next one
+// is kept.
 
 #define PROLOG_MODULE "plocrl_curved_native"
 
@@ -42,6 +43,7 @@
 #include <SWI-cpp2.h>
 
 #include <atomic>
+#include <iterator>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -103,6 +105,11 @@ std::shared_ptr<const CurvedSummary> summary_of(atom_t id_atom) {
       if (stored) scenes.store_curved(id, *data, *summary);
     }
     std::lock_guard<std::mutex> lock(cache_mutex);
+    // A summary of a scene gone (unregistered, flushed, re-registered) is
+    // never given out again; a lazy one keeps its frame (some 10 MB on a
+    // full frame), so a classifier's stream of frames would pile them up.
+    for (auto it = cache.begin(); it != cache.end();)
+      it = it->second.data.expired() ? cache.erase(it) : std::next(it);
     cache[id] = Entry{data, summary};
   }
   last.remember(id_atom, data, summary);

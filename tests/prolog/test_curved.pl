@@ -248,6 +248,28 @@ test(lazy_summary_answers_as_the_whole_one) :-
              assertion(LA == WA) )),
     assertion(memberchk(_-cylinder-_, LR)).
 
+% A classifier's frames come and go: the summary of a scene unregistered
+% (a lazy one keeps its frame) is dropped when the next is kept.
+test(summaries_of_scenes_gone_are_dropped) :-
+    object_frame('coffee_mug/coffee_mug_1/coffee_mug_1_1_15', Mug),
+    object_frame('ball/ball_1/ball_1_1_15', Ball),
+    plocrl_disable_disk_cache,
+    call_cleanup(( plocrl_flush_cache, curved_flush,
+                   gone_scene(gone_a, Mug),
+                   curved_statistics(_, Cached1),
+                   scene_unregister(gone_a),
+                   gone_scene(gone_b, Ball),
+                   curved_statistics(_, Cached2),
+                   scene_unregister(gone_b) ),
+                 use_temp_cache(_)),
+    assertion(Cached1 =:= 1),
+    assertion(Cached2 =:= 1).
+
+gone_scene(Id, Path) :-
+    scene_register(Id, Path, [camera(kinect), min_region_base(10)]),
+    regions(Id, Rs),
+    forall(member(R, Rs), ignore(cylinder(R))).
+
 test(unbound_region, [error(instantiation_error)]) :-
     cylinder(_).
 
