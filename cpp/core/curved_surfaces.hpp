@@ -81,7 +81,6 @@
 #include "curved_fit.hpp"
 #include "region.hpp"
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
