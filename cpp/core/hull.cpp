@@ -71,28 +71,32 @@ std::vector<Vec2> drop_interior_points(std::vector<Vec2> points) {
   while (corners.size() > 1 && corners.back() == corners.front()) corners.pop_back();
   if (corners.size() < 3) return points;
 
-  // Strictly inside by a margin far above the rounding of cross(), so that
+  // Strictly inside by a margin far above the rounding of the edge test, so that
   // a point kept or dropped here is never one the chain would decide by a
   // rounding: the chain's result on what is left is bit for bit its result
   // on all the points (Hull/InteriorFilterKeepsTheChainsResult).
   double span = 0;
   for (const Vec2& c : corners) span = std::max({span, std::abs(c.x() - corners[0].x()), std::abs(c.y() - corners[0].y())});
   const double margin = 1e-9 * span * span;
-  // Edge i as cross(a, b, p) = ex * p.y - ey * p.x - (ex * a.y - ey * a.x).
+  // Edge i as cross(a, b, p) = ex * y - ey * x - (ex * a.y - ey * a.x),
+  // coordinates taken from the first corner, so that the products' rounding
+  // stays in proportion to the span wherever the points lie.
   struct Edge {
     double ex, ey, bound;
   };
   Edge edges[8];
   const std::size_t m = corners.size();
+  const Vec2 origin = corners[0];
   for (std::size_t i = 0; i < m; ++i) {
-    const Vec2& a = corners[i];
-    const Vec2& b = corners[(i + 1) % m];
+    const Vec2 a = corners[i] - origin;
+    const Vec2 b = corners[(i + 1) % m] - origin;
     const double ex = b.x() - a.x(), ey = b.y() - a.y();
     edges[i] = {ex, ey, ex * a.y() - ey * a.x() + margin};
   }
   auto inside = [&](const Vec2& p) {
+    const double x = p.x() - origin.x(), y = p.y() - origin.y();
     for (std::size_t i = 0; i < m; ++i)
-      if (edges[i].ex * p.y() - edges[i].ey * p.x() <= edges[i].bound) return false;
+      if (edges[i].ex * y - edges[i].ey * x <= edges[i].bound) return false;
     return true;
   };
   points.erase(std::remove_if(points.begin(), points.end(), inside), points.end());

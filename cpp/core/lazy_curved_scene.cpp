@@ -16,9 +16,9 @@ LazyCurvedScene::LazyCurvedScene(std::shared_ptr<const OrganizedCloud> cloud,
       params_(params),
       region_surface_(regions_.size(), -2) {
   if (!cloud_ || !normals_ || normals_->size() != cloud_->size())
-    throw std::invalid_argument("smooth_components: one normal per grid point");
+    throw std::invalid_argument("LazyCurvedScene: one normal per grid point");
   if (!(params.max_step_deg > 0 && params.max_step_deg < 180))
-    throw std::invalid_argument("smooth_components: max_step_deg must be in (0, 180)");
+    throw std::invalid_argument("LazyCurvedScene: max_step_deg must be in (0, 180)");
 }
 
 void LazyCurvedScene::find_component(std::size_t from) {
@@ -49,8 +49,11 @@ void LazyCurvedScene::find_component(std::size_t from) {
       }
     }
   };
-  if (joins[from] == 0 && params_.min_component_points > 1) {
-    searched[from] = 0;  // a point of its own (most of a frame's components), not kept
+  // An unusable point (label_components seeds none) or a point joined to
+  // nothing (most of a frame's components) is no kept part.
+  const bool usable = cloud_->valid(from) && (*normals_)[from].allFinite();
+  if (!usable || (joins[from] == 0 && params_.min_component_points > 1)) {
+    searched[from] = 0;
     return;
   }
   // Its points, by a search from `from`...

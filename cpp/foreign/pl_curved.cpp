@@ -85,6 +85,7 @@ std::shared_ptr<const CurvedSummary> summary_of(atom_t id_atom) {
   // Each thread remembers its last scene with its summary (remembered_scene.hpp).
   thread_local RememberedScene<std::shared_ptr<const CurvedSummary>> last;
   if (last.recall(id_atom)) return last.derived();
+  last.forget();  // not to hold a scene gone (a lazy summary keeps its frame) while this one is made
 
   const std::string id = atom_string(id_atom);
   std::shared_ptr<SceneData> data = SceneCache::instance().get(id);
