@@ -353,11 +353,14 @@ void SupportSplitter::split(std::vector<int> component, std::vector<std::vector<
   const std::vector<Region>& regions = regions_;
   const CurvedSceneParams& params = params_;
   if (region_of_.empty()) {
-    region_of_.assign(cloud.size(), -1);
+    // Built whole before it is kept: a region's point off the grid throws
+    // here and leaves the splitter as it was.
+    std::vector<int> region_of(cloud.size(), -1);
     for (std::size_t r = 0; r < regions.size(); ++r)
-      for (int i : regions[r].indices) region_of_.at(std::size_t(i)) = int(r);
+      for (int i : regions[r].indices) region_of.at(std::size_t(i)) = int(r);
     count_.assign(regions.size(), 0);
     rest_mask_.assign(cloud.size(), 0);
+    region_of_ = std::move(region_of);
   }
   std::vector<int>& region_of = region_of_;
   std::vector<std::size_t>& count = count_;

@@ -79,7 +79,15 @@ void LazyCurvedScene::find_component(std::size_t from) {
   if (members.size() != size) throw std::logic_error("LazyCurvedScene: a component searched twice differs");
   if (!splitter_) splitter_ = std::make_unique<SupportSplitter>(*cloud_, *normals_, regions_, delta_, params_);
   std::vector<std::vector<int>> parts;
-  splitter_->split(members, parts);
+  try {
+    splitter_->split(members, parts);
+  } catch (...) {
+    for (int i : members) {  // not searched: the next query starts it again
+      searched[std::size_t(i)] = -2;
+      live[std::size_t(i)] = joins[std::size_t(i)];
+    }
+    throw;
+  }
   for (std::size_t k = 0; k < parts.size(); ++k) {
     for (int i : parts[k]) part_of_[std::size_t(i)] = std::int32_t(parts_.size());
     Part part;

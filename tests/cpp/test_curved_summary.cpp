@@ -533,3 +533,28 @@ TEST_CASE("CurvedSummary/DiskBackedSceneKeepsNoFrame") {
   CHECK(!scene_grid(spec.id, *data).normals);  // loaded again
   CHECK(scenes.forget(spec.id));
 }
+
+TEST_CASE("CurvedSummary/LazySceneSurvivesARegionOffTheGrid") {
+  // A flat patch, one region on it and one whose point lies off the grid:
+  // asking the good region meets the bad one when the split indexes every
+  // region, and throws; asking again throws again (nothing is left half
+  // made); a scene without the bad region gives the good one its surface.
+  const int w = 30, h = 20;
+  auto cloud = std::make_shared<OrganizedCloud>();
+  cloud->width = w;
+  cloud->height = h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) cloud->points.push_back(Point(0.01f * x, 0.01f * y, 1.0f));
+  auto normals = std::make_shared<std::vector<Point>>(cloud->size(), Point(0, 0, 1));
+  Region good;
+  for (int i = 0; i < 50; ++i) good.indices.push_back(i);
+  good.normal = Point(0, 0, 1);
+  Region bad = good;
+  bad.indices = {w * h + 5};
+  LazyCurvedScene broken(cloud, normals, {good, bad}, std::numeric_limits<double>::infinity());
+  CHECK_THROWS(broken.region_surface(0));
+  CHECK_THROWS(broken.region_surface(0));
+  LazyCurvedScene whole(cloud, normals, {good}, std::numeric_limits<double>::infinity());
+  CHECK(whole.region_surface(0) == 0);
+  CHECK(whole.surface_count() == 1);
+}
