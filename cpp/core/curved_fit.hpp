@@ -48,9 +48,10 @@ struct SphereFit {
   // largest angle between a point's direction from the centre and their mean
   // direction (180 = a hemisphere).
   double coverage_deg = 0;
-  // As CylinderFit's: median angle between a point's normal and its
-  // direction from the centre, over the points within the trimmed refits'
-  // bound (fit_surface sets it; fit_sphere, which takes no normals, 0).
+  // Median angle between a point's normal and its direction from the
+  // centre, over the points with a normal within the trimmed refits' bound
+  // of the final sphere (CylinderFit's is over the points its last fit was
+  // given); fit_surface sets it, fit_sphere, which takes no normals, 0.
   double normal_deviation_deg = 0;
 };
 
@@ -69,7 +70,7 @@ struct CylinderFit {
   double normal_flatness = 0;
   // Median angle, degrees (0..90), between a point's normal and the fit's
   // radial direction at it (the normal a cylinder has there), over the
-  // points with a normal: the normal noise on a round surface, a quarter
+  // points with a normal that its last fit was given: the normal noise on a round surface, a quarter
   // of the turn between faces on a faceted one (two box faces fitted as
   // one arc: about 22).
   double normal_deviation_deg = 0;
