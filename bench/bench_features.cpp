@@ -185,15 +185,7 @@ void run(const char* title, const std::vector<Frame>& frames) {
   // the interior points first; the two must agree bit for bit.
   std::vector<std::vector<Eigen::Vector2d>> flat;
   for (const Frame& f : frames)
-    for (std::size_t i = 0; i < f.points.size(); ++i) {
-      const OrientedBox& box = f.scene.regions[i].obb;
-      std::vector<Eigen::Vector2d> q;
-      for (const Point& p : f.points[i]) {
-        const Eigen::Vector3d d = p.cast<double>() - box.centre.cast<double>();
-        q.emplace_back(d.dot(box.axes.col(0).cast<double>()), d.dot(box.axes.col(1).cast<double>()));
-      }
-      flat.push_back(std::move(q));
-    }
+    for (std::size_t i = 0; i < f.points.size(); ++i) flat.push_back(obb_plane_points(f.points[i], f.scene.regions[i].obb));
   std::vector<std::vector<Eigen::Vector2d>> chains;
   for (const auto& q : flat) chains.push_back(monotone_chain(q));
   add("2-D hull: the chain on all points (baseline)", "region", regions, time_per_item([&] {

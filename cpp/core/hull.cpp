@@ -141,9 +141,7 @@ double hull_width(const std::vector<Vec2>& hull) {
   return std::isfinite(best) ? best : 0.0;
 }
 
-RegionHull region_hull(const std::vector<Point>& points, const OrientedBox& box) {
-  if (points.size() < 3)
-    throw std::invalid_argument("region_hull: needs at least 3 points, got " + std::to_string(points.size()));
+std::vector<Vec2> obb_plane_points(const std::vector<Point>& points, const OrientedBox& box) {
   const Eigen::Vector3d centre = box.centre.cast<double>();
   const Eigen::Vector3d u = box.axes.col(0).cast<double>();
   const Eigen::Vector3d v = box.axes.col(1).cast<double>();
@@ -154,8 +152,17 @@ RegionHull region_hull(const std::vector<Point>& points, const OrientedBox& box)
     const Eigen::Vector3d d = p.cast<double>() - centre;
     flat.emplace_back(d.dot(u), d.dot(v));
   }
+  return flat;
+}
+
+RegionHull region_hull(const std::vector<Point>& points, const OrientedBox& box) {
+  if (points.size() < 3)
+    throw std::invalid_argument("region_hull: needs at least 3 points, got " + std::to_string(points.size()));
+  const Eigen::Vector3d centre = box.centre.cast<double>();
+  const Eigen::Vector3d u = box.axes.col(0).cast<double>();
+  const Eigen::Vector3d v = box.axes.col(1).cast<double>();
   RegionHull out;
-  out.points2d = convex_hull_2d(std::move(flat));
+  out.points2d = convex_hull_2d(obb_plane_points(points, box));
   out.points3d.reserve(out.points2d.size());
   for (const Vec2& q : out.points2d) out.points3d.push_back((centre + q.x() * u + q.y() * v).cast<float>());
   out.diameter = hull_diameter(out.points2d);

@@ -58,6 +58,12 @@ struct RegionHull {
   double width = 0;     // metres
 };
 
+// The points in the 2-D frame of the plane of the OBB's two largest axes
+// through its centre (x along axis 0, y along axis 1, metres), as
+// region_hull projects them. Throws std::invalid_argument for a
+// non-finite point.
+std::vector<Eigen::Vector2d> obb_plane_points(const std::vector<Point>& points, const OrientedBox& box);
+
 // Projects the points onto the plane of the OBB's two largest axes through
 // its centre (report 4.1.2), takes the 2-D hull and maps its
 // vertices back to 3-D. `box` should be fit_obb(points). Throws

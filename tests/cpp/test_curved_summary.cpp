@@ -43,6 +43,23 @@ namespace {
 
 const std::string kObjects = std::string(PLOCRL_SHARED_DATA) + "/uw-objects/";
 
+// A constructed organized grid, w x h points, point(x, y) at column x and
+// row y, every normal (0, 0, 1).
+struct ConstructedGrid {
+  std::shared_ptr<OrganizedCloud> cloud;
+  std::shared_ptr<std::vector<Point>> normals;
+};
+template <class PointAt>
+ConstructedGrid constructed_grid(int w, int h, PointAt point) {
+  ConstructedGrid out{std::make_shared<OrganizedCloud>(), nullptr};
+  out.cloud->width = w;
+  out.cloud->height = h;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) out.cloud->points.push_back(point(x, y));
+  out.normals = std::make_shared<std::vector<Point>>(out.cloud->size(), Point(0, 0, 1));
+  return out;
+}
+
 struct Computed {
   std::vector<RegionData> regions;
   CurvedSummary summary;
@@ -342,14 +359,12 @@ TEST_CASE("CurvedSummary/LazyTieBreaksAreTheWholeSummarys") {
   // tie with the points in no surface to none. The lazy one, asked in
   // another order, chooses the same.
   const int w = 58, h = 20;
-  auto cloud = std::make_shared<OrganizedCloud>();
-  cloud->width = w;
-  cloud->height = h;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      cloud->points.push_back(x == 19 || x == 39 ? Point(nan, nan, nan) : Point(0.01f * x, 0.01f * y, 1.0f));
-  auto normals = std::make_shared<std::vector<Point>>(cloud->size(), Point(0, 0, 1));
+  const ConstructedGrid patches = constructed_grid(w, h, [&](int x, int y) {
+    return x == 19 || x == 39 ? Point(nan, nan, nan) : Point(0.01f * x, 0.01f * y, 1.0f);
+  });
+  const auto& cloud = patches.cloud;
+  const auto& normals = patches.normals;
   const auto column = [&](int x, int from, int count) {
     std::vector<int> out;
     for (int y = from; y < from + count; ++y) out.push_back(y * w + x);
@@ -386,14 +401,12 @@ TEST_CASE("CurvedSummary/LazyTieBreaksAreTheWholeSummarys") {
   // and a patch of 200 apart. The smaller component is split first, so
   // its part comes first and takes the tie.
   const int w2 = 41;
-  auto split_cloud = std::make_shared<OrganizedCloud>();
-  split_cloud->width = w2;
-  split_cloud->height = h;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w2; ++x)
-      split_cloud->points.push_back(x == 30 ? Point(nan, nan, nan)
-                                            : Point(0.01f * x, 0.01f * y, x >= 20 && x < 30 ? 1.0f + 0.02f * (x - 19) : 1.0f));
-  auto split_normals = std::make_shared<std::vector<Point>>(split_cloud->size(), Point(0, 0, 1));
+  const ConstructedGrid floor_ramp = constructed_grid(w2, h, [&](int x, int y) {
+    return x == 30 ? Point(nan, nan, nan)
+                   : Point(0.01f * x, 0.01f * y, x >= 20 && x < 30 ? 1.0f + 0.02f * (x - 19) : 1.0f);
+  });
+  const auto& split_cloud = floor_ramp.cloud;
+  const auto& split_normals = floor_ramp.normals;
   Region floor;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < 20; ++x) floor.indices.push_back(y * w2 + x);
@@ -416,13 +429,10 @@ TEST_CASE("CurvedSummary/LazyTieBreaksAreTheWholeSummarys") {
   // 400 off it, the floor's region (with 20 ramp points) holding half. The
   // plane's part is made first and takes the tie.
   const int w3 = 40;
-  auto ramp_cloud = std::make_shared<OrganizedCloud>();
-  ramp_cloud->width = w3;
-  ramp_cloud->height = h;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w3; ++x)
-      ramp_cloud->points.push_back(Point(0.01f * x, 0.01f * y, x >= 20 ? 1.0f + 0.02f * (x - 19) : 1.0f));
-  auto ramp_normals = std::make_shared<std::vector<Point>>(ramp_cloud->size(), Point(0, 0, 1));
+  const ConstructedGrid ramp = constructed_grid(
+      w3, h, [](int x, int y) { return Point(0.01f * x, 0.01f * y, x >= 20 ? 1.0f + 0.02f * (x - 19) : 1.0f); });
+  const auto& ramp_cloud = ramp.cloud;
+  const auto& ramp_normals = ramp.normals;
   Region tie, plane;
   for (int y = 0; y < 10; ++y) tie.indices.push_back(y * w3 + 5), tie.indices.push_back(y * w3 + 30);
   for (int y = 0; y < h; ++y)
@@ -540,12 +550,9 @@ TEST_CASE("CurvedSummary/LazySceneSurvivesARegionOffTheGrid") {
   // region, and throws; asking again throws again (nothing is left half
   // made); a scene without the bad region gives the good one its surface.
   const int w = 30, h = 20;
-  auto cloud = std::make_shared<OrganizedCloud>();
-  cloud->width = w;
-  cloud->height = h;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) cloud->points.push_back(Point(0.01f * x, 0.01f * y, 1.0f));
-  auto normals = std::make_shared<std::vector<Point>>(cloud->size(), Point(0, 0, 1));
+  const ConstructedGrid patch = constructed_grid(w, h, [](int x, int y) { return Point(0.01f * x, 0.01f * y, 1.0f); });
+  const auto& cloud = patch.cloud;
+  const auto& normals = patch.normals;
   Region good;
   for (int i = 0; i < 50; ++i) good.indices.push_back(i);
   good.normal = Point(0, 0, 1);

@@ -265,12 +265,7 @@ TEST_CASE("Hull/InteriorFilterKeepsTheChainsResultOnRealRegions") {
     for (const Region& r : seg.regions) {
       const std::vector<Point> points = region_points(seg.cloud, r);
       if (points.size() < 3) continue;
-      const OrientedBox box = fit_obb(points);
-      std::vector<Vec2> flat;
-      for (const Point& p : points) {
-        const Eigen::Vector3d d = p.cast<double>() - box.centre.cast<double>();
-        flat.emplace_back(d.dot(box.axes.col(0).cast<double>()), d.dot(box.axes.col(1).cast<double>()));
-      }
+      const std::vector<Vec2> flat = obb_plane_points(points, fit_obb(points));
       const std::vector<Vec2> chain = monotone_chain(flat);
       const std::vector<Vec2> hull = convex_hull_2d(flat);
       REQUIRE(hull.size() == chain.size());
